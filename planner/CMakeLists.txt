@@ -1,0 +1,12 @@
+add_library(planner
+  src/builtin_problems.cpp
+  src/corridor.cpp
+  src/initial_guess.cpp
+  src/ipopt_adapter.cpp
+  src/kinematics.cpp
+  src/nlp.cpp
+  src/planner.cpp
+  src/polyline.cpp
+)
+target_include_directories(planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(planner PUBLIC Eigen3::Eigen PRIVATE PkgConfig::IPOPT Boost::headers)

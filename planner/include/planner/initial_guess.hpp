@@ -1,0 +1,49 @@
+#pragma once
+/// @file initial_guess.hpp
+/// Initial guesses for the optimizer: the paper's P-controller rollout, and the previous cycle's
+/// solution shifted by the elapsed time (the primal part of a warm start).
+
+#include <vector>
+
+#include "planner/kinematics.hpp"
+#include "planner/polyline.hpp"
+#include "planner/types.hpp"
+
+namespace planner {
+
+struct Trajectory {
+  std::vector<State> states;      ///< n states, states[0] = start
+  std::vector<Control> controls;  ///< n-1 controls
+};
+
+struct PControllerParams {
+  double speed_gain = 0.6;    ///< a_cmd = gain * (v_target - v) [1/s]
+  double preview_min = 6.0;   ///< lateral preview distance, lower bound [m]
+  double preview_time = 1.2;  ///< preview = max(min, v * time) [s]
+  double stop_decel = 2.0;    ///< comfortable deceleration towards a travel limit [m/s^2]
+};
+
+/// Rolls out a proportional controller with the planner's own step model, so that the guess
+/// satisfies the dynamics constraints exactly: longitudinal acceleration proportional to the
+/// speed error, curvature from the lateral distance to the reference line (and the heading error,
+/// which damps it), both rate-limited by the jerk and curvature-rate bounds and clamped to the
+/// acceleration and curvature bounds. With a travel limit (travel_limit_s on the reference's arc
+/// length for the front bumper), the commanded speed is also capped so that the car can stop
+/// before it.
+Trajectory p_controller_rollout(const State& start, const Polyline& reference,
+                                const VehicleParams& vehicle, const Limits& limits,
+                                double target_speed, int n, const StepModel& step,
+                                ProjectionMethod projection, const PControllerParams& params,
+                                double travel_limit_s = INFINITY);
+
+/// State of a previous trajectory (uniform step dt) at time t, integrating its controls from the
+/// state before t; beyond its end, the last state is continued with zero jerk and curvature rate
+/// (standing still once the speed would reach zero).
+State trajectory_state_at(const Trajectory& traj, double dt, double t, const GaussLegendre& q);
+
+/// The previous solution shifted by `elapsed` seconds, re-anchored at `start` (heading brought to
+/// the start's branch of 2 pi).
+Trajectory shift_trajectory(const Trajectory& prev, double dt, double elapsed, const State& start,
+                            int n, const GaussLegendre& q);
+
+}  // namespace planner

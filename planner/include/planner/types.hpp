@@ -1,0 +1,196 @@
+#pragma once
+/// @file types.hpp
+/// Plain value types of the planner's interface: states, controls, vehicle, limits, weights,
+/// options, the problem and the result. SI units throughout; angles in radians.
+
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace planner {
+
+/// A point in the map frame [m].
+struct Point2 {
+  double x = 0.0;
+  double y = 0.0;
+};
+using Polyline2 = std::vector<Point2>;
+
+/// Vehicle state at the rear-axle centre, map frame.
+struct State {
+  double x = 0.0;      ///< [m]
+  double y = 0.0;      ///< [m]
+  double theta = 0.0;  ///< heading [rad], counter-clockwise from +x
+  double kappa = 0.0;  ///< curvature [1/m], positive turning left
+  double v = 0.0;      ///< speed [m/s]
+  double a = 0.0;      ///< longitudinal acceleration [m/s^2]
+};
+
+/// Constant controls of one step.
+struct Control {
+  double j = 0.0;       ///< jerk [m/s^3]
+  double dkappa = 0.0;  ///< curvature rate [1/(m s)]
+};
+
+/// Vehicle geometry. The reference point is the rear-axle centre.
+struct VehicleParams {
+  double length = 4.9;         ///< [m]
+  double width = 1.9;          ///< [m]
+  double wheelbase = 3.0;      ///< [m]
+  double rear_overhang = 0.9;  ///< rear bumper to rear axle [m]; front overhang is the rest
+
+  double front_overhang() const { return length - wheelbase - rear_overhang; }
+  /// Distance from the rear axle forward to the centre of the footprint [m].
+  double rear_axle_to_center() const { return 0.5 * length - rear_overhang; }
+};
+
+/// Kinematic bounds.
+struct Limits {
+  double steer_max = 0.55;       ///< max steering angle [rad]; kappa_max = tan(steer_max)/wheelbase
+  double steer_rate_max = 0.6;   ///< max steering rate [rad/s]; dkappa_max = steer_rate_max/wheelbase
+  double a_min = -4.0;           ///< [m/s^2]
+  double a_max = 2.5;            ///< [m/s^2]
+  double j_min = -4.0;           ///< [m/s^3]
+  double j_max = 4.0;            ///< [m/s^3]
+  double centri_acc_max = 3.0;   ///< |v^2 kappa| [m/s^2]
+  double centri_jerk_max = 5.0;  ///< |2 v a kappa + v^2 dkappa| [m/s^3]
+  double theta_diff_max = 1.2;   ///< |theta - heading of the reference at the projection| [rad]
+
+  double kappa_max(const VehicleParams& veh) const { return std::tan(steer_max) / veh.wheelbase; }
+  /// A conservative bound: d(kappa)/dt = steer_rate / (L cos^2(steer)) >= steer_rate / L.
+  double dkappa_max(const VehicleParams& veh) const { return steer_rate_max / veh.wheelbase; }
+};
+
+/// Objective weights and Huber widths.
+struct Weights {
+  double centri_acc = 0.3;    ///< on (v^2 kappa)^2
+  double centri_jerk = 0.3;   ///< on (2 v a kappa + v^2 dkappa)^2
+  double dkappa = 50.0;       ///< on dkappa^2
+  double jerk = 0.5;          ///< on j^2
+  double lat = 1.0;           ///< on Huber(distance to the reference line)
+  double speed = 1.0;         ///< on Huber(v - target speed)
+  double huber_lat = 0.5;     ///< Huber width of the lateral term [m]
+  double huber_speed = 1.0;   ///< Huber width of the speed term [m/s]
+};
+
+/// Spatial projection onto polylines.
+enum class ProjectionMethod { kIndex, kLinear };
+
+/// Solver options.
+struct SolverOptions {
+  int quadrature_order = 10;                     ///< Gauss-Legendre nodes per step
+  std::string linear_solver = "mumps";           ///< Ipopt's linear_solver (ma27/ma57/ma97 need libhsl.so)
+  bool exact_hessian = true;                     ///< false: Ipopt's limited-memory quasi-Newton
+  ProjectionMethod projection = ProjectionMethod::kIndex;
+  bool smooth_corridor = true;                   ///< round the corridor's sharp corners
+  bool resample_corridor = true;                 ///< densify polylines to resample_step
+  double resample_step = 0.1;                    ///< [m]
+  double smoothing_radius = 2.0;                 ///< fillet radius of corridor corners [m]
+  double smoothing_min_angle = 0.05;             ///< corners that turn less than this [rad] stay
+  double time_budget_ms = 50.0;                  ///< wall-clock cutoff of one plan() call
+  int max_iterations = 300;
+  double tol = 1e-6;                             ///< Ipopt tol
+  double constr_viol_tol = 1e-5;                 ///< feasibility of the returned trajectory
+  bool warm_start = true;                        ///< use WarmStart data when offered
+  bool reuse_solver = true;                      ///< ReOptimizeTNLP on a kept application
+  std::string mu_strategy = "monotone";          ///< Ipopt mu_strategy
+  double warm_mu_init = 1e-6;                    ///< barrier parameter of a warm start
+  int mumps_mem_percent = 10;
+  double p_gain_speed = 0.6;                     ///< initial guess: a = k (v_target - v) [1/s]
+  double p_preview_min = 6.0;                    ///< initial guess lateral preview [m]
+  double p_preview_time = 1.2;                   ///< preview = max(min, v * time) [s]
+  double recovery_rate = 0.5;                    ///< start outside corridor: relax at [m/s]
+  int print_level = 0;                           ///< Ipopt print_level
+  /// Further Ipopt options by name, applied last (integers, numbers or strings by their text).
+  std::vector<std::pair<std::string, std::string>> ipopt_options;
+};
+
+/// The trajectory planning problem (the paper's "Trajectory Planning Problem Input").
+struct PlanningProblem {
+  State start;                 ///< s0, fixed
+  VehicleParams vehicle;
+  Limits limits;
+  Weights weights;
+  Polyline2 reference;         ///< directed reference line
+  Polyline2 left;              ///< left corridor boundary, same direction
+  Polyline2 right;             ///< right corridor boundary, same direction
+  std::string reference_id;    ///< identity of the reference line for warm starts
+  double target_speed = 10.0;  ///< [m/s]
+  double horizon = 6.0;        ///< T [s]
+  double dt = 0.1;             ///< step [s]
+  /// Optional limit on travel: the front circle's arc length along the reference line, measured
+  /// from the projection of the start, must stay <= this [m]. Negative or NaN: no limit.
+  double max_travel = -1.0;
+};
+
+/// Offsets along the heading from the rear axle [m] and radius [m] of the collision circles.
+struct CollisionCircles {
+  std::vector<double> offsets;
+  double radius = 0.0;
+};
+
+/// The paper's two circles at the rear- and front-axle midpoints. The radius covers the
+/// footprint's corners from the nearer axle; against a straight or outward-bending boundary this
+/// keeps the whole rectangle inside (the distance to a line is affine along the body).
+CollisionCircles default_circles(const VehicleParams& veh);
+
+enum class PlanStatus {
+  kOptimal,         ///< converged to tol
+  kAcceptable,      ///< converged to Ipopt's acceptable level
+  kFeasibleCutoff,  ///< stopped by the time budget or iteration limit; best feasible iterate
+  kTimeout,         ///< stopped by the time budget or iteration limit without a feasible iterate
+  kInfeasible,      ///< no trajectory satisfies the constraints (solver or pre-check)
+  kInvalidInput,    ///< the problem is malformed; message names the field
+  kSolverError,     ///< Ipopt failed for another reason
+};
+const char* to_string(PlanStatus s);
+/// True for the statuses whose trajectory may be executed.
+bool has_trajectory(PlanStatus s);
+
+/// Data to warm-start the next cycle (primal and dual values of a solved problem).
+struct WarmStart {
+  bool valid = false;
+  std::string reference_id;
+  int n = 0;
+  double dt = 0.0;
+  std::vector<State> states;      ///< n states, states[0] = start
+  std::vector<Control> controls;  ///< n-1 controls
+  std::vector<double> z_lower;    ///< bound multipliers, NLP layout
+  std::vector<double> z_upper;
+  std::vector<double> lambda;     ///< constraint multipliers, NLP layout
+};
+
+/// Where the time of one plan() went [ms, wall clock].
+struct PlanTiming {
+  double total_ms = 0.0;       ///< the whole plan() call
+  double prepare_ms = 0.0;     ///< validation, corridor smoothing, resampling, indexing
+  double guess_ms = 0.0;       ///< initial guess or warm-start shift
+  double solve_ms = 0.0;       ///< inside Ipopt's OptimizeTNLP / ReOptimizeTNLP
+  double eval_ms = 0.0;        ///< inside our callbacks (function evaluations)
+  double projection_ms = 0.0;  ///< projections, part of eval_ms
+};
+
+/// Outcome of one plan() call.
+struct PlanResult {
+  PlanStatus status = PlanStatus::kSolverError;
+  std::string message;
+  std::vector<double> t;              ///< times of the states [s]
+  std::vector<State> states;          ///< n states, states[0] = start (empty if none)
+  std::vector<Control> controls;      ///< n-1 controls, controls[k] from state k to k+1
+  std::vector<State> guess_states;    ///< initial guess (P-controller or shifted warm start)
+  std::vector<Control> guess_controls;
+  int iterations = 0;
+  bool warm_started = false;
+  bool start_outside_corridor = false;  ///< constraints were relaxed near the start
+  double start_violation_m = 0.0;       ///< how far the start's circles were outside
+  double objective = 0.0;
+  double max_violation = 0.0;           ///< max constraint violation of the returned trajectory
+  PlanTiming timing;
+  WarmStart warm_start;               ///< valid when has_trajectory(status)
+  /// The polylines as the optimizer used them (after smoothing and resampling).
+  Polyline2 used_reference, used_left, used_right;
+};
+
+}  // namespace planner

@@ -1,0 +1,215 @@
+#include "planner/builtin_problems.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "planner/polyline.hpp"
+
+namespace planner {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kRawStep = 1.0;   // corridors come at the paper's 1 m resolution
+constexpr double kMargin = 0.2;    // obstacle footprint margin [m]
+
+// A profile at constant offset with rectangular notches [s0, s1] pushed to `level`.
+struct Notch {
+  double s0, s1, level;
+};
+OffsetProfile notched(double length, double base, std::vector<Notch> notches, bool left) {
+  std::sort(notches.begin(), notches.end(), [](const Notch& a, const Notch& b) { return a.s0 < b.s0; });
+  OffsetProfile p{{0.0, base}};
+  for (const auto& n : notches) {
+    const double lvl = left ? std::min(base, n.level) : std::max(base, n.level);
+    p.push_back({n.s0, base});
+    p.push_back({n.s0, lvl});
+    p.push_back({n.s1, lvl});
+    p.push_back({n.s1, base});
+  }
+  p.push_back({length, base});
+  return p;
+}
+
+Box box_on_straight(double s0, double s1, double y0, double y1) {
+  return {0.5 * (s0 + s1), 0.5 * (y0 + y1), 0.0, s1 - s0, y1 - y0};
+}
+
+PlanningProblem base_problem(const Polyline2& ref, const OffsetProfile& left,
+                             const OffsetProfile& right, double v0, double v_target) {
+  PlanningProblem p;
+  p.reference = ref;
+  p.left = offset_polyline(ref, left, kRawStep);
+  p.right = offset_polyline(ref, right, kRawStep);
+  const Polyline r(ref, false);
+  p.start = {ref[0].x, ref[0].y, r.segment_heading(0), 0.0, v0, 0.0};
+  p.target_speed = v_target;
+  p.reference_id = "ref";
+  return p;
+}
+
+}  // namespace
+
+Polyline2 offset_polyline(const Polyline2& reference, const OffsetProfile& profile, double step) {
+  const Polyline ref(reference, false);
+  Polyline2 out;
+  auto emit = [&](double s, double l) {
+    const Point2 c = ref.point_at(s);
+    const double h = ref.heading_at(s);
+    out.push_back({c.x - l * std::sin(h), c.y + l * std::cos(h)});
+  };
+  for (size_t k = 0; k + 1 < profile.size(); ++k) {
+    const auto [s0, l0] = profile[k];
+    const auto [s1, l1] = profile[k + 1];
+    emit(s0, l0);
+    if (s1 - s0 > step) {
+      const int pieces = static_cast<int>(std::ceil((s1 - s0) / step));
+      for (int q = 1; q < pieces; ++q) {
+        const double f = static_cast<double>(q) / pieces;
+        emit(s0 + f * (s1 - s0), l0 + f * (l1 - l0));
+      }
+    }
+  }
+  emit(profile.back().first, profile.back().second);
+  return out;
+}
+
+Polyline2 make_path(Point2 start, double heading,
+                    const std::vector<std::pair<double, double>>& pieces, double step) {
+  Polyline2 out{start};
+  Point2 p = start;
+  double h = heading;
+  for (const auto& [len, k] : pieces) {
+    const int n = std::max(1, static_cast<int>(std::ceil(len / step)));
+    const double ds = len / n;
+    for (int i = 0; i < n; ++i) {
+      if (std::abs(k) < 1e-12) {
+        p = {p.x + ds * std::cos(h), p.y + ds * std::sin(h)};
+      } else {
+        const double h1 = h + k * ds;
+        p = {p.x + (std::sin(h1) - std::sin(h)) / k, p.y - (std::cos(h1) - std::cos(h)) / k};
+        h = h1;
+      }
+      out.push_back(p);
+    }
+  }
+  return out;
+}
+
+std::vector<BuiltinProblem> builtin_problems() {
+  std::vector<BuiltinProblem> all;
+  const double lane = 3.5, hl = 0.5 * lane;
+
+  {  // Paper's Fig. 5: straight road, a parked car cuts into the lane; 3 m/s start, 8 s horizon.
+    BuiltinProblem b;
+    b.name = "fig5_obstacle";
+    b.description = "straight road, obstacle bump into the lane, start at 3 m/s, 8 s horizon";
+    const double L = 160.0;
+    const Polyline2 ref = make_path({0, 0}, 0.0, {{L, 0.0}}, 0.5);
+    const Box car = box_on_straight(20.0, 25.0, -2.0, 0.4);
+    b.obstacles = {car};
+    b.problem = base_problem(ref, notched(L, hl + lane, {}, true),
+                             notched(L, -hl, {{20.0 - kMargin, 25.0 + kMargin, 0.4 + kMargin}}, false),
+                             3.0, 8.0);
+    b.problem.horizon = 8.0;
+    all.push_back(b);
+  }
+  {  // 6 s cruise at 10 m/s in one lane.
+    BuiltinProblem b;
+    b.name = "cruise_6s";
+    b.description = "straight lane, 10 m/s cruise, 6 s horizon";
+    const double L = 200.0;
+    const Polyline2 ref = make_path({0, 0}, 0.0, {{L, 0.0}}, 0.5);
+    b.problem = base_problem(ref, notched(L, hl, {}, true), notched(L, -hl, {}, false), 10.0, 10.0);
+    all.push_back(b);
+  }
+  {  // Narrow passage between parked cars on both sides of a street.
+    BuiltinProblem b;
+    b.name = "narrow_passage";
+    b.description = "parked cars on both sides leave a 3.1 m corridor (3.5 m between the cars)";
+    const double L = 120.0, half = 3.25;
+    const Polyline2 ref = make_path({0, 0}, 0.0, {{L, 0.0}}, 0.5);
+    const Box right_car = box_on_straight(25.0, 30.0, -3.55, -1.75);
+    const Box left_car = box_on_straight(28.0, 33.0, 1.75, 3.55);
+    b.obstacles = {right_car, left_car};
+    b.problem = base_problem(
+        ref, notched(L, half, {{28.0 - kMargin, 33.0 + kMargin, 1.75 - kMargin}}, true),
+        notched(L, -half, {{25.0 - kMargin, 30.0 + kMargin, -1.75 + kMargin}}, false), 5.0, 6.0);
+    all.push_back(b);
+  }
+  {  // S-curve: 25 m radius left, then right.
+    BuiltinProblem b;
+    b.name = "s_curve";
+    b.description = "S-curve of 25 m radii at 8 m/s";
+    const double R = 25.0;
+    const Polyline2 ref = make_path(
+        {0, 0}, 0.0, {{10.0, 0.0}, {0.5 * kPi * R, 1.0 / R}, {0.5 * kPi * R, -1.0 / R}, {80.0, 0.0}},
+        0.5);
+    const double L = polyline_length(ref);
+    b.problem = base_problem(ref, notched(L, hl, {}, true), notched(L, -hl, {}, false), 8.0, 8.0);
+    all.push_back(b);
+  }
+  {  // U-turn like the paper's Fig. 7.
+    BuiltinProblem b;
+    b.name = "u_turn";
+    b.description = "U-turn of 8 m radius at 4-5 m/s in a 4.4 m wide corridor";
+    const double R = 8.0;
+    const Polyline2 ref =
+        make_path({0, 0}, 0.0, {{8.0, 0.0}, {kPi * R, 1.0 / R}, {60.0, 0.0}}, 0.5);
+    const double L = polyline_length(ref);
+    b.problem = base_problem(ref, notched(L, 2.2, {}, true), notched(L, -2.2, {}, false), 4.0, 5.0);
+    all.push_back(b);
+  }
+  {  // Lane change by switching the reference line to the left lane.
+    BuiltinProblem b;
+    b.name = "lane_change";
+    b.description = "two lanes at 15 m/s, reference switched to the left lane";
+    const double L = 300.0;
+    const Polyline2 ref = make_path({0, lane}, 0.0, {{L, 0.0}}, 0.5);
+    b.problem = base_problem(ref, notched(L, hl, {}, true), notched(L, -hl - lane, {}, false), 15.0,
+                             15.0);
+    b.problem.start.y = 0.0;
+    all.push_back(b);
+  }
+  {  // Start from standstill.
+    BuiltinProblem b;
+    b.name = "standstill_start";
+    b.description = "start at rest, target 10 m/s";
+    const double L = 150.0;
+    const Polyline2 ref = make_path({0, 0}, 0.0, {{L, 0.0}}, 0.5);
+    b.problem = base_problem(ref, notched(L, hl, {}, true), notched(L, -hl, {}, false), 0.0, 10.0);
+    all.push_back(b);
+  }
+  {  // 25 m/s on a gentle curve.
+    BuiltinProblem b;
+    b.name = "high_speed_curve";
+    b.description = "25 m/s on a 400 m radius curve";
+    const double R = 400.0;
+    const Polyline2 ref =
+        make_path({0, 0}, 0.0, {{20.0, 0.0}, {300.0, 1.0 / R}, {60.0, 0.0}}, 0.5);
+    const double L = polyline_length(ref);
+    b.problem = base_problem(ref, notched(L, hl, {}, true), notched(L, -hl, {}, false), 25.0, 25.0);
+    all.push_back(b);
+  }
+  {  // The corridor narrows below the car's width closer than the car can stop.
+    BuiltinProblem b;
+    b.name = "infeasible_narrow";
+    b.description = "corridor narrows to 2.2 m five metres ahead at 10 m/s";
+    const double L = 120.0;
+    const Polyline2 ref = make_path({0, 0}, 0.0, {{L, 0.0}}, 0.5);
+    b.problem = base_problem(ref, notched(L, hl, {{8.0, L - 2.0, 1.1}}, true),
+                             notched(L, -hl, {{8.0, L - 2.0, -1.1}}, false), 10.0, 10.0);
+    b.feasible = false;
+    all.push_back(b);
+  }
+  return all;
+}
+
+BuiltinProblem builtin_problem(const std::string& name) {
+  for (auto& b : builtin_problems()) {
+    if (b.name == name) return b;
+  }
+  throw std::invalid_argument("unknown built-in problem '" + name + "'");
+}
+
+}  // namespace planner

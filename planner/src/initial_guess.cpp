@@ -1,0 +1,96 @@
+#include "planner/initial_guess.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace planner {
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+}
+
+Trajectory p_controller_rollout(const State& start, const Polyline& reference,
+                                const VehicleParams& vehicle, const Limits& limits,
+                                double target_speed, int n, const StepModel& step,
+                                ProjectionMethod projection, const PControllerParams& params,
+                                double travel_limit_s) {
+  Trajectory out;
+  out.states.reserve(n);
+  out.controls.reserve(n - 1);
+  out.states.push_back(start);
+  const double dt = step.h();
+  const double kmax = limits.kappa_max(vehicle), dkmax = limits.dkappa_max(vehicle);
+  const double lf = vehicle.wheelbase + vehicle.front_overhang();
+  State s = start;
+  for (int k = 1; k < n; ++k) {
+    const Projection p = reference.project({s.x, s.y}, projection);
+    // Longitudinal: proportional on the speed error, capped by a stop before the travel limit.
+    double v_cmd = target_speed;
+    if (std::isfinite(travel_limit_s)) {
+      const double remaining = std::max(0.0, travel_limit_s - p.s - lf - 0.5);
+      v_cmd = std::min(v_cmd, std::sqrt(2.0 * params.stop_decel * remaining));
+    }
+    double a_cmd = std::clamp(params.speed_gain * (v_cmd - s.v), limits.a_min, limits.a_max);
+    double j = std::clamp((a_cmd - s.a) / dt, limits.j_min, limits.j_max);
+    // Never plan a negative speed: find the jerk that ends the step at standstill.
+    if (s.v + s.a * dt + 0.5 * j * dt * dt < 0.0) {
+      j = std::clamp(-2.0 * (s.v + s.a * dt) / (dt * dt), limits.j_min, limits.j_max);
+    }
+    // Lateral: second-order response to the lateral offset over a speed-dependent preview.
+    const double preview = std::max(params.preview_min, s.v * params.preview_time);
+    const double w = 1.0 / preview;
+    double heading_err = s.theta - p.heading;
+    heading_err = std::remainder(heading_err, 2.0 * kPi);
+    const double k_cmd =
+        std::clamp(p.curvature - w * w * p.dist - 2.0 * w * std::sin(heading_err), -kmax, kmax);
+    const double dk = std::clamp((k_cmd - s.kappa) / dt, -dkmax, dkmax);
+    const Control u{j, dk};
+    State next = step.integrate(s, u);
+    out.controls.push_back(u);
+    out.states.push_back(next);
+    s = next;
+  }
+  return out;
+}
+
+State trajectory_state_at(const Trajectory& traj, double dt, double t, const GaussLegendre& q) {
+  const int n = static_cast<int>(traj.states.size());
+  if (t <= 0.0) return traj.states.front();
+  const double t_end = (n - 1) * dt;
+  if (t >= t_end) {
+    State s = traj.states.back();
+    const double h = t - t_end;
+    if (s.v + s.a * h < 0.0) {  // it would stop: stand still where the speed reaches zero
+      const double ts = s.a < 0.0 ? -s.v / s.a : 0.0;
+      s = integrate_step(s, {0.0, 0.0}, ts, q);
+      s.v = 0.0;
+      s.a = 0.0;
+      return s;
+    }
+    return integrate_step(s, {0.0, 0.0}, h, q);
+  }
+  const int m = std::min(n - 2, static_cast<int>(std::floor(t / dt)));
+  return integrate_step(traj.states[m], traj.controls[m], t - m * dt, q);
+}
+
+Trajectory shift_trajectory(const Trajectory& prev, double dt, double elapsed, const State& start,
+                            int n, const GaussLegendre& q) {
+  Trajectory out;
+  out.states.resize(n);
+  out.controls.resize(n - 1);
+  const int np = static_cast<int>(prev.states.size());
+  const double at_start = trajectory_state_at(prev, dt, elapsed, q).theta;
+  const double branch = 2.0 * kPi * std::round((start.theta - at_start) / (2.0 * kPi));
+  out.states[0] = start;
+  for (int k = 1; k < n; ++k) {
+    out.states[k] = trajectory_state_at(prev, dt, elapsed + k * dt, q);
+    out.states[k].theta += branch;
+  }
+  for (int k = 0; k + 1 < n; ++k) {
+    const double tm = elapsed + (k + 0.5) * dt;
+    const int m = static_cast<int>(std::floor(tm / dt));
+    out.controls[k] = (m >= 0 && m < np - 1) ? prev.controls[m] : Control{0.0, 0.0};
+  }
+  return out;
+}
+
+}  // namespace planner

@@ -1,0 +1,190 @@
+#include "ipopt_adapter.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace planner {
+namespace {
+
+// Adds the wall time of its scope to a counter.
+class ScopedTimer {
+ public:
+  explicit ScopedTimer(double& acc) : acc_(acc), t0_(std::chrono::steady_clock::now()) {}
+  ~ScopedTimer() {
+    acc_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0_)
+                .count();
+  }
+
+ private:
+  double& acc_;
+  std::chrono::steady_clock::time_point t0_;
+};
+
+}  // namespace
+
+void IpoptAdapter::prepare(TrajectoryNlp* nlp, const std::vector<double>* x0,
+                           const std::vector<double>* z_l0, const std::vector<double>* z_u0,
+                           const std::vector<double>* lambda0, Clock::time_point deadline,
+                           double feasibility_tol) {
+  nlp_ = nlp;
+  x0_ = x0;
+  z_l0_ = z_l0;
+  z_u0_ = z_u0;
+  lambda0_ = lambda0;
+  deadline_ = deadline;
+  feas_tol_ = feasibility_tol;
+  const int n = nlp->num_vars();
+  xbuf_.assign(n, 0.0);
+  best_x.assign(n, 0.0);
+  have_x_ = false;
+  have_best = false;
+  finalized = false;
+  iterations = 0;
+  cut_off = false;
+  eval_ms = 0.0;
+  status = Ipopt::INTERNAL_ERROR;
+  nlp_->reset_projection_time();
+}
+
+void IpoptAdapter::use(const Ipopt::Number* x, bool new_x) {
+  if (new_x || !have_x_) {
+    std::copy(x, x + xbuf_.size(), xbuf_.begin());
+    nlp_->set_x(xbuf_.data());
+    have_x_ = true;
+  }
+}
+
+bool IpoptAdapter::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
+                                Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) {
+  n = nlp_->num_vars();
+  m = nlp_->num_constraints();
+  nnz_jac_g = nlp_->jacobian_nnz();
+  nnz_h_lag = nlp_->hessian_nnz();
+  index_style = C_STYLE;
+  return true;
+}
+
+bool IpoptAdapter::get_bounds_info(Ipopt::Index, Ipopt::Number* x_l, Ipopt::Number* x_u,
+                                   Ipopt::Index, Ipopt::Number* g_l, Ipopt::Number* g_u) {
+  nlp_->variable_bounds(x_l, x_u);
+  nlp_->constraint_bounds(g_l, g_u);
+  return true;
+}
+
+bool IpoptAdapter::get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, bool init_z,
+                                      Ipopt::Number* z_L, Ipopt::Number* z_U, Ipopt::Index m,
+                                      bool init_lambda, Ipopt::Number* lambda) {
+  if (init_x) std::copy(x0_->begin(), x0_->end(), x);
+  if (init_z) {
+    if (!z_l0_ || !z_u0_ || static_cast<int>(z_l0_->size()) != n) return false;
+    std::copy(z_l0_->begin(), z_l0_->end(), z_L);
+    std::copy(z_u0_->begin(), z_u0_->end(), z_U);
+  }
+  if (init_lambda) {
+    if (lambda0_ && static_cast<int>(lambda0_->size()) == m) {
+      std::copy(lambda0_->begin(), lambda0_->end(), lambda);
+    } else {
+      std::fill(lambda, lambda + m, 0.0);
+    }
+  }
+  return true;
+}
+
+bool IpoptAdapter::eval_f(Ipopt::Index, const Ipopt::Number* x, bool new_x,
+                          Ipopt::Number& obj_value) {
+  ScopedTimer t(eval_ms);
+  use(x, new_x);
+  obj_value = nlp_->objective();
+  return std::isfinite(obj_value);
+}
+
+bool IpoptAdapter::eval_grad_f(Ipopt::Index, const Ipopt::Number* x, bool new_x,
+                               Ipopt::Number* grad_f) {
+  ScopedTimer t(eval_ms);
+  use(x, new_x);
+  nlp_->objective_gradient(grad_f);
+  return true;
+}
+
+bool IpoptAdapter::eval_g(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt::Index,
+                          Ipopt::Number* g) {
+  ScopedTimer t(eval_ms);
+  use(x, new_x);
+  nlp_->constraints(g);
+  return true;
+}
+
+bool IpoptAdapter::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt::Index,
+                              Ipopt::Index, Ipopt::Index* iRow, Ipopt::Index* jCol,
+                              Ipopt::Number* values) {
+  ScopedTimer t(eval_ms);
+  if (values == nullptr) {
+    std::copy(nlp_->jacobian_rows().begin(), nlp_->jacobian_rows().end(), iRow);
+    std::copy(nlp_->jacobian_cols().begin(), nlp_->jacobian_cols().end(), jCol);
+    return true;
+  }
+  use(x, new_x);
+  nlp_->jacobian(values);
+  return true;
+}
+
+bool IpoptAdapter::eval_h(Ipopt::Index, const Ipopt::Number* x, bool new_x,
+                          Ipopt::Number obj_factor, Ipopt::Index, const Ipopt::Number* lambda,
+                          bool, Ipopt::Index, Ipopt::Index* iRow, Ipopt::Index* jCol,
+                          Ipopt::Number* values) {
+  ScopedTimer t(eval_ms);
+  if (values == nullptr) {
+    std::copy(nlp_->hessian_rows().begin(), nlp_->hessian_rows().end(), iRow);
+    std::copy(nlp_->hessian_cols().begin(), nlp_->hessian_cols().end(), jCol);
+    return true;
+  }
+  use(x, new_x);
+  nlp_->hessian(obj_factor, lambda, values);
+  return true;
+}
+
+void IpoptAdapter::finalize_solution(Ipopt::SolverReturn st, Ipopt::Index n,
+                                     const Ipopt::Number* xs, const Ipopt::Number* zl,
+                                     const Ipopt::Number* zu, Ipopt::Index m, const Ipopt::Number*,
+                                     const Ipopt::Number* lam, Ipopt::Number obj_value,
+                                     const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) {
+  status = st;
+  finalized = xs != nullptr;
+  if (!finalized) return;
+  x.assign(xs, xs + n);
+  z_l.assign(zl, zl + n);
+  z_u.assign(zu, zu + n);
+  lambda.assign(lam, lam + m);
+  objective = obj_value;
+}
+
+bool IpoptAdapter::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter, Ipopt::Number,
+                                         Ipopt::Number, Ipopt::Number, Ipopt::Number,
+                                         Ipopt::Number, Ipopt::Number, Ipopt::Number,
+                                         Ipopt::Number, Ipopt::Index, const Ipopt::IpoptData*,
+                                         Ipopt::IpoptCalculatedQuantities*) {
+  iterations = iter;
+  if (have_x_) {
+    // The last point evaluated is the iterate Ipopt just accepted; keep it if it is feasible
+    // for the original problem and better than what we have.
+    double viol;
+    double obj;
+    {
+      ScopedTimer t(eval_ms);
+      viol = nlp_->max_violation();
+      obj = viol <= feas_tol_ ? nlp_->objective() : 0.0;
+    }
+    if (viol <= feas_tol_ && (!have_best || obj <= best_objective)) {
+      best_x = xbuf_;
+      best_objective = obj;
+      have_best = true;
+    }
+  }
+  if (Clock::now() >= deadline_) {
+    cut_off = true;
+    return false;
+  }
+  return true;
+}
+
+}  // namespace planner

@@ -1,0 +1,593 @@
+#include "planner/planner.hpp"
+
+#include <IpIpoptApplication.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+#include <stdexcept>
+
+#include "ipopt_adapter.hpp"
+#include "planner/corridor.hpp"
+#include "planner/initial_guess.hpp"
+#include "planner/nlp.hpp"
+
+namespace planner {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr double kPi = 3.14159265358979323846;
+
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+std::string check_finite(const char* field, double v) {
+  if (!std::isfinite(v)) return std::string(field) + ": must be finite";
+  return "";
+}
+
+std::string check_positive(const char* field, double v) {
+  if (!std::isfinite(v) || !(v > 0.0)) {
+    std::ostringstream os;
+    os << field << ": must be > 0 and finite, got " << v;
+    return os.str();
+  }
+  return "";
+}
+
+std::string check_nonneg(const char* field, double v) {
+  if (!std::isfinite(v) || v < 0.0) {
+    std::ostringstream os;
+    os << field << ": must be >= 0 and finite, got " << v;
+    return os.str();
+  }
+  return "";
+}
+
+std::string check_polyline(const char* field, const Polyline2& pts) {
+  for (size_t i = 0; i < pts.size(); ++i) {
+    if (!std::isfinite(pts[i].x) || !std::isfinite(pts[i].y)) {
+      return std::string(field) + ": point " + std::to_string(i) + " is not finite";
+    }
+  }
+  int distinct = pts.empty() ? 0 : 1;
+  for (size_t i = 1; i < pts.size(); ++i) {
+    if (std::hypot(pts[i].x - pts[i - 1].x, pts[i].y - pts[i - 1].y) >= 1e-9) ++distinct;
+  }
+  if (distinct < 2) {
+    return std::string(field) + ": needs at least two distinct points, has " +
+           std::to_string(distinct);
+  }
+  return "";
+}
+
+// Shortest distance to stop from (v, a) with the jerk and deceleration bounds [m].
+double min_stopping_distance(double v, double a, const Limits& l) {
+  const double h = 0.005;
+  double d = 0.0;
+  for (int k = 0; k < 20000 && v > 0.0; ++k) {
+    a = std::max(l.a_min, a + l.j_min * h);
+    const double vn = v + a * h;
+    d += vn > 0.0 ? 0.5 * (v + vn) * h : 0.5 * v * (v / std::max(-a, 1e-9));
+    v = vn;
+  }
+  return d;
+}
+
+void pack(const Trajectory& t, std::vector<double>& x) {
+  const int n = static_cast<int>(t.states.size());
+  x.resize(kBlockSize * (n - 1));
+  for (int i = 1; i < n; ++i) {
+    double* b = x.data() + var_index(i, 0);
+    const State& s = t.states[i];
+    b[kX] = s.x;
+    b[kY] = s.y;
+    b[kTheta] = s.theta;
+    b[kKappa] = s.kappa;
+    b[kV] = s.v;
+    b[kA] = s.a;
+    b[kJ] = t.controls[i - 1].j;
+    b[kDkappa] = t.controls[i - 1].dkappa;
+  }
+}
+
+Trajectory unpack(const State& start, const std::vector<double>& x, int n) {
+  Trajectory t;
+  t.states.resize(n);
+  t.controls.resize(n - 1);
+  t.states[0] = start;
+  for (int i = 1; i < n; ++i) {
+    const double* b = x.data() + var_index(i, 0);
+    t.states[i] = {b[kX], b[kY], b[kTheta], b[kKappa], b[kV], b[kA]};
+    t.controls[i - 1] = {b[kJ], b[kDkappa]};
+  }
+  return t;
+}
+
+}  // namespace
+
+const char* to_string(PlanStatus s) {
+  switch (s) {
+    case PlanStatus::kOptimal: return "optimal";
+    case PlanStatus::kAcceptable: return "acceptable";
+    case PlanStatus::kFeasibleCutoff: return "feasible_cutoff";
+    case PlanStatus::kTimeout: return "timeout";
+    case PlanStatus::kInfeasible: return "infeasible";
+    case PlanStatus::kInvalidInput: return "invalid_input";
+    case PlanStatus::kSolverError: return "solver_error";
+  }
+  return "unknown";
+}
+
+bool has_trajectory(PlanStatus s) {
+  return s == PlanStatus::kOptimal || s == PlanStatus::kAcceptable ||
+         s == PlanStatus::kFeasibleCutoff;
+}
+
+CollisionCircles default_circles(const VehicleParams& veh) {
+  const double hw = 0.5 * veh.width;
+  CollisionCircles c;
+  c.offsets = {0.0, veh.wheelbase};
+  c.radius = std::max(std::hypot(veh.rear_overhang, hw), std::hypot(veh.front_overhang(), hw));
+  return c;
+}
+
+int num_states(const PlanningProblem& p) {
+  return static_cast<int>(std::lround(p.horizon / p.dt)) + 1;
+}
+
+std::string validate_problem(const PlanningProblem& p) {
+  std::string e;
+  auto first = [&e](std::string m) {
+    if (e.empty() && !m.empty()) e = std::move(m);
+  };
+  first(check_positive("dt", p.dt));
+  first(check_positive("horizon", p.horizon));
+  if (e.empty()) {
+    const double n = std::round(p.horizon / p.dt) + 1;
+    if (n < 2) first("horizon: gives n = " + std::to_string(static_cast<int>(n)) + " < 2 states");
+    if (n > 2001) first("horizon: gives n > 2001 states");
+  }
+  first(check_finite("start.x", p.start.x));
+  first(check_finite("start.y", p.start.y));
+  first(check_finite("start.theta", p.start.theta));
+  first(check_finite("start.kappa", p.start.kappa));
+  first(check_nonneg("start.v", p.start.v));
+  first(check_finite("start.a", p.start.a));
+  first(check_nonneg("target_speed", p.target_speed));
+  first(check_positive("vehicle.length", p.vehicle.length));
+  first(check_positive("vehicle.width", p.vehicle.width));
+  first(check_positive("vehicle.wheelbase", p.vehicle.wheelbase));
+  first(check_nonneg("vehicle.rear_overhang", p.vehicle.rear_overhang));
+  if (e.empty() && p.vehicle.front_overhang() < 0.0) {
+    first("vehicle.length: shorter than wheelbase + rear_overhang");
+  }
+  const Limits& l = p.limits;
+  first(check_positive("limits.steer_max", l.steer_max));
+  if (e.empty() && l.steer_max >= 0.5 * kPi) first("limits.steer_max: must be < pi/2");
+  first(check_positive("limits.steer_rate_max", l.steer_rate_max));
+  first(check_finite("limits.a_min", l.a_min));
+  first(check_finite("limits.a_max", l.a_max));
+  if (e.empty() && !(l.a_min < 0.0 && l.a_max > 0.0)) first("limits.a_min/a_max: need a_min < 0 < a_max");
+  first(check_finite("limits.j_min", l.j_min));
+  first(check_finite("limits.j_max", l.j_max));
+  if (e.empty() && !(l.j_min < 0.0 && l.j_max > 0.0)) first("limits.j_min/j_max: need j_min < 0 < j_max");
+  first(check_positive("limits.centri_acc_max", l.centri_acc_max));
+  first(check_positive("limits.centri_jerk_max", l.centri_jerk_max));
+  first(check_positive("limits.theta_diff_max", l.theta_diff_max));
+  const Weights& w = p.weights;
+  first(check_nonneg("weights.centri_acc", w.centri_acc));
+  first(check_nonneg("weights.centri_jerk", w.centri_jerk));
+  first(check_nonneg("weights.dkappa", w.dkappa));
+  first(check_nonneg("weights.jerk", w.jerk));
+  first(check_nonneg("weights.lat", w.lat));
+  first(check_nonneg("weights.speed", w.speed));
+  first(check_positive("weights.huber_lat", w.huber_lat));
+  first(check_positive("weights.huber_speed", w.huber_speed));
+  if (std::isinf(p.max_travel)) first("max_travel: must be finite (negative for no limit)");
+  first(check_polyline("reference", p.reference));
+  first(check_polyline("left", p.left));
+  first(check_polyline("right", p.right));
+  return e;
+}
+
+struct Planner::Impl {
+  SolverOptions opt;
+  GaussLegendre gl = GaussLegendre::make(10);
+  // Corridor cache: reused while the raw polylines and the preprocessing options are the same.
+  Polyline2 raw_ref, raw_left, raw_right;
+  CorridorOptions raw_copt;
+  std::unique_ptr<PreparedCorridor> corridor;
+  // Solver kept between cycles.
+  std::unique_ptr<TrajectoryNlp> nlp;
+  Ipopt::SmartPtr<IpoptAdapter> adapter;
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
+  bool app_solved_once = false;
+  std::vector<double> x0, zl0, zu0, lam0;
+
+  CorridorOptions corridor_options() const {
+    CorridorOptions c;
+    c.smooth = opt.smooth_corridor;
+    c.resample = opt.resample_corridor;
+    c.step = opt.resample_step;
+    c.radius = opt.smoothing_radius;
+    c.min_angle = opt.smoothing_min_angle;
+    c.build_index = opt.projection == ProjectionMethod::kIndex;
+    return c;
+  }
+
+  static bool same(const Polyline2& a, const Polyline2& b) {
+    if (a.size() != b.size()) return false;
+    for (size_t i = 0; i < a.size(); ++i) {
+      if (a[i].x != b[i].x || a[i].y != b[i].y) return false;
+    }
+    return true;
+  }
+
+  void prepare(const PlanningProblem& p) {
+    const CorridorOptions c = corridor_options();
+    const bool same_opts = c.smooth == raw_copt.smooth && c.resample == raw_copt.resample &&
+                           c.step == raw_copt.step && c.radius == raw_copt.radius &&
+                           c.min_angle == raw_copt.min_angle && c.build_index == raw_copt.build_index;
+    if (corridor && same_opts && same(p.reference, raw_ref) && same(p.left, raw_left) &&
+        same(p.right, raw_right)) {
+      return;
+    }
+    corridor.reset();
+    corridor = prepare_corridor(p.reference, p.left, p.right, c);
+    raw_ref = p.reference;
+    raw_left = p.left;
+    raw_right = p.right;
+    raw_copt = c;
+  }
+
+  void make_app() {
+    app = new Ipopt::IpoptApplication(opt.print_level > 0);
+    auto o = app->Options();
+    o->SetIntegerValue("print_level", opt.print_level);
+    o->SetStringValue("sb", "yes");
+    o->SetStringValue("print_user_options", "no");
+    o->SetStringValue("linear_solver", opt.linear_solver);
+    o->SetStringValue("hessian_approximation", opt.exact_hessian ? "exact" : "limited-memory");
+    o->SetNumericValue("tol", opt.tol);
+    o->SetNumericValue("constr_viol_tol", opt.constr_viol_tol);
+    o->SetNumericValue("acceptable_tol", 1e-4);
+    o->SetNumericValue("acceptable_constr_viol_tol", opt.constr_viol_tol);
+    o->SetIntegerValue("acceptable_iter", 5);
+    o->SetStringValue("mu_strategy", opt.mu_strategy);
+    if (opt.linear_solver == "mumps") o->SetIntegerValue("mumps_mem_percent", opt.mumps_mem_percent);
+    o->SetNumericValue("max_cpu_time", std::max(1.0, 4e-3 * opt.time_budget_ms));
+    for (const auto& [key, value] : opt.ipopt_options) {
+      char* end = nullptr;
+      const long iv = std::strtol(value.c_str(), &end, 10);
+      if (end != value.c_str() && *end == '\0' && o->SetIntegerValue(key, static_cast<int>(iv))) continue;
+      const double dv = std::strtod(value.c_str(), &end);
+      if (end != value.c_str() && *end == '\0' && o->SetNumericValue(key, dv)) continue;
+      o->SetStringValue(key, value);
+    }
+    app->Initialize("");
+    app_solved_once = false;
+  }
+};
+
+Planner::Planner(SolverOptions options) : impl_(std::make_unique<Impl>()) {
+  impl_->opt = std::move(options);
+}
+Planner::~Planner() = default;
+
+const SolverOptions& Planner::options() const { return impl_->opt; }
+
+void Planner::set_options(const SolverOptions& options) {
+  impl_->opt = options;
+  impl_->app = nullptr;
+  impl_->corridor.reset();
+}
+
+PlanResult Planner::plan(const PlanningProblem& p, const WarmStart* warm, double elapsed_s) {
+  const auto t_start = Clock::now();
+  Impl& I = *impl_;
+  const SolverOptions& opt = I.opt;
+  const auto deadline =
+      t_start + std::chrono::microseconds(static_cast<long long>(opt.time_budget_ms * 1000.0));
+  PlanResult r;
+  auto finish = [&](PlanStatus s, std::string msg) {
+    r.status = s;
+    r.message = std::move(msg);
+    r.timing.total_ms = ms_since(t_start);
+    return r;
+  };
+
+  if (std::string err = validate_problem(p); !err.empty()) {
+    return finish(PlanStatus::kInvalidInput, err);
+  }
+  if (opt.quadrature_order < 1 || opt.quadrature_order > 64) {
+    return finish(PlanStatus::kInvalidInput, "options.quadrature_order: must be in [1, 64]");
+  }
+  if (!(opt.resample_step > 0.0) || !(opt.time_budget_ms > 0.0) || opt.max_iterations < 1) {
+    return finish(PlanStatus::kInvalidInput,
+                  "options: resample_step, time_budget_ms and max_iterations must be > 0");
+  }
+  try {
+    I.prepare(p);
+  } catch (const std::invalid_argument& e) {
+    return finish(PlanStatus::kInvalidInput, e.what());
+  }
+  const PreparedCorridor& cor = *I.corridor;
+  r.used_reference = cor.reference.points();
+  r.used_left = cor.left.points();
+  r.used_right = cor.right.points();
+  r.timing.prepare_ms = ms_since(t_start);
+
+  const int n = num_states(p);
+  const double dt = p.dt;
+  NlpData d;
+  d.n = n;
+  d.dt = dt;
+  d.vehicle = p.vehicle;
+  d.circles = default_circles(p.vehicle);
+  d.limits = p.limits;
+  d.weights = p.weights;
+  d.target_speed = p.target_speed;
+  d.reference = &cor.reference;
+  d.left = &cor.left;
+  d.right = &cor.right;
+  d.projection = opt.projection;
+  d.quadrature_order = opt.quadrature_order;
+
+  // The start's heading on the reference line's branch of 2 pi (headings are unwrapped).
+  const Projection p0 = cor.reference.project({p.start.x, p.start.y}, opt.projection);
+  d.start = p.start;
+  d.start.theta = p0.heading + std::remainder(p.start.theta - p0.heading, 2.0 * kPi);
+
+  // Travel limit on the front bumper's arc length. If the start is already past it, the car
+  // can only stop as soon as it can: move the limit to where that is possible.
+  const double lf = p.vehicle.wheelbase + p.vehicle.front_overhang();
+  const double d_stop = min_stopping_distance(p.start.v, p.start.a, p.limits);
+  if (std::isfinite(p.max_travel) && p.max_travel >= 0.0) {
+    d.travel_limited = true;
+    d.travel_limit_s = p0.s + p.max_travel;
+    const double front_now = p0.s + lf * std::cos(d.start.theta - p0.heading);
+    const double earliest = front_now + d_stop + 0.05;
+    if (earliest > d.travel_limit_s) {
+      r.message = "travel limit closer than the stopping distance; stopping as soon as possible";
+      d.travel_limit_s = earliest;
+    }
+  }
+
+  // Collision circles of the start: relax their bounds near the start when outside.
+  const int nc = d.num_circles();
+  const double R = d.circles.radius;
+  std::vector<double> deficit(2 * nc, 0.0);
+  {
+    const double c = std::cos(d.start.theta), s = std::sin(d.start.theta);
+    for (int k = 0; k < nc; ++k) {
+      const Point2 centre{d.start.x + d.circles.offsets[k] * c, d.start.y + d.circles.offsets[k] * s};
+      deficit[2 * k] = R + cor.left.project(centre, opt.projection).dist;
+      deficit[2 * k + 1] = R - cor.right.project(centre, opt.projection).dist;
+    }
+  }
+  const double worst = *std::max_element(deficit.begin(), deficit.end());
+  d.corridor_lower.assign((n - 1) * 2 * nc, R);
+  if (worst > 1e-9) {
+    r.start_outside_corridor = true;
+    r.start_violation_m = worst;
+    for (int q = 0; q < 2 * nc; ++q) {
+      if (deficit[q] <= 0.0) continue;
+      const double rate = std::max(opt.recovery_rate, deficit[q] / (0.5 * p.horizon));
+      for (int i = 1; i < n; ++i) {
+        d.corridor_lower[(i - 1) * 2 * nc + q] = R - std::max(0.0, deficit[q] - rate * i * dt);
+      }
+    }
+  } else {
+    // A corridor narrower than the circles within the shortest stopping distance cannot be
+    // passed: report it without solving.
+    const double progress = p.limits.theta_diff_max < 0.5 * kPi
+                                ? d_stop * std::cos(p.limits.theta_diff_max)
+                                : 0.0;
+    const double s_hi = p0.s + lf * std::cos(d.start.theta - p0.heading) + progress;
+    const double s_end = std::min(s_hi, d.travel_limited ? d.travel_limit_s : s_hi);
+    for (double s = p0.s; s <= s_end; s += 0.5) {
+      const double w = corridor_width_at(cor, s);
+      if (w < 2.0 * R) {
+        std::ostringstream os;
+        os << "corridor " << w << " m wide at " << (s - p0.s)
+           << " m ahead, narrower than the collision circles (" << 2.0 * R
+           << " m), within the shortest stopping distance";
+        r.timing.guess_ms = 0.0;
+        return finish(PlanStatus::kInfeasible, os.str());
+      }
+    }
+  }
+
+  // Initial guess: the previous solution shifted, or the P-controller.
+  const auto t_guess = Clock::now();
+  if (I.gl.nodes.size() != static_cast<size_t>(opt.quadrature_order)) {
+    I.gl = GaussLegendre::make(opt.quadrature_order);
+  }
+  const bool use_warm = opt.warm_start && warm != nullptr && warm->valid &&
+                        warm->reference_id == p.reference_id && warm->n == n &&
+                        std::abs(warm->dt - dt) < 1e-12 && std::isfinite(elapsed_s) &&
+                        elapsed_s >= 0.0 &&
+                        warm->z_lower.size() == static_cast<size_t>(kBlockSize * (n - 1));
+  Trajectory guess;
+  const StepModel step(dt, opt.quadrature_order);
+  if (use_warm) {
+    Trajectory prev{warm->states, warm->controls};
+    guess = shift_trajectory(prev, dt, elapsed_s, d.start, n, I.gl);
+  } else {
+    PControllerParams pc;
+    pc.speed_gain = opt.p_gain_speed;
+    pc.preview_min = opt.p_preview_min;
+    pc.preview_time = opt.p_preview_time;
+    guess = p_controller_rollout(d.start, cor.reference, p.vehicle, p.limits, p.target_speed, n,
+                                 step, opt.projection, pc,
+                                 d.travel_limited ? d.travel_limit_s : INFINITY);
+  }
+  r.guess_states = guess.states;
+  r.guess_controls = guess.controls;
+  pack(guess, I.x0);
+
+  // The NLP keeps its sparsity between cycles of the same size.
+  const bool same_structure = I.nlp && I.nlp->data().n == n && I.nlp->data().num_circles() == nc;
+  if (same_structure) {
+    I.nlp->reset_data(std::move(d));
+  } else {
+    I.nlp = std::make_unique<TrajectoryNlp>(std::move(d));
+    I.app = nullptr;
+  }
+  TrajectoryNlp& nlp = *I.nlp;
+  const int nv = nlp.num_vars(), m = nlp.num_constraints();
+
+  bool dual_warm = false;
+  if (use_warm && static_cast<int>(warm->lambda.size()) == m) {
+    // Multipliers move with the states: block i takes the old block i + shift.
+    const int shift = static_cast<int>(std::lround(elapsed_s / dt));
+    I.zl0.resize(nv);
+    I.zu0.resize(nv);
+    I.lam0.resize(m);
+    for (int i = 1; i < n; ++i) {
+      const int src = std::min(i + shift, n - 1);
+      for (int c = 0; c < kBlockSize; ++c) {
+        I.zl0[var_index(i, c)] = warm->z_lower[var_index(src, c)];
+        I.zu0[var_index(i, c)] = warm->z_upper[var_index(src, c)];
+      }
+    }
+    int off = 0;
+    for (const auto& set : nlp.constraint_sets()) {
+      const int rows = set->rows(nlp.data());
+      const int k = rows / (n - 1);
+      for (int i = 1; i < n; ++i) {
+        const int src = std::min(i + shift, n - 1);
+        for (int q = 0; q < k; ++q) I.lam0[off + (i - 1) * k + q] = warm->lambda[off + (src - 1) * k + q];
+      }
+      off += rows;
+    }
+    dual_warm = true;
+  }
+  r.warm_started = dual_warm;
+  r.timing.guess_ms = ms_since(t_guess);
+
+  // Solve.
+  if (!opt.reuse_solver) I.app = nullptr;
+  if (!Ipopt::IsValid(I.app)) {
+    I.make_app();
+    I.adapter = new IpoptAdapter();
+  }
+  auto o = I.app->Options();
+  o->SetIntegerValue("max_iter", opt.max_iterations);
+  if (dual_warm) {
+    o->SetStringValue("warm_start_init_point", "yes");
+    o->SetNumericValue("mu_init", opt.warm_mu_init);
+    o->SetNumericValue("warm_start_bound_push", 1e-9);
+    o->SetNumericValue("warm_start_bound_frac", 1e-9);
+    o->SetNumericValue("warm_start_slack_bound_push", 1e-9);
+    o->SetNumericValue("warm_start_slack_bound_frac", 1e-9);
+    o->SetNumericValue("warm_start_mult_bound_push", 1e-9);
+  } else {
+    o->SetStringValue("warm_start_init_point", "no");
+    o->SetNumericValue("mu_init", 0.1);
+  }
+  I.adapter->prepare(&nlp, &I.x0, dual_warm ? &I.zl0 : nullptr, dual_warm ? &I.zu0 : nullptr,
+                     dual_warm ? &I.lam0 : nullptr, deadline, opt.constr_viol_tol);
+  const auto t_solve = Clock::now();
+  Ipopt::ApplicationReturnStatus app_status;
+  try {
+    app_status = I.app_solved_once ? I.app->ReOptimizeTNLP(I.adapter)
+                                   : I.app->OptimizeTNLP(I.adapter);
+    I.app_solved_once = true;
+  } catch (const std::exception& e) {
+    I.app = nullptr;
+    return finish(PlanStatus::kSolverError, std::string("Ipopt threw: ") + e.what());
+  } catch (...) {
+    I.app = nullptr;
+    return finish(PlanStatus::kSolverError, "Ipopt threw an exception");
+  }
+  r.timing.solve_ms = ms_since(t_solve);
+  IpoptAdapter& A = *I.adapter;
+  r.timing.eval_ms = A.eval_ms;
+  r.timing.projection_ms = nlp.projection_ms();
+  r.iterations = A.iterations;
+
+  // Pick the trajectory to return.
+  const std::vector<double>* xs = nullptr;
+  PlanStatus st = PlanStatus::kSolverError;
+  std::string why;
+  switch (app_status) {
+    case Ipopt::Solve_Succeeded:
+      st = PlanStatus::kOptimal;
+      xs = &A.x;
+      break;
+    case Ipopt::Solved_To_Acceptable_Level:
+      st = PlanStatus::kAcceptable;
+      xs = &A.x;
+      break;
+    case Ipopt::User_Requested_Stop:
+    case Ipopt::Maximum_Iterations_Exceeded:
+    case Ipopt::Maximum_CpuTime_Exceeded:
+      why = app_status == Ipopt::User_Requested_Stop ? "time budget reached"
+                                                      : "iteration or CPU limit reached";
+      st = A.have_best ? PlanStatus::kFeasibleCutoff : PlanStatus::kTimeout;
+      xs = A.have_best ? &A.best_x : nullptr;
+      break;
+    case Ipopt::Infeasible_Problem_Detected:
+      st = PlanStatus::kInfeasible;
+      why = "Ipopt: converged to a point of local infeasibility";
+      break;
+    case Ipopt::Restoration_Failed:
+      st = A.have_best ? PlanStatus::kFeasibleCutoff : PlanStatus::kInfeasible;
+      xs = A.have_best ? &A.best_x : nullptr;
+      why = "Ipopt: restoration phase failed";
+      break;
+    default:
+      st = A.have_best ? PlanStatus::kFeasibleCutoff : PlanStatus::kSolverError;
+      xs = A.have_best ? &A.best_x : nullptr;
+      why = "Ipopt return status " + std::to_string(static_cast<int>(app_status));
+      break;
+  }
+  if (xs != nullptr && static_cast<int>(xs->size()) == nv) {
+    nlp.set_x(xs->data());
+    r.max_violation = nlp.max_violation();
+    r.objective = nlp.objective();
+    if (!std::isfinite(r.max_violation) || !std::isfinite(r.objective)) {
+      st = PlanStatus::kSolverError;
+      why = "non-finite values in the solution";
+      xs = nullptr;
+    }
+  } else {
+    xs = nullptr;
+    if (has_trajectory(st)) st = PlanStatus::kSolverError;
+  }
+  if (xs != nullptr) {
+    Trajectory sol = unpack(nlp.data().start, *xs, n);
+    r.states = sol.states;
+    r.controls = sol.controls;
+    r.t.resize(n);
+    for (int k = 0; k < n; ++k) r.t[k] = k * dt;
+    if (A.finalized && A.z_l.size() == static_cast<size_t>(nv)) {
+      WarmStart& w = r.warm_start;
+      w.valid = true;
+      w.reference_id = p.reference_id;
+      w.n = n;
+      w.dt = dt;
+      w.states = std::move(sol.states);
+      w.controls = std::move(sol.controls);
+      w.z_lower = A.z_l;
+      w.z_upper = A.z_u;
+      w.lambda = A.lambda;
+    }
+  }
+  std::string msg = r.message;
+  if (!why.empty()) msg = msg.empty() ? why : why + "; " + msg;
+  if (r.start_outside_corridor) {
+    std::ostringstream os;
+    os << "start outside the corridor by " << r.start_violation_m
+       << " m: clearance relaxed near the start";
+    msg = msg.empty() ? os.str() : msg + "; " + os.str();
+  }
+  return finish(st, msg);
+}
+
+}  // namespace planner
