@@ -7,6 +7,7 @@ add_library(planner
   src/nlp.cpp
   src/planner.cpp
   src/polyline.cpp
+  src/sparse_ldl.cpp
 )
 target_include_directories(planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(planner PUBLIC Eigen3::Eigen PRIVATE PkgConfig::IPOPT Boost::headers)
+target_link_libraries(planner PUBLIC Eigen3::Eigen PRIVATE PkgConfig::IPOPT Boost::headers amd)

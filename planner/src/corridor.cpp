@@ -29,46 +29,111 @@ Polyline make_polyline(const Polyline2& pts, bool index, const char* field) {
 
 }  // namespace
 
-Polyline2 smooth_boundary(const Polyline2& pts, CorridorSide corridor, double radius,
-                          double min_angle, double step) {
-  if (pts.size() < 3 || !(radius > 0.0)) return pts;
+namespace {
+
+struct Fillet {
+  bool apply = false;
+  double tangent = 0.0;  // distance from the vertex to the tangent points
+};
+
+// Appends the fillet of corner p1 (incoming direction d1, turn angle `turn`) to out.
+void append_fillet(Point2 p1, Point2 d1, double turn, double tangent, double step,
+                   Polyline2& out) {
+  const double r = tangent / std::tan(0.5 * std::abs(turn));
+  const Point2 a{p1.x - tangent * d1.x, p1.y - tangent * d1.y};
+  const double side = turn > 0.0 ? 1.0 : -1.0;
+  const Point2 c{a.x - side * r * d1.y, a.y + side * r * d1.x};
+  const int pieces = std::max(1, static_cast<int>(std::ceil(r * std::abs(turn) / step)));
+  const double ax = a.x - c.x, ay = a.y - c.y;
+  for (int k = 0; k <= pieces; ++k) {
+    const double ang = turn * k / pieces;
+    const double cs = std::cos(ang), sn = std::sin(ang);
+    const Point2 q{c.x + cs * ax - sn * ay, c.y + sn * ax + cs * ay};
+    // Neighbouring fillets meet at edge midpoints: do not repeat the junction.
+    if (!out.empty() && std::hypot(q.x - out.back().x, q.y - out.back().y) < 1e-6) continue;
+    out.push_back(q);
+  }
+}
+
+// Offsets a polyline by `dist` towards `side` (+1 left, -1 right) with mitred vertices.
+Polyline2 offset(const Polyline2& pts, double dist, double side) {
   const size_t n = pts.size();
-  // A corner is convex as seen from the corridor when the boundary turns towards it.
-  const double convex_sign = corridor == CorridorSide::kLeftOfBoundary ? 1.0 : -1.0;
+  Polyline2 out(n);
+  std::vector<Point2> nrm(n - 1);
+  for (size_t k = 0; k + 1 < n; ++k) {
+    const double dx = pts[k + 1].x - pts[k].x, dy = pts[k + 1].y - pts[k].y;
+    const double l = std::max(std::hypot(dx, dy), 1e-12);
+    nrm[k] = {-side * dy / l, side * dx / l};
+  }
+  for (size_t k = 0; k < n; ++k) {
+    Point2 m = k == 0 ? nrm[0] : k + 1 == n ? nrm[n - 2] : Point2{nrm[k - 1].x + nrm[k].x, nrm[k - 1].y + nrm[k].y};
+    const double ml = std::hypot(m.x, m.y);
+    m = ml > 1e-9 ? Point2{m.x / ml, m.y / ml} : nrm[std::min(k, n - 2)];
+    // The mitre length keeps both adjacent edges exactly `dist` away.
+    const Point2& ref = nrm[k == 0 ? 0 : k - 1];
+    const double cosh = std::max(0.2, m.x * ref.x + m.y * ref.y);
+    out[k] = {pts[k].x + dist / cosh * m.x, pts[k].y + dist / cosh * m.y};
+  }
+  return out;
+}
+
+}  // namespace
+
+Polyline2 smooth_boundary(const Polyline2& pts, CorridorSide corridor,
+                          const SmoothingOptions& o) {
+  if (pts.size() < 3) return pts;
+  const size_t n = pts.size();
+  // Turning towards the corridor: the corridor's interior angle is below 180 degrees there.
+  const double towards = corridor == CorridorSide::kLeftOfBoundary ? 1.0 : -1.0;
+  std::vector<double> len(n - 1);
+  std::vector<Point2> dir(n - 1);
+  for (size_t k = 0; k + 1 < n; ++k) {
+    const double dx = pts[k + 1].x - pts[k].x, dy = pts[k + 1].y - pts[k].y;
+    len[k] = std::hypot(dx, dy);
+    dir[k] = len[k] > 1e-12 ? Point2{dx / len[k], dy / len[k]} : Point2{1.0, 0.0};
+  }
+  double bulge = 0.0;  // how far fillets of reflex corners moved onto the obstacle's side
   Polyline2 out;
-  out.reserve(n * 2);
+  out.reserve(2 * n);
   out.push_back(pts[0]);
   for (size_t i = 1; i + 1 < n; ++i) {
-    const Point2 p0 = pts[i - 1], p1 = pts[i], p2 = pts[i + 1];
-    const double l1 = std::hypot(p1.x - p0.x, p1.y - p0.y);
-    const double l2 = std::hypot(p2.x - p1.x, p2.y - p1.y);
-    if (l1 < 1e-9 || l2 < 1e-9) {
-      out.push_back(p1);
-      continue;
-    }
-    const Point2 d1{(p1.x - p0.x) / l1, (p1.y - p0.y) / l1};
-    const Point2 d2{(p2.x - p1.x) / l2, (p2.y - p1.y) / l2};
+    const Point2 d1 = dir[i - 1], d2 = dir[i];
     const double turn = std::atan2(d1.x * d2.y - d1.y * d2.x, d1.x * d2.x + d1.y * d2.y);
-    if (turn * convex_sign <= 0.0 || std::abs(turn) < min_angle || std::abs(turn) > 3.1) {
-      out.push_back(p1);
-      continue;
+    const double a = std::abs(turn);
+    double tangent = 0.0;
+    if (len[i - 1] > 1e-9 && len[i] > 1e-9 && a >= o.min_angle && a < 3.0) {
+      // Fillets of neighbouring corners may use up to half of each edge.
+      const double half = 0.5 * std::min(len[i - 1], len[i]);
+      const double q = std::tan(0.25 * a);  // cut (or bulge) = tangent * tan(turn / 4)
+      if (turn * towards > 0.0) {
+        tangent = std::min(half, o.max_cut / q);
+      } else if (a <= o.gentle_angle) {
+        tangent = std::min(half, o.max_bulge / q);
+        bulge = std::max(bulge, tangent * q);
+      }
     }
-    const double half = 0.5 * std::abs(turn);
-    const double tangent = std::min({radius * std::tan(half), 0.5 * l1, 0.5 * l2});
-    const double r = tangent / std::tan(half);
-    const Point2 a{p1.x - tangent * d1.x, p1.y - tangent * d1.y};
-    // Centre on the turning side of the incoming edge.
-    const double side = turn > 0.0 ? 1.0 : -1.0;
-    const Point2 c{a.x - side * r * d1.y, a.y + side * r * d1.x};
-    const int pieces = std::max(2, static_cast<int>(std::ceil(r * std::abs(turn) / step)));
-    const double ax = a.x - c.x, ay = a.y - c.y;
-    for (int k = 0; k <= pieces; ++k) {
-      const double ang = turn * k / pieces;
-      const double cs = std::cos(ang), sn = std::sin(ang);
-      out.push_back({c.x + cs * ax - sn * ay, c.y + sn * ax + cs * ay});
+    if (tangent > 1e-9) {
+      append_fillet(pts[i], d1, turn, tangent, o.step, out);
+    } else {
+      out.push_back(pts[i]);
     }
   }
   out.push_back(pts[n - 1]);
+  // A fillet at a reflex corner passes within `bulge` of the corner on the obstacle's side: move
+  // the whole boundary that far towards the corridor, so that it stays on the safe side.
+  if (bulge > 0.0) out = offset(out, bulge, towards);
+  return out;
+}
+
+Polyline2 smooth_reference(const Polyline2& pts, const SmoothingOptions& o) {
+  // Not a safety boundary: both kinds of corners are rounded as far as the edges allow.
+  SmoothingOptions r = o;
+  r.max_bulge = o.max_cut;
+  r.gentle_angle = 3.0;
+  Polyline2 out = pts;
+  // Round left turns, then right turns, each with the corridor-side rule that cuts them.
+  out = smooth_boundary(out, CorridorSide::kLeftOfBoundary, SmoothingOptions{r.min_angle, r.max_cut, 0.0, 0.0, r.step});
+  out = smooth_boundary(out, CorridorSide::kRightOfBoundary, SmoothingOptions{r.min_angle, r.max_cut, 0.0, 0.0, r.step});
   return out;
 }
 
@@ -89,8 +154,9 @@ std::unique_ptr<PreparedCorridor> prepare_corridor(const Polyline2& reference, c
   }
   Polyline2 l = left, r = right, ref = reference;
   if (o.smooth) {
-    l = smooth_boundary(l, CorridorSide::kRightOfBoundary, o.radius, o.min_angle, o.step);
-    r = smooth_boundary(r, CorridorSide::kLeftOfBoundary, o.radius, o.min_angle, o.step);
+    l = smooth_boundary(l, CorridorSide::kRightOfBoundary, o.smoothing);
+    r = smooth_boundary(r, CorridorSide::kLeftOfBoundary, o.smoothing);
+    ref = smooth_reference(ref, o.smoothing);
   }
   if (o.resample) {
     ref = resample(ref, o.step);

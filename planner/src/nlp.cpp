@@ -198,18 +198,19 @@ class LateralCost final : public StateCost {
   double local(const Evaluation& e, int i, int level, double* g, double* H) const override {
     const Projection& p = e.ref[i - 1];
     const double w = e.data->weights.lat, delta = e.data->weights.huber_lat;
+    const bool sm = e.data->smooth_huber;
     if (level >= 1) {
-      const double d1 = w * huber_d1(p.dist, delta);
+      const double d1 = w * huber_d1(p.dist, delta, sm);
       g[0] = d1 * p.grad[0];
       g[1] = d1 * p.grad[1];
       if (level >= 2) {
-        const double d2 = w * huber_d2(p.dist, delta);
+        const double d2 = w * huber_d2(p.dist, delta, sm);
         H[0] = d2 * p.grad[0] * p.grad[0] + d1 * p.hess[0];
         H[1] = H[2] = d2 * p.grad[0] * p.grad[1] + d1 * p.hess[1];
         H[3] = d2 * p.grad[1] * p.grad[1] + d1 * p.hess[2];
       }
     }
-    return w * huber(p.dist, delta);
+    return w * huber(p.dist, delta, sm);
   }
 };
 
@@ -224,10 +225,11 @@ class SpeedCost final : public StateCost {
   }
   double local(const Evaluation& e, int i, int level, double* g, double* H) const override {
     const double w = e.data->weights.speed, delta = e.data->weights.huber_speed;
+    const bool sm = e.data->smooth_huber;
     const double r = e.x[var_index(i, kV)] - e.data->target_speed;
-    if (level >= 1) g[0] = w * huber_d1(r, delta);
-    if (level >= 2) H[0] = w * huber_d2(r, delta);
-    return w * huber(r, delta);
+    if (level >= 1) g[0] = w * huber_d1(r, delta, sm);
+    if (level >= 2) H[0] = w * huber_d2(r, delta, sm);
+    return w * huber(r, delta, sm);
   }
 };
 
@@ -606,14 +608,24 @@ class DynamicsConstraints final : public ConstraintSet {
 
 }  // namespace
 
-double huber(double r, double delta) {
-  const double a = std::abs(r);
-  return a <= delta ? 0.5 * r * r : delta * (a - 0.5 * delta);
+double huber(double r, double delta, bool smooth) {
+  if (!smooth) {
+    const double a = std::abs(r);
+    return a <= delta ? 0.5 * r * r : delta * (a - 0.5 * delta);
+  }
+  const double q = r / delta;
+  return delta * delta * (std::sqrt(1.0 + q * q) - 1.0);
 }
-double huber_d1(double r, double delta) {
-  return std::abs(r) <= delta ? r : (r > 0 ? delta : -delta);
+double huber_d1(double r, double delta, bool smooth) {
+  if (!smooth) return std::abs(r) <= delta ? r : (r > 0 ? delta : -delta);
+  const double q = r / delta;
+  return r / std::sqrt(1.0 + q * q);
 }
-double huber_d2(double r, double delta) { return std::abs(r) <= delta ? 1.0 : 0.0; }
+double huber_d2(double r, double delta, bool smooth) {
+  if (!smooth) return std::abs(r) <= delta ? 1.0 : 0.0;
+  const double w = 1.0 + (r / delta) * (r / delta);
+  return 1.0 / (w * std::sqrt(w));
+}
 
 std::vector<std::unique_ptr<CostTerm>> make_cost_terms() {
   std::vector<std::unique_ptr<CostTerm>> t;

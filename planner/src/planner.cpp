@@ -13,6 +13,7 @@
 #include "planner/corridor.hpp"
 #include "planner/initial_guess.hpp"
 #include "planner/nlp.hpp"
+#include "planner/sparse_ldl.hpp"
 
 namespace planner {
 namespace {
@@ -213,8 +214,9 @@ struct Planner::Impl {
     c.smooth = opt.smooth_corridor;
     c.resample = opt.resample_corridor;
     c.step = opt.resample_step;
-    c.radius = opt.smoothing_radius;
-    c.min_angle = opt.smoothing_min_angle;
+    c.smoothing.max_cut = opt.smoothing_max_cut;
+    c.smoothing.max_bulge = opt.smoothing_max_bulge;
+    c.smoothing.step = opt.resample_step;
     c.build_index = opt.projection == ProjectionMethod::kIndex;
     return c;
   }
@@ -230,8 +232,10 @@ struct Planner::Impl {
   void prepare(const PlanningProblem& p) {
     const CorridorOptions c = corridor_options();
     const bool same_opts = c.smooth == raw_copt.smooth && c.resample == raw_copt.resample &&
-                           c.step == raw_copt.step && c.radius == raw_copt.radius &&
-                           c.min_angle == raw_copt.min_angle && c.build_index == raw_copt.build_index;
+                           c.step == raw_copt.step &&
+                           c.smoothing.max_cut == raw_copt.smoothing.max_cut &&
+                           c.smoothing.max_bulge == raw_copt.smoothing.max_bulge &&
+                           c.build_index == raw_copt.build_index;
     if (corridor && same_opts && same(p.reference, raw_ref) && same(p.left, raw_left) &&
         same(p.right, raw_right)) {
       return;
@@ -250,7 +254,15 @@ struct Planner::Impl {
     o->SetIntegerValue("print_level", opt.print_level);
     o->SetStringValue("sb", "yes");
     o->SetStringValue("print_user_options", "no");
-    o->SetStringValue("linear_solver", opt.linear_solver);
+    if (opt.linear_solver == "ldl") {
+      std::string err;
+      if (!ldl_install_as_ma27(&err)) throw std::runtime_error(err);
+      o->SetStringValue("linear_solver", "ma27");
+      o->SetStringValue("linear_system_scaling", "none");
+    } else {
+      if (opt.linear_solver == "ma27") ldl_uninstall_ma27();
+      o->SetStringValue("linear_solver", opt.linear_solver);
+    }
     o->SetStringValue("hessian_approximation", opt.exact_hessian ? "exact" : "limited-memory");
     o->SetNumericValue("tol", opt.tol);
     o->SetNumericValue("constr_viol_tol", opt.constr_viol_tol);
@@ -336,6 +348,7 @@ PlanResult Planner::plan(const PlanningProblem& p, const WarmStart* warm, double
   d.right = &cor.right;
   d.projection = opt.projection;
   d.quadrature_order = opt.quadrature_order;
+  d.smooth_huber = opt.smooth_huber;
 
   // The start's heading on the reference line's branch of 2 pi (headings are unwrapped).
   const Projection p0 = cor.reference.project({p.start.x, p.start.y}, opt.projection);
@@ -473,7 +486,12 @@ PlanResult Planner::plan(const PlanningProblem& p, const WarmStart* warm, double
   // Solve.
   if (!opt.reuse_solver) I.app = nullptr;
   if (!Ipopt::IsValid(I.app)) {
-    I.make_app();
+    try {
+      I.make_app();
+    } catch (const std::exception& e) {
+      I.app = nullptr;
+      return finish(PlanStatus::kSolverError, e.what());
+    }
     I.adapter = new IpoptAdapter();
   }
   auto o = I.app->Options();
@@ -492,6 +510,10 @@ PlanResult Planner::plan(const PlanningProblem& p, const WarmStart* warm, double
   }
   I.adapter->prepare(&nlp, &I.x0, dual_warm ? &I.zl0 : nullptr, dual_warm ? &I.zu0 : nullptr,
                      dual_warm ? &I.lam0 : nullptr, deadline, opt.constr_viol_tol);
+  {
+    const int m_eq = nlp.constraint_sets().front()->rows(nlp.data());  // dynamics
+    ldl_set_kkt_layout(nv, m_eq, m - m_eq);
+  }
   const auto t_solve = Clock::now();
   Ipopt::ApplicationReturnStatus app_status;
   try {

@@ -47,7 +47,7 @@ Polyline::Polyline(const Polyline2& points, bool build_index) {
     if (!std::isfinite(p.x) || !std::isfinite(p.y)) {
       throw std::invalid_argument("point " + std::to_string(i) + " is not finite");
     }
-    if (!pts_.empty() && std::hypot(p.x - pts_.back().x, p.y - pts_.back().y) < 1e-9) continue;
+    if (!pts_.empty() && std::hypot(p.x - pts_.back().x, p.y - pts_.back().y) < 1e-6) continue;
     pts_.push_back(p);
   }
   if (pts_.size() < 2) {

@@ -14,17 +14,36 @@ namespace planner {
 /// Which side of a directed boundary the drivable corridor lies on.
 enum class CorridorSide { kLeftOfBoundary, kRightOfBoundary };
 
-/// Rounds every corner of `pts` that is convex as seen from the corridor (the corridor's interior
-/// angle is below 180 degrees, e.g. where a parked car's end meets the road edge) with a circular
-/// fillet of `radius` tangent to both edges, sampled at `step`. A fillet lies inside the
-/// corridor's wedge, so the smoothed boundary only ever removes drivable area: it never moves
-/// into an obstacle. The fillet's tangent length is limited to half of each adjacent edge so that
-/// neighbouring fillets never overlap. Corners convex towards the obstacle (its protruding
-/// corners) are kept: rounding them safely would cut corridor width, and the exact signed distance
-/// to a vertex is already continuously differentiable there, so the collision constraint's
-/// feasible set is round around them anyway. Corners turning less than `min_angle` are kept.
-Polyline2 smooth_boundary(const Polyline2& pts, CorridorSide corridor, double radius,
-                          double min_angle, double step);
+struct SmoothingOptions {
+  double min_angle = 0.002;   ///< corners turning less [rad] stay as they are
+  double max_cut = 0.3;       ///< a fillet cuts at most this far into the corridor [m]
+  double max_bulge = 0.01;    ///< ... and a gentle reflex corner's fillet bulges at most this [m]
+  double gentle_angle = 0.5;  ///< reflex corners turning more [rad] (obstacle corners) stay sharp
+  double step = 0.1;          ///< arcs are sampled at this spacing [m]
+};
+
+/// Rounds the corners of a corridor boundary without ever moving it into an obstacle.
+///
+/// - A corner that turns towards the corridor (its interior angle is below 180 degrees, e.g.
+///   where a parked car's end meets the road edge, or the outer side of a bend) gets a circular
+///   fillet tangent to both edges. The fillet lies inside the corridor's wedge, so it only
+///   removes drivable area; it is as large as half of each adjacent edge allows (neighbouring
+///   fillets then join at the edge midpoints) and cuts at most `max_cut` from the corner.
+/// - A gentle corner that turns away from the corridor (the inner side of a bend sampled as a
+///   polygon) gets the same fillet limited to a bulge of `max_bulge` onto the obstacle's side;
+///   the whole boundary is then offset by the largest such bulge towards the corridor, so that
+///   the result is again on the safe side everywhere.
+/// - Sharp corners that turn away from the corridor (an obstacle's protruding corner) are kept:
+///   rounding them safely would cut corridor width, and the exact signed distance to a vertex is
+///   continuously differentiable there, so the collision constraint is round around them anyway.
+///
+/// The result is tangent-continuous along bends; without this, Ipopt meets a kink in the feasible
+/// set at every vertex of a coarsely sampled curve (measured: it cycles on the 1 m S-curve).
+Polyline2 smooth_boundary(const Polyline2& pts, CorridorSide corridor, const SmoothingOptions& o);
+
+/// Rounds every corner of a reference line (both directions) with fillets as large as the edges
+/// allow, cutting at most max_cut.
+Polyline2 smooth_reference(const Polyline2& pts, const SmoothingOptions& o);
 
 /// True when the two polylines intersect or touch.
 bool polylines_intersect(const Polyline2& a, const Polyline2& b);
@@ -33,8 +52,7 @@ struct CorridorOptions {
   bool smooth = true;
   bool resample = true;
   double step = 0.1;
-  double radius = 2.0;
-  double min_angle = 0.05;
+  SmoothingOptions smoothing;
   bool build_index = true;
 };
 

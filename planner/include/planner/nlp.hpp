@@ -44,6 +44,7 @@ struct NlpData {
   double travel_limit_s = 0.0;
   bool travel_limited = false;
   int quadrature_order = 10;
+  bool smooth_huber = true;
 
   int num_vars() const { return kBlockSize * (n - 1); }
   int num_circles() const { return static_cast<int>(circles.offsets.size()); }
@@ -109,10 +110,13 @@ std::vector<std::unique_ptr<CostTerm>> make_cost_terms();
 /// difference, travel limit.
 std::vector<std::unique_ptr<ConstraintSet>> make_constraint_sets();
 
-/// Huber loss and its derivatives.
-double huber(double r, double delta);
-double huber_d1(double r, double delta);
-double huber_d2(double r, double delta);
+/// Huber loss L(r) = r^2/2 for |r| <= delta, delta (|r| - delta/2) beyond, and its derivatives.
+/// With smooth = true the pseudo-Huber delta^2 (sqrt(1 + (r/delta)^2) - 1): the same quadratic
+/// core and linear tails, but a continuous second derivative (the exact loss's jumps at delta
+/// make Newton steps cycle when the optimum sits near it).
+double huber(double r, double delta, bool smooth);
+double huber_d1(double r, double delta, bool smooth);
+double huber_d2(double r, double delta, bool smooth);
 
 /// The assembled NLP: global sparsity, bounds and evaluation into preallocated buffers.
 class TrajectoryNlp {

@@ -81,14 +81,17 @@ enum class ProjectionMethod { kIndex, kLinear };
 /// Solver options.
 struct SolverOptions {
   int quadrature_order = 10;                     ///< Gauss-Legendre nodes per step
-  std::string linear_solver = "mumps";           ///< Ipopt's linear_solver (ma27/ma57/ma97 need libhsl.so)
+  /// Linear solver: "ldl" (ours, see sparse_ldl.hpp), "mumps" (Debian's Ipopt default), or
+  /// "ma27"/"ma57"/"ma97" with a user's HSL library (libhsl.so, loaded by Ipopt at run time).
+  std::string linear_solver = "ldl";
   bool exact_hessian = true;                     ///< false: Ipopt's limited-memory quasi-Newton
   ProjectionMethod projection = ProjectionMethod::kIndex;
   bool smooth_corridor = true;                   ///< round the corridor's sharp corners
   bool resample_corridor = true;                 ///< densify polylines to resample_step
   double resample_step = 0.1;                    ///< [m]
-  double smoothing_radius = 2.0;                 ///< fillet radius of corridor corners [m]
-  double smoothing_min_angle = 0.05;             ///< corners that turn less than this [rad] stay
+  double smoothing_max_cut = 0.3;                ///< fillets cut corridor corners at most this [m]
+  double smoothing_max_bulge = 0.01;             ///< gentle reflex fillets bulge at most this [m]
+  bool smooth_huber = true;                      ///< pseudo-Huber instead of the exact Huber loss
   double time_budget_ms = 50.0;                  ///< wall-clock cutoff of one plan() call
   int max_iterations = 300;
   double tol = 1e-6;                             ///< Ipopt tol

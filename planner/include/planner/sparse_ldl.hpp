@@ -1,0 +1,86 @@
+#pragma once
+/// @file sparse_ldl.hpp
+/// A sparse LDL^T factorization for the interior-point KKT systems of the planner, offered to
+/// Ipopt through its MA27 interface (linear_solver "ldl").
+///
+/// Why: Debian's MUMPS spends about 1 ms per factorization of the planner's ~1800-row KKT
+/// matrix although it needs only ~0.1 Mflop; the call overhead dominates every iteration.
+///
+/// How: a fill-reducing ordering from SuiteSparse AMD, an up-looking LDL^T with 1x1 pivots in
+/// that fixed order, made safe for indefinite KKT matrices by static regularization (+eps on the
+/// primal diagonal, -eps on the dual diagonal: a quasi-definite matrix has an LDL^T for every
+/// symmetric ordering) and dynamic regularization of tiny pivots, followed by iterative
+/// refinement against the unregularized matrix. The number of negative pivots is the inertia
+/// Ipopt needs to detect non-convexity. The primal/dual split comes from ldl_set_kkt_layout(); without it
+/// no static regularization is applied.
+
+#include <string>
+#include <vector>
+
+namespace planner {
+
+/// Sparse symmetric matrix given as triplets (either triangle, duplicates summed), 0-based.
+struct SymmetricTriplets {
+  int n = 0;
+  std::vector<int> rows, cols;
+  std::vector<double> values;
+};
+
+struct LdlOptions {
+  double static_reg = 1e-9;   ///< eps added with the expected sign of each pivot
+  double tiny_pivot = 1e-13;  ///< pivots below this are replaced ...
+  double dynamic_reg = 1e-7;  ///< ... by this with their expected sign
+  int refinement_steps = 2;   ///< iterative refinement against the unregularized matrix
+};
+
+/// Symbolic analysis and numeric factorization of one sparsity structure.
+class SparseLdl {
+ public:
+  /// Analyses the structure (rows/cols of t; values ignored). `sign[i]` is the expected sign of
+  /// pivot i (+1 primal, -1 dual, 0 unknown); may be empty.
+  void analyse(const SymmetricTriplets& t, const std::vector<int>& sign);
+  /// Factorizes with the values of t (same structure as analysed). Returns false if a pivot is
+  /// exactly zero with no expected sign (singular).
+  bool factorize(const std::vector<double>& values, const LdlOptions& opt = {});
+  /// Solves K x = b in place (K the unregularized matrix), with iterative refinement.
+  void solve(double* b) const;
+
+  int negative_pivots() const { return neg_; }
+  int regularized_pivots() const { return dyn_; }
+  int n() const { return n_; }
+  long nnz_factor() const { return static_cast<long>(li_.size()); }
+
+ private:
+  void solve_factor(double* x) const;
+  int n_ = 0;
+  // structure
+  std::vector<int> trow_, tcol_;      // triplets, 0-based
+  std::vector<int> perm_, pinv_;      // new index k <- old perm_[k]
+  std::vector<int> cp_, ci_;          // permuted upper pattern by column (rows < col) + diag
+  std::vector<int> tmap_;             // triplet -> slot in cx_
+  std::vector<int> diag_slot_;        // slot of the diagonal of each permuted column
+  std::vector<int> sign_;             // expected sign per permuted index
+  std::vector<int> parent_, lp_, lnz_;
+  std::vector<int> li_;
+  // numeric
+  std::vector<double> tval_;          // unregularized values (triplet order)
+  std::vector<double> cx_;
+  std::vector<double> lx_, d_;
+  mutable std::vector<double> y_, r_, dx_, rhs_;
+  mutable std::vector<int> flag_, pattern_;
+  int neg_ = 0, dyn_ = 0;
+  int refinement_ = 2;
+};
+
+/// Layout of the KKT matrix Ipopt is about to factorize: [x (n_x), slacks (m_ineq),
+/// equality duals (m_eq), inequality duals (m_ineq)]. Thread-local; 0 clears it.
+void ldl_set_kkt_layout(int n_x, int m_eq, int m_ineq);
+
+/// Installs SparseLdl as Ipopt's MA27 (linear_solver "ma27" then means this solver). Returns
+/// false with a message if Ipopt's linear solver loader refuses.
+bool ldl_install_as_ma27(std::string* error);
+/// Restores Ipopt's own MA27 look-up (the HSL library), e.g. for linear_solver "ma27".
+void ldl_uninstall_ma27();
+bool ldl_installed();
+
+}  // namespace planner

@@ -1,0 +1,245 @@
+// planner_bench: solves the built-in problems (or one problem file) cold, replans each for 50
+// cycles along its own executed plan (warm), and repeats both for the ablations. Writes
+// summary.csv and per-problem trajectory.csv, corridor.csv, problem.json.
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <functional>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "planner/builtin_problems.hpp"
+#include "planner/planner.hpp"
+#include "sim/errors.hpp"
+#include "sim/plan_io.hpp"
+#include "sim/problem_io.hpp"
+#include "sim/stats.hpp"
+
+namespace {
+
+using planner::PlanningProblem;
+using planner::PlanResult;
+using planner::PlanStatus;
+using planner::SolverOptions;
+
+struct Config {
+  std::string name;
+  std::function<void(SolverOptions&)> apply;
+};
+
+std::vector<Config> all_configs() {
+  return {
+      {"default", [](SolverOptions&) {}},
+      {"linear_projection", [](SolverOptions& o) { o.projection = planner::ProjectionMethod::kLinear; }},
+      {"raw_corridor",
+       [](SolverOptions& o) {
+         o.smooth_corridor = false;
+         o.resample_corridor = false;
+       }},
+      {"lbfgs", [](SolverOptions& o) { o.exact_hessian = false; }},
+      {"no_warm_start", [](SolverOptions& o) { o.warm_start = false; }},
+      {"mumps", [](SolverOptions& o) { o.linear_solver = "mumps"; }},
+      {"no_solver_reuse", [](SolverOptions& o) { o.reuse_solver = false; }},
+  };
+}
+
+struct Case {
+  std::string name;
+  PlanningProblem problem;
+  bool feasible = true;
+};
+
+struct Sample {
+  bool success = false;
+  double iterations = 0, ms = 0, solve_ms = 0, eval_ms = 0, proj_ms = 0;
+};
+
+Sample sample_of(const PlanResult& r, bool feasible) {
+  Sample s;
+  s.success = feasible ? planner::has_trajectory(r.status) : r.status == PlanStatus::kInfeasible;
+  s.iterations = r.iterations;
+  s.ms = r.timing.total_ms;
+  s.solve_ms = r.timing.solve_ms;
+  s.eval_ms = r.timing.eval_ms;
+  s.proj_ms = r.timing.projection_ms;
+  return s;
+}
+
+struct Row {
+  std::string problem, config, mode;
+  std::vector<Sample> samples;
+};
+
+std::vector<Sample> run_cold(const Case& c, const SolverOptions& o, int runs) {
+  planner::Planner pl(o);
+  std::vector<Sample> out;
+  for (int k = 0; k < runs; ++k) out.push_back(sample_of(pl.plan(c.problem), c.feasible));
+  return out;
+}
+
+// Replans `cycles` times, 0.1 s apart, each time starting from the previous plan's state after
+// 0.1 s (the executed plan), warm-started unless the options say otherwise.
+std::vector<Sample> run_warm(const Case& c, const SolverOptions& o, int cycles) {
+  std::vector<Sample> out;
+  if (!c.feasible) return out;
+  planner::Planner pl(o);
+  PlanResult prev = pl.plan(c.problem);
+  if (!planner::has_trajectory(prev.status)) return out;
+  const double step = 0.1;
+  const int shift = static_cast<int>(std::lround(step / c.problem.dt));
+  PlanningProblem p = c.problem;
+  for (int k = 0; k < cycles; ++k) {
+    p.start = prev.states[std::min<size_t>(shift, prev.states.size() - 1)];
+    PlanResult r = pl.plan(p, &prev.warm_start, step);
+    out.push_back(sample_of(r, true));
+    if (planner::has_trajectory(r.status)) {
+      prev = std::move(r);
+    } else {
+      // Keep executing the last good plan: drop its first step.
+      prev.states.erase(prev.states.begin(), prev.states.begin() + std::min<size_t>(shift, prev.states.size() - 1));
+      prev.warm_start.valid = false;
+      if (prev.states.size() < 2) break;
+    }
+  }
+  return out;
+}
+
+void write_problem_outputs(const std::string& dir, const Case& c, const SolverOptions& o,
+                           PlanResult* result) {
+  sim::make_dirs(dir);
+  planner::Planner pl(o);
+  *result = pl.plan(c.problem);
+  const PlanResult& r = *result;
+  sim::write_trajectory_csv(dir + "/trajectory.csv", r.t, r.states, r.controls);
+  sim::write_corridor_csv(dir + "/corridor.csv", r.used_reference, r.used_left, r.used_right);
+  sim::write_json_file(dir + "/problem.json", sim::problem_to_json(c.name, c.problem));
+  // The initial guess too, for the figures.
+  std::vector<double> tg(r.guess_states.size());
+  for (size_t k = 0; k < tg.size(); ++k) tg[k] = k * c.problem.dt;
+  sim::write_trajectory_csv(dir + "/guess.csv", tg, r.guess_states, r.guess_controls);
+}
+
+std::string fmt(double v, int prec = 3) {
+  if (std::isnan(v)) return "";
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(prec) << v;
+  return os.str();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Benchmark the trajectory planner on its built-in problems (cold, warm, ablations)"};
+  std::string out_dir, problem_file, only;
+  int cold_runs = 20, warm_cycles = 50;
+  bool quick = false;
+  std::string configs_arg;
+  app.add_option("--out", out_dir, "output folder")->required();
+  app.add_option("--problem", problem_file, "solve one problem file (JSON) instead");
+  app.add_option("--only", only, "comma-separated problem names");
+  app.add_option("--configs", configs_arg, "comma-separated configs (default: all)");
+  app.add_option("--cold-runs", cold_runs, "repetitions of each cold solve")->check(CLI::PositiveNumber);
+  app.add_option("--warm-cycles", warm_cycles, "warm replanning cycles")->check(CLI::PositiveNumber);
+  app.add_flag("--quick", quick, "5 cold runs, 20 warm cycles");
+  CLI11_PARSE(app, argc, argv);
+  if (quick) {
+    cold_runs = 5;
+    warm_cycles = 20;
+  }
+  try {
+    sim::make_dirs(out_dir);
+    if (!problem_file.empty()) {
+      const sim::NamedProblem np = sim::load_problem_json(problem_file);
+      Case c{np.name, np.problem, true};
+      PlanResult r;
+      const std::string dir = out_dir + "/" + c.name;
+      write_problem_outputs(dir, c, SolverOptions{}, &r);
+      nlohmann::json res = {{"status", planner::to_string(r.status)}, {"message", r.message},
+                            {"iterations", r.iterations}, {"solve_ms", r.timing.total_ms},
+                            {"max_violation", r.max_violation}, {"objective", r.objective},
+                            {"start_outside_corridor", r.start_outside_corridor}};
+      sim::write_json_file(dir + "/result.json", res);
+      std::cout << c.name << ": " << planner::to_string(r.status) << " in " << r.iterations
+                << " iterations, " << fmt(r.timing.total_ms, 2) << " ms"
+                << (r.message.empty() ? "" : " (" + r.message + ")") << "\n";
+      return planner::has_trajectory(r.status) ? 0 : 1;
+    }
+    std::vector<Case> cases;
+    for (auto& b : planner::builtin_problems()) {
+      if (!only.empty() && ("," + only + ",").find("," + b.name + ",") == std::string::npos) continue;
+      cases.push_back({b.name, b.problem, b.feasible});
+    }
+    std::vector<Config> configs;
+    for (auto& c : all_configs()) {
+      if (!configs_arg.empty() && ("," + configs_arg + ",").find("," + c.name + ",") == std::string::npos) continue;
+      configs.push_back(c);
+    }
+    std::vector<Row> rows;
+    for (const Case& c : cases) {
+      PlanResult r;
+      write_problem_outputs(out_dir + "/" + c.name, c, SolverOptions{}, &r);
+      for (const Config& cfg : configs) {
+        SolverOptions o;
+        cfg.apply(o);
+        rows.push_back({c.name, cfg.name, "cold", run_cold(c, o, cold_runs)});
+        rows.push_back({c.name, cfg.name, "warm", run_warm(c, o, warm_cycles)});
+        std::cerr << "." << std::flush;
+      }
+    }
+    std::cerr << "\n";
+    std::ofstream csv(out_dir + "/summary.csv");
+    csv << "problem,config,mode,runs,success,iter_p50,iter_p90,iter_max,le3_share,ms_p50,ms_p90,"
+           "ms_p99,ms_max,eval_share,proj_share\n";
+    std::cout << std::left << std::setw(18) << "problem" << std::setw(18) << "config" << std::setw(6)
+              << "mode" << std::right << std::setw(6) << "runs" << std::setw(8) << "success"
+              << std::setw(7) << "it_p50" << std::setw(7) << "it_max" << std::setw(7) << "le3"
+              << std::setw(8) << "ms_p50" << std::setw(8) << "ms_p99" << std::setw(7) << "eval"
+              << std::setw(7) << "proj" << "\n";
+    for (const Row& row : rows) {
+      std::vector<double> it, ms;
+      double ok = 0, le3 = 0, solve = 0, eval = 0, proj = 0;
+      for (const Sample& s : row.samples) {
+        it.push_back(s.iterations);
+        ms.push_back(s.ms);
+        ok += s.success;
+        le3 += s.iterations <= 3;
+        solve += s.solve_ms;
+        eval += s.eval_ms;
+        proj += s.proj_ms;
+      }
+      const double n = static_cast<double>(row.samples.size());
+      const double success = n > 0 ? ok / n : NAN, le3s = n > 0 ? le3 / n : NAN;
+      const double es = solve > 0 ? eval / solve : NAN, ps = solve > 0 ? proj / solve : NAN;
+      csv << row.problem << ',' << row.config << ',' << row.mode << ',' << row.samples.size()
+          << ',' << fmt(success) << ',' << fmt(sim::percentile(it, 50), 1) << ','
+          << fmt(sim::percentile(it, 90), 1) << ',' << fmt(sim::max_of(it), 0) << ','
+          << fmt(le3s) << ',' << fmt(sim::percentile(ms, 50)) << ','
+          << fmt(sim::percentile(ms, 90)) << ',' << fmt(sim::percentile(ms, 99)) << ','
+          << fmt(sim::max_of(ms)) << ',' << fmt(es) << ',' << fmt(ps) << '\n';
+      std::cout << std::left << std::setw(18) << row.problem << std::setw(18) << row.config
+                << std::setw(6) << row.mode << std::right << std::setw(6) << row.samples.size()
+                << std::setw(8) << fmt(success, 2) << std::setw(7) << fmt(sim::percentile(it, 50), 1)
+                << std::setw(7) << fmt(sim::max_of(it), 0) << std::setw(7) << fmt(le3s, 2)
+                << std::setw(8) << fmt(sim::percentile(ms, 50), 2) << std::setw(8)
+                << fmt(sim::percentile(ms, 99), 2) << std::setw(7) << fmt(es, 2) << std::setw(7)
+                << fmt(ps, 2) << "\n";
+    }
+    nlohmann::json meta = sim::provenance();
+    meta["cold_runs"] = cold_runs;
+    meta["warm_cycles"] = warm_cycles;
+    sim::write_json_file(out_dir + "/meta.json", meta);
+  } catch (const sim::InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,202 @@
+// Every cost term's gradient and Hessian and every constraint family's Jacobian and Lagrangian
+// Hessian against central finite differences, at seeded random points and multipliers.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+
+#include "test_support.hpp"
+
+namespace planner {
+namespace {
+
+using testing::make_fixture;
+
+// Perturbs a trajectory guess so that no term sits at a special point (e.g. zero curvature).
+std::vector<double> random_point(const std::vector<double>& base, std::mt19937& rng) {
+  std::normal_distribution<double> n01(0.0, 1.0);
+  const double sigma[kBlockSize] = {0.3, 0.3, 0.05, 0.01, 0.5, 0.3, 0.3, 0.01};
+  std::vector<double> x = base;
+  for (size_t k = 0; k < x.size(); ++k) x[k] += sigma[k % kBlockSize] * n01(rng);
+  for (size_t k = kV; k < x.size(); k += kBlockSize) x[k] = std::abs(x[k]) + 0.5;
+  return x;
+}
+
+double step_for(double v) { return 1e-6 * std::max(1.0, std::abs(v)); }
+
+// Dense lower-triangle comparison helper: H(row, col) from the declared pattern and values.
+std::vector<double> densify(const std::vector<HessEntry>& pat, const std::vector<double>& val,
+                            int n) {
+  std::vector<double> H(static_cast<size_t>(n) * n, 0.0);
+  for (size_t k = 0; k < pat.size(); ++k) {
+    H[pat[k].row * n + pat[k].col] += val[k];
+    if (pat[k].row != pat[k].col) H[pat[k].col * n + pat[k].row] += val[k];
+  }
+  return H;
+}
+
+struct Case {
+  std::string problem;
+  bool travel;
+};
+
+class Derivatives : public ::testing::TestWithParam<Case> {};
+
+TEST_P(Derivatives, CostTermsMatchFiniteDifferences) {
+  auto f = make_fixture(builtin_problem(GetParam().problem).problem, GetParam().travel);
+  const NlpData& d = f.nlp->data();
+  const int n = d.num_vars();
+  std::mt19937 rng(42);
+  for (int trial = 0; trial < 3; ++trial) {
+    std::vector<double> x = random_point(f.guess, rng);
+    Evaluation e(d), ep(d), em(d);
+    e.update(x.data());
+    for (const auto& term : f.nlp->cost_terms()) {
+      SCOPED_TRACE(term->name());
+      std::vector<double> g(n, 0.0);
+      term->add_gradient(e, g.data());
+      std::vector<HessEntry> pat;
+      term->hessian_pattern(d, pat);
+      std::vector<double> hv(pat.size());
+      term->fill_hessian(e, 1.0, hv.data());
+      const std::vector<double> H = densify(pat, hv, n);
+      double gscale = 1.0;
+      for (double v : g) gscale = std::max(gscale, std::abs(v));
+      for (int k = 0; k < n; ++k) {
+        const double h = step_for(x[k]);
+        std::vector<double> xp = x, xm = x;
+        xp[k] += h;
+        xm[k] -= h;
+        ep.update(xp.data());
+        em.update(xm.data());
+        const double fd = (term->value(ep) - term->value(em)) / (2 * h);
+        ASSERT_NEAR(g[k], fd, 1e-6 * gscale) << "gradient, variable " << k;
+        std::vector<double> gp(n, 0.0), gm(n, 0.0);
+        term->add_gradient(ep, gp.data());
+        term->add_gradient(em, gm.data());
+        for (int r = 0; r < n; ++r) {
+          const double fdh = (gp[r] - gm[r]) / (2 * h);
+          ASSERT_NEAR(H[r * n + k], fdh, 1e-5 * std::max(1.0, std::abs(fdh)))
+              << "Hessian (" << r << ", " << k << ")";
+        }
+      }
+    }
+  }
+}
+
+TEST_P(Derivatives, ConstraintsMatchFiniteDifferences) {
+  auto f = make_fixture(builtin_problem(GetParam().problem).problem, GetParam().travel);
+  const NlpData& d = f.nlp->data();
+  const int n = d.num_vars();
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u11(-1.0, 1.0);
+  for (int trial = 0; trial < 3; ++trial) {
+    std::vector<double> x = random_point(f.guess, rng);
+    Evaluation e(d), ep(d), em(d);
+    e.update(x.data());
+    for (const auto& set : f.nlp->constraint_sets()) {
+      SCOPED_TRACE(set->name());
+      const int m = set->rows(d);
+      std::vector<JacEntry> jp;
+      set->jacobian_pattern(d, jp);
+      std::vector<double> jv(jp.size());
+      set->fill_jacobian(e, jv.data());
+      std::vector<double> J(static_cast<size_t>(m) * n, 0.0);
+      for (size_t q = 0; q < jp.size(); ++q) J[jp[q].row * n + jp[q].col] += jv[q];
+      std::vector<double> lambda(m);
+      for (double& l : lambda) l = u11(rng);
+      std::vector<HessEntry> hp;
+      set->hessian_pattern(d, hp);
+      std::vector<double> hv(hp.size());
+      set->fill_hessian(e, lambda.data(), hv.data());
+      const std::vector<double> H = densify(hp, hv, n);
+      for (int k = 0; k < n; ++k) {
+        const double h = step_for(x[k]);
+        std::vector<double> xp = x, xm = x;
+        xp[k] += h;
+        xm[k] -= h;
+        ep.update(xp.data());
+        em.update(xm.data());
+        std::vector<double> gp(m), gm(m);
+        set->values(ep, gp.data());
+        set->values(em, gm.data());
+        for (int r = 0; r < m; ++r) {
+          const double fd = (gp[r] - gm[r]) / (2 * h);
+          ASSERT_NEAR(J[r * n + k], fd, 1e-6 * std::max(1.0, std::abs(fd)))
+              << "Jacobian (" << r << ", " << k << ")";
+        }
+        // d/dx_k of lambda^T J(x), compared with column k of the Lagrangian Hessian.
+        std::vector<double> jvp(jp.size()), jvm(jp.size());
+        set->fill_jacobian(ep, jvp.data());
+        set->fill_jacobian(em, jvm.data());
+        std::vector<double> lp(n, 0.0), lm(n, 0.0);
+        for (size_t q = 0; q < jp.size(); ++q) {
+          lp[jp[q].col] += lambda[jp[q].row] * jvp[q];
+          lm[jp[q].col] += lambda[jp[q].row] * jvm[q];
+        }
+        for (int r = 0; r < n; ++r) {
+          const double fdh = (lp[r] - lm[r]) / (2 * h);
+          ASSERT_NEAR(H[r * n + k], fdh, 1e-5 * std::max(1.0, std::abs(fdh)))
+              << "Hessian (" << r << ", " << k << ")";
+        }
+      }
+    }
+  }
+}
+
+// The assembled NLP (global sparsity, scatter of every block) against finite differences of
+// the assembled objective and constraints.
+TEST_P(Derivatives, AssembledProblemMatchesFiniteDifferences) {
+  auto f = make_fixture(builtin_problem(GetParam().problem).problem, GetParam().travel);
+  TrajectoryNlp& nlp = *f.nlp;
+  const int n = nlp.num_vars(), m = nlp.num_constraints();
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u11(-1.0, 1.0);
+  std::vector<double> x = random_point(f.guess, rng);
+  std::vector<double> lambda(m);
+  for (double& l : lambda) l = u11(rng);
+  const double sigma = 0.7;
+  nlp.set_x(x.data());
+  std::vector<double> hv(nlp.hessian_nnz());
+  nlp.hessian(sigma, lambda.data(), hv.data());
+  std::vector<double> H(static_cast<size_t>(n) * n, 0.0);
+  for (int q = 0; q < nlp.hessian_nnz(); ++q) {
+    const int r = nlp.hessian_rows()[q], c = nlp.hessian_cols()[q];
+    ASSERT_GE(r, c);
+    H[r * n + c] += hv[q];
+    if (r != c) H[c * n + r] += hv[q];
+  }
+  auto lagrangian_gradient = [&](const std::vector<double>& xx) {
+    nlp.set_x(xx.data());
+    std::vector<double> g(n), jv(nlp.jacobian_nnz());
+    nlp.objective_gradient(g.data());
+    for (double& v : g) v *= sigma;
+    nlp.jacobian(jv.data());
+    for (int q = 0; q < nlp.jacobian_nnz(); ++q) {
+      g[nlp.jacobian_cols()[q]] += lambda[nlp.jacobian_rows()[q]] * jv[q];
+    }
+    return g;
+  };
+  for (int k = 0; k < n; ++k) {
+    const double h = step_for(x[k]);
+    std::vector<double> xp = x, xm = x;
+    xp[k] += h;
+    xm[k] -= h;
+    const auto gp = lagrangian_gradient(xp), gm = lagrangian_gradient(xm);
+    for (int r = 0; r < n; ++r) {
+      const double fdh = (gp[r] - gm[r]) / (2 * h);
+      ASSERT_NEAR(H[r * n + k], fdh, 1e-5 * std::max(1.0, std::abs(fdh)))
+          << "Hessian (" << r << ", " << k << ")";
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Problems, Derivatives,
+                         ::testing::Values(Case{"fig5_obstacle", false}, Case{"s_curve", true},
+                                           Case{"u_turn", true}, Case{"narrow_passage", false}),
+                         [](const auto& info) { return info.param.problem; });
+
+}  // namespace
+}  // namespace planner
