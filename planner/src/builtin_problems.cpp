@@ -42,7 +42,7 @@ PlanningProblem base_problem(const Polyline2& ref, const OffsetProfile& left,
   p.left = offset_polyline(ref, left, kRawStep);
   p.right = offset_polyline(ref, right, kRawStep);
   const Polyline r(ref, false);
-  p.start = {ref[0].x, ref[0].y, r.segment_heading(0), 0.0, v0, 0.0};
+  p.start = {ref[0].x, ref[0].y, r.heading_at(0.0), 0.0, v0, 0.0};
   p.target_speed = v_target;
   p.reference_id = "ref";
   return p;

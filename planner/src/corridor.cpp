@@ -3,11 +3,14 @@
 #include <algorithm>
 #include <boost/geometry.hpp>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <stdexcept>
 
 namespace planner {
 namespace {
+
+constexpr double kPi = 3.14159265358979323846;
 
 namespace bg = boost::geometry;
 using BPoint = bg::model::d2::point_xy<double>;
@@ -31,109 +34,85 @@ Polyline make_polyline(const Polyline2& pts, bool index, const char* field) {
 
 namespace {
 
-struct Fillet {
-  bool apply = false;
-  double tangent = 0.0;  // distance from the vertex to the tangent points
-};
+// Tangent length of the fillet at a corner, given its signed turn and the available half edge.
+using FilletRule = std::function<double(double turn, double half, double* bulge)>;
 
-// Appends the fillet of corner p1 (incoming direction d1, turn angle `turn`) to out.
-void append_fillet(Point2 p1, Point2 d1, double turn, double tangent, double step,
-                   Polyline2& out) {
-  const double r = tangent / std::tan(0.5 * std::abs(turn));
-  const Point2 a{p1.x - tangent * d1.x, p1.y - tangent * d1.y};
-  const double side = turn > 0.0 ? 1.0 : -1.0;
-  const Point2 c{a.x - side * r * d1.y, a.y + side * r * d1.x};
-  const int pieces = std::max(1, static_cast<int>(std::ceil(r * std::abs(turn) / step)));
-  const double ax = a.x - c.x, ay = a.y - c.y;
-  for (int k = 0; k <= pieces; ++k) {
-    const double ang = turn * k / pieces;
-    const double cs = std::cos(ang), sn = std::sin(ang);
-    const Point2 q{c.x + cs * ax - sn * ay, c.y + sn * ax + cs * ay};
-    // Neighbouring fillets meet at edge midpoints: do not repeat the junction.
-    if (!out.empty() && std::hypot(q.x - out.back().x, q.y - out.back().y) < 1e-6) continue;
-    out.push_back(q);
+// Replaces corners by circular arcs tangent to both edges; returns lines and arcs.
+std::vector<PathElement> fillet_path(const Polyline2& raw, const FilletRule& rule, double min_angle,
+                                     double* bulge) {
+  // Consecutive duplicates would have no direction.
+  const std::vector<PathElement> lines = line_elements(raw);
+  const size_t ne = lines.size();
+  std::vector<double> tangent(ne + 1, 0.0), turn(ne + 1, 0.0);
+  for (size_t i = 1; i < ne; ++i) {
+    const PathElement& e1 = lines[i - 1];
+    const PathElement& e2 = lines[i];
+    turn[i] = std::remainder(e2.heading_a - e1.heading_a, 2.0 * kPi);
+    const double a = std::abs(turn[i]);
+    if (a < min_angle || a >= 3.0) continue;
+    // Fillets of neighbouring corners may use up to half of each edge.
+    tangent[i] = rule(turn[i], 0.5 * std::min(e1.length, e2.length), bulge);
   }
-}
-
-// Offsets a polyline by `dist` towards `side` (+1 left, -1 right) with mitred vertices.
-Polyline2 offset(const Polyline2& pts, double dist, double side) {
-  const size_t n = pts.size();
-  Polyline2 out(n);
-  std::vector<Point2> nrm(n - 1);
-  for (size_t k = 0; k + 1 < n; ++k) {
-    const double dx = pts[k + 1].x - pts[k].x, dy = pts[k + 1].y - pts[k].y;
-    const double l = std::max(std::hypot(dx, dy), 1e-12);
-    nrm[k] = {-side * dy / l, side * dx / l};
+  std::vector<PathElement> out;
+  Point2 cur = lines[0].a;
+  auto add_line = [&out](Point2 a, Point2 b) {
+    const double len = std::hypot(b.x - a.x, b.y - a.y);
+    if (len < 1e-9) return;
+    out.push_back({a, b, len, 0.0, std::atan2(b.y - a.y, b.x - a.x)});
+  };
+  for (size_t i = 1; i < ne; ++i) {
+    const PathElement& e1 = lines[i - 1];
+    const Point2 v = e1.b;
+    const double t = tangent[i];
+    if (t <= 1e-9) {
+      add_line(cur, v);
+      cur = v;
+      continue;
+    }
+    const double h1 = e1.heading_a, h2 = h1 + turn[i];
+    const Point2 a{v.x - t * std::cos(h1), v.y - t * std::sin(h1)};
+    const Point2 b{v.x + t * std::cos(h2), v.y + t * std::sin(h2)};
+    add_line(cur, a);
+    const double r = t / std::tan(0.5 * std::abs(turn[i]));
+    PathElement arc;
+    arc.a = a;
+    arc.b = b;
+    arc.length = r * std::abs(turn[i]);
+    arc.kappa = (turn[i] > 0.0 ? 1.0 : -1.0) / r;
+    arc.heading_a = h1;
+    out.push_back(arc);
+    cur = b;
   }
-  for (size_t k = 0; k < n; ++k) {
-    Point2 m = k == 0 ? nrm[0] : k + 1 == n ? nrm[n - 2] : Point2{nrm[k - 1].x + nrm[k].x, nrm[k - 1].y + nrm[k].y};
-    const double ml = std::hypot(m.x, m.y);
-    m = ml > 1e-9 ? Point2{m.x / ml, m.y / ml} : nrm[std::min(k, n - 2)];
-    // The mitre length keeps both adjacent edges exactly `dist` away.
-    const Point2& ref = nrm[k == 0 ? 0 : k - 1];
-    const double cosh = std::max(0.2, m.x * ref.x + m.y * ref.y);
-    out[k] = {pts[k].x + dist / cosh * m.x, pts[k].y + dist / cosh * m.y};
-  }
+  add_line(cur, lines[ne - 1].b);
   return out;
 }
 
 }  // namespace
 
-Polyline2 smooth_boundary(const Polyline2& pts, CorridorSide corridor,
-                          const SmoothingOptions& o) {
-  if (pts.size() < 3) return pts;
-  const size_t n = pts.size();
+SmoothedPath smooth_boundary(const Polyline2& pts, CorridorSide corridor, const SmoothingOptions& o) {
   // Turning towards the corridor: the corridor's interior angle is below 180 degrees there.
   const double towards = corridor == CorridorSide::kLeftOfBoundary ? 1.0 : -1.0;
-  std::vector<double> len(n - 1);
-  std::vector<Point2> dir(n - 1);
-  for (size_t k = 0; k + 1 < n; ++k) {
-    const double dx = pts[k + 1].x - pts[k].x, dy = pts[k + 1].y - pts[k].y;
-    len[k] = std::hypot(dx, dy);
-    dir[k] = len[k] > 1e-12 ? Point2{dx / len[k], dy / len[k]} : Point2{1.0, 0.0};
-  }
-  double bulge = 0.0;  // how far fillets of reflex corners moved onto the obstacle's side
-  Polyline2 out;
-  out.reserve(2 * n);
-  out.push_back(pts[0]);
-  for (size_t i = 1; i + 1 < n; ++i) {
-    const Point2 d1 = dir[i - 1], d2 = dir[i];
-    const double turn = std::atan2(d1.x * d2.y - d1.y * d2.x, d1.x * d2.x + d1.y * d2.y);
-    const double a = std::abs(turn);
-    double tangent = 0.0;
-    if (len[i - 1] > 1e-9 && len[i] > 1e-9 && a >= o.min_angle && a < 3.0) {
-      // Fillets of neighbouring corners may use up to half of each edge.
-      const double half = 0.5 * std::min(len[i - 1], len[i]);
-      const double q = std::tan(0.25 * a);  // cut (or bulge) = tangent * tan(turn / 4)
-      if (turn * towards > 0.0) {
-        tangent = std::min(half, o.max_cut / q);
-      } else if (a <= o.gentle_angle) {
-        tangent = std::min(half, o.max_bulge / q);
-        bulge = std::max(bulge, tangent * q);
-      }
-    }
-    if (tangent > 1e-9) {
-      append_fillet(pts[i], d1, turn, tangent, o.step, out);
-    } else {
-      out.push_back(pts[i]);
-    }
-  }
-  out.push_back(pts[n - 1]);
-  // A fillet at a reflex corner passes within `bulge` of the corner on the obstacle's side: move
-  // the whole boundary that far towards the corridor, so that it stays on the safe side.
-  if (bulge > 0.0) out = offset(out, bulge, towards);
+  SmoothedPath out;
+  const FilletRule rule = [&](double turn, double half, double* bulge) {
+    const double q = std::tan(0.25 * std::abs(turn));  // cut (or bulge) = tangent * tan(turn / 4)
+    if (turn * towards > 0.0) return std::min(half, o.max_cut / q);
+    if (std::abs(turn) > o.gentle_angle) return 0.0;
+    const double t = std::min(half, o.max_bulge / q);
+    *bulge = std::max(*bulge, t * q);
+    return t;
+  };
+  out.elements = fillet_path(pts, rule, o.min_angle, &out.margin);
   return out;
 }
 
-Polyline2 smooth_reference(const Polyline2& pts, const SmoothingOptions& o) {
+SmoothedPath smooth_reference(const Polyline2& pts, const SmoothingOptions& o) {
   // Not a safety boundary: both kinds of corners are rounded as far as the edges allow.
-  SmoothingOptions r = o;
-  r.max_bulge = o.max_cut;
-  r.gentle_angle = 3.0;
-  Polyline2 out = pts;
-  // Round left turns, then right turns, each with the corridor-side rule that cuts them.
-  out = smooth_boundary(out, CorridorSide::kLeftOfBoundary, SmoothingOptions{r.min_angle, r.max_cut, 0.0, 0.0, r.step});
-  out = smooth_boundary(out, CorridorSide::kRightOfBoundary, SmoothingOptions{r.min_angle, r.max_cut, 0.0, 0.0, r.step});
+  SmoothedPath out;
+  const FilletRule rule = [&](double turn, double half, double*) {
+    return std::min(half, o.max_cut / std::tan(0.25 * std::abs(turn)));
+  };
+  out.elements = fillet_path(pts, rule, o.min_angle, &out.margin);
+  out.margin = 0.0;
   return out;
 }
 
@@ -152,20 +131,28 @@ std::unique_ptr<PreparedCorridor> prepare_corridor(const Polyline2& reference, c
   if (polylines_intersect(left, right)) {
     throw std::invalid_argument("left/right: the corridor's sides cross or touch");
   }
-  Polyline2 l = left, r = right, ref = reference;
+  auto c = std::unique_ptr<PreparedCorridor>(new PreparedCorridor{
+      make_polyline(reference, false, "reference"), make_polyline(left, false, "left"),
+      make_polyline(right, false, "right"), 0.0, 0.0});
   if (o.smooth) {
-    l = smooth_boundary(l, CorridorSide::kRightOfBoundary, o.smoothing);
-    r = smooth_boundary(r, CorridorSide::kLeftOfBoundary, o.smoothing);
-    ref = smooth_reference(ref, o.smoothing);
+    const SmoothedPath l = smooth_boundary(left, CorridorSide::kRightOfBoundary, o.smoothing);
+    const SmoothedPath r = smooth_boundary(right, CorridorSide::kLeftOfBoundary, o.smoothing);
+    const SmoothedPath ref = smooth_reference(reference, o.smoothing);
+    c->reference = Polyline(ref.elements, o.step, o.build_index);
+    c->left = Polyline(l.elements, o.step, o.build_index);
+    c->right = Polyline(r.elements, o.step, o.build_index);
+    c->left_margin = l.margin;
+    c->right_margin = r.margin;
+  } else if (o.resample) {
+    c->reference = Polyline(line_elements(reference), o.step, o.build_index);
+    c->left = Polyline(line_elements(left), o.step, o.build_index);
+    c->right = Polyline(line_elements(right), o.step, o.build_index);
+  } else {
+    c->reference = make_polyline(reference, o.build_index, "reference");
+    c->left = make_polyline(left, o.build_index, "left");
+    c->right = make_polyline(right, o.build_index, "right");
   }
-  if (o.resample) {
-    ref = resample(ref, o.step);
-    l = resample(l, o.step);
-    r = resample(r, o.step);
-  }
-  return std::unique_ptr<PreparedCorridor>(new PreparedCorridor{
-      make_polyline(ref, o.build_index, "reference"), make_polyline(l, o.build_index, "left"),
-      make_polyline(r, o.build_index, "right")});
+  return c;
 }
 
 double corridor_width_at(const PreparedCorridor& c, double s, double reach) {

@@ -40,9 +40,17 @@ Trajectory p_controller_rollout(const State& start, const Polyline& reference,
     const double w = 1.0 / preview;
     double heading_err = s.theta - p.heading;
     heading_err = std::remainder(heading_err, 2.0 * kPi);
+    // Keep the guess within the centripetal limits where it can: |v^2 kappa| and
+    // |2 v a kappa + v^2 dkappa| bound the curvature and its rate at speed.
+    const double v2 = std::max(s.v * s.v, 1e-6);
+    const double k_lim = std::min(kmax, limits.centri_acc_max / v2);
     const double k_cmd =
-        std::clamp(p.curvature - w * w * p.dist - 2.0 * w * std::sin(heading_err), -kmax, kmax);
-    const double dk = std::clamp((k_cmd - s.kappa) / dt, -dkmax, dkmax);
+        std::clamp(p.curvature - w * w * p.dist - 2.0 * w * std::sin(heading_err), -k_lim, k_lim);
+    const double cj = 2.0 * s.v * s.a * s.kappa;
+    const double dk_lo = std::max(-dkmax, (-limits.centri_jerk_max - cj) / v2);
+    const double dk_hi = std::min(dkmax, (limits.centri_jerk_max - cj) / v2);
+    const double dk = dk_lo <= dk_hi ? std::clamp((k_cmd - s.kappa) / dt, dk_lo, dk_hi)
+                                     : std::clamp((k_cmd - s.kappa) / dt, -dkmax, dkmax);
     const Control u{j, dk};
     State next = step.integrate(s, u);
     out.controls.push_back(u);

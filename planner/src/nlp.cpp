@@ -233,6 +233,64 @@ class SpeedCost final : public StateCost {
   }
 };
 
+// Terminal alignment (not in the paper; weight 0 disables it): the last state's heading and
+// curvature towards the reference line's, w (theta_N - h_ref)^2 + w L^2 (kappa_N - kappa_ref)^2
+// with L = 10 m. Without a terminal term the plan's end is myopic and bends out of the road.
+class TerminalCost final : public CostTerm {
+ public:
+  const char* name() const override { return "terminal"; }
+  void hessian_pattern(const NlpData& d, std::vector<HessEntry>& out) const override {
+    int g[4] = {var_index(d.n - 1, kX), var_index(d.n - 1, kY), var_index(d.n - 1, kTheta),
+                var_index(d.n - 1, kKappa)};
+    dense_pattern(g, 4, out);
+  }
+  double value(const Evaluation& e) const override { return local(e, 0, nullptr, nullptr); }
+  void add_gradient(const Evaluation& e, double* grad) const override {
+    double g[4] = {0, 0, 0, 0};
+    local(e, 1, g, nullptr);
+    const int n = e.data->n;
+    const int idx[4] = {var_index(n - 1, kX), var_index(n - 1, kY), var_index(n - 1, kTheta),
+                        var_index(n - 1, kKappa)};
+    for (int a = 0; a < 4; ++a) grad[idx[a]] += g[a];
+  }
+  void fill_hessian(const Evaluation& e, double scale, double* values) const override {
+    double g[4] = {0, 0, 0, 0}, H[16] = {0};
+    local(e, 2, g, H);
+    const int n = e.data->n;
+    const int idx[4] = {var_index(n - 1, kX), var_index(n - 1, kY), var_index(n - 1, kTheta),
+                        var_index(n - 1, kKappa)};
+    dense_values(idx, 4, H, scale, values);
+  }
+
+ private:
+  double local(const Evaluation& e, int level, double* g, double* H) const {
+    const int n = e.data->n;
+    const double w = e.data->weights.terminal;
+    const Projection& p = e.ref[n - 2];
+    const double dth = e.x[var_index(n - 1, kTheta)] - p.heading;
+    const double L2 = 100.0;
+    const double dk = e.x[var_index(n - 1, kKappa)] - p.curvature;
+    if (level >= 1) {
+      g[0] = -2.0 * w * dth * p.heading_grad[0];
+      g[1] = -2.0 * w * dth * p.heading_grad[1];
+      g[2] = 2.0 * w * dth;
+      g[3] = 2.0 * w * L2 * dk;
+      if (level >= 2) {
+        const double hg[3] = {-p.heading_grad[0], -p.heading_grad[1], 1.0};
+        for (int a = 0; a < 3; ++a) {
+          for (int b = 0; b < 3; ++b) H[a * 4 + b] = 2.0 * w * hg[a] * hg[b];
+        }
+        H[0] -= 2.0 * w * dth * p.heading_hess[0];
+        H[1] -= 2.0 * w * dth * p.heading_hess[1];
+        H[4] -= 2.0 * w * dth * p.heading_hess[1];
+        H[5] -= 2.0 * w * dth * p.heading_hess[2];
+        H[15] = 2.0 * w * L2;
+      }
+    }
+    return w * (dth * dth + L2 * dk * dk);
+  }
+};
+
 // ---------------------------------------------------------------------------------------------
 // Constraint families with a fixed number of rows per state i = 1..n-1, each row a function of
 // the same few variables of that state's block.
@@ -404,8 +462,7 @@ class CentriJerkConstraint final : public StateConstraint {
   }
 };
 
-// theta - heading of the reference at the projection. The interpolated heading is affine in the
-// position within a segment and constant in a vertex region: its Hessian is zero.
+// theta - heading of the reference at the projection.
 class HeadingConstraint final : public StateConstraint {
  public:
   const char* name() const override { return "heading"; }
@@ -418,17 +475,21 @@ class HeadingConstraint final : public StateConstraint {
     v[2] = kTheta;
     return 3;
   }
-  bool has_hessian() const override { return false; }
   void row_bounds(const NlpData& d, int, int, double* lo, double* hi) const override {
     *lo = -d.limits.theta_diff_max;
     *hi = d.limits.theta_diff_max;
   }
-  double local(const Evaluation& e, int i, int, int level, double* g, double*) const override {
+  double local(const Evaluation& e, int i, int, int level, double* g, double* H) const override {
     const Projection& p = e.ref[i - 1];
     if (level >= 1) {
       g[0] = -p.heading_grad[0];
       g[1] = -p.heading_grad[1];
       g[2] = 1.0;
+      if (level >= 2) {
+        H[0] = -p.heading_hess[0];
+        H[1] = H[3] = -p.heading_hess[1];
+        H[4] = -p.heading_hess[2];
+      }
     }
     return e.x[var_index(i, kTheta)] - p.heading;
   }
@@ -463,9 +524,9 @@ class TravelConstraint final : public StateConstraint {
       g[2] = -lf * s;
       if (level >= 2) {
         const double hx = p.heading_grad[0], hy = p.heading_grad[1];
-        H[0] = -lf * c * hx * hx;
-        H[1] = H[3] = -lf * c * hx * hy;
-        H[4] = -lf * c * hy * hy;
+        H[0] = p.s_hess[0] - lf * c * hx * hx + lf * s * p.heading_hess[0];
+        H[1] = H[3] = p.s_hess[1] - lf * c * hx * hy + lf * s * p.heading_hess[1];
+        H[4] = p.s_hess[2] - lf * c * hy * hy + lf * s * p.heading_hess[2];
         H[2] = H[6] = lf * c * hx;
         H[5] = H[7] = lf * c * hy;
         H[8] = -lf * c;
@@ -635,6 +696,7 @@ std::vector<std::unique_ptr<CostTerm>> make_cost_terms() {
   t.push_back(std::make_unique<SquareCost>("jerk", kJ, &Weights::jerk));
   t.push_back(std::make_unique<LateralCost>());
   t.push_back(std::make_unique<SpeedCost>());
+  t.push_back(std::make_unique<TerminalCost>());
   return t;
 }
 

@@ -18,20 +18,42 @@ using BSegment = bg::model::segment<BPoint>;
 using IndexValue = std::pair<BSegment, int>;
 
 constexpr double kPi = 3.14159265358979323846;
+constexpr double kDuplicate = 1e-6;  // points closer than this are one point [m]
+constexpr double kSmoothJoint = 1e-6;  // heading jump below which a joint is tangent-continuous
 
-double wrap_to_pi(double a) {
-  a = std::fmod(a + kPi, 2.0 * kPi);
-  if (a < 0) a += 2.0 * kPi;
-  return a - kPi;
-}
+double wrap_to_pi(double a) { return std::remainder(a, 2.0 * kPi); }
 
 double squared_distance_to_segment(Point2 p, Point2 a, Point2 b) {
   const double dx = b.x - a.x, dy = b.y - a.y;
   const double len2 = dx * dx + dy * dy;
-  double t = ((p.x - a.x) * dx + (p.y - a.y) * dy) / len2;
+  double t = len2 > 0.0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / len2 : 0.0;
   t = std::clamp(t, 0.0, 1.0);
   const double ex = a.x + t * dx - p.x, ey = a.y + t * dy - p.y;
   return ex * ex + ey * ey;
+}
+
+Point2 arc_center(const PathElement& e) {
+  const double r = 1.0 / e.kappa;
+  return {e.a.x - r * std::sin(e.heading_a), e.a.y + r * std::cos(e.heading_a)};
+}
+
+Point2 point_on(const PathElement& e, double sigma) {
+  if (e.kappa == 0.0) {
+    return {e.a.x + sigma * std::cos(e.heading_a), e.a.y + sigma * std::sin(e.heading_a)};
+  }
+  const Point2 c = arc_center(e);
+  const double ang = e.kappa * sigma;
+  const double ax = e.a.x - c.x, ay = e.a.y - c.y;
+  const double cs = std::cos(ang), sn = std::sin(ang);
+  return {c.x + cs * ax - sn * ay, c.y + sn * ax + cs * ay};
+}
+
+// Signed angle from the arc's start radius to p's radius, and p's radius vector.
+double arc_angle(const PathElement& e, Point2 p, Point2* u) {
+  const Point2 c = arc_center(e);
+  const double ax = e.a.x - c.x, ay = e.a.y - c.y;
+  *u = {p.x - c.x, p.y - c.y};
+  return std::atan2(ax * u->y - ay * u->x, ax * u->x + ay * u->y);
 }
 
 }  // namespace
@@ -40,53 +62,99 @@ struct Polyline::Index {
   bgi::rtree<IndexValue, bgi::rstar<8>> tree;
 };
 
-Polyline::Polyline(const Polyline2& points, bool build_index) {
-  pts_.reserve(points.size());
+std::vector<PathElement> line_elements(const Polyline2& points) {
+  Polyline2 pts;
+  pts.reserve(points.size());
   for (size_t i = 0; i < points.size(); ++i) {
     const Point2& p = points[i];
     if (!std::isfinite(p.x) || !std::isfinite(p.y)) {
       throw std::invalid_argument("point " + std::to_string(i) + " is not finite");
     }
-    if (!pts_.empty() && std::hypot(p.x - pts_.back().x, p.y - pts_.back().y) < 1e-6) continue;
-    pts_.push_back(p);
+    if (!pts.empty() && std::hypot(p.x - pts.back().x, p.y - pts.back().y) < kDuplicate) continue;
+    pts.push_back(p);
   }
-  if (pts_.size() < 2) {
+  if (pts.size() < 2) {
     throw std::invalid_argument("needs at least two distinct points (has " +
-                                std::to_string(pts_.size()) + ")");
+                                std::to_string(pts.size()) + ")");
   }
-  const int ns = num_segments();
-  seg_len_.resize(ns);
-  tangent_.resize(ns);
-  seg_heading_.resize(ns);
-  cum_s_.assign(pts_.size(), 0.0);
-  for (int k = 0; k < ns; ++k) {
-    const double dx = pts_[k + 1].x - pts_[k].x, dy = pts_[k + 1].y - pts_[k].y;
-    seg_len_[k] = std::hypot(dx, dy);
-    tangent_[k] = {dx / seg_len_[k], dy / seg_len_[k]};
-    const double h = std::atan2(dy, dx);
-    seg_heading_[k] = k == 0 ? h : seg_heading_[k - 1] + wrap_to_pi(h - seg_heading_[k - 1]);
-    cum_s_[k + 1] = cum_s_[k] + seg_len_[k];
+  std::vector<PathElement> out;
+  for (size_t k = 0; k + 1 < pts.size(); ++k) {
+    PathElement e;
+    e.a = pts[k];
+    e.b = pts[k + 1];
+    e.length = std::hypot(e.b.x - e.a.x, e.b.y - e.a.y);
+    e.heading_a = std::atan2(e.b.y - e.a.y, e.b.x - e.a.x);
+    out.push_back(e);
   }
-  vertex_heading_.resize(pts_.size());
-  vertex_heading_[0] = seg_heading_[0];
-  vertex_heading_[ns] = seg_heading_[ns - 1];
-  for (int k = 1; k < ns; ++k) vertex_heading_[k] = 0.5 * (seg_heading_[k - 1] + seg_heading_[k]);
+  return out;
+}
 
-  if (build_index) {
-    std::vector<IndexValue> values;
-    values.reserve(ns);
-    for (int k = 0; k < ns; ++k) {
-      values.emplace_back(BSegment(BPoint(pts_[k].x, pts_[k].y), BPoint(pts_[k + 1].x, pts_[k + 1].y)),
-                          k);
+Polyline::Polyline(const Polyline2& points, bool build_index) : elems_(line_elements(points)) {
+  build(std::numeric_limits<double>::infinity(), build_index);
+}
+
+Polyline::Polyline(const std::vector<PathElement>& elements, double step, bool build_index) {
+  for (const auto& e : elements) {
+    if (!std::isfinite(e.a.x) || !std::isfinite(e.a.y) || !std::isfinite(e.b.x) ||
+        !std::isfinite(e.b.y) || !std::isfinite(e.kappa) || !std::isfinite(e.heading_a) ||
+        !std::isfinite(e.length)) {
+      throw std::invalid_argument("element is not finite");
     }
-    index_ = std::make_unique<Index>();
-    index_->tree = bgi::rtree<IndexValue, bgi::rstar<8>>(values.begin(), values.end());
+    if (e.length >= kDuplicate) elems_.push_back(e);
   }
+  if (elems_.empty()) throw std::invalid_argument("needs at least two distinct points (has 1)");
+  build(step, build_index);
 }
 
 Polyline::~Polyline() = default;
 Polyline::Polyline(Polyline&&) noexcept = default;
 Polyline& Polyline::operator=(Polyline&&) noexcept = default;
+
+void Polyline::build(double step, bool build_index) {
+  const int ne = static_cast<int>(elems_.size());
+  // Unwrap headings along the path.
+  for (int k = 1; k < ne; ++k) {
+    const double end_prev = elems_[k - 1].heading_a + elems_[k - 1].kappa * elems_[k - 1].length;
+    elems_[k].heading_a = end_prev + wrap_to_pi(elems_[k].heading_a - end_prev);
+  }
+  elem_s_.assign(ne + 1, 0.0);
+  for (int k = 0; k < ne; ++k) elem_s_[k + 1] = elem_s_[k] + elems_[k].length;
+  joint_heading_.assign(ne + 1, 0.0);
+  joint_sharp_.assign(ne + 1, false);
+  joint_heading_[0] = elems_[0].heading_a;
+  joint_heading_[ne] = elems_[ne - 1].heading_a + elems_[ne - 1].kappa * elems_[ne - 1].length;
+  for (int k = 1; k < ne; ++k) {
+    const double h1 = elems_[k - 1].heading_a + elems_[k - 1].kappa * elems_[k - 1].length;
+    const double h2 = elems_[k].heading_a;
+    joint_heading_[k] = 0.5 * (h1 + h2);
+    joint_sharp_[k] = std::abs(h2 - h1) > kSmoothJoint;
+  }
+  // Samples: every element's end, and points at most `step` apart in between.
+  pts_.clear();
+  seg_elem_.clear();
+  pts_.push_back(elems_[0].a);
+  for (int k = 0; k < ne; ++k) {
+    const PathElement& e = elems_[k];
+    const int pieces =
+        std::isfinite(step) ? std::max(1, static_cast<int>(std::ceil(e.length / step - 1e-9))) : 1;
+    for (int q = 1; q <= pieces; ++q) {
+      pts_.push_back(q == pieces ? e.b : point_on(e, e.length * q / pieces));
+      seg_elem_.push_back(k);
+    }
+  }
+  index_.reset();
+  if (build_index) {
+    std::vector<IndexValue> values;
+    values.reserve(seg_elem_.size());
+    for (size_t k = 0; k + 1 < pts_.size(); ++k) {
+      values.emplace_back(
+          BSegment(BPoint(pts_[k].x, pts_[k].y), BPoint(pts_[k + 1].x, pts_[k + 1].y)),
+          static_cast<int>(k));
+    }
+    index_ = std::make_unique<Index>();
+    index_->tree = bgi::rtree<IndexValue, bgi::rstar<8>>(values.begin(), values.end());
+  }
+}
 
 int Polyline::nearest_segment(Point2 p, ProjectionMethod method) const {
   if (method == ProjectionMethod::kIndex && index_) {
@@ -107,56 +175,126 @@ int Polyline::nearest_segment(Point2 p, ProjectionMethod method) const {
   return best;
 }
 
-Projection Polyline::project(Point2 p, ProjectionMethod method) const {
-  return project_on(p, nearest_segment(p, method));
+double Polyline::element_distance(Point2 p, int k) const {
+  const PathElement& e = elems_[k];
+  if (e.kappa == 0.0) return std::sqrt(squared_distance_to_segment(p, e.a, e.b));
+  Point2 u;
+  const double sigma = arc_angle(e, p, &u) / e.kappa;
+  if (sigma >= 0.0 && sigma <= e.length) return std::abs(std::hypot(u.x, u.y) - 1.0 / std::abs(e.kappa));
+  return std::min(std::hypot(p.x - e.a.x, p.y - e.a.y), std::hypot(p.x - e.b.x, p.y - e.b.y));
 }
 
-Projection Polyline::project_on(Point2 p, int k) const {
-  const int ns = num_segments();
-  const Point2 a = pts_[k];
-  const Point2 u = tangent_[k];
-  const double len = seg_len_[k];
-  const double wx = p.x - a.x, wy = p.y - a.y;
-  const double t = (wx * u.x + wy * u.y) / len;
-
-  Projection r;
-  r.segment = k;
-  const bool extended_front = (k == 0 && t <= 0.0);
-  const bool extended_back = (k == ns - 1 && t >= 1.0);
-  const bool interior = (t > 0.0 && t < 1.0) || extended_front || extended_back;
-  if (interior) {
-    // Distance to the segment's line: affine in p, zero Hessian.
-    r.t = t;
-    r.foot = {a.x + t * len * u.x, a.y + t * len * u.y};
-    r.dist = u.x * wy - u.y * wx;
-    r.grad[0] = -u.y;
-    r.grad[1] = u.x;
-    r.s = cum_s_[k] + t * len;
-    r.s_grad[0] = u.x;
-    r.s_grad[1] = u.y;
-    const double tc = std::clamp(t, 0.0, 1.0);
-    const double dh = vertex_heading_[k + 1] - vertex_heading_[k];
-    r.heading = vertex_heading_[k] + tc * dh;
-    if (t > 0.0 && t < 1.0) {
-      r.heading_grad[0] = dh / len * u.x;
-      r.heading_grad[1] = dh / len * u.y;
+Projection Polyline::project(Point2 p, ProjectionMethod method) const {
+  const int seg = nearest_segment(p, method);
+  const int e = seg_elem_[seg];
+  const int ne = static_cast<int>(elems_.size());
+  // The samples lie within a hair of the path, so the nearest element is the sample's own or a
+  // neighbour at a joint.
+  int best = e;
+  double best_d = element_distance(p, e);
+  for (int c : {e - 1, e + 1}) {
+    if (c < 0 || c >= ne) continue;
+    const double d = element_distance(p, c);
+    if (d < best_d) {
+      best_d = d;
+      best = c;
     }
-    r.curvature = dh / len;
-    return r;
   }
-  // Nearest feature is an interior vertex: Euclidean distance to it, signed by the side of the
-  // vertex's pseudo-normal. This makes the distance C1 across the segment/vertex regions.
-  const int v = t <= 0.0 ? k : k + 1;
+  Projection r = project_on_element(p, best);
+  r.segment = seg;
+  return r;
+}
+
+Projection Polyline::project_on_element(Point2 p, int k) const {
+  const PathElement& e = elems_[k];
+  const int ne = static_cast<int>(elems_.size());
+  Projection r;
+  r.element = k;
+  int joint = -1;  // the corner the foot sits on, if any
+  if (e.kappa == 0.0) {
+    const double ux = std::cos(e.heading_a), uy = std::sin(e.heading_a);
+    const double wx = p.x - e.a.x, wy = p.y - e.a.y;
+    const double sigma = wx * ux + wy * uy;
+    const bool before = sigma <= 0.0, after = sigma >= e.length;
+    const bool extended = (before && k == 0) || (after && k == ne - 1);
+    if (before && !extended && joint_sharp_[k]) joint = k;
+    if (after && !extended && joint_sharp_[k + 1]) joint = k + 1;
+    if (joint < 0) {
+      // Distance to the element's line: affine in p, zero Hessian.
+      const double sc = extended ? sigma : std::clamp(sigma, 0.0, e.length);
+      r.foot = {e.a.x + sc * ux, e.a.y + sc * uy};
+      r.dist = ux * wy - uy * wx;
+      r.grad[0] = -uy;
+      r.grad[1] = ux;
+      r.s = elem_s_[k] + sc;
+      if (extended || (!before && !after)) {
+        r.s = elem_s_[k] + sigma;
+        r.s_grad[0] = ux;
+        r.s_grad[1] = uy;
+      }
+      // Between sharp corners the heading is interpolated between their mean headings.
+      const double hs = joint_sharp_[k] ? joint_heading_[k] : e.heading_a;
+      const double he = joint_sharp_[k + 1] ? joint_heading_[k + 1] : e.heading_a;
+      const double f = std::clamp(sigma / e.length, 0.0, 1.0);
+      r.heading = hs + f * (he - hs);
+      if (sigma > 0.0 && sigma < e.length) {
+        r.heading_grad[0] = (he - hs) / e.length * ux;
+        r.heading_grad[1] = (he - hs) / e.length * uy;
+      }
+      r.curvature = (he - hs) / e.length;
+      return r;
+    }
+  } else {
+    Point2 u;
+    const double phi = arc_angle(e, p, &u);
+    const double sigma = phi / e.kappa;
+    if (sigma >= 0.0 && sigma <= e.length) {
+      const double rho = std::hypot(u.x, u.y);
+      const double sg = e.kappa > 0.0 ? 1.0 : -1.0;
+      const double radius = 1.0 / std::abs(e.kappa);
+      const double ex = u.x / rho, ey = u.y / rho;
+      r.foot = {p.x - (rho - radius) * ex, p.y - (rho - radius) * ey};
+      r.dist = sg * (radius - rho);
+      r.grad[0] = -sg * ex;
+      r.grad[1] = -sg * ey;
+      r.hess[0] = -sg * (1.0 - ex * ex) / rho;
+      r.hess[1] = -sg * (-ex * ey) / rho;
+      r.hess[2] = -sg * (1.0 - ey * ey) / rho;
+      // heading = heading_a + phi; phi is the polar angle of u (plus a constant).
+      const double r2 = rho * rho, r4 = r2 * r2;
+      const double hg[2] = {-u.y / r2, u.x / r2};
+      const double hh[3] = {2.0 * u.x * u.y / r4, (u.y * u.y - u.x * u.x) / r4,
+                            -2.0 * u.x * u.y / r4};
+      r.heading = e.heading_a + phi;
+      r.s = elem_s_[k] + sigma;
+      for (int q = 0; q < 2; ++q) {
+        r.heading_grad[q] = hg[q];
+        r.s_grad[q] = hg[q] / e.kappa;
+      }
+      for (int q = 0; q < 3; ++q) {
+        r.heading_hess[q] = hh[q];
+        r.s_hess[q] = hh[q] / e.kappa;
+      }
+      r.curvature = e.kappa;
+      return r;
+    }
+    const double da = std::hypot(p.x - e.a.x, p.y - e.a.y), db = std::hypot(p.x - e.b.x, p.y - e.b.y);
+    joint = da <= db ? k : k + 1;
+  }
+  // The foot is a corner (or an end of the path): Euclidean distance to it, signed by the side
+  // of the corner's pseudo-normal. The distance is C1 across the element/corner regions.
+  const Point2 v = joint == k ? e.a : e.b;
   r.at_vertex = true;
-  r.t = t <= 0.0 ? 0.0 : 1.0;
-  r.foot = pts_[v];
-  const double dx = p.x - pts_[v].x, dy = p.y - pts_[v].y;
+  r.foot = v;
+  const double dx = p.x - v.x, dy = p.y - v.y;
   const double rr = std::hypot(dx, dy);
-  double nx = -tangent_[v - 1].y - tangent_[v].y;
-  double ny = tangent_[v - 1].x + tangent_[v].x;
-  if (std::hypot(nx, ny) < 1e-12) {  // a cusp: fall back to the incoming segment's normal
-    nx = -tangent_[v - 1].y;
-    ny = tangent_[v - 1].x;
+  const double h_in = joint > 0 ? elems_[joint - 1].heading_a + elems_[joint - 1].kappa * elems_[joint - 1].length
+                                : elems_[0].heading_a;
+  const double h_out = joint < ne ? elems_[joint].heading_a : h_in;
+  double nx = -std::sin(h_in) - std::sin(h_out), ny = std::cos(h_in) + std::cos(h_out);
+  if (std::hypot(nx, ny) < 1e-12) {  // a cusp: the incoming normal
+    nx = -std::sin(h_in);
+    ny = std::cos(h_in);
   }
   const double sign = (dx * nx + dy * ny) >= 0.0 ? 1.0 : -1.0;
   r.dist = sign * rr;
@@ -172,9 +310,8 @@ Projection Polyline::project_on(Point2 p, int k) const {
     r.grad[0] = nx / nn;
     r.grad[1] = ny / nn;
   }
-  r.s = cum_s_[v];
-  r.heading = vertex_heading_[v];
-  r.curvature = (seg_heading_[v] - seg_heading_[v - 1]) / (0.5 * (seg_len_[v - 1] + seg_len_[v]));
+  r.s = elem_s_[joint];
+  r.heading = joint_heading_[joint];
   return r;
 }
 
@@ -204,20 +341,25 @@ std::vector<double> Polyline::crossings(Point2 a, Point2 b) const {
 
 Point2 Polyline::point_at(double s) const {
   s = std::clamp(s, 0.0, length());
+  const int ne = static_cast<int>(elems_.size());
   const int k = std::clamp(
-      static_cast<int>(std::upper_bound(cum_s_.begin(), cum_s_.end(), s) - cum_s_.begin()) - 1, 0,
-      num_segments() - 1);
-  const double d = s - cum_s_[k];
-  return {pts_[k].x + d * tangent_[k].x, pts_[k].y + d * tangent_[k].y};
+      static_cast<int>(std::upper_bound(elem_s_.begin(), elem_s_.end(), s) - elem_s_.begin()) - 1,
+      0, ne - 1);
+  return point_on(elems_[k], s - elem_s_[k]);
 }
 
 double Polyline::heading_at(double s) const {
   s = std::clamp(s, 0.0, length());
+  const int ne = static_cast<int>(elems_.size());
   const int k = std::clamp(
-      static_cast<int>(std::upper_bound(cum_s_.begin(), cum_s_.end(), s) - cum_s_.begin()) - 1, 0,
-      num_segments() - 1);
-  const double tc = (s - cum_s_[k]) / seg_len_[k];
-  return vertex_heading_[k] + tc * (vertex_heading_[k + 1] - vertex_heading_[k]);
+      static_cast<int>(std::upper_bound(elem_s_.begin(), elem_s_.end(), s) - elem_s_.begin()) - 1,
+      0, ne - 1);
+  const PathElement& e = elems_[k];
+  const double sigma = s - elem_s_[k];
+  if (e.kappa != 0.0) return e.heading_a + e.kappa * sigma;
+  const double hs = joint_sharp_[k] ? joint_heading_[k] : e.heading_a;
+  const double he = joint_sharp_[k + 1] ? joint_heading_[k + 1] : e.heading_a;
+  return hs + (sigma / e.length) * (he - hs);
 }
 
 Polyline2 resample(const Polyline2& pts, double step) {

@@ -32,11 +32,15 @@ inline NlpFixture make_fixture(const PlanningProblem& p, bool travel_limit = fal
   d.circles = default_circles(p.vehicle);
   d.limits = p.limits;
   d.weights = p.weights;
+  d.weights.terminal = 1.0;  // exercise the optional terminal term too
   d.target_speed = p.target_speed;
   d.reference = &f.corridor->reference;
   d.left = &f.corridor->left;
   d.right = &f.corridor->right;
-  d.corridor_lower.assign((d.n - 1) * 2 * d.num_circles(), d.circles.radius);
+  d.corridor_lower.resize((d.n - 1) * 2 * d.num_circles());
+  for (size_t q = 0; q < d.corridor_lower.size(); ++q) {
+    d.corridor_lower[q] = d.circles.radius + (q % 2 == 0 ? f.corridor->left_margin : f.corridor->right_margin);
+  }
   d.travel_limited = travel_limit;
   d.travel_limit_s = 30.0;
   const StepModel step(p.dt, 10);

@@ -22,6 +22,12 @@ struct SmoothingOptions {
   double step = 0.1;          ///< arcs are sampled at this spacing [m]
 };
 
+/// Lines and arcs, and how far the path may lie on the obstacle's side of the raw polygon.
+struct SmoothedPath {
+  std::vector<PathElement> elements;
+  double margin = 0.0;  ///< [m]; the collision constraint adds it to the circle radius
+};
+
 /// Rounds the corners of a corridor boundary without ever moving it into an obstacle.
 ///
 /// - A corner that turns towards the corridor (its interior angle is below 180 degrees, e.g.
@@ -31,19 +37,21 @@ struct SmoothingOptions {
 ///   fillets then join at the edge midpoints) and cuts at most `max_cut` from the corner.
 /// - A gentle corner that turns away from the corridor (the inner side of a bend sampled as a
 ///   polygon) gets the same fillet limited to a bulge of `max_bulge` onto the obstacle's side;
-///   the whole boundary is then offset by the largest such bulge towards the corridor, so that
-///   the result is again on the safe side everywhere.
+///   the largest such bulge is returned as a margin that the collision constraint adds to the
+///   circles' radius, which is the same as moving the whole boundary that far into the
+///   corridor: the result is again on the safe side everywhere.
 /// - Sharp corners that turn away from the corridor (an obstacle's protruding corner) are kept:
 ///   rounding them safely would cut corridor width, and the exact signed distance to a vertex is
 ///   continuously differentiable there, so the collision constraint is round around them anyway.
 ///
-/// The result is tangent-continuous along bends; without this, Ipopt meets a kink in the feasible
-/// set at every vertex of a coarsely sampled curve (measured: it cycles on the 1 m S-curve).
-Polyline2 smooth_boundary(const Polyline2& pts, CorridorSide corridor, const SmoothingOptions& o);
+/// The result is made of lines and arcs, tangent-continuous along bends; on a polygon, Ipopt meets
+/// a kink of the feasible set at every vertex of a sampled curve and cycles between them
+/// (measured on the 1 m S-curve).
+SmoothedPath smooth_boundary(const Polyline2& pts, CorridorSide corridor, const SmoothingOptions& o);
 
 /// Rounds every corner of a reference line (both directions) with fillets as large as the edges
 /// allow, cutting at most max_cut.
-Polyline2 smooth_reference(const Polyline2& pts, const SmoothingOptions& o);
+SmoothedPath smooth_reference(const Polyline2& pts, const SmoothingOptions& o);
 
 /// True when the two polylines intersect or touch.
 bool polylines_intersect(const Polyline2& a, const Polyline2& b);
@@ -56,11 +64,13 @@ struct CorridorOptions {
   bool build_index = true;
 };
 
-/// The three polylines as the optimizer uses them.
+/// The three paths as the optimizer uses them.
 struct PreparedCorridor {
   Polyline reference;
   Polyline left;
   Polyline right;
+  double left_margin = 0.0;   ///< added to the clearance the circles keep from `left` [m]
+  double right_margin = 0.0;  ///< ... and from `right`
 };
 
 /// Validates and preprocesses a corridor. Throws std::invalid_argument with a message naming the

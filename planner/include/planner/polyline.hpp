@@ -1,9 +1,14 @@
 #pragma once
 /// @file polyline.hpp
-/// A directed polyline with the projection function P of the paper: nearest point, signed
-/// lateral distance, arc length and interpolated heading, each with its exact derivatives with
-/// respect to the query point. The nearest segment is found through an R-tree (O(log n)) or by
-/// the paper's naive linear scan; both give the same distance.
+/// A directed path made of straight and circular elements, with the projection function P of
+/// the paper: nearest point, signed lateral distance, arc length and heading at the foot, each
+/// with exact first and second derivatives with respect to the query point.
+///
+/// The path is sampled densely (the resampled polyline of the paper); an R-tree over the
+/// samples' segments (O(log n)), or the paper's naive linear scan, finds the nearest sample
+/// segment, and the projection is then computed exactly on the element it belongs to (or a
+/// neighbour). Arcs matter: the distance to a polyline that approximates a bend is faceted (its
+/// gradient turns in steps at every vertex), and Newton steps oscillate between the facets.
 
 #include <memory>
 
@@ -11,68 +16,82 @@
 
 namespace planner {
 
-/// Result of projecting a point onto a polyline.
+/// Result of projecting a point onto a path.
 struct Projection {
-  int segment = 0;          ///< index of the nearest segment
-  double t = 0.0;           ///< parameter on it, 0..1 (beyond only on the extended end segments)
-  bool at_vertex = false;   ///< nearest feature is an interior vertex (not a segment's interior)
-  Point2 foot;              ///< nearest point
-  double dist = 0.0;        ///< signed distance, positive to the left of the direction [m]
-  double grad[2] = {0, 0};  ///< d dist / d (x, y)
+  int segment = 0;             ///< index of the nearest sample segment
+  int element = 0;             ///< index of the element of the foot
+  bool at_vertex = false;      ///< nearest feature is a sharp corner between elements
+  Point2 foot;                 ///< nearest point
+  double dist = 0.0;           ///< signed distance, positive to the left of the direction [m]
+  double grad[2] = {0, 0};     ///< d dist / d (x, y)
   double hess[3] = {0, 0, 0};  ///< d2 dist / (dx dx, dx dy, dy dy)
-  double s = 0.0;           ///< arc length of the foot from the first point [m]
+  double s = 0.0;              ///< arc length of the foot from the start [m]
   double s_grad[2] = {0, 0};
-  double heading = 0.0;     ///< direction at the foot, interpolated between vertices [rad]
+  double s_hess[3] = {0, 0, 0};
+  double heading = 0.0;        ///< direction at the foot [rad], unwrapped along the path
   double heading_grad[2] = {0, 0};
-  double curvature = 0.0;   ///< d heading / d s on the segment [1/m]
+  double heading_hess[3] = {0, 0, 0};
+  double curvature = 0.0;      ///< d heading / d s at the foot [1/m]
 };
 
-/// Immutable directed polyline with an optional R-tree over its segments.
+/// A straight segment (kappa == 0) or a circular arc of signed curvature kappa.
+struct PathElement {
+  Point2 a, b;             ///< start and end point
+  double length = 0.0;     ///< [m], > 0
+  double kappa = 0.0;      ///< signed curvature [1/m], positive turning left
+  double heading_a = 0.0;  ///< tangent direction at a [rad]
+};
+
+/// Immutable directed path with an optional R-tree over its samples.
 ///
-/// The first and last segments are extended to infinity, so that points beyond the ends get a
-/// lateral distance rather than a distance to an end point. Headings are unwrapped along the
-/// polyline (they may leave [-pi, pi]). Construction throws std::invalid_argument when there are
-/// fewer than two distinct points or a coordinate is not finite; consecutive duplicate points are
-/// dropped.
+/// A first or last straight element is extended to infinity, so that points beyond the ends get
+/// a lateral distance rather than a distance to an end point. Headings are unwrapped along the
+/// path. On a straight element between two sharp corners the heading is interpolated between
+/// the corners' mean headings (as for a plain polyline); on arcs it is the exact tangent.
+/// Construction throws std::invalid_argument when there are fewer than two distinct points or a
+/// coordinate is not finite; points closer than 1 micrometre to their predecessor are dropped.
 class Polyline {
  public:
+  /// A plain polyline: one straight element per segment, sampled at its own points.
   explicit Polyline(const Polyline2& points, bool build_index = true);
+  /// Elements joined end to start, sampled every `step` metres for the index and for output.
+  Polyline(const std::vector<PathElement>& elements, double step, bool build_index = true);
   ~Polyline();
   Polyline(Polyline&&) noexcept;
   Polyline& operator=(Polyline&&) noexcept;
   Polyline(const Polyline&) = delete;
   Polyline& operator=(const Polyline&) = delete;
 
+  /// The dense samples.
   const Polyline2& points() const { return pts_; }
+  const std::vector<PathElement>& elements() const { return elems_; }
   int num_segments() const { return static_cast<int>(pts_.size()) - 1; }
-  double length() const { return cum_s_.back(); }
+  double length() const { return elem_s_.back(); }
   bool has_index() const { return static_cast<bool>(index_); }
 
-  /// Segment whose closed extent is nearest to p (ties: any of them).
+  /// Sample segment whose closed extent is nearest to p (ties: any of them).
   int nearest_segment(Point2 p, ProjectionMethod method) const;
   /// Full projection with derivatives. kIndex falls back to the scan if no index was built.
   Projection project(Point2 p, ProjectionMethod method) const;
-  /// Projection given the nearest segment.
-  Projection project_on(Point2 p, int segment) const;
 
-  /// Parameters u in [0, 1] at which the segment a + u (b - a) crosses the polyline.
+  /// Parameters u in [0, 1] at which the segment a + u (b - a) crosses the samples.
   std::vector<double> crossings(Point2 a, Point2 b) const;
 
   /// Point and heading at arc length s (clamped to [0, length]).
   Point2 point_at(double s) const;
   double heading_at(double s) const;
-  /// Heading of segment k (unwrapped).
-  double segment_heading(int k) const { return seg_heading_[k]; }
-  double vertex_s(int k) const { return cum_s_[k]; }
 
  private:
+  void build(double step, bool build_index);
+  Projection project_on_element(Point2 p, int e) const;
+  double element_distance(Point2 p, int e) const;
   struct Index;
-  Polyline2 pts_;
-  std::vector<double> seg_len_;
-  std::vector<double> cum_s_;
-  std::vector<Point2> tangent_;
-  std::vector<double> seg_heading_;
-  std::vector<double> vertex_heading_;
+  std::vector<PathElement> elems_;
+  std::vector<double> elem_s_;        ///< arc length at each element's start, and the total
+  std::vector<double> joint_heading_; ///< mean heading at each joint (size elements + 1)
+  std::vector<bool> joint_sharp_;     ///< joint is a corner (not tangent-continuous)
+  Polyline2 pts_;                     ///< samples
+  std::vector<int> seg_elem_;         ///< element of each sample segment
   std::unique_ptr<Index> index_;
 };
 
@@ -81,5 +100,8 @@ Polyline2 resample(const Polyline2& pts, double step);
 
 /// Arc length of a polyline [m].
 double polyline_length(const Polyline2& pts);
+
+/// Straight elements through the points (consecutive duplicates dropped).
+std::vector<PathElement> line_elements(const Polyline2& pts);
 
 }  // namespace planner

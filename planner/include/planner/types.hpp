@@ -73,6 +73,7 @@ struct Weights {
   double speed = 1.0;         ///< on Huber(v - target speed)
   double huber_lat = 0.5;     ///< Huber width of the lateral term [m]
   double huber_speed = 1.0;   ///< Huber width of the speed term [m/s]
+  double terminal = 0.0;      ///< terminal heading/curvature alignment (not in the paper; 0 = off)
 };
 
 /// Spatial projection onto polylines.
@@ -94,12 +95,16 @@ struct SolverOptions {
   bool smooth_huber = true;                      ///< pseudo-Huber instead of the exact Huber loss
   double time_budget_ms = 50.0;                  ///< wall-clock cutoff of one plan() call
   int max_iterations = 300;
-  double tol = 1e-6;                             ///< Ipopt tol
+  double tol = 1e-5;                             ///< Ipopt tol
   double constr_viol_tol = 1e-5;                 ///< feasibility of the returned trajectory
   bool warm_start = true;                        ///< use WarmStart data when offered
   bool reuse_solver = true;                      ///< ReOptimizeTNLP on a kept application
   std::string mu_strategy = "monotone";          ///< Ipopt mu_strategy
   double warm_mu_init = 1e-6;                    ///< barrier parameter of a warm start
+  double cold_bound_push = 1e-4;                 ///< cold start: Ipopt bound_push/bound_frac
+  double warm_bound_push = 1e-9;                 ///< warm start: Ipopt warm_start_bound_push/frac
+  double warm_slack_push = 1e-2;                 ///< ... warm_start_slack_bound_push/frac
+  double warm_mult_push = 1e-9;                  ///< ... warm_start_mult_bound_push
   int mumps_mem_percent = 10;
   double p_gain_speed = 0.6;                     ///< initial guess: a = k (v_target - v) [1/s]
   double p_preview_min = 6.0;                    ///< initial guess lateral preview [m]
