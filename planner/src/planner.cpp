@@ -395,12 +395,16 @@ PlanResult Planner::plan(const PlanningProblem& p, const WarmStart* warm, double
   if (worst > 1e-9) {
     r.start_outside_corridor = true;
     r.start_violation_m = worst;
+    // The allowed deficit fades out along a smootherstep (zero slope and curvature at the
+    // start): a car cannot move sideways at once, its lateral motion starts with the jerk.
     for (int q = 0; q < 2 * nc; ++q) {
       if (deficit[q] <= 0.0) continue;
-      const double rate = std::max(opt.recovery_rate, deficit[q] / (0.5 * p.horizon));
+      const double t_rec =
+          std::clamp(deficit[q] / opt.recovery_rate + 1.5, 2.0, 0.8 * p.horizon);
       for (int i = 1; i < n; ++i) {
-        d.corridor_lower[(i - 1) * 2 * nc + q] =
-            side_lower[q % 2] - std::max(0.0, deficit[q] - rate * i * dt);
+        const double u = std::min(1.0, i * dt / t_rec);
+        const double fade = u * u * u * (10.0 - 15.0 * u + 6.0 * u * u);
+        d.corridor_lower[(i - 1) * 2 * nc + q] = side_lower[q % 2] - deficit[q] * (1.0 - fade);
       }
     }
   } else {

@@ -1,0 +1,139 @@
+// Gauss-Legendre quadrature and the step model against independent integrations.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "planner/kinematics.hpp"
+
+namespace planner {
+namespace {
+
+TEST(GaussLegendre, IntegratesPolynomialsUpToDegree2NMinus1Exactly) {
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> c(-1.0, 1.0);
+  for (int N = 1; N <= 12; ++N) {
+    const GaussLegendre q = GaussLegendre::make(N);
+    double wsum = 0.0;
+    for (double w : q.weights) wsum += w;
+    EXPECT_NEAR(wsum, 2.0, 1e-13);
+    for (int deg = 0; deg <= 2 * N - 1; ++deg) {
+      // integral of x^deg over [-1, 1]
+      const double exact = deg % 2 == 1 ? 0.0 : 2.0 / (deg + 1);
+      double sum = 0.0;
+      for (int i = 0; i < N; ++i) sum += q.weights[i] * std::pow(q.nodes[i], deg);
+      EXPECT_NEAR(sum, exact, 1e-13) << "N=" << N << " degree " << deg;
+    }
+    // Degree 2N is not integrated exactly (the rule is not trivially "exact for everything").
+    const int deg = 2 * N;
+    double sum = 0.0;
+    for (int i = 0; i < N; ++i) sum += q.weights[i] * std::pow(q.nodes[i], deg);
+    EXPECT_GT(std::abs(sum - 2.0 / (deg + 1)), 1e-11) << "N=" << N;
+  }
+}
+
+TEST(GaussLegendre, RejectsBadOrders) {
+  EXPECT_THROW(GaussLegendre::make(0), std::invalid_argument);
+  EXPECT_THROW(GaussLegendre::make(65), std::invalid_argument);
+}
+
+// The continuous model x' = v cos th, y' = v sin th, th' = kappa v, kappa' = dk, v' = a, a' = j,
+// integrated with classical RK4 at a fine step.
+State rk4(State s, const Control& u, double h, int steps) {
+  auto f = [&u](const State& x) {
+    return State{x.v * std::cos(x.theta), x.v * std::sin(x.theta), x.kappa * x.v, u.dkappa, x.a, u.j};
+  };
+  auto add = [](const State& a, const State& b, double k) {
+    return State{a.x + k * b.x, a.y + k * b.y, a.theta + k * b.theta, a.kappa + k * b.kappa,
+                 a.v + k * b.v, a.a + k * b.a};
+  };
+  const double dt = h / steps;
+  for (int i = 0; i < steps; ++i) {
+    const State k1 = f(s), k2 = f(add(s, k1, dt / 2)), k3 = f(add(s, k2, dt / 2)), k4 = f(add(s, k3, dt));
+    s = {s.x + dt / 6 * (k1.x + 2 * k2.x + 2 * k3.x + k4.x),
+         s.y + dt / 6 * (k1.y + 2 * k2.y + 2 * k3.y + k4.y),
+         s.theta + dt / 6 * (k1.theta + 2 * k2.theta + 2 * k3.theta + k4.theta),
+         s.kappa + dt / 6 * (k1.kappa + 2 * k2.kappa + 2 * k3.kappa + k4.kappa),
+         s.v + dt / 6 * (k1.v + 2 * k2.v + 2 * k3.v + k4.v),
+         s.a + dt / 6 * (k1.a + 2 * k2.a + 2 * k3.a + k4.a)};
+  }
+  return s;
+}
+
+TEST(StepModel, MatchesFineNumericalIntegrationUpTo30MetresPerSecond) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> v(0.0, 30.0), a(-4.0, 2.5), j(-4.0, 4.0),
+      k(-0.2, 0.2), dk(-0.2, 0.2), th(-3.0, 3.0);
+  const StepModel model(0.1, 10);
+  double worst = 0.0;
+  for (int trial = 0; trial < 500; ++trial) {
+    const State s0{1.0, -2.0, th(rng), k(rng), v(rng), a(rng)};
+    const Control u{j(rng), dk(rng)};
+    const State q = model.integrate(s0, u);
+    const State r = rk4(s0, u, 0.1, 2000);
+    worst = std::max(worst, std::hypot(q.x - r.x, q.y - r.y));
+    EXPECT_NEAR(q.theta, r.theta, 1e-9);
+    EXPECT_NEAR(q.kappa, r.kappa, 1e-12);
+    EXPECT_NEAR(q.v, r.v, 1e-12);
+    EXPECT_NEAR(q.a, r.a, 1e-12);
+  }
+  EXPECT_LT(worst, 1e-6);
+}
+
+TEST(StepModel, GradientAndHessianMatchFiniteDifferences) {
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> u01(-1.0, 1.0);
+  const StepModel model(0.1, 10);
+  for (int trial = 0; trial < 20; ++trial) {
+    double z[kStepVars] = {u01(rng) * 3, u01(rng) * 0.2, 5 + 5 * u01(rng), u01(rng) * 2,
+                           u01(rng) * 3, u01(rng) * 0.2};
+    auto make = [](const double* zz, State* s, Control* c) {
+      *s = {0.0, 0.0, zz[0], zz[1], zz[2], zz[3]};
+      *c = {zz[4], zz[5]};
+    };
+    State s;
+    Control c;
+    make(z, &s, &c);
+    const StepGradient g = model.gradient(s, c);
+    const double wx = u01(rng), wy = u01(rng), wt = u01(rng);
+    StepHessian H;
+    model.weighted_hessian(s, c, wx, wy, wt, H);
+    for (int k = 0; k < kStepVars; ++k) {
+      const double h = 1e-6;
+      double zp[kStepVars], zm[kStepVars];
+      std::copy(z, z + kStepVars, zp);
+      std::copy(z, z + kStepVars, zm);
+      zp[k] += h;
+      zm[k] -= h;
+      State sp, sm;
+      Control cp, cm;
+      make(zp, &sp, &cp);
+      make(zm, &sm, &cm);
+      const StepIncrement ip = model.increment(sp, cp), im = model.increment(sm, cm);
+      EXPECT_NEAR(g.gx[k], (ip.dx - im.dx) / (2 * h), 1e-6);
+      EXPECT_NEAR(g.gy[k], (ip.dy - im.dy) / (2 * h), 1e-6);
+      EXPECT_NEAR(g.gtheta[k], (ip.dtheta - im.dtheta) / (2 * h), 1e-6);
+      const StepGradient gp = model.gradient(sp, cp), gm = model.gradient(sm, cm);
+      for (int r = 0; r < kStepVars; ++r) {
+        const double fd = (wx * (gp.gx[r] - gm.gx[r]) + wy * (gp.gy[r] - gm.gy[r]) +
+                           wt * (gp.gtheta[r] - gm.gtheta[r])) / (2 * h);
+        EXPECT_NEAR(H[r][k], fd, 1e-5 * std::max(1.0, std::abs(fd)));
+      }
+    }
+  }
+}
+
+TEST(StepModel, HeadingIsThePapersClosedForm) {
+  const State s0{0, 0, 0.3, 0.05, 8.0, 1.0};
+  const Control u{-2.0, 0.1};
+  const double t = 0.1;
+  const double expect = s0.kappa * s0.v * t + 0.5 * (s0.kappa * s0.a + s0.v * u.dkappa) * t * t +
+                        (0.5 * s0.kappa * u.j + s0.a * u.dkappa) * t * t * t / 3.0 +
+                        u.dkappa * u.j * std::pow(t, 4) / 8.0;
+  EXPECT_NEAR(heading_increment(s0, u, t), expect, 1e-15);
+  EXPECT_NEAR(StepModel(t, 10).increment(s0, u).dtheta, rk4(s0, u, t, 1000).theta - s0.theta, 1e-12);
+}
+
+}  // namespace
+}  // namespace planner

@@ -1,0 +1,376 @@
+// The built-in problems solved and checked independently of the solver: re-integrated controls,
+// every bound, both circles inside the raw corridor, the car's rectangle clear of the obstacles.
+// Plus warm starts, bad input, a start outside the corridor, the travel limit, symmetry.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "planner/builtin_problems.hpp"
+#include "planner/planner.hpp"
+
+namespace planner {
+namespace {
+
+// ----- independent checks (no planner code beyond the result's plain values) -----
+
+State rk4_step(State s, const Control& u, double h, int steps) {
+  auto f = [&u](const State& x) {
+    return State{x.v * std::cos(x.theta), x.v * std::sin(x.theta), x.kappa * x.v, u.dkappa, x.a, u.j};
+  };
+  auto add = [](const State& a, const State& b, double k) {
+    return State{a.x + k * b.x, a.y + k * b.y, a.theta + k * b.theta, a.kappa + k * b.kappa,
+                 a.v + k * b.v, a.a + k * b.a};
+  };
+  const double dt = h / steps;
+  for (int i = 0; i < steps; ++i) {
+    const State k1 = f(s), k2 = f(add(s, k1, dt / 2)), k3 = f(add(s, k2, dt / 2)), k4 = f(add(s, k3, dt));
+    s = add(s, State{k1.x + 2 * k2.x + 2 * k3.x + k4.x, k1.y + 2 * k2.y + 2 * k3.y + k4.y,
+                     k1.theta + 2 * k2.theta + 2 * k3.theta + k4.theta,
+                     k1.kappa + 2 * k2.kappa + 2 * k3.kappa + k4.kappa,
+                     k1.v + 2 * k2.v + 2 * k3.v + k4.v, k1.a + 2 * k2.a + 2 * k3.a + k4.a},
+            dt / 6);
+  }
+  return s;
+}
+
+// Signed distance to a raw polyline, positive to its left (own implementation).
+double side_distance(const Polyline2& pts, Point2 p) {
+  double best = INFINITY, sign = 1.0;
+  for (size_t k = 0; k + 1 < pts.size(); ++k) {
+    const Point2 a = pts[k], b = pts[k + 1];
+    const double dx = b.x - a.x, dy = b.y - a.y, L2 = dx * dx + dy * dy;
+    if (L2 <= 0) continue;
+    double t = ((p.x - a.x) * dx + (p.y - a.y) * dy) / L2;
+    const bool first = k == 0, last = k + 2 == pts.size();
+    if (!(first && t < 0) && !(last && t > 1)) t = std::clamp(t, 0.0, 1.0);
+    const double fx = a.x + t * dx, fy = a.y + t * dy;
+    const double d = std::hypot(p.x - fx, p.y - fy);
+    if (d < best - 1e-12) {
+      best = d;
+      double cr = dx * (p.y - a.y) - dy * (p.x - a.x);
+      if (t >= 1.0 && !last) {  // vertex: use the sum of both normals
+        const Point2 c = pts[k + 2];
+        cr = (dx / std::sqrt(L2) + (c.x - b.x) / std::hypot(c.x - b.x, c.y - b.y)) * (p.y - b.y) -
+             (dy / std::sqrt(L2) + (c.y - b.y) / std::hypot(c.x - b.x, c.y - b.y)) * (p.x - b.x);
+      }
+      sign = cr >= 0 ? 1.0 : -1.0;
+    }
+  }
+  return sign * best;
+}
+
+// Separating axis test of two oriented rectangles.
+bool rectangles_overlap(const Box& a, const Box& b) {
+  const Box* boxes[2] = {&a, &b};
+  for (const Box* axis_box : boxes) {
+    for (int k = 0; k < 2; ++k) {
+      const double ang = axis_box->heading + k * 0.5 * 3.14159265358979323846;
+      const double ax = std::cos(ang), ay = std::sin(ang);
+      double lo[2], hi[2];
+      for (int q = 0; q < 2; ++q) {
+        const Box& bx = *boxes[q];
+        const double c = bx.x * ax + bx.y * ay;
+        const double ch = std::cos(bx.heading), sh = std::sin(bx.heading);
+        const double r = 0.5 * bx.length * std::abs(ch * ax + sh * ay) +
+                         0.5 * bx.width * std::abs(-sh * ax + ch * ay);
+        lo[q] = c - r;
+        hi[q] = c + r;
+      }
+      if (hi[0] < lo[1] || hi[1] < lo[0]) return false;
+    }
+  }
+  return true;
+}
+
+Box footprint(const State& s, const VehicleParams& v) {
+  const double c = v.rear_axle_to_center();
+  return {s.x + c * std::cos(s.theta), s.y + c * std::sin(s.theta), s.theta, v.length, v.width};
+}
+
+// Checks a result against the problem, independently of the NLP.
+void check_trajectory(const BuiltinProblem& b, const PlanResult& r) {
+  const PlanningProblem& p = b.problem;
+  const int n = static_cast<int>(std::lround(p.horizon / p.dt)) + 1;
+  ASSERT_EQ(static_cast<int>(r.states.size()), n);
+  ASSERT_EQ(static_cast<int>(r.controls.size()), n - 1);
+  const double tol = 1e-4;
+  const Limits& L = p.limits;
+  const double kmax = std::tan(L.steer_max) / p.vehicle.wheelbase;
+  const double dkmax = L.steer_rate_max / p.vehicle.wheelbase;
+  // Re-integrate the controls from the start with RK4.
+  State s = p.start;
+  s.theta = r.states[0].theta;
+  double worst_pos = 0.0;
+  for (int k = 0; k + 1 < n; ++k) {
+    s = rk4_step(s, r.controls[k], p.dt, 50);
+    worst_pos = std::max(worst_pos, std::hypot(s.x - r.states[k + 1].x, s.y - r.states[k + 1].y));
+  }
+  EXPECT_LT(worst_pos, 1e-3) << b.name;
+  // Radius of the circles: the corners from each axle.
+  const double hw = 0.5 * p.vehicle.width;
+  const double R = std::max(std::hypot(p.vehicle.rear_overhang, hw),
+                            std::hypot(p.vehicle.front_overhang(), hw));
+  for (int k = 1; k < n; ++k) {
+    const State& x = r.states[k];
+    const Control& u = r.controls[k - 1];
+    SCOPED_TRACE(b.name + " state " + std::to_string(k));
+    EXPECT_GE(x.v, -tol);
+    EXPECT_GE(x.a, L.a_min - tol);
+    EXPECT_LE(x.a, L.a_max + tol);
+    EXPECT_GE(u.j, L.j_min - tol);
+    EXPECT_LE(u.j, L.j_max + tol);
+    EXPECT_LE(std::abs(x.kappa), kmax + tol);
+    EXPECT_LE(std::abs(u.dkappa), dkmax + tol);
+    EXPECT_LE(std::abs(x.v * x.v * x.kappa), L.centri_acc_max + tol);
+    EXPECT_LE(std::abs(2 * x.v * x.a * x.kappa + x.v * x.v * u.dkappa), L.centri_jerk_max + tol);
+    for (double off : {0.0, p.vehicle.wheelbase}) {
+      const Point2 c{x.x + off * std::cos(x.theta), x.y + off * std::sin(x.theta)};
+      EXPECT_LE(side_distance(p.left, c), -(R - tol)) << "circle at " << off << " vs left";
+      EXPECT_GE(side_distance(p.right, c), R - tol) << "circle at " << off << " vs right";
+    }
+    for (const Box& o : b.obstacles) EXPECT_FALSE(rectangles_overlap(footprint(x, p.vehicle), o));
+  }
+}
+
+class BuiltinSuite : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(BuiltinSuite, SolvesAndPassesIndependentChecks) {
+  const BuiltinProblem b = builtin_problem(GetParam());
+  SolverOptions o;
+  o.time_budget_ms = 2000.0;  // outcomes, not speed: a slow CI machine must not cut it off
+  Planner planner(o);
+  const PlanResult r = planner.plan(b.problem);
+  if (!b.feasible) {
+    EXPECT_EQ(r.status, PlanStatus::kInfeasible) << r.message;
+    EXPECT_EQ(r.iterations, 0) << "should be caught before the solver";
+    EXPECT_TRUE(r.states.empty());
+    return;
+  }
+  ASSERT_TRUE(r.status == PlanStatus::kOptimal || r.status == PlanStatus::kAcceptable)
+      << to_string(r.status) << ": " << r.message;
+  EXPECT_LE(r.max_violation, 1e-5);
+  check_trajectory(b, r);
+}
+
+INSTANTIATE_TEST_SUITE_P(Problems, BuiltinSuite,
+                         ::testing::Values("fig5_obstacle", "cruise_6s", "narrow_passage",
+                                           "s_curve", "u_turn", "lane_change", "standstill_start",
+                                           "high_speed_curve", "infeasible_narrow"));
+
+TEST(Planner, Fig5NeedsAtMostThePapersIterations) {
+  Planner planner;
+  SolverOptions o;
+  o.time_budget_ms = 2000.0;
+  planner.set_options(o);
+  const PlanResult r = planner.plan(builtin_problem("fig5_obstacle").problem);
+  ASSERT_TRUE(has_trajectory(r.status));
+  EXPECT_LE(r.iterations, 46);  // the paper: 46
+  // The P-controller's guess drives through the obstacle; the plan goes around it.
+  double guess_min = INFINITY, plan_min = INFINITY;
+  const Box car = builtin_problem("fig5_obstacle").obstacles[0];
+  bool guess_hits = false;
+  for (size_t k = 0; k < r.guess_states.size(); ++k) {
+    guess_hits |= rectangles_overlap(footprint(r.guess_states[k], VehicleParams{}), car);
+    guess_min = std::min(guess_min, r.guess_states[k].y);
+    plan_min = std::min(plan_min, r.states[k].y);
+  }
+  EXPECT_TRUE(guess_hits);
+}
+
+TEST(Planner, WarmStartOfTheCruiseTakesAtMostThreeIterations) {
+  const PlanningProblem p0 = builtin_problem("cruise_6s").problem;
+  Planner planner;
+  PlanResult prev = planner.plan(p0);
+  ASSERT_TRUE(has_trajectory(prev.status));
+  PlanningProblem p = p0;
+  for (int cycle = 0; cycle < 10; ++cycle) {
+    p.start = prev.states[1];
+    const PlanResult r = planner.plan(p, &prev.warm_start, 0.1);
+    ASSERT_TRUE(has_trajectory(r.status)) << r.message;
+    EXPECT_TRUE(r.warm_started);
+    EXPECT_LE(r.iterations, 3) << "cycle " << cycle;
+    prev = r;
+  }
+  // A different reference line is a clean cold start.
+  p.reference_id = "other";
+  const PlanResult cold = planner.plan(p, &prev.warm_start, 0.1);
+  EXPECT_FALSE(cold.warm_started);
+}
+
+TEST(Planner, WarmStartsAcrossTheSuiteStayWithinAFewIterations) {
+  for (const auto& b : builtin_problems()) {
+    if (!b.feasible) continue;
+    SolverOptions o;
+    o.time_budget_ms = 2000.0;
+    Planner planner(o);
+    PlanResult prev = planner.plan(b.problem);
+    ASSERT_TRUE(has_trajectory(prev.status)) << b.name;
+    PlanningProblem p = b.problem;
+    for (int cycle = 0; cycle < 10; ++cycle) {
+      p.start = prev.states[1];
+      const PlanResult r = planner.plan(p, &prev.warm_start, 0.1);
+      ASSERT_TRUE(has_trajectory(r.status)) << b.name << " cycle " << cycle << ": " << r.message;
+      EXPECT_LE(r.iterations, 15) << b.name << " cycle " << cycle;
+      prev = r;
+    }
+  }
+}
+
+TEST(Planner, HuberKeepsTheLaneChangeGentle) {
+  PlanningProblem p = builtin_problem("lane_change").problem;
+  auto peak_lateral = [](const PlanResult& r) {
+    double m = 0.0;
+    for (const State& s : r.states) m = std::max(m, std::abs(s.v * s.v * s.kappa));
+    return m;
+  };
+  Planner planner;
+  const PlanResult huber = planner.plan(p);
+  p.weights.huber_lat = 100.0;  // the whole 3.5 m offset in the quadratic core
+  const PlanResult quadratic = planner.plan(p);
+  ASSERT_TRUE(has_trajectory(huber.status));
+  ASSERT_TRUE(has_trajectory(quadratic.status));
+  EXPECT_LT(peak_lateral(huber), 0.8 * peak_lateral(quadratic));
+}
+
+TEST(Planner, StopsBeforeTheTravelLimit) {
+  PlanningProblem p = builtin_problem("cruise_6s").problem;
+  p.max_travel = 25.0;
+  Planner planner;
+  const PlanResult r = planner.plan(p);
+  ASSERT_TRUE(has_trajectory(r.status)) << r.message;
+  const VehicleParams& v = p.vehicle;
+  for (const State& s : r.states) {
+    // Straight road along +x from x = 0: the front bumper's x.
+    EXPECT_LE(s.x + (v.wheelbase + v.front_overhang()) * std::cos(s.theta), p.start.x + 25.0 + 1e-3);
+  }
+  EXPECT_LT(r.states.back().v, 0.2);
+}
+
+TEST(Planner, RecoversFromAStartOutsideTheCorridor) {
+  PlanningProblem p = builtin_problem("cruise_6s").problem;
+  p.start.y = -1.2;  // right circle edge 1.2 + 1.38 beyond the lane edge at -1.75
+  Planner planner;
+  const PlanResult r = planner.plan(p);
+  ASSERT_TRUE(has_trajectory(r.status)) << to_string(r.status) << ": " << r.message;
+  EXPECT_TRUE(r.start_outside_corridor);
+  EXPECT_GT(r.start_violation_m, 0.5);
+  EXPECT_NE(r.message.find("outside"), std::string::npos);
+  // By the end of the horizon both circles are back inside.
+  const State& last = r.states.back();
+  EXPECT_GT(last.y, -1.75 + 1.3);
+  // Deep outside (already across the boundary): an answer, never a crash or a hang.
+  p.start.y = -4.0;
+  const PlanResult deep = planner.plan(p);
+  EXPECT_TRUE(deep.start_outside_corridor) << to_string(deep.status) << ": " << deep.message;
+  EXPECT_LE(deep.timing.total_ms, 10 * SolverOptions{}.time_budget_ms);
+}
+
+TEST(Planner, ReportsInvalidInputNamingTheField) {
+  const PlanningProblem good = builtin_problem("cruise_6s").problem;
+  struct Bad {
+    const char* field;
+    std::function<void(PlanningProblem&)> edit;
+  };
+  const std::vector<Bad> cases = {
+      {"reference", [](PlanningProblem& p) { p.reference.clear(); }},
+      {"left", [](PlanningProblem& p) { p.left.resize(1); }},
+      {"right", [](PlanningProblem& p) { p.right[3].y = INFINITY; }},
+      {"start.x", [](PlanningProblem& p) { p.start.x = NAN; }},
+      {"start.v", [](PlanningProblem& p) { p.start.v = -1.0; }},
+      {"dt", [](PlanningProblem& p) { p.dt = 0.0; }},
+      {"dt", [](PlanningProblem& p) { p.dt = -0.1; }},
+      {"horizon", [](PlanningProblem& p) { p.horizon = 0.04; }},
+      {"vehicle.width", [](PlanningProblem& p) { p.vehicle.width = -1.9; }},
+      {"vehicle.length", [](PlanningProblem& p) { p.vehicle.length = 1.0; }},
+      {"target_speed", [](PlanningProblem& p) { p.target_speed = NAN; }},
+      {"limits.a_min", [](PlanningProblem& p) { p.limits.a_min = 1.0; }},
+      {"weights.lat", [](PlanningProblem& p) { p.weights.lat = -1.0; }},
+      {"left/right", [](PlanningProblem& p) { std::swap(p.left[0], p.right[0]); }},
+  };
+  Planner planner;
+  for (const Bad& c : cases) {
+    PlanningProblem p = good;
+    c.edit(p);
+    const PlanResult r = planner.plan(p);
+    EXPECT_EQ(r.status, PlanStatus::kInvalidInput) << c.field;
+    EXPECT_NE(r.message.find(c.field), std::string::npos) << "message: " << r.message;
+    EXPECT_TRUE(r.states.empty());
+  }
+  // The planner still works afterwards.
+  EXPECT_TRUE(has_trajectory(planner.plan(good).status));
+}
+
+TEST(Planner, IsDeterministic) {
+  const PlanningProblem p = builtin_problem("narrow_passage").problem;
+  Planner a, b;
+  const PlanResult ra = a.plan(p), rb = b.plan(p);
+  ASSERT_EQ(ra.states.size(), rb.states.size());
+  for (size_t k = 0; k < ra.states.size(); ++k) {
+    EXPECT_EQ(ra.states[k].x, rb.states[k].x);
+    EXPECT_EQ(ra.states[k].y, rb.states[k].y);
+  }
+  EXPECT_EQ(ra.iterations, rb.iterations);
+}
+
+TEST(Planner, MirroredSceneGivesTheMirroredPlan) {
+  const PlanningProblem p = builtin_problem("narrow_passage").problem;
+  PlanningProblem m = p;
+  auto flip = [](Polyline2 pts) {
+    for (auto& q : pts) q.y = -q.y;
+    return pts;
+  };
+  m.reference = flip(p.reference);
+  m.left = flip(p.right);
+  m.right = flip(p.left);
+  m.start.y = -p.start.y;
+  m.start.theta = -p.start.theta;
+  Planner planner;
+  const PlanResult r = planner.plan(p), rm = planner.plan(m);
+  ASSERT_TRUE(has_trajectory(r.status));
+  ASSERT_TRUE(has_trajectory(rm.status));
+  for (size_t k = 0; k < r.states.size(); ++k) {
+    EXPECT_NEAR(rm.states[k].x, r.states[k].x, 1e-3);
+    EXPECT_NEAR(rm.states[k].y, -r.states[k].y, 1e-3);
+    EXPECT_NEAR(rm.states[k].kappa, -r.states[k].kappa, 1e-4);
+  }
+}
+
+TEST(Planner, LinearSolversAgree) {
+  for (const char* name : {"narrow_passage", "lane_change"}) {
+    const PlanningProblem p = builtin_problem(name).problem;
+    SolverOptions a, b;
+    a.linear_solver = "ldl";
+    b.linear_solver = "mumps";
+    b.time_budget_ms = a.time_budget_ms = 5000.0;
+    const PlanResult ra = Planner(a).plan(p), rb = Planner(b).plan(p);
+    ASSERT_TRUE(has_trajectory(ra.status) && has_trajectory(rb.status)) << name;
+    for (size_t k = 0; k < ra.states.size(); ++k) {
+      EXPECT_NEAR(ra.states[k].x, rb.states[k].x, 1e-3) << name;
+      EXPECT_NEAR(ra.states[k].y, rb.states[k].y, 1e-3) << name;
+    }
+  }
+}
+
+TEST(Planner, ATinyBudgetCutsTheSolveOff) {
+  SolverOptions o;
+  o.time_budget_ms = 0.5;
+  Planner planner(o);
+  const PlanResult r = planner.plan(builtin_problem("fig5_obstacle").problem);
+  EXPECT_TRUE(r.status == PlanStatus::kTimeout || r.status == PlanStatus::kFeasibleCutoff)
+      << to_string(r.status);
+  EXPECT_LT(r.iterations, 20);
+  if (r.status == PlanStatus::kFeasibleCutoff) EXPECT_LE(r.max_violation, 1e-5);
+}
+
+TEST(Planner, LimitedMemoryHessianStillSolves) {
+  SolverOptions o;
+  o.exact_hessian = false;
+  o.time_budget_ms = 5000.0;
+  const PlanResult r = Planner(o).plan(builtin_problem("cruise_6s").problem);
+  EXPECT_TRUE(has_trajectory(r.status)) << r.message;
+}
+
+}  // namespace
+}  // namespace planner
