@@ -167,16 +167,15 @@ TEST(Planner, Fig5NeedsAtMostThePapersIterations) {
   const PlanResult r = planner.plan(builtin_problem("fig5_obstacle").problem);
   ASSERT_TRUE(has_trajectory(r.status));
   EXPECT_LE(r.iterations, 46);  // the paper: 46
-  // The P-controller's guess drives through the obstacle; the plan goes around it.
-  double guess_min = INFINITY, plan_min = INFINITY;
+  // The P-controller's guess drives through the obstacle (as in the paper); the plan does not.
   const Box car = builtin_problem("fig5_obstacle").obstacles[0];
-  bool guess_hits = false;
+  bool guess_hits = false, plan_hits = false;
   for (size_t k = 0; k < r.guess_states.size(); ++k) {
     guess_hits |= rectangles_overlap(footprint(r.guess_states[k], VehicleParams{}), car);
-    guess_min = std::min(guess_min, r.guess_states[k].y);
-    plan_min = std::min(plan_min, r.states[k].y);
+    plan_hits |= rectangles_overlap(footprint(r.states[k], VehicleParams{}), car);
   }
   EXPECT_TRUE(guess_hits);
+  EXPECT_FALSE(plan_hits);
 }
 
 TEST(Planner, WarmStartOfTheCruiseTakesAtMostThreeIterations) {
@@ -361,7 +360,9 @@ TEST(Planner, ATinyBudgetCutsTheSolveOff) {
   EXPECT_TRUE(r.status == PlanStatus::kTimeout || r.status == PlanStatus::kFeasibleCutoff)
       << to_string(r.status);
   EXPECT_LT(r.iterations, 20);
-  if (r.status == PlanStatus::kFeasibleCutoff) EXPECT_LE(r.max_violation, 1e-5);
+  if (r.status == PlanStatus::kFeasibleCutoff) {
+    EXPECT_LE(r.max_violation, 1e-5);
+  }
 }
 
 TEST(Planner, LimitedMemoryHessianStillSolves) {

@@ -1,0 +1,118 @@
+// Problem files: round trip, and clear errors for every kind of bad input.
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "planner/builtin_problems.hpp"
+#include "planner/planner.hpp"
+#include "sim/errors.hpp"
+#include "sim/problem_io.hpp"
+
+namespace sim {
+namespace {
+
+using nlohmann::json;
+
+json sample() { return problem_to_json("fig5", planner::builtin_problem("fig5_obstacle").problem); }
+
+std::string error_of(const json& j) {
+  try {
+    problem_from_json(j, "p.json");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ProblemIo, RoundTripKeepsEveryValue) {
+  const planner::PlanningProblem p = planner::builtin_problem("u_turn").problem;
+  const NamedProblem q = problem_from_json(problem_to_json("u", p), "x.json");
+  EXPECT_EQ(q.name, "u");
+  EXPECT_EQ(q.problem.reference.size(), p.reference.size());
+  EXPECT_DOUBLE_EQ(q.problem.left[7].y, p.left[7].y);
+  EXPECT_DOUBLE_EQ(q.problem.start.v, p.start.v);
+  EXPECT_DOUBLE_EQ(q.problem.limits.j_max, p.limits.j_max);
+  EXPECT_DOUBLE_EQ(q.problem.weights.huber_lat, p.weights.huber_lat);
+  EXPECT_DOUBLE_EQ(q.problem.vehicle.rear_overhang, p.vehicle.rear_overhang);
+  // The solver gives the same answer for the reloaded problem.
+  planner::Planner a, b;
+  EXPECT_EQ(a.plan(p).states.back().x, b.plan(q.problem).states.back().x);
+}
+
+TEST(ProblemIo, ErrorsNameTheFileAndTheField) {
+  json j = sample();
+  j.erase("dt");
+  EXPECT_NE(error_of(j).find("p.json: dt: missing"), std::string::npos) << error_of(j);
+  j = sample();
+  j["start"]["v"] = "fast";
+  EXPECT_NE(error_of(j).find("start.v: expected a number"), std::string::npos) << error_of(j);
+  j = sample();
+  j["tpyo"] = 1;
+  EXPECT_NE(error_of(j).find("tpyo: unknown key"), std::string::npos);
+  j = sample();
+  j["limits"]["jerk_max"] = 3;
+  EXPECT_NE(error_of(j).find("limits.jerk_max: unknown key"), std::string::npos);
+  j = sample();
+  j["left"] = json::array({json::array({0, 1})});
+  EXPECT_NE(error_of(j).find("left: expected at least two points"), std::string::npos);
+  j = sample();
+  j["right"][2] = json::array({1, "y"});
+  EXPECT_NE(error_of(j).find("right[2]"), std::string::npos);
+  j = sample();
+  j["dt"] = -0.1;
+  EXPECT_NE(error_of(j).find("dt: must be > 0"), std::string::npos) << error_of(j);
+  j = sample();
+  j["a_max"] = 9.0;  // a derived key edited instead of limits.a_max
+  EXPECT_NE(error_of(j).find("a_max: is derived"), std::string::npos) << error_of(j);
+  j = sample();
+  j["name"] = "Bad Name";
+  EXPECT_NE(error_of(j).find("name: expected [a-z0-9_-]+"), std::string::npos);
+}
+
+TEST(ProblemIo, MalformedAndMissingFiles) {
+  const std::string dir = testing::TempDir();
+  const std::string bad = dir + "/bad.json";
+  std::ofstream(bad) << "{ \"name\": \"x\", ";
+  try {
+    load_problem_json(bad);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("malformed JSON"), std::string::npos);
+    EXPECT_EQ(e.file(), bad);
+  }
+  EXPECT_THROW(load_problem_json(dir + "/does_not_exist.json"), InputError);
+}
+
+// planner_bench --problem solves a file and writes the three outputs and the result.
+TEST(PlannerBench, SolvesAProblemFile) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(testing::TempDir()) / "bench_problem";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  write_json_file((dir / "cruise.json").string(),
+                  problem_to_json("cruise", planner::builtin_problem("cruise_6s").problem));
+  const std::string cmd = std::string(PLANNER_BENCH) + " --problem " + (dir / "cruise.json").string() +
+                          " --out " + (dir / "out").string() + " > /dev/null";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  for (const char* f : {"trajectory.csv", "corridor.csv", "problem.json", "result.json"}) {
+    EXPECT_TRUE(fs::exists(dir / "out" / "cruise" / f)) << f;
+  }
+  std::ifstream in(dir / "out" / "cruise" / "result.json");
+  const json r = json::parse(in);
+  EXPECT_EQ(r["status"], "optimal");
+  // The written problem.json is itself a valid problem file.
+  EXPECT_NO_THROW(load_problem_json((dir / "out" / "cruise" / "problem.json").string()));
+  // A malformed file: exit code 2 and no result.
+  std::ofstream(dir / "broken.json") << "[1, 2";
+  const std::string bad = std::string(PLANNER_BENCH) + " --problem " + (dir / "broken.json").string() +
+                          " --out " + (dir / "out2").string() + " 2> /dev/null";
+  const int rc = std::system(bad.c_str());
+  EXPECT_EQ(WEXITSTATUS(rc), 2);
+  EXPECT_FALSE(fs::exists(dir / "out2" / "broken"));
+}
+
+}  // namespace
+}  // namespace sim
