@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config git
   coinor-libipopt-dev libeigen3-dev libboost-dev libsuitesparse-dev
-  nlohmann-json3-dev libcli11-dev libyaml-cpp-dev libgtest-dev
+  nlohmann-json3-dev libcli11-dev libyaml-cpp-dev libpugixml-dev libgtest-dev
   sumo sumo-tools libopencv-dev
 )
 missing=()

@@ -1,5 +1,9 @@
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(pugixml REQUIRED)
+find_library(SUMOCPP sumocpp REQUIRED)
+find_library(TRACICPP tracicpp REQUIRED)
 
 execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
                 OUTPUT_VARIABLE TESTBED_GIT_REV OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
@@ -7,7 +11,7 @@ if(NOT TESTBED_GIT_REV)
   set(TESTBED_GIT_REV "unknown")
 endif()
 
-# Problem files, plan outputs, statistics: everything without SUMO or OpenCV.
+# Problem files, plan outputs, statistics: no SUMO, no OpenCV.
 add_library(sim_io
   src/plan_io.cpp
   src/problem_io.cpp
@@ -17,5 +21,25 @@ target_link_libraries(sim_io PUBLIC planner nlohmann_json::nlohmann_json PRIVATE
 target_compile_definitions(sim_io PRIVATE TESTBED_GIT_REVISION="${TESTBED_GIT_REV}"
                                           TESTBED_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 
+# The closed loop against the World interface: maps, scenarios, corridor, ego, checks, recording.
+add_library(sim_core
+  src/closed_loop.cpp
+  src/corridor_builder.cpp
+  src/ego.cpp
+  src/geometry.cpp
+  src/road_network.cpp
+  src/road_surface.cpp
+  src/route_path.cpp
+  src/scenario.cpp
+)
+target_link_libraries(sim_core PUBLIC sim_io PRIVATE yaml-cpp pugixml::pugixml Boost::headers)
+
+# The one adapter to SUMO (libsumo in-process, libtraci for a separate process).
+add_library(sim_sumo src/sumo_world.cpp src/sumo_world_traci.cpp)
+target_link_libraries(sim_sumo PUBLIC sim_core PRIVATE ${SUMOCPP} ${TRACICPP})
+
 add_executable(planner_bench tools/planner_bench.cpp)
 target_link_libraries(planner_bench PRIVATE sim_io CLI11::CLI11)
+
+add_executable(testbed tools/testbed.cpp)
+target_link_libraries(testbed PRIVATE sim_sumo CLI11::CLI11)

@@ -1,5 +1,7 @@
 #include "planner/corridor.hpp"
 
+#include "planner/initial_guess.hpp"
+
 #include <algorithm>
 #include <boost/geometry.hpp>
 #include <cmath>
@@ -169,6 +171,44 @@ double corridor_width_at(const PreparedCorridor& c, double s, double reach) {
   const double lmax = (*std::max_element(lu.begin(), lu.end()) - 0.5) * 2.0 * reach;
   const double rmin = (*std::min_element(ru.begin(), ru.end()) - 0.5) * 2.0 * reach;
   return lmax - rmin;
+}
+
+LateralTarget corridor_target(const PreparedCorridor& c, double s_from, double s_to,
+                              double clearance, double preview) {
+  LateralTarget t;
+  t.s0 = s_from;
+  t.step = 1.0;
+  const double reach = 30.0;
+  std::vector<double> raw;
+  for (double s = s_from; s <= s_to + 1e-9; s += t.step) {
+    const Point2 p = c.reference.point_at(s);
+    const double h = c.reference.heading_at(s);
+    const Point2 n{-std::sin(h), std::cos(h)};
+    const Point2 a{p.x - reach * n.x, p.y - reach * n.y}, b{p.x + reach * n.x, p.y + reach * n.y};
+    // Offsets of the crossings nearest to the reference on each side.
+    auto nearest = [&](const Polyline& side, double fallback) {
+      double best = fallback;
+      for (double u : side.crossings(a, b)) {
+        const double o = (u - 0.5) * 2.0 * reach;
+        if (std::abs(o) < std::abs(best)) best = o;
+      }
+      return best;
+    };
+    const double left = nearest(c.left, reach), right = nearest(c.right, -reach);
+    const double lo = right + clearance, hi = left - clearance;
+    raw.push_back(lo <= hi ? std::clamp(0.0, lo, hi) : 0.5 * (lo + hi));
+  }
+  // Anticipate: at each station, the largest shift needed within the preview ahead.
+  const int ahead = static_cast<int>(std::ceil(preview / t.step));
+  t.offset.resize(raw.size());
+  for (size_t k = 0; k < raw.size(); ++k) {
+    double v = raw[k];
+    for (size_t q = k; q < std::min(raw.size(), k + ahead + 1); ++q) {
+      if (std::abs(raw[q]) > std::abs(v)) v = raw[q];
+    }
+    t.offset[k] = v;
+  }
+  return t;
 }
 
 }  // namespace planner

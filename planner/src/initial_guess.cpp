@@ -8,11 +8,21 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 }
 
+double LateralTarget::at(double s) const {
+  if (offset.empty()) return 0.0;
+  const double u = (s - s0) / step;
+  if (u <= 0.0) return offset.front();
+  const size_t k = static_cast<size_t>(u);
+  if (k + 1 >= offset.size()) return offset.back();
+  const double f = u - k;
+  return (1.0 - f) * offset[k] + f * offset[k + 1];
+}
+
 Trajectory p_controller_rollout(const State& start, const Polyline& reference,
                                 const VehicleParams& vehicle, const Limits& limits,
                                 double target_speed, int n, const StepModel& step,
                                 ProjectionMethod projection, const PControllerParams& params,
-                                double travel_limit_s) {
+                                double travel_limit_s, const LateralTarget* target) {
   Trajectory out;
   out.states.reserve(n);
   out.controls.reserve(n - 1);
@@ -44,8 +54,9 @@ Trajectory p_controller_rollout(const State& start, const Polyline& reference,
     // |2 v a kappa + v^2 dkappa| bound the curvature and its rate at speed.
     const double v2 = std::max(s.v * s.v, 1e-6);
     const double k_lim = std::min(kmax, limits.centri_acc_max / v2);
+    const double lat_err = p.dist - (target ? target->at(p.s) : 0.0);
     const double k_cmd =
-        std::clamp(p.curvature - w * w * p.dist - 2.0 * w * std::sin(heading_err), -k_lim, k_lim);
+        std::clamp(p.curvature - w * w * lat_err - 2.0 * w * std::sin(heading_err), -k_lim, k_lim);
     const double cj = 2.0 * s.v * s.a * s.kappa;
     const double dk_lo = std::max(-dkmax, (-limits.centri_jerk_max - cj) / v2);
     const double dk_hi = std::min(dkmax, (limits.centri_jerk_max - cj) / v2);

@@ -276,7 +276,6 @@ struct Planner::Impl {
     o->SetNumericValue("bound_push", opt.cold_bound_push);
     o->SetNumericValue("bound_frac", opt.cold_bound_push);
     if (opt.linear_solver == "mumps") o->SetIntegerValue("mumps_mem_percent", opt.mumps_mem_percent);
-    o->SetNumericValue("max_cpu_time", std::max(1.0, 4e-3 * opt.time_budget_ms));
     for (const auto& [key, value] : opt.ipopt_options) {
       char* end = nullptr;
       const long iv = std::strtol(value.c_str(), &end, 10);
@@ -449,8 +448,15 @@ PlanResult Planner::plan(const PlanningProblem& p, const WarmStart* warm, double
     Trajectory prev{warm->states, warm->controls};
     guess = shift_trajectory(prev, dt, elapsed_s, d.start, n, I.gl);
   } else {
+    LateralTarget target;
+    if (opt.guess_follows_corridor) {
+      const double reach = std::max(p.start.v, p.target_speed) * p.horizon + 20.0;
+      target = corridor_target(cor, p0.s - 5.0, p0.s + reach,
+                               R + std::max(cor.left_margin, cor.right_margin) + 0.3, 12.0);
+    }
     guess = p_controller_rollout(d.start, cor.reference, p.vehicle, p.limits, p.target_speed, n,
-                                 step, opt.projection, pc, travel_s);
+                                 step, opt.projection, pc, travel_s,
+                                 opt.guess_follows_corridor ? &target : nullptr);
   }
   r.guess_states = guess.states;
   r.guess_controls = guess.controls;

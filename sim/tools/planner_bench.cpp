@@ -46,6 +46,7 @@ std::vector<Config> all_configs() {
       {"no_warm_start", [](SolverOptions& o) { o.warm_start = false; }},
       {"mumps", [](SolverOptions& o) { o.linear_solver = "mumps"; }},
       {"no_solver_reuse", [](SolverOptions& o) { o.reuse_solver = false; }},
+      {"corridor_guess", [](SolverOptions& o) { o.guess_follows_corridor = true; }},
   };
 }
 

@@ -85,4 +85,12 @@ std::unique_ptr<PreparedCorridor> prepare_corridor(const Polyline2& reference, c
 /// `reach` on each side). Returns +inf where a side is not crossed within reach.
 double corridor_width_at(const PreparedCorridor& c, double s, double reach = 30.0);
 
+/// Where along the reference the car can drive: for stations every metre in [s_from, s_to], the
+/// reference's own offset (0) clamped into the band that keeps `clearance` from both boundaries
+/// (the band's middle where it is narrower), then stretched `preview` metres ahead so that a
+/// controller tracking it moves over before an obstacle, not at it.
+struct LateralTarget;
+LateralTarget corridor_target(const PreparedCorridor& c, double s_from, double s_to,
+                              double clearance, double preview);
+
 }  // namespace planner

@@ -16,6 +16,15 @@ struct Trajectory {
   std::vector<Control> controls;  ///< n-1 controls
 };
 
+/// Lateral offsets from the reference line (positive left) to track instead of the line itself,
+/// sampled every `step` metres of the reference's arc length from `s0`.
+struct LateralTarget {
+  double s0 = 0.0;
+  double step = 1.0;
+  std::vector<double> offset;
+  double at(double s) const;
+};
+
 struct PControllerParams {
   double speed_gain = 0.6;    ///< a_cmd = gain * (v_target - v) [1/s]
   double preview_min = 6.0;   ///< lateral preview distance, lower bound [m]
@@ -29,12 +38,14 @@ struct PControllerParams {
 /// which damps it), both rate-limited by the jerk and curvature-rate bounds and clamped to the
 /// acceleration and curvature bounds. With a travel limit (travel_limit_s on the reference's arc
 /// length for the front bumper), the commanded speed is also capped so that the car can stop
-/// before it.
+/// before it. With a lateral target, the lateral distance is measured to the reference shifted by
+/// the target's offset (the paper's controller tracks the reference itself).
 Trajectory p_controller_rollout(const State& start, const Polyline& reference,
                                 const VehicleParams& vehicle, const Limits& limits,
                                 double target_speed, int n, const StepModel& step,
                                 ProjectionMethod projection, const PControllerParams& params,
-                                double travel_limit_s = INFINITY);
+                                double travel_limit_s = INFINITY,
+                                const LateralTarget* target = nullptr);
 
 /// State of a previous trajectory (uniform step dt) at time t, integrating its controls from the
 /// state before t; beyond its end, the last state is continued with zero jerk and curvature rate

@@ -106,6 +106,9 @@ struct SolverOptions {
   double warm_slack_push = 1e-2;                 ///< ... warm_start_slack_bound_push/frac
   double warm_mult_push = 1e-9;                  ///< ... warm_start_mult_bound_push
   int mumps_mem_percent = 10;
+  /// Initial guess: the paper's P-controller tracks the reference line; with this set it tracks
+  /// the reference clamped into the corridor (moving over before an obstacle).
+  bool guess_follows_corridor = false;
   double p_gain_speed = 0.6;                     ///< initial guess: a = k (v_target - v) [1/s]
   double p_preview_min = 6.0;                    ///< initial guess lateral preview [m]
   double p_preview_time = 1.2;                   ///< preview = max(min, v * time) [s]

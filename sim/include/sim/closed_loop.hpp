@@ -1,0 +1,46 @@
+#pragma once
+/// @file closed_loop.hpp
+/// The testbed's closed loop: every period, read the world, build the corridor from the map,
+/// plan (warm-started while the reference line stays the same), execute the plan on the
+/// harness's own kinematic ego at a fine step with independent collision and road-departure
+/// checks, put the ego back into the world, step it; record everything a run needs to be judged,
+/// compared, rendered and reproduced.
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "sim/road_network.hpp"
+#include "sim/scenario.hpp"
+#include "sim/world.hpp"
+
+namespace sim {
+
+struct RunOptions {
+  std::string out_dir;          ///< a new folder (or an empty one)
+  std::string command_line;     ///< recorded for reproduction
+  bool write_plans = true;      ///< plans.csv and corridors.csv for every cycle
+  int max_failed_problem_files = 50;
+};
+
+struct RunResult {
+  std::string outcome;          ///< success, collision, off_road, timeout, stuck, planner_failure, error
+  std::string reason;
+  nlohmann::json summary;       ///< what summary.json holds
+};
+
+/// Runs a validated scenario against a started-or-not world (run_scenario starts it) and writes
+/// the run's files into options.out_dir, summary.json last. Never throws for simulation or
+/// planner failures: those are outcomes; throws std::runtime_error only if the folder cannot be
+/// written.
+RunResult run_scenario(const Scenario& scenario, const RoadNetwork& net, World& world,
+                       const RunOptions& options);
+
+/// Exit code of the testbed for a finished run: 0 if the outcome is the expected one, 1 if it is
+/// another outcome, 2 for an error.
+int exit_code(const Scenario& s, const RunResult& r);
+
+/// Refuses to write into a folder that already holds files (another run's results).
+void prepare_out_dir(const std::string& dir);
+
+}  // namespace sim

@@ -1,0 +1,72 @@
+#pragma once
+/// @file corridor_builder.hpp
+/// Builds the planner's input from the map each cycle: the reference line (centre of the ego's
+/// lane along its route, through the junctions' internal lanes), the corridor's left and right
+/// boundaries (lane or road edges per the corridor mode) with parked cars' footprints cut out, a
+/// limit on travel where the way is blocked or the route ends, and a car-following (IDM) cap on
+/// the target speed behind a lead vehicle.
+
+#include <string>
+#include <vector>
+
+#include "sim/geometry.hpp"
+#include "sim/road_network.hpp"
+#include "sim/route_path.hpp"
+#include "sim/scenario.hpp"
+
+namespace sim {
+
+/// Another vehicle as the loop sees it: its footprint and speed.
+struct Actor {
+  enum class Kind { kParked, kTraffic };
+  std::string id;
+  Kind kind = Kind::kTraffic;
+  OrientedBox box;   ///< footprint (centre, heading, length, width)
+  double speed = 0.0;
+};
+
+/// Intelligent Driver Model parameters for the lead vehicle.
+struct IdmParams {
+  double time_headway = 1.2;  ///< T [s]
+  double min_gap = 2.5;       ///< s0 [m]
+  double accel = 1.5;         ///< a [m/s^2]
+  double decel = 2.0;         ///< comfortable b [m/s^2]
+  double horizon = 1.0;       ///< the capped target speed is v + a_IDM * horizon [s]
+};
+
+/// IDM acceleration behind a lead (gap [m] from front bumper to its rear, speeds [m/s]).
+double idm_acceleration(double v, double v_desired, double gap, double v_lead, const IdmParams& p);
+
+struct CorridorRequest {
+  const RoadNetwork* net = nullptr;
+  const RoutePath* path = nullptr;
+  planner::State ego;
+  planner::VehicleParams vehicle;
+  double s_hint = 0.0;          ///< the ego's arc length on the path last cycle
+  CorridorMode mode = CorridorMode::kSameDirection;
+  double target_speed = 10.0;
+  double horizon = 6.0;         ///< [s]
+  double obstacle_margin = 0.3; ///< parked footprints inflated by this [m]
+  double min_width = 3.0;       ///< a corridor narrower than this is blocked [m]
+  std::vector<Actor> actors;
+  IdmParams idm;
+};
+
+struct CorridorBuild {
+  Polyline2 reference, left, right;
+  double ego_s = 0.0;            ///< rear axle's arc length on the path [m]
+  double window_s0 = 0.0, window_s1 = 0.0;
+  double max_travel = -1.0;      ///< front bumper limit from the ego's projection [m]; < 0: none
+  std::string stop_reason;       ///< why there is a travel limit
+  double target_speed = 0.0;     ///< after the IDM cap
+  std::string lead_id;           ///< the vehicle ahead in the ego's lane, if any
+  double lead_gap = -1.0;        ///< [m]
+  std::vector<std::string> cut;  ///< actors cut into the corridor
+};
+
+/// Lateral extent of the corridor around a lane's centre line: (left, right) offsets [m].
+std::pair<double, double> lane_extent(const RoadNetwork& net, const Lane& lane, CorridorMode mode);
+
+CorridorBuild build_corridor(const CorridorRequest& r);
+
+}  // namespace sim

@@ -1,0 +1,59 @@
+#pragma once
+/// @file route_path.hpp
+/// The ego's lane sequence along its route (normal lanes joined by the junctions' internal
+/// lanes) and its centre line: the reference line of the planner.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "planner/polyline.hpp"
+#include "sim/road_network.hpp"
+
+namespace sim {
+
+struct PathPiece {
+  const Lane* lane = nullptr;
+  double s0 = 0.0;        ///< arc length of the piece's start on the path [m]
+  double length = 0.0;    ///< geometric length of the lane's shape [m]
+  int route_index = -1;   ///< index in the route for normal lanes, -1 for internal lanes
+};
+
+class RoutePath {
+ public:
+  /// Lanes along `route`: on each edge the lane continuing from the previous one if it connects
+  /// onwards, else the nearest lane that does; from edge `lane_from` on, lane `lane` is preferred
+  /// (a lane change by switching the reference line). Throws InputError (naming `file`) if the
+  /// route does not connect.
+  static RoutePath build(const RoadNetwork& net, const std::vector<std::string>& route,
+                         int start_lane, const std::string& file, int lane_from = -1,
+                         int lane = -1);
+
+  const std::vector<PathPiece>& pieces() const { return pieces_; }
+  const Polyline2& centerline() const { return line_; }
+  double length() const { return length_; }
+  /// Identity for warm starts: the lane ids joined.
+  const std::string& id() const { return id_; }
+
+  /// Arc length of a lane position (SUMO's position along a lane of `edge`), -1 if not on the path.
+  double s_of(const std::string& edge, double pos) const;
+  /// Piece that contains s (clamped).
+  int piece_at(double s) const;
+  /// The centre line between s0 and s1 (clamped to the path).
+  Polyline2 slice(double s0, double s1) const;
+  /// Point on the centre line at s (clamped).
+  Point2 point_at(double s) const;
+  double heading_at(double s) const;
+  /// Projection of p onto the path near s_hint (searches [s_hint - back, s_hint + ahead]).
+  planner::Projection project_near(Point2 p, double s_hint, double back = 30.0,
+                                   double ahead = 60.0) const;
+
+ private:
+  std::vector<PathPiece> pieces_;
+  Polyline2 line_;
+  std::vector<double> line_s_;  ///< cumulative arc length of line_ points
+  double length_ = 0.0;
+  std::string id_;
+};
+
+}  // namespace sim

@@ -1,0 +1,420 @@
+#include "sim/closed_loop.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+#include "planner/planner.hpp"
+#include "sim/ego.hpp"
+#include "sim/errors.hpp"
+#include "sim/plan_io.hpp"
+#include "sim/problem_io.hpp"
+#include "sim/road_surface.hpp"
+#include "sim/route_path.hpp"
+#include "sim/stats.hpp"
+
+namespace sim {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+using planner::Control;
+using planner::PlanResult;
+using planner::State;
+
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+std::ofstream open_csv(const std::string& path, const char* header) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error(path + ": cannot write");
+  out << std::setprecision(9) << header << '\n';
+  return out;
+}
+
+const char* kind_name(Actor::Kind k) { return k == Actor::Kind::kParked ? "parked" : "traffic"; }
+
+// Everything a run writes besides the summary.
+struct Recorder {
+  std::string dir;
+  std::ofstream traj, actors, cycles, plans, corridors;
+  bool write_plans;
+
+  Recorder(const std::string& d, bool plans_too) : dir(d), write_plans(plans_too) {
+    traj = open_csv(d + "/trajectory.csv", "t,x,y,theta,kappa,v,a");
+    actors = open_csv(d + "/actors.csv", "t,id,kind,x,y,theta,length,width,speed");
+    cycles = open_csv(d + "/cycles.csv",
+                      "cycle,t,status,iterations,solve_ms,warm_start,fallback,corridor_ms,"
+                      "target_speed,max_travel,ego_s,lead,start_outside,message");
+    if (write_plans) {
+      plans = open_csv(d + "/plans.csv", "cycle,kind,k,t,x,y,theta,kappa,v,a,j,dkappa");
+      corridors = open_csv(d + "/corridors.csv", "cycle,kind,x,y");
+    }
+  }
+  void state(double t, const State& s) {
+    traj << t << ',' << s.x << ',' << s.y << ',' << s.theta << ',' << s.kappa << ',' << s.v << ','
+         << s.a << '\n';
+  }
+  void actor_rows(double t, const std::vector<Actor>& a) {
+    for (const Actor& x : a) {
+      actors << t << ',' << x.id << ',' << kind_name(x.kind) << ',' << x.box.x << ',' << x.box.y
+             << ',' << x.box.heading << ',' << x.box.length << ',' << x.box.width << ',' << x.speed
+             << '\n';
+    }
+  }
+  void plan_rows(int cycle, const char* kind, const std::vector<State>& st,
+                 const std::vector<Control>& u, double dt) {
+    if (!write_plans) return;
+    for (size_t k = 0; k < st.size(); ++k) {
+      const Control c = k < u.size() ? u[k] : Control{};
+      const State& s = st[k];
+      plans << cycle << ',' << kind << ',' << k << ',' << k * dt << ',' << s.x << ',' << s.y << ','
+            << s.theta << ',' << s.kappa << ',' << s.v << ',' << s.a << ',' << c.j << ','
+            << c.dkappa << '\n';
+    }
+  }
+  void corridor_rows(int cycle, const CorridorBuild& c) {
+    if (!write_plans) return;
+    for (const auto& p : c.reference) corridors << cycle << ",reference," << p.x << ',' << p.y << '\n';
+    for (const auto& p : c.left) corridors << cycle << ",left," << p.x << ',' << p.y << '\n';
+    for (const auto& p : c.right) corridors << cycle << ",right," << p.x << ',' << p.y << '\n';
+  }
+  void flush() {
+    for (std::ofstream* f : {&traj, &actors, &cycles, &plans, &corridors}) {
+      if (f->is_open()) f->flush();
+    }
+  }
+};
+
+std::string csv_text(std::string s) {
+  for (char& c : s) {
+    if (c == ',' || c == '\n' || c == '"') c = ';';
+  }
+  return s;
+}
+
+}  // namespace
+
+void prepare_out_dir(const std::string& dir) {
+  std::error_code ec;
+  if (fs::exists(dir, ec)) {
+    if (!fs::is_directory(dir, ec)) throw InputError(dir, "--out", "exists and is not a folder");
+    if (!fs::is_empty(dir, ec)) {
+      throw InputError(dir, "--out", "already holds files (another run?); choose a new folder");
+    }
+  }
+  make_dirs(dir);
+}
+
+int exit_code(const Scenario& s, const RunResult& r) {
+  if (r.outcome == "error") return 2;
+  return r.outcome == s.expect ? 0 : 1;
+}
+
+RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
+                       const RunOptions& opt) {
+  const auto wall0 = Clock::now();
+  RunResult res;
+  Recorder rec(opt.out_dir, opt.write_plans);
+  fs::copy_file(sc.file, opt.out_dir + "/scenario.yaml", fs::copy_options::overwrite_existing);
+
+  // Planner set-up from the scenario's overrides.
+  planner::SolverOptions popt;
+  // In closed loop the cold guess tracks the reference clamped into the corridor (it moves over
+  // before a parked car instead of driving into it, as the paper's guess does).
+  popt.guess_follows_corridor = true;
+  planner::Limits limits;
+  planner::Weights weights;
+  double horizon = 6.0, dt = 0.1;
+  apply_planner_overrides(sc, &popt, &limits, &weights, &horizon, &dt);
+  planner::Planner planner(popt);
+  const planner::VehicleParams& veh = sc.ego.vehicle;
+  const double R = planner::default_circles(veh).radius;
+  const RoadSurface road(net);
+
+  // The ego starts on its lane, rear axle at the start position.
+  const Lane* l0 = net.lane(sc.ego.route[0], sc.ego.start_lane);
+  double h0 = 0.0;
+  const Point2 p0 = lane_point(*l0, sc.ego.start_pos, 0.0, &h0);
+  EgoVehicle ego({p0.x, p0.y, h0, 0.0, sc.ego.start_speed, 0.0}, veh);
+  RoutePath path = RoutePath::build(net, sc.ego.route, sc.ego.start_lane, sc.file);
+  int lane_epoch = 0;
+  const double s_goal = path.s_of(sc.ego.goal_edge, sc.ego.goal_pos);
+
+  nlohmann::json run = provenance();
+  run["scenario"] = sc.name;
+  run["scenario_file"] = sc.file;
+  run["map"] = sc.map;
+  run["seed"] = sc.seed;
+  run["command_line"] = opt.command_line;
+  run["plan_period_s"] = sc.loop.plan_period;
+  run["ego_step_s"] = sc.loop.ego_step;
+  run["linear_solver"] = popt.linear_solver;
+
+  // Outcome state.
+  std::string outcome, reason;
+  int cycles = 0, failed = 0, failed_in_row = 0, problem_files = 0;
+  std::vector<double> latency, iterations;
+  double min_parked = INFINITY, min_traffic = INFINITY;
+  nlohmann::json collisions = nlohmann::json::array();
+  double max_abs_a = 0, max_abs_j = 0, max_lat = 0, max_dk = 0;
+  double t_corridor = 0, t_plan = 0, t_world = 0;
+  double s_ego = path.s_of(sc.ego.route[0], sc.ego.start_pos);
+  double best_s = s_ego, best_s_time = 0.0;
+  std::vector<Control> active;  // the plan being executed
+  double active_t0 = 0.0;
+  bool have_prev = false;
+  PlanResult prev;
+  const int substeps = std::max(1, static_cast<int>(std::lround(sc.loop.plan_period / sc.loop.ego_step)));
+  const double h = sc.loop.plan_period / substeps;
+  double t = 0.0;
+
+  auto placement = [&](const State& s) {
+    const PathPiece& p = path.pieces()[path.piece_at(s_ego)];
+    EgoPlacement e{s, p.lane->edge, p.lane->index};
+    if (p.lane->internal) {
+      // SUMO maps internal lanes itself; hint the route's edge before the junction.
+      for (int k = path.piece_at(s_ego); k >= 0; --k) {
+        if (!path.pieces()[k].lane->internal) {
+          e.edge = path.pieces()[k].lane->edge;
+          e.lane = path.pieces()[k].lane->index;
+          break;
+        }
+      }
+    }
+    return e;
+  };
+
+  try {
+    {
+      const auto tw = Clock::now();
+      world.start(sc, net, placement(ego.state()));
+      t_world += ms_since(tw);
+    }
+    run["sumo_version"] = world.version();
+    write_json_file(opt.out_dir + "/run.json", run);
+    t = world.time();
+    rec.state(t, ego.state());
+    std::vector<Actor> actors = world.actors();
+    rec.actor_rows(t, actors);
+    best_s_time = t;
+
+    for (; outcome.empty(); ++cycles) {
+      // A scheduled lane change switches the reference line (a cold start of the planner).
+      if (sc.ego.lane_change.time >= 0 && lane_epoch == 0 && t >= sc.ego.lane_change.time) {
+        const int ri = std::max(0, path.pieces()[path.piece_at(s_ego)].route_index);
+        path = RoutePath::build(net, sc.ego.route, sc.ego.start_lane, sc.file, ri, sc.ego.lane_change.lane);
+        lane_epoch = 1;
+      }
+      // Corridor from the map around the ego.
+      const auto tc = Clock::now();
+      CorridorRequest req;
+      req.net = &net;
+      req.path = &path;
+      req.ego = ego.state();
+      req.vehicle = veh;
+      req.s_hint = s_ego;
+      req.mode = sc.corridor;
+      req.target_speed = sc.ego.target_speed;
+      req.horizon = horizon;
+      req.obstacle_margin = sc.loop.obstacle_margin;
+      req.min_width = 2.0 * R + 0.2;
+      req.actors = actors;
+      const CorridorBuild cb = build_corridor(req);
+      const double corridor_ms = ms_since(tc);
+      t_corridor += corridor_ms;
+      s_ego = cb.ego_s;
+
+      planner::PlanningProblem prob;
+      prob.start = ego.state();
+      prob.vehicle = veh;
+      prob.limits = limits;
+      prob.weights = weights;
+      prob.reference = cb.reference;
+      prob.left = cb.left;
+      prob.right = cb.right;
+      prob.reference_id = path.id() + "#" + std::to_string(lane_epoch);
+      prob.target_speed = cb.target_speed;
+      prob.horizon = horizon;
+      prob.dt = dt;
+      prob.max_travel = cb.max_travel;
+      const auto tp = Clock::now();
+      PlanResult r = planner.plan(prob, have_prev ? &prev.warm_start : nullptr, sc.loop.plan_period);
+      // A warm start can stay in the local optimum of stopping before an obstacle it could pass
+      // (the previous plans approached it slowing down). When the plan stalls although nothing
+      // asks it to stop, try a cold start too and keep the better plan.
+      if (planner::has_trajectory(r.status) && r.warm_started && prob.max_travel < 0.0 &&
+          cb.lead_id.empty() && r.states.back().v < 0.3 * prob.target_speed) {
+        PlanResult cold = planner.plan(prob, nullptr, 0.0);
+        if (planner::has_trajectory(cold.status) && cold.objective < r.objective) {
+          cold.timing.total_ms += r.timing.total_ms;
+          r = std::move(cold);
+        }
+      }
+      t_plan += ms_since(tp);
+      const bool ok = planner::has_trajectory(r.status);
+      latency.push_back(r.timing.total_ms);
+      iterations.push_back(r.iterations);
+      bool fallback = false;
+      if (ok) {
+        active = r.controls;
+        active_t0 = t;
+        failed_in_row = 0;
+        prev = r;
+        have_prev = true;
+      } else {
+        ++failed;
+        ++failed_in_row;
+        fallback = true;
+        have_prev = false;
+        if (problem_files < opt.max_failed_problem_files) {
+          make_dirs(opt.out_dir + "/failed");
+          std::ostringstream name;
+          name << "cycle_" << std::setw(4) << std::setfill('0') << cycles;
+          write_json_file(opt.out_dir + "/failed/" + name.str() + ".json", problem_to_json(name.str(), prob));
+          ++problem_files;
+        }
+      }
+      rec.cycles << cycles << ',' << t << ',' << planner::to_string(r.status) << ',' << r.iterations
+                 << ',' << r.timing.total_ms << ',' << (r.warm_started ? 1 : 0) << ','
+                 << (fallback ? 1 : 0) << ',' << corridor_ms << ',' << cb.target_speed << ','
+                 << cb.max_travel << ',' << cb.ego_s << ',' << cb.lead_id << ','
+                 << (r.start_outside_corridor ? 1 : 0) << ',' << csv_text(r.message) << '\n';
+      rec.corridor_rows(cycles, cb);
+      if (ok) {
+        rec.plan_rows(cycles, "plan", r.states, r.controls, dt);
+        rec.plan_rows(cycles, "guess", r.guess_states, r.guess_controls, dt);
+      }
+      if (failed_in_row >= sc.loop.max_failed_cycles) {
+        outcome = "planner_failure";
+        reason = std::to_string(failed_in_row) + " planner failures in a row, last: " +
+                 planner::to_string(r.status) + (r.message.empty() ? "" : " (" + r.message + ")");
+        break;
+      }
+
+      // Execute on the ego at the fine step, checking collisions and the road.
+      for (int k = 1; k <= substeps && outcome.empty(); ++k) {
+        bool exhausted = false;
+        Control u = plan_control(active, dt, t + (k - 1) * h - active_t0, &exhausted);
+        if (exhausted) u = brake_control(ego.state(), -2.0, 2.0, h);
+        const State before = ego.state();
+        ego.step(u, h);
+        const State& s = ego.state();
+        const double tk = t + k * h;
+        rec.state(tk, s);
+        max_abs_a = std::max(max_abs_a, std::abs(s.a));
+        max_abs_j = std::max(max_abs_j, std::abs(u.j));
+        max_lat = std::max(max_lat, std::abs(s.v * s.v * s.kappa));
+        if (s.v > 0.0 || before.v > 0.0) max_dk = std::max(max_dk, std::abs(u.dkappa));
+        const OrientedBox fp = footprint(s, veh);
+        for (const Actor& a : actors) {
+          OrientedBox b = a.box;
+          const double dtk = k * h;
+          b.x += a.speed * dtk * std::cos(b.heading);
+          b.y += a.speed * dtk * std::sin(b.heading);
+          const double centre = std::hypot(b.x - fp.x, b.y - fp.y);
+          const double reach = 0.5 * std::hypot(b.length, b.width) + 0.5 * std::hypot(fp.length, fp.width);
+          double& mc = a.kind == Actor::Kind::kParked ? min_parked : min_traffic;
+          if (centre - reach > mc) continue;
+          const double d = distance(fp, b);
+          mc = std::min(mc, d);
+          if (d <= 0.0) {
+            collisions.push_back({{"time", tk}, {"other", a.id}, {"kind", kind_name(a.kind)}});
+            outcome = "collision";
+            reason = "ego collided with " + a.id + " at t = " + std::to_string(tk) + " s";
+            break;
+          }
+        }
+        if (outcome.empty()) {
+          for (const Point2& c : fp.corners()) {
+            if (!road.on_road(c, 0.1)) {
+              outcome = "off_road";
+              std::ostringstream os;
+              os << "a corner of the ego left the road at (" << c.x << ", " << c.y << "), t = " << tk << " s";
+              reason = os.str();
+              break;
+            }
+          }
+        }
+      }
+      if (!outcome.empty()) break;
+
+      // Back into the simulation; step it.
+      const auto tw = Clock::now();
+      const planner::Projection pr = path.project_near({ego.state().x, ego.state().y}, s_ego);
+      s_ego = std::clamp(pr.s, 0.0, path.length());
+      world.set_ego(placement(ego.state()));
+      world.step();
+      t = world.time();
+      actors = world.actors();
+      t_world += ms_since(tw);
+      rec.actor_rows(t, actors);
+
+      if (s_goal >= 0 && s_ego >= s_goal - sc.loop.goal_tolerance) {
+        outcome = "success";
+        reason = "reached the goal at t = " + std::to_string(t) + " s";
+      } else if (t >= sc.duration - 1e-9) {
+        outcome = "timeout";
+        reason = "the goal was not reached within " + std::to_string(sc.duration) + " s";
+      } else {
+        if (s_ego > best_s + 0.5) {
+          best_s = s_ego;
+          best_s_time = t;
+        } else if (t - best_s_time >= sc.loop.stuck_time) {
+          outcome = "stuck";
+          std::ostringstream os;
+          os << "no progress for " << sc.loop.stuck_time << " s, "
+             << std::max(0.0, s_goal - s_ego) << " m before the goal";
+          if (!cb.stop_reason.empty()) os << " (" << cb.stop_reason << ")";
+          reason = os.str();
+        }
+      }
+    }
+  } catch (const std::exception& e) {
+    outcome = "error";
+    reason = e.what();
+  }
+  world.close();
+  rec.flush();
+
+  const double wall_s = ms_since(wall0) / 1000.0;
+  const double sim_time = t;
+  nlohmann::json sj;
+  sj["scenario"] = sc.name;
+  sj["outcome"] = outcome;
+  sj["reason"] = reason;
+  sj["expected"] = sc.expect;
+  sj["sim_time_s"] = sim_time;
+  sj["cycles"] = cycles;
+  sj["planner_failed_cycles"] = failed;
+  auto pct = [](const std::vector<double>& v, double p) {
+    const double x = percentile(v, p);
+    return std::isnan(x) ? nlohmann::json(nullptr) : nlohmann::json(x);
+  };
+  sj["latency_ms"] = {{"p50", pct(latency, 50)}, {"p90", pct(latency, 90)}, {"p99", pct(latency, 99)},
+                      {"max", latency.empty() ? nlohmann::json(nullptr) : nlohmann::json(max_of(latency))}};
+  sj["iterations"] = {{"p50", pct(iterations, 50)}, {"p90", pct(iterations, 90)},
+                      {"max", iterations.empty() ? nlohmann::json(nullptr) : nlohmann::json(max_of(iterations))}};
+  auto finite_or_null = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  sj["min_clearance_m"] = {{"parked", finite_or_null(min_parked)}, {"traffic", finite_or_null(min_traffic)}};
+  sj["collisions"] = collisions;
+  sj["comfort"] = {{"max_abs_a", max_abs_a}, {"max_abs_j", max_abs_j}, {"max_lat_acc", max_lat},
+                   {"max_abs_dkappa", max_dk}};
+  sj["ego"] = {{"length", veh.length}, {"width", veh.width}, {"wheelbase", veh.wheelbase},
+               {"rear_axle_to_center", veh.rear_axle_to_center()}};
+  sj["time_split_ms"] = {{"planner", t_plan}, {"corridor", t_corridor}, {"world", t_world},
+                         {"wall_total", wall_s * 1000.0}};
+  sj["realtime_factor"] = wall_s > 0 ? sim_time / wall_s : 0.0;
+  write_json_file(opt.out_dir + "/summary.json", sj);
+  res.outcome = outcome;
+  res.reason = reason;
+  res.summary = sj;
+  return res;
+}
+
+}  // namespace sim

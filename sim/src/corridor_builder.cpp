@@ -1,0 +1,227 @@
+#include "sim/corridor_builder.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "planner/builtin_problems.hpp"
+#include "planner/polyline.hpp"
+
+namespace sim {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Piecewise-constant lateral extents along the window, in window arc length.
+struct Interval {
+  double a, b, left, right;
+};
+
+void apply_notch(std::vector<Interval>& iv, double s0, double s1, bool right_side, double level) {
+  std::vector<Interval> out;
+  for (const Interval& x : iv) {
+    if (x.b <= s0 || x.a >= s1) {
+      out.push_back(x);
+      continue;
+    }
+    if (x.a < s0) out.push_back({x.a, s0, x.left, x.right});
+    Interval mid{std::max(x.a, s0), std::min(x.b, s1), x.left, x.right};
+    if (right_side) mid.right = std::max(mid.right, level);
+    else mid.left = std::min(mid.left, level);
+    out.push_back(mid);
+    if (x.b > s1) out.push_back({s1, x.b, x.left, x.right});
+  }
+  iv = std::move(out);
+}
+
+planner::OffsetProfile profile(const std::vector<Interval>& iv, bool left) {
+  planner::OffsetProfile p;
+  for (const Interval& x : iv) {
+    const double v = left ? x.left : x.right;
+    p.push_back({x.a, v});
+    p.push_back({x.b, v});
+  }
+  // Drop zero-length repeats (equal s and value) so that walls stay single.
+  planner::OffsetProfile q;
+  for (const auto& e : p) {
+    if (!q.empty() && std::abs(q.back().first - e.first) < 1e-9 && std::abs(q.back().second - e.second) < 1e-9) continue;
+    q.push_back(e);
+  }
+  return q;
+}
+
+}  // namespace
+
+double idm_acceleration(double v, double v_desired, double gap, double v_lead, const IdmParams& p) {
+  const double v0 = std::max(v_desired, 0.1);
+  const double s_star = p.min_gap + std::max(0.0, v * p.time_headway + v * (v - v_lead) / (2.0 * std::sqrt(p.accel * p.decel)));
+  const double g = std::max(gap, 0.1);
+  return p.accel * (1.0 - std::pow(v / v0, 4) - (s_star / g) * (s_star / g));
+}
+
+std::pair<double, double> lane_extent(const RoadNetwork& net, const Lane& lane, CorridorMode mode) {
+  double left = 0.5 * lane.width, right = -0.5 * lane.width;
+  if (mode == CorridorMode::kOwnLane || lane.internal) return {left, right};
+  const Edge* e = net.edge(lane.edge);
+  // Contiguous passenger lanes on either side (higher index is further left).
+  for (int idx = lane.index + 1;; ++idx) {
+    const Lane* l = net.lane(lane.edge, idx);
+    if (l == nullptr || !l->passenger) break;
+    left += l->width;
+  }
+  for (int idx = lane.index - 1; idx >= 0; --idx) {
+    const Lane* l = net.lane(lane.edge, idx);
+    if (l == nullptr || !l->passenger) break;
+    right -= l->width;
+  }
+  if (mode == CorridorMode::kWholeRoad && e != nullptr) {
+    // Only if our lanes reach the edge's left side: the opposite edge's lanes continue from there.
+    const bool leftmost = net.lane(lane.edge, static_cast<int>(e->lanes.size())) == nullptr;
+    if (const Edge* o = net.opposite(*e); o != nullptr && leftmost) {
+      for (int idx = static_cast<int>(o->lanes.size()) - 1; idx >= 0; --idx) {
+        const Lane* l = net.lane(o->id, idx);
+        if (l == nullptr || !l->passenger) break;
+        left += l->width;
+      }
+    }
+  }
+  return {left, right};
+}
+
+CorridorBuild build_corridor(const CorridorRequest& r) {
+  const RoutePath& path = *r.path;
+  const RoadNetwork& net = *r.net;
+  CorridorBuild out;
+  out.target_speed = r.target_speed;
+  const planner::Projection ep = path.project_near({r.ego.x, r.ego.y}, r.s_hint);
+  out.ego_s = std::clamp(ep.s, 0.0, path.length());
+  const double front = r.vehicle.wheelbase + r.vehicle.front_overhang();
+  const double back = r.vehicle.rear_overhang + 10.0;
+  const double reach = std::max(r.ego.v, r.target_speed) * r.horizon + 25.0;
+  double s0 = std::max(0.0, out.ego_s - back);
+  double s1 = std::min(path.length(), out.ego_s + front + reach);
+  if (s1 - s0 < 5.0) s0 = std::max(0.0, s1 - 5.0);
+
+  // Extents per lane of the path.
+  std::vector<Interval> iv;
+  for (size_t k = 0; k < path.pieces().size(); ++k) {
+    const PathPiece& p = path.pieces()[k];
+    const double a = std::max(p.s0, s0), b = std::min(p.s0 + p.length, s1);
+    if (b <= a) continue;
+    const auto [left, right] = lane_extent(net, *p.lane, r.mode);
+    iv.push_back({a - s0, b - s0, left, right});
+  }
+  if (iv.empty()) iv.push_back({0.0, s1 - s0, 1.75, -1.75});
+  iv.front().a = 0.0;
+  iv.back().b = s1 - s0;
+  for (size_t k = 1; k < iv.size(); ++k) iv[k].a = iv[k - 1].b;
+
+  const Polyline2 ref_pts = path.slice(s0, s1);
+  const planner::Polyline ref(ref_pts, false);
+
+  // Obstacles: parked cars (inflated) and, where the corridor uses the opposite lanes, oncoming
+  // traffic swept over the horizon.
+  const double lane_half = [&]() {
+    const PathPiece& p = path.pieces()[path.piece_at(out.ego_s)];
+    return 0.5 * p.lane->width;
+  }();
+  double lead_s = std::numeric_limits<double>::infinity(), lead_speed = 0.0;
+  for (const Actor& a : r.actors) {
+    OrientedBox box = a.box;
+    const double rel = std::remainder(a.box.heading - ref.heading_at(std::clamp(
+                                          ref.project({a.box.x, a.box.y}, planner::ProjectionMethod::kLinear).s, 0.0, ref.length())),
+                                      2.0 * kPi);
+    const bool oncoming = std::abs(rel) > 0.75 * kPi;
+    if (a.kind == Actor::Kind::kParked) {
+      box = box.inflated(r.obstacle_margin);
+    } else if (oncoming && r.mode == CorridorMode::kWholeRoad) {
+      const double sweep = a.speed * r.horizon;
+      box.x += 0.5 * sweep * std::cos(box.heading);
+      box.y += 0.5 * sweep * std::sin(box.heading);
+      box.length += sweep;
+      box = box.inflated(r.obstacle_margin);
+    } else {
+      // Traffic in our lane ahead is the lead vehicle for the car-following rule.
+      const planner::Projection pa = ref.project({a.box.x, a.box.y}, planner::ProjectionMethod::kLinear);
+      const double s_a = pa.s + s0;
+      if (!oncoming && s_a > out.ego_s && std::abs(pa.dist) < lane_half + 0.5 * a.box.width - 0.3) {
+        const double rear = s_a - 0.5 * a.box.length;
+        if (rear < lead_s) {
+          lead_s = rear;
+          lead_speed = a.speed;
+          out.lead_id = a.id;
+        }
+      }
+      continue;
+    }
+    double smin = INFINITY, smax = -INFINITY, lmin = INFINITY, lmax = -INFINITY;
+    for (const Point2& c : box.corners()) {
+      const planner::Projection pc = ref.project(c, planner::ProjectionMethod::kLinear);
+      smin = std::min(smin, pc.s);
+      smax = std::max(smax, pc.s);
+      lmin = std::min(lmin, pc.dist);
+      lmax = std::max(lmax, pc.dist);
+    }
+    if (smax < 0.0 || smin > s1 - s0) continue;
+    // Does it reach into the corridor anywhere along its extent?
+    bool touches = false;
+    double room_if_right = INFINITY, room_if_left = INFINITY;
+    for (const Interval& x : iv) {
+      if (x.b <= smin || x.a >= smax) continue;
+      if (lmax > x.right && lmin < x.left) touches = true;
+      room_if_right = std::min(room_if_right, x.left - std::max(x.right, lmax));
+      room_if_left = std::min(room_if_left, std::min(x.left, lmin) - x.right);
+    }
+    if (!touches) continue;
+    const bool right_side = room_if_right >= room_if_left;
+    apply_notch(iv, smin, smax, right_side, right_side ? lmax : lmin);
+    out.cut.push_back(a.id);
+  }
+
+  // Where the corridor is too narrow for the car, it ends; the front bumper stops before.
+  const double ego_rel = out.ego_s - s0;
+  double limit = INFINITY;
+  for (const Interval& x : iv) {
+    if (x.b <= ego_rel) continue;
+    if (x.left - x.right < r.min_width) {
+      const double block = std::max(x.a, ego_rel);  // where it narrows
+      limit = std::max(0.0, block + s0 - out.ego_s - 0.3);
+      out.stop_reason = "corridor blocked " + std::to_string(block + s0 - out.ego_s) + " m ahead";
+      // The corridor must still reach past the car's front.
+      s1 = std::min(s1, s0 + std::max(block, ego_rel + front + 1.0));
+      break;
+    }
+  }
+  if (s1 >= path.length() - 1e-6 && path.length() - out.ego_s < limit) {
+    limit = std::max(0.0, path.length() - out.ego_s - 0.5);
+    out.stop_reason = "end of the route";
+  }
+  if (std::isfinite(lead_s)) {
+    out.lead_gap = lead_s - (out.ego_s + front);
+    const double a_idm = idm_acceleration(r.ego.v, r.target_speed, out.lead_gap, lead_speed, r.idm);
+    out.target_speed = std::clamp(r.ego.v + a_idm * r.idm.horizon, 0.0, r.target_speed);
+    const double lead_limit = std::max(0.0, lead_s + lead_speed * r.idm.horizon - r.idm.min_gap - out.ego_s);
+    if (lead_limit < limit) {
+      limit = lead_limit;
+      out.stop_reason = "behind " + out.lead_id;
+    }
+  }
+  out.max_travel = std::isfinite(limit) ? limit : -1.0;
+
+  // Trim the intervals to the (possibly shortened) window and offset the reference.
+  const double len = std::max(s1 - s0, 1.0);
+  std::vector<Interval> trimmed;
+  for (Interval x : iv) {
+    if (x.a >= len) break;
+    x.b = std::min(x.b, len);
+    if (x.b - x.a > 1e-6) trimmed.push_back(x);
+  }
+  out.window_s0 = s0;
+  out.window_s1 = s0 + len;
+  out.reference = path.slice(s0, s0 + len);
+  out.left = planner::offset_polyline(out.reference, profile(trimmed, true), 1.0);
+  out.right = planner::offset_polyline(out.reference, profile(trimmed, false), 1.0);
+  return out;
+}
+
+}  // namespace sim

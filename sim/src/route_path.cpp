@@ -1,0 +1,130 @@
+#include "sim/route_path.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/errors.hpp"
+
+namespace sim {
+namespace {
+
+double shape_length(const Polyline2& p) { return planner::polyline_length(p); }
+
+}  // namespace
+
+RoutePath RoutePath::build(const RoadNetwork& net, const std::vector<std::string>& route,
+                           int start_lane, const std::string& file, int lane_from, int lane) {
+  RoutePath path;
+  int current = start_lane;
+  for (size_t i = 0; i < route.size(); ++i) {
+    const Edge* e = net.edge(route[i]);
+    if (e == nullptr) throw InputError(file, "ego.route", "edge '" + route[i] + "' is not in the map");
+    if (lane_from >= 0 && static_cast<int>(i) >= lane_from && net.lane(route[i], lane) != nullptr) {
+      current = lane;
+    }
+    const Lane* l = net.lane(route[i], current);
+    const Connection* next = nullptr;
+    if (i + 1 < route.size()) {
+      // Prefer the current lane if it continues; else the connecting lane nearest to it.
+      const auto cons = net.connections(route[i], -1, route[i + 1]);
+      if (cons.empty()) {
+        throw InputError(file, "ego.route", "edge '" + route[i + 1] + "' does not connect to '" + route[i] + "'");
+      }
+      int best = 1 << 30;
+      for (const Connection* c : cons) {
+        const int d = std::abs(c->from_lane - current);
+        const Lane* fl = net.lane(route[i], c->from_lane);
+        if (fl && fl->passenger && d < best) {
+          best = d;
+          next = c;
+        }
+      }
+      if (next == nullptr) throw InputError(file, "ego.route", "no passenger connection from '" + route[i] + "'");
+      l = net.lane(route[i], next->from_lane);
+    }
+    if (l == nullptr) {
+      // The edge has fewer lanes than the index we came with: its nearest passenger lane.
+      for (int k : e->lanes) {
+        const Lane& c = net.lanes()[k];
+        if (c.passenger && (l == nullptr || std::abs(c.index - current) < std::abs(l->index - current))) l = &c;
+      }
+      if (l == nullptr) throw InputError(file, "ego.route", "edge '" + route[i] + "' has no passenger lane");
+    }
+    path.pieces_.push_back({l, 0.0, shape_length(l->shape), static_cast<int>(i)});
+    if (next != nullptr) {
+      for (const Lane* v : net.via_lanes(*next)) path.pieces_.push_back({v, 0.0, shape_length(v->shape), -1});
+      current = next->to_lane;
+    }
+  }
+  // Join the shapes; consecutive lanes share their end points up to rounding.
+  double s = 0.0;
+  for (auto& piece : path.pieces_) {
+    piece.s0 = s;
+    for (const auto& p : piece.lane->shape) {
+      if (!path.line_.empty() && std::hypot(p.x - path.line_.back().x, p.y - path.line_.back().y) < 1e-3) continue;
+      const double d = path.line_.empty() ? 0.0 : std::hypot(p.x - path.line_.back().x, p.y - path.line_.back().y);
+      path.line_s_.push_back(path.line_s_.empty() ? 0.0 : path.line_s_.back() + d);
+      path.line_.push_back(p);
+    }
+    s = path.line_s_.back();
+    path.id_ += (path.id_.empty() ? "" : ">") + piece.lane->id;
+  }
+  path.length_ = s;
+  if (path.line_.size() < 2) throw InputError(file, "ego.route", "the route's lanes have no length");
+  return path;
+}
+
+double RoutePath::s_of(const std::string& edge, double pos) const {
+  for (const auto& piece : pieces_) {
+    if (piece.lane->edge == edge && piece.route_index >= 0) {
+      const double scale = piece.lane->length > 0 ? piece.length / piece.lane->length : 1.0;
+      return piece.s0 + std::clamp(pos * scale, 0.0, piece.length);
+    }
+  }
+  return -1.0;
+}
+
+int RoutePath::piece_at(double s) const {
+  int k = 0;
+  for (size_t i = 0; i < pieces_.size(); ++i) {
+    if (pieces_[i].s0 <= s) k = static_cast<int>(i);
+  }
+  return k;
+}
+
+Point2 RoutePath::point_at(double s) const {
+  s = std::clamp(s, 0.0, length_);
+  const auto it = std::upper_bound(line_s_.begin(), line_s_.end(), s);
+  const size_t k = std::clamp<size_t>(it - line_s_.begin(), 1, line_.size() - 1);
+  const double seg = line_s_[k] - line_s_[k - 1];
+  const double f = seg > 0 ? (s - line_s_[k - 1]) / seg : 0.0;
+  return {line_[k - 1].x + f * (line_[k].x - line_[k - 1].x), line_[k - 1].y + f * (line_[k].y - line_[k - 1].y)};
+}
+
+double RoutePath::heading_at(double s) const {
+  s = std::clamp(s, 0.0, length_);
+  const auto it = std::upper_bound(line_s_.begin(), line_s_.end(), s);
+  const size_t k = std::clamp<size_t>(it - line_s_.begin(), 1, line_.size() - 1);
+  return std::atan2(line_[k].y - line_[k - 1].y, line_[k].x - line_[k - 1].x);
+}
+
+Polyline2 RoutePath::slice(double s0, double s1) const {
+  s0 = std::clamp(s0, 0.0, length_);
+  s1 = std::clamp(s1, s0, length_);
+  Polyline2 out{point_at(s0)};
+  for (size_t k = 0; k < line_.size(); ++k) {
+    if (line_s_[k] > s0 + 1e-6 && line_s_[k] < s1 - 1e-6) out.push_back(line_[k]);
+  }
+  out.push_back(point_at(s1));
+  return out;
+}
+
+planner::Projection RoutePath::project_near(Point2 p, double s_hint, double back, double ahead) const {
+  const double s0 = std::max(0.0, s_hint - back);
+  const planner::Polyline win(slice(s0, s_hint + ahead), false);
+  planner::Projection pr = win.project(p, planner::ProjectionMethod::kLinear);
+  pr.s += s0;
+  return pr;
+}
+
+}  // namespace sim

@@ -1,0 +1,441 @@
+#include "sim/scenario.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <set>
+#include <sstream>
+
+#include "sim/errors.hpp"
+
+namespace sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Reader {
+  std::string file;
+
+  [[noreturn]] void fail(const std::string& field, const std::string& what) const {
+    throw InputError(file, field, what);
+  }
+
+  void keys(const YAML::Node& n, const std::set<std::string>& allowed, const std::string& field) const {
+    if (!n.IsMap()) fail(field, "expected a mapping");
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      const std::string k = it->first.as<std::string>();
+      if (!allowed.count(k)) fail(field.empty() ? k : field + "." + k, "unknown key");
+    }
+  }
+
+  double number(const YAML::Node& n, const std::string& field) const {
+    if (!n || !n.IsScalar()) fail(field, "expected a number");
+    double v;
+    try {
+      v = n.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(field, "expected a number, got '" + n.Scalar() + "'");
+    }
+    if (!std::isfinite(v)) fail(field, "expected a finite number, got '" + n.Scalar() + "'");
+    return v;
+  }
+
+  double number(const YAML::Node& parent, const std::string& key, const std::string& field,
+                double fallback, bool required) const {
+    const YAML::Node n = parent[key];
+    if (!n) {
+      if (required) fail(field, "missing (expected a number)");
+      return fallback;
+    }
+    return number(n, field);
+  }
+
+  int integer(const YAML::Node& parent, const std::string& key, const std::string& field,
+              int fallback, bool required) const {
+    const double v = number(parent, key, field, fallback, required);
+    if (v != std::floor(v) || std::abs(v) > 1e9) fail(field, "expected an integer");
+    return static_cast<int>(v);
+  }
+
+  std::string text(const YAML::Node& parent, const std::string& key, const std::string& field,
+                   const std::string& fallback, bool required) const {
+    const YAML::Node n = parent[key];
+    if (!n) {
+      if (required) fail(field, "missing (expected a string)");
+      return fallback;
+    }
+    if (!n.IsScalar()) fail(field, "expected a string");
+    return n.Scalar();
+  }
+
+  std::vector<std::string> strings(const YAML::Node& parent, const std::string& key,
+                                   const std::string& field, bool required) const {
+    const YAML::Node n = parent[key];
+    if (!n) {
+      if (required) fail(field, "missing (expected a list of edge ids)");
+      return {};
+    }
+    if (!n.IsSequence() || n.size() == 0) fail(field, "expected a non-empty list of edge ids");
+    std::vector<std::string> out;
+    for (size_t i = 0; i < n.size(); ++i) {
+      if (!n[i].IsScalar()) fail(field + "[" + std::to_string(i) + "]", "expected an edge id");
+      out.push_back(n[i].Scalar());
+    }
+    return out;
+  }
+
+  void at_least(double v, double lo, const std::string& field, bool strict = false) const {
+    if (strict ? !(v > lo) : !(v >= lo)) {
+      std::ostringstream os;
+      os << "expected a number " << (strict ? "> " : ">= ") << lo << ", got " << v;
+      fail(field, os.str());
+    }
+  }
+};
+
+std::string resolve(const std::string& scenario_file, const std::string& rel) {
+  const fs::path p(rel);
+  if (p.is_absolute()) return p.lexically_normal().string();
+  return (fs::path(scenario_file).parent_path() / p).lexically_normal().string();
+}
+
+bool valid_name(const std::string& s) {
+  return !s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_-") == std::string::npos;
+}
+
+}  // namespace
+
+const char* to_string(CorridorMode m) {
+  switch (m) {
+    case CorridorMode::kOwnLane: return "own_lane";
+    case CorridorMode::kSameDirection: return "same_direction";
+    case CorridorMode::kWholeRoad: return "whole_road";
+  }
+  return "?";
+}
+
+bool is_outcome(const std::string& s) {
+  static const std::set<std::string> all = {"success", "collision", "off_road", "timeout",
+                                            "stuck", "planner_failure", "error"};
+  return all.count(s) > 0;
+}
+
+Scenario load_scenario(const std::string& path) {
+  Reader r{path};
+  if (!fs::exists(path)) r.fail("", "cannot open the scenario file");
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::ParserException& e) {
+    r.fail("", std::string("malformed YAML: ") + e.what());
+  } catch (const YAML::Exception& e) {
+    r.fail("", std::string("cannot read: ") + e.what());
+  }
+  if (!root || !root.IsMap()) r.fail("", "expected a mapping at the top level");
+  r.keys(root, {"name", "map", "duration", "seed", "ego", "corridor", "parked", "traffic", "planner",
+                "expect", "loop"},
+         "");
+  Scenario s;
+  s.file = path;
+  s.name = r.text(root, "name", "name", "", true);
+  if (!valid_name(s.name)) r.fail("name", "expected [a-z0-9_-]+, got '" + s.name + "'");
+  s.map = resolve(path, r.text(root, "map", "map", "", true));
+  s.duration = r.number(root, "duration", "duration", 40.0, true);
+  r.at_least(s.duration, 0.0, "duration", true);
+  if (root["seed"]) {
+    const double seed = r.number(root["seed"], "seed");
+    if (seed < 0 || seed != std::floor(seed) || seed > 9e15) r.fail("seed", "expected a non-negative integer");
+    s.seed = static_cast<std::uint64_t>(seed);
+  }
+
+  const YAML::Node ego = root["ego"];
+  if (!ego) r.fail("ego", "missing (expected a mapping)");
+  r.keys(ego, {"route", "start", "goal", "target_speed", "vehicle", "lane_change"}, "ego");
+  s.ego.route = r.strings(ego, "route", "ego.route", true);
+  const YAML::Node st = ego["start"];
+  if (!st) r.fail("ego.start", "missing (expected {lane, pos, speed})");
+  r.keys(st, {"lane", "pos", "speed"}, "ego.start");
+  s.ego.start_lane = r.integer(st, "lane", "ego.start.lane", 0, false);
+  r.at_least(s.ego.start_lane, 0, "ego.start.lane");
+  s.ego.start_pos = r.number(st, "pos", "ego.start.pos", 0.0, true);
+  r.at_least(s.ego.start_pos, 0.0, "ego.start.pos");
+  s.ego.start_speed = r.number(st, "speed", "ego.start.speed", 0.0, false);
+  r.at_least(s.ego.start_speed, 0.0, "ego.start.speed");
+  const YAML::Node goal = ego["goal"];
+  if (!goal) r.fail("ego.goal", "missing (expected {edge, pos})");
+  r.keys(goal, {"edge", "pos"}, "ego.goal");
+  s.ego.goal_edge = r.text(goal, "edge", "ego.goal.edge", "", true);
+  s.ego.goal_pos = r.number(goal, "pos", "ego.goal.pos", 0.0, true);
+  r.at_least(s.ego.goal_pos, 0.0, "ego.goal.pos");
+  s.ego.target_speed = r.number(ego, "target_speed", "ego.target_speed", 10.0, true);
+  r.at_least(s.ego.target_speed, 0.0, "ego.target_speed");
+  if (const YAML::Node v = ego["vehicle"]) {
+    r.keys(v, {"length", "width", "wheelbase", "rear_overhang"}, "ego.vehicle");
+    planner::VehicleParams& vp = s.ego.vehicle;
+    vp.length = r.number(v, "length", "ego.vehicle.length", vp.length, false);
+    vp.width = r.number(v, "width", "ego.vehicle.width", vp.width, false);
+    vp.wheelbase = r.number(v, "wheelbase", "ego.vehicle.wheelbase", vp.wheelbase, false);
+    vp.rear_overhang = r.number(v, "rear_overhang", "ego.vehicle.rear_overhang",
+                                0.45 * (vp.length - vp.wheelbase), false);
+    r.at_least(vp.length, 0.0, "ego.vehicle.length", true);
+    r.at_least(vp.width, 0.0, "ego.vehicle.width", true);
+    r.at_least(vp.wheelbase, 0.0, "ego.vehicle.wheelbase", true);
+    r.at_least(vp.rear_overhang, 0.0, "ego.vehicle.rear_overhang");
+    if (vp.wheelbase + vp.rear_overhang > vp.length) {
+      r.fail("ego.vehicle.wheelbase", "wheelbase + rear_overhang exceeds the length");
+    }
+  }
+  if (const YAML::Node lc = ego["lane_change"]) {
+    r.keys(lc, {"time", "lane"}, "ego.lane_change");
+    s.ego.lane_change.time = r.number(lc, "time", "ego.lane_change.time", 0.0, true);
+    r.at_least(s.ego.lane_change.time, 0.0, "ego.lane_change.time");
+    s.ego.lane_change.lane = r.integer(lc, "lane", "ego.lane_change.lane", 0, true);
+    r.at_least(s.ego.lane_change.lane, 0, "ego.lane_change.lane");
+  }
+
+  if (const YAML::Node c = root["corridor"]) {
+    r.keys(c, {"lanes"}, "corridor");
+    const std::string m = r.text(c, "lanes", "corridor.lanes", "same_direction", false);
+    if (m == "own_lane") s.corridor = CorridorMode::kOwnLane;
+    else if (m == "same_direction") s.corridor = CorridorMode::kSameDirection;
+    else if (m == "whole_road") s.corridor = CorridorMode::kWholeRoad;
+    else r.fail("corridor.lanes", "expected own_lane, same_direction or whole_road, got '" + m + "'");
+  }
+
+  if (const YAML::Node parked = root["parked"]) {
+    if (!parked.IsSequence()) r.fail("parked", "expected a list");
+    for (size_t i = 0; i < parked.size(); ++i) {
+      const std::string f = "parked[" + std::to_string(i) + "]";
+      const YAML::Node p = parked[i];
+      r.keys(p, {"edge", "lane", "pos", "lat", "length", "width", "angle"}, f);
+      ParkedCar c;
+      c.id = "parked_" + std::to_string(i);
+      c.edge = r.text(p, "edge", f + ".edge", "", true);
+      c.lane = r.integer(p, "lane", f + ".lane", 0, false);
+      r.at_least(c.lane, 0, f + ".lane");
+      c.pos = r.number(p, "pos", f + ".pos", 0.0, true);
+      r.at_least(c.pos, 0.0, f + ".pos");
+      c.lat = r.number(p, "lat", f + ".lat", 0.0, false);
+      c.length = r.number(p, "length", f + ".length", c.length, false);
+      r.at_least(c.length, 0.0, f + ".length", true);
+      c.width = r.number(p, "width", f + ".width", c.width, false);
+      r.at_least(c.width, 0.0, f + ".width", true);
+      c.angle_deg = r.number(p, "angle", f + ".angle", 0.0, false);
+      s.parked.push_back(c);
+    }
+  }
+
+  if (const YAML::Node t = root["traffic"]) {
+    r.keys(t, {"route_file", "flows"}, "traffic");
+    const std::string rf = r.text(t, "route_file", "traffic.route_file", "", false);
+    if (!rf.empty()) {
+      s.route_file = resolve(path, rf);
+      if (!fs::exists(s.route_file)) r.fail("traffic.route_file", "file not found: " + s.route_file);
+    }
+    if (const YAML::Node flows = t["flows"]) {
+      if (!flows.IsSequence()) r.fail("traffic.flows", "expected a list");
+      for (size_t i = 0; i < flows.size(); ++i) {
+        const std::string f = "traffic.flows[" + std::to_string(i) + "]";
+        const YAML::Node fl = flows[i];
+        r.keys(fl, {"route", "period", "lane", "speed", "begin", "end"}, f);
+        Flow flow;
+        flow.route = r.strings(fl, "route", f + ".route", true);
+        flow.period = r.number(fl, "period", f + ".period", 5.0, true);
+        r.at_least(flow.period, 0.0, f + ".period", true);
+        flow.lane = r.integer(fl, "lane", f + ".lane", 0, false);
+        r.at_least(flow.lane, 0, f + ".lane");
+        flow.speed = r.number(fl, "speed", f + ".speed", 10.0, false);
+        r.at_least(flow.speed, 0.0, f + ".speed");
+        flow.begin = r.number(fl, "begin", f + ".begin", 0.0, false);
+        r.at_least(flow.begin, 0.0, f + ".begin");
+        if (fl["end"]) flow.end = r.number(fl["end"], f + ".end");
+        s.flows.push_back(flow);
+      }
+    }
+  }
+
+  if (const YAML::Node p = root["planner"]) {
+    if (!p.IsMap()) r.fail("planner", "expected a mapping of parameter overrides");
+    std::function<void(const YAML::Node&, const std::string&)> flatten =
+        [&](const YAML::Node& n, const std::string& prefix) {
+          for (auto it = n.begin(); it != n.end(); ++it) {
+            const std::string k = prefix + it->first.as<std::string>();
+            if (it->second.IsMap()) {
+              flatten(it->second, k + ".");
+            } else if (it->second.IsScalar()) {
+              s.planner[k] = it->second.Scalar();
+            } else {
+              r.fail("planner." + k, "expected a value");
+            }
+          }
+        };
+    flatten(p, "");
+    // Check the names and values now, so that a typo fails before anything runs.
+    planner::SolverOptions o;
+    planner::Limits l;
+    planner::Weights w;
+    double h = 6.0, dt = 0.1;
+    apply_planner_overrides(s, &o, &l, &w, &h, &dt);
+  }
+
+  if (root["expect"]) {
+    s.expect = r.text(root, "expect", "expect", "success", false);
+    if (!is_outcome(s.expect)) {
+      r.fail("expect", "expected one of success, collision, off_road, timeout, stuck, "
+                       "planner_failure, error; got '" + s.expect + "'");
+    }
+  }
+
+  if (const YAML::Node lp = root["loop"]) {
+    r.keys(lp, {"obstacle_margin", "stuck_time", "max_failed_cycles", "goal_tolerance"}, "loop");
+    s.loop.obstacle_margin = r.number(lp, "obstacle_margin", "loop.obstacle_margin", s.loop.obstacle_margin, false);
+    r.at_least(s.loop.obstacle_margin, 0.0, "loop.obstacle_margin");
+    s.loop.stuck_time = r.number(lp, "stuck_time", "loop.stuck_time", s.loop.stuck_time, false);
+    r.at_least(s.loop.stuck_time, 0.0, "loop.stuck_time", true);
+    s.loop.max_failed_cycles = r.integer(lp, "max_failed_cycles", "loop.max_failed_cycles", s.loop.max_failed_cycles, false);
+    r.at_least(s.loop.max_failed_cycles, 1, "loop.max_failed_cycles");
+    s.loop.goal_tolerance = r.number(lp, "goal_tolerance", "loop.goal_tolerance", s.loop.goal_tolerance, false);
+    r.at_least(s.loop.goal_tolerance, 0.0, "loop.goal_tolerance");
+  }
+  return s;
+}
+
+void validate_scenario(const Scenario& s, const RoadNetwork& net) {
+  Reader r{s.file};
+  auto check_route = [&](const std::vector<std::string>& route, const std::string& field) {
+    for (size_t i = 0; i < route.size(); ++i) {
+      const Edge* e = net.edge(route[i]);
+      if (e == nullptr || e->internal) {
+        r.fail(field + "[" + std::to_string(i) + "]", "edge '" + route[i] + "' is not in the map " + net.path());
+      }
+      if (i > 0 && net.connections(route[i - 1], -1, route[i]).empty()) {
+        r.fail(field + "[" + std::to_string(i) + "]",
+               "edge '" + route[i] + "' does not connect to '" + route[i - 1] + "'");
+      }
+    }
+  };
+  check_route(s.ego.route, "ego.route");
+  const Lane* start = net.lane(s.ego.route[0], s.ego.start_lane);
+  if (start == nullptr) {
+    r.fail("ego.start.lane", "edge '" + s.ego.route[0] + "' has no lane " + std::to_string(s.ego.start_lane));
+  }
+  if (!start->passenger) r.fail("ego.start.lane", "lane '" + start->id + "' is not for passenger cars");
+  if (s.ego.start_pos > start->length) {
+    r.fail("ego.start.pos", "beyond the end of lane '" + start->id + "' (" + std::to_string(start->length) + " m)");
+  }
+  bool goal_on_route = false;
+  for (const auto& e : s.ego.route) goal_on_route |= e == s.ego.goal_edge;
+  if (!goal_on_route) r.fail("ego.goal.edge", "edge '" + s.ego.goal_edge + "' is not on ego.route");
+  const Lane* goal = net.lane(s.ego.goal_edge, 0);
+  if (goal && s.ego.goal_pos > goal->length) {
+    r.fail("ego.goal.pos", "beyond the end of edge '" + s.ego.goal_edge + "' (" + std::to_string(goal->length) + " m)");
+  }
+  if (s.ego.lane_change.time >= 0.0) {
+    bool any = false;
+    for (const auto& e : s.ego.route) any |= net.lane(e, s.ego.lane_change.lane) != nullptr;
+    if (!any) r.fail("ego.lane_change.lane", "no edge of the route has lane " + std::to_string(s.ego.lane_change.lane));
+  }
+  for (size_t i = 0; i < s.parked.size(); ++i) {
+    const ParkedCar& c = s.parked[i];
+    const std::string f = "parked[" + std::to_string(i) + "]";
+    const Edge* e = net.edge(c.edge);
+    if (e == nullptr) r.fail(f + ".edge", "edge '" + c.edge + "' is not in the map " + net.path());
+    const Lane* l = net.lane(c.edge, c.lane);
+    if (l == nullptr) r.fail(f + ".lane", "edge '" + c.edge + "' has no lane " + std::to_string(c.lane));
+    if (c.pos > l->length) r.fail(f + ".pos", "beyond the end of lane '" + l->id + "' (" + std::to_string(l->length) + " m)");
+    if (std::abs(c.lat) > 0.5 * l->width) {
+      std::ostringstream os;
+      os << "the car's centre is off its lane: |lat| = " << std::abs(c.lat) << " > half the lane width "
+         << 0.5 * l->width;
+      r.fail(f + ".lat", os.str());
+    }
+  }
+  for (size_t i = 0; i < s.flows.size(); ++i) {
+    const std::string f = "traffic.flows[" + std::to_string(i) + "]";
+    check_route(s.flows[i].route, f + ".route");
+    if (net.lane(s.flows[i].route[0], s.flows[i].lane) == nullptr) {
+      r.fail(f + ".lane", "edge '" + s.flows[i].route[0] + "' has no lane " + std::to_string(s.flows[i].lane));
+    }
+  }
+}
+
+void apply_planner_overrides(const Scenario& s, planner::SolverOptions* o, planner::Limits* l,
+                             planner::Weights* w, double* horizon, double* dt) {
+  Reader r{s.file};
+  for (const auto& [key, value] : s.planner) {
+    const std::string field = "planner." + key;
+    auto num = [&]() {
+      YAML::Node n(value);
+      return r.number(n, field);
+    };
+    auto flag = [&]() {
+      if (value == "true" || value == "yes" || value == "1") return true;
+      if (value == "false" || value == "no" || value == "0") return false;
+      r.fail(field, "expected true or false, got '" + value + "'");
+    };
+    static const std::map<std::string, double planner::Limits::*> limits = {
+        {"limits.steer_max", &planner::Limits::steer_max},
+        {"limits.steer_rate_max", &planner::Limits::steer_rate_max},
+        {"limits.a_min", &planner::Limits::a_min},
+        {"limits.a_max", &planner::Limits::a_max},
+        {"limits.j_min", &planner::Limits::j_min},
+        {"limits.j_max", &planner::Limits::j_max},
+        {"limits.centri_acc_max", &planner::Limits::centri_acc_max},
+        {"limits.centri_jerk_max", &planner::Limits::centri_jerk_max},
+        {"limits.theta_diff_max", &planner::Limits::theta_diff_max}};
+    static const std::map<std::string, double planner::Weights::*> weights = {
+        {"weights.centri_acc", &planner::Weights::centri_acc},
+        {"weights.centri_jerk", &planner::Weights::centri_jerk},
+        {"weights.dkappa", &planner::Weights::dkappa},
+        {"weights.jerk", &planner::Weights::jerk},
+        {"weights.lat", &planner::Weights::lat},
+        {"weights.speed", &planner::Weights::speed},
+        {"weights.huber_lat", &planner::Weights::huber_lat},
+        {"weights.huber_speed", &planner::Weights::huber_speed},
+        {"weights.terminal", &planner::Weights::terminal}};
+    static const std::map<std::string, double planner::SolverOptions::*> numbers = {
+        {"time_budget_ms", &planner::SolverOptions::time_budget_ms},
+        {"tol", &planner::SolverOptions::tol},
+        {"resample_step", &planner::SolverOptions::resample_step},
+        {"smoothing_max_cut", &planner::SolverOptions::smoothing_max_cut},
+        {"warm_mu_init", &planner::SolverOptions::warm_mu_init}};
+    if (auto it = limits.find(key); it != limits.end()) {
+      l->*(it->second) = num();
+    } else if (auto it2 = weights.find(key); it2 != weights.end()) {
+      w->*(it2->second) = num();
+    } else if (auto it3 = numbers.find(key); it3 != numbers.end()) {
+      o->*(it3->second) = num();
+    } else if (key == "horizon") {
+      *horizon = num();
+    } else if (key == "dt") {
+      *dt = num();
+    } else if (key == "max_iterations" || key == "quadrature_order") {
+      const double v = num();
+      if (v != std::floor(v) || v < 1) r.fail(field, "expected a positive integer");
+      (key == "max_iterations" ? o->max_iterations : o->quadrature_order) = static_cast<int>(v);
+    } else if (key == "linear_solver") {
+      static const std::set<std::string> ok = {"ldl", "mumps", "ma27", "ma57", "ma97"};
+      if (!ok.count(value)) r.fail(field, "expected ldl, mumps, ma27, ma57 or ma97, got '" + value + "'");
+      o->linear_solver = value;
+    } else if (key == "projection") {
+      if (value != "index" && value != "linear") r.fail(field, "expected index or linear");
+      o->projection = value == "index" ? planner::ProjectionMethod::kIndex : planner::ProjectionMethod::kLinear;
+    } else if (key == "exact_hessian") {
+      o->exact_hessian = flag();
+    } else if (key == "smooth_corridor") {
+      o->smooth_corridor = flag();
+    } else if (key == "warm_start") {
+      o->warm_start = flag();
+    } else if (key == "reuse_solver") {
+      o->reuse_solver = flag();
+    } else if (key == "smooth_huber") {
+      o->smooth_huber = flag();
+    } else {
+      r.fail(field, "unknown planner parameter");
+    }
+  }
+}
+
+}  // namespace sim

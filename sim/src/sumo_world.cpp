@@ -1,0 +1,30 @@
+#include <libsumo/libsumo.h>
+
+#include "sim/sumo_world.hpp"
+#include "sumo_world_impl.hpp"
+
+namespace sim {
+
+std::unique_ptr<World> make_traci_world(const SumoOptions& o);  // sumo_world_traci.cpp
+
+void ensure_sumo_home() {
+  const char* h = std::getenv("SUMO_HOME");
+  if (h == nullptr || *h == '\0') setenv("SUMO_HOME", "/usr/share/sumo", 1);
+}
+
+OrientedBox parked_box(const RoadNetwork& net, const ParkedCar& car) {
+  const Lane* lane = net.lane(car.edge, car.lane);
+  if (lane == nullptr) return {};
+  double heading = 0.0;
+  const Point2 c = lane_point(*lane, car.pos, car.lat, &heading);
+  return {c.x, c.y, heading + car.angle_deg * sumo_detail::kPi / 180.0, car.length, car.width};
+}
+
+std::unique_ptr<World> make_sumo_world(const SumoOptions& o) {
+  if (o.traci) return make_traci_world(o);
+  using LibsumoWorld = sumo_detail::SumoWorldT<libsumo::Simulation, libsumo::Vehicle,
+                                               libsumo::VehicleType, libsumo::Route>;
+  return std::make_unique<LibsumoWorld>(o);
+}
+
+}  // namespace sim
