@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-12 16:31:19 by Eclipse SUMO netconvert Version 1.15.0
+<!-- generated on 2026-12-12 16:44:17 by Eclipse SUMO netconvert Version 1.15.0
 <configuration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -15,6 +15,10 @@
     <processing>
         <offset.disable-normalization value="true"/>
     </processing>
+
+    <building_defaults>
+        <default.junctions.radius value="9"/>
+    </building_defaults>
 
     <junctions>
         <no-turnarounds value="true"/>
@@ -34,89 +38,89 @@
     <location netOffset="0.00,0.00" convBoundary="0.00,-150.00,800.00,150.00" origBoundary="0.00,-150.00,800.00,150.00" projParameter="!"/>
 
     <edge id=":X_0" function="internal">
-        <lane id=":X_0_0" index="0" speed="6.62" length="9.27" width="3.50" shape="398.25,14.50 397.89,11.98 396.81,10.19 395.02,9.11 392.50,8.75"/>
+        <lane id=":X_0_0" index="0" speed="8.81" length="17.34" width="3.50" shape="398.25,19.50 397.58,14.80 395.56,11.44 392.20,9.42 387.50,8.75"/>
     </edge>
     <edge id=":X_1" function="internal">
-        <lane id=":X_1_0" index="0" speed="13.89" length="29.00" width="3.50" shape="398.25,14.50 398.25,-14.50"/>
+        <lane id=":X_1_0" index="0" speed="13.89" length="39.00" width="3.50" shape="398.25,19.50 398.25,-19.50"/>
     </edge>
     <edge id=":X_2" function="internal">
-        <lane id=":X_2_0" index="0" speed="9.62" length="7.90" width="3.50" shape="398.25,14.50 398.83,7.39 399.08,6.67"/>
+        <lane id=":X_2_0" index="0" speed="11.23" length="8.96" width="3.50" shape="398.25,19.50 399.10,10.58"/>
     </edge>
     <edge id=":X_16" function="internal">
-        <lane id=":X_16_0" index="0" speed="9.62" length="12.97" width="3.50" shape="399.08,6.67 400.56,2.31 403.45,-0.73 407.50,-1.75"/>
+        <lane id=":X_16_0" index="0" speed="11.23" length="19.89" width="3.50" shape="399.10,10.58 399.14,10.20 401.81,3.56 406.27,-0.42 412.50,-1.75"/>
     </edge>
     <edge id=":X_3" function="internal">
-        <lane id=":X_3_0" index="0" speed="6.62" length="9.27" width="3.50" shape="407.50,8.75 404.98,9.11 403.19,10.19 402.11,11.98 401.75,14.50"/>
+        <lane id=":X_3_0" index="0" speed="8.81" length="17.34" width="3.50" shape="412.50,8.75 407.80,9.42 404.44,11.44 402.42,14.80 401.75,19.50"/>
     </edge>
     <edge id=":X_4" function="internal">
-        <lane id=":X_4_0" index="0" speed="16.67" length="15.00" width="3.50" shape="407.50,8.75 392.50,8.75"/>
-        <lane id=":X_4_1" index="1" speed="16.67" length="15.00" width="3.50" shape="407.50,5.25 392.50,5.25"/>
-        <lane id=":X_4_2" index="2" speed="16.67" length="15.00" width="3.50" shape="407.50,1.75 392.50,1.75"/>
+        <lane id=":X_4_0" index="0" speed="16.67" length="25.00" width="3.50" shape="412.50,8.75 387.50,8.75"/>
+        <lane id=":X_4_1" index="1" speed="16.67" length="25.00" width="3.50" shape="412.50,5.25 387.50,5.25"/>
+        <lane id=":X_4_2" index="2" speed="16.67" length="25.00" width="3.50" shape="412.50,1.75 387.50,1.75"/>
     </edge>
     <edge id=":X_7" function="internal">
-        <lane id=":X_7_0" index="0" speed="9.62" length="3.60" width="3.50" shape="407.50,1.75 404.01,0.87"/>
+        <lane id=":X_7_0" index="0" speed="11.23" length="4.17" width="3.50" shape="412.50,1.75 408.42,0.88"/>
     </edge>
     <edge id=":X_17" function="internal">
-        <lane id=":X_17_0" index="0" speed="9.62" length="17.27" width="3.50" shape="404.01,0.87 403.45,0.73 400.56,-2.31 398.83,-7.39 398.25,-14.50"/>
+        <lane id=":X_17_0" index="0" speed="11.23" length="24.67" width="3.50" shape="408.42,0.88 406.27,0.42 401.81,-3.56 399.14,-10.20 398.25,-19.50"/>
     </edge>
     <edge id=":X_8" function="internal">
-        <lane id=":X_8_0" index="0" speed="6.62" length="9.27" width="3.50" shape="401.75,-14.50 402.11,-11.98 403.19,-10.19 404.98,-9.11 407.50,-8.75"/>
+        <lane id=":X_8_0" index="0" speed="8.81" length="17.34" width="3.50" shape="401.75,-19.50 402.42,-14.80 404.44,-11.44 407.80,-9.42 412.50,-8.75"/>
     </edge>
     <edge id=":X_9" function="internal">
-        <lane id=":X_9_0" index="0" speed="13.89" length="29.00" width="3.50" shape="401.75,-14.50 401.75,14.50"/>
+        <lane id=":X_9_0" index="0" speed="13.89" length="39.00" width="3.50" shape="401.75,-19.50 401.75,19.50"/>
     </edge>
     <edge id=":X_10" function="internal">
-        <lane id=":X_10_0" index="0" speed="9.62" length="7.90" width="3.50" shape="401.75,-14.50 401.17,-7.39 400.92,-6.67"/>
+        <lane id=":X_10_0" index="0" speed="11.23" length="8.96" width="3.50" shape="401.75,-19.50 400.90,-10.58"/>
     </edge>
     <edge id=":X_18" function="internal">
-        <lane id=":X_18_0" index="0" speed="9.62" length="12.97" width="3.50" shape="400.92,-6.67 399.44,-2.31 396.55,0.73 392.50,1.75"/>
+        <lane id=":X_18_0" index="0" speed="11.23" length="19.89" width="3.50" shape="400.90,-10.58 400.86,-10.20 398.19,-3.56 393.73,0.42 387.50,1.75"/>
     </edge>
     <edge id=":X_11" function="internal">
-        <lane id=":X_11_0" index="0" speed="6.62" length="9.27" width="3.50" shape="392.50,-8.75 395.02,-9.11 396.81,-10.19 397.89,-11.98 398.25,-14.50"/>
+        <lane id=":X_11_0" index="0" speed="8.81" length="17.34" width="3.50" shape="387.50,-8.75 392.20,-9.42 395.56,-11.44 397.58,-14.80 398.25,-19.50"/>
     </edge>
     <edge id=":X_12" function="internal">
-        <lane id=":X_12_0" index="0" speed="16.67" length="15.00" width="3.50" shape="392.50,-8.75 407.50,-8.75"/>
-        <lane id=":X_12_1" index="1" speed="16.67" length="15.00" width="3.50" shape="392.50,-5.25 407.50,-5.25"/>
-        <lane id=":X_12_2" index="2" speed="16.67" length="15.00" width="3.50" shape="392.50,-1.75 407.50,-1.75"/>
+        <lane id=":X_12_0" index="0" speed="16.67" length="25.00" width="3.50" shape="387.50,-8.75 412.50,-8.75"/>
+        <lane id=":X_12_1" index="1" speed="16.67" length="25.00" width="3.50" shape="387.50,-5.25 412.50,-5.25"/>
+        <lane id=":X_12_2" index="2" speed="16.67" length="25.00" width="3.50" shape="387.50,-1.75 412.50,-1.75"/>
     </edge>
     <edge id=":X_15" function="internal">
-        <lane id=":X_15_0" index="0" speed="9.62" length="3.60" width="3.50" shape="392.50,-1.75 395.99,-0.87"/>
+        <lane id=":X_15_0" index="0" speed="11.23" length="4.17" width="3.50" shape="387.50,-1.75 391.58,-0.88"/>
     </edge>
     <edge id=":X_19" function="internal">
-        <lane id=":X_19_0" index="0" speed="9.62" length="17.27" width="3.50" shape="395.99,-0.87 396.55,-0.73 399.44,2.31 401.17,7.39 401.75,14.50"/>
+        <lane id=":X_19_0" index="0" speed="11.23" length="24.67" width="3.50" shape="391.58,-0.88 393.73,-0.42 398.19,3.56 400.86,10.20 401.75,19.50"/>
     </edge>
 
     <edge id="-A0" from="X" to="W" priority="-1">
-        <lane id="-A0_0" index="0" speed="16.67" length="392.50" width="3.50" shape="392.50,8.75 0.00,8.75"/>
-        <lane id="-A0_1" index="1" speed="16.67" length="392.50" width="3.50" shape="392.50,5.25 0.00,5.25"/>
-        <lane id="-A0_2" index="2" speed="16.67" length="392.50" width="3.50" shape="392.50,1.75 0.00,1.75"/>
+        <lane id="-A0_0" index="0" speed="16.67" length="387.50" width="3.50" shape="387.50,8.75 0.00,8.75"/>
+        <lane id="-A0_1" index="1" speed="16.67" length="387.50" width="3.50" shape="387.50,5.25 0.00,5.25"/>
+        <lane id="-A0_2" index="2" speed="16.67" length="387.50" width="3.50" shape="387.50,1.75 0.00,1.75"/>
     </edge>
     <edge id="-A1" from="E" to="X" priority="-1">
-        <lane id="-A1_0" index="0" speed="16.67" length="392.50" width="3.50" shape="800.00,8.75 407.50,8.75"/>
-        <lane id="-A1_1" index="1" speed="16.67" length="392.50" width="3.50" shape="800.00,5.25 407.50,5.25"/>
-        <lane id="-A1_2" index="2" speed="16.67" length="392.50" width="3.50" shape="800.00,1.75 407.50,1.75"/>
+        <lane id="-A1_0" index="0" speed="16.67" length="387.50" width="3.50" shape="800.00,8.75 412.50,8.75"/>
+        <lane id="-A1_1" index="1" speed="16.67" length="387.50" width="3.50" shape="800.00,5.25 412.50,5.25"/>
+        <lane id="-A1_2" index="2" speed="16.67" length="387.50" width="3.50" shape="800.00,1.75 412.50,1.75"/>
     </edge>
     <edge id="-SN0" from="X" to="S" priority="-1">
-        <lane id="-SN0_0" index="0" speed="13.89" length="135.50" width="3.50" shape="398.25,-14.50 398.25,-150.00"/>
+        <lane id="-SN0_0" index="0" speed="13.89" length="130.50" width="3.50" shape="398.25,-19.50 398.25,-150.00"/>
     </edge>
     <edge id="-SN1" from="N" to="X" priority="-1">
-        <lane id="-SN1_0" index="0" speed="13.89" length="135.50" width="3.50" shape="398.25,150.00 398.25,14.50"/>
+        <lane id="-SN1_0" index="0" speed="13.89" length="130.50" width="3.50" shape="398.25,150.00 398.25,19.50"/>
     </edge>
     <edge id="A0" from="W" to="X" priority="-1">
-        <lane id="A0_0" index="0" speed="16.67" length="392.50" width="3.50" shape="0.00,-8.75 392.50,-8.75"/>
-        <lane id="A0_1" index="1" speed="16.67" length="392.50" width="3.50" shape="0.00,-5.25 392.50,-5.25"/>
-        <lane id="A0_2" index="2" speed="16.67" length="392.50" width="3.50" shape="0.00,-1.75 392.50,-1.75"/>
+        <lane id="A0_0" index="0" speed="16.67" length="387.50" width="3.50" shape="0.00,-8.75 387.50,-8.75"/>
+        <lane id="A0_1" index="1" speed="16.67" length="387.50" width="3.50" shape="0.00,-5.25 387.50,-5.25"/>
+        <lane id="A0_2" index="2" speed="16.67" length="387.50" width="3.50" shape="0.00,-1.75 387.50,-1.75"/>
     </edge>
     <edge id="A1" from="X" to="E" priority="-1">
-        <lane id="A1_0" index="0" speed="16.67" length="392.50" width="3.50" shape="407.50,-8.75 800.00,-8.75"/>
-        <lane id="A1_1" index="1" speed="16.67" length="392.50" width="3.50" shape="407.50,-5.25 800.00,-5.25"/>
-        <lane id="A1_2" index="2" speed="16.67" length="392.50" width="3.50" shape="407.50,-1.75 800.00,-1.75"/>
+        <lane id="A1_0" index="0" speed="16.67" length="387.50" width="3.50" shape="412.50,-8.75 800.00,-8.75"/>
+        <lane id="A1_1" index="1" speed="16.67" length="387.50" width="3.50" shape="412.50,-5.25 800.00,-5.25"/>
+        <lane id="A1_2" index="2" speed="16.67" length="387.50" width="3.50" shape="412.50,-1.75 800.00,-1.75"/>
     </edge>
     <edge id="SN0" from="S" to="X" priority="-1">
-        <lane id="SN0_0" index="0" speed="13.89" length="135.50" width="3.50" shape="401.75,-150.00 401.75,-14.50"/>
+        <lane id="SN0_0" index="0" speed="13.89" length="130.50" width="3.50" shape="401.75,-150.00 401.75,-19.50"/>
     </edge>
     <edge id="SN1" from="X" to="N" priority="-1">
-        <lane id="SN1_0" index="0" speed="13.89" length="135.50" width="3.50" shape="401.75,14.50 401.75,150.00"/>
+        <lane id="SN1_0" index="0" speed="13.89" length="130.50" width="3.50" shape="401.75,19.50 401.75,150.00"/>
     </edge>
 
     <tlLogic id="X" type="static" programID="0" offset="0">
@@ -130,7 +134,7 @@
     <junction id="N" type="dead_end" x="400.00" y="150.00" incLanes="SN1_0" intLanes="" shape="400.00,150.00 403.50,150.00 400.00,150.00"/>
     <junction id="S" type="dead_end" x="400.00" y="-150.00" incLanes="-SN0_0" intLanes="" shape="400.00,-150.00 396.50,-150.00 400.00,-150.00"/>
     <junction id="W" type="dead_end" x="0.00" y="0.00" incLanes="-A0_0 -A0_1 -A0_2" intLanes="" shape="0.00,0.00 0.00,10.50 0.00,0.00"/>
-    <junction id="X" type="traffic_light" x="400.00" y="0.00" incLanes="-SN1_0 -A1_0 -A1_1 -A1_2 SN0_0 A0_0 A0_1 A0_2" intLanes=":X_0_0 :X_1_0 :X_16_0 :X_3_0 :X_4_0 :X_4_1 :X_4_2 :X_17_0 :X_8_0 :X_9_0 :X_18_0 :X_11_0 :X_12_0 :X_12_1 :X_12_2 :X_19_0" shape="396.50,14.50 403.50,14.50 403.70,12.92 403.94,12.28 404.29,11.73 404.73,11.29 405.28,10.94 405.92,10.70 406.66,10.55 407.50,10.50 407.50,-10.50 405.92,-10.70 405.28,-10.94 404.73,-11.29 404.29,-11.73 403.94,-12.28 403.70,-12.92 403.55,-13.66 403.50,-14.50 396.50,-14.50 396.30,-12.92 396.06,-12.28 395.71,-11.73 395.27,-11.29 394.72,-10.94 394.08,-10.70 393.34,-10.55 392.50,-10.50 392.50,10.50 394.08,10.70 394.72,10.94 395.27,11.29 395.71,11.73 396.06,12.28 396.30,12.92 396.45,13.66">
+    <junction id="X" type="traffic_light" x="400.00" y="0.00" incLanes="-SN1_0 -A1_0 -A1_1 -A1_2 SN0_0 A0_0 A0_1 A0_2" intLanes=":X_0_0 :X_1_0 :X_16_0 :X_3_0 :X_4_0 :X_4_1 :X_4_2 :X_17_0 :X_8_0 :X_9_0 :X_18_0 :X_11_0 :X_12_0 :X_12_1 :X_12_2 :X_19_0" shape="396.50,19.50 403.50,19.50 403.94,15.94 404.50,14.50 405.28,13.28 406.28,12.28 407.50,11.50 408.94,10.94 410.61,10.61 412.50,10.50 412.50,-10.50 408.94,-10.94 407.50,-11.50 406.28,-12.28 405.28,-13.28 404.50,-14.50 403.94,-15.94 403.61,-17.61 403.50,-19.50 396.50,-19.50 396.06,-15.94 395.50,-14.50 394.72,-13.28 393.72,-12.28 392.50,-11.50 391.06,-10.94 389.39,-10.61 387.50,-10.50 387.50,10.50 391.06,10.94 392.50,11.50 393.72,12.28 394.72,13.28 395.50,14.50 396.06,15.94 396.39,17.61" radius="9.00">
         <request index="0"  response="0000000001110000" foes="0000000001110000" cont="0"/>
         <request index="1"  response="1111100011110000" foes="1111110011110000" cont="0"/>
         <request index="2"  response="1111001011110000" foes="1111001011110000" cont="1"/>
@@ -149,10 +153,10 @@
         <request index="15" response="0000010001111100" foes="0000011001111110" cont="1"/>
     </junction>
 
-    <junction id=":X_16_0" type="internal" x="399.08" y="6.67" incLanes=":X_2_0 SN0_0" intLanes=":X_4_0 :X_4_1 :X_4_2 :X_7_0 :X_8_0 :X_9_0 :X_12_0 :X_12_1 :X_12_2 :X_15_0"/>
-    <junction id=":X_17_0" type="internal" x="404.01" y="0.87" incLanes=":X_7_0 A0_0 A0_1 A0_2" intLanes=":X_1_0 :X_2_0 :X_9_0 :X_10_0 :X_11_0 :X_12_0 :X_12_1 :X_12_2"/>
-    <junction id=":X_18_0" type="internal" x="400.92" y="-6.67" incLanes=":X_10_0 -SN1_0" intLanes=":X_0_0 :X_1_0 :X_4_0 :X_4_1 :X_4_2 :X_7_0 :X_12_0 :X_12_1 :X_12_2 :X_15_0"/>
-    <junction id=":X_19_0" type="internal" x="395.99" y="-0.87" incLanes=":X_15_0 -A1_0 -A1_1 -A1_2" intLanes=":X_1_0 :X_2_0 :X_3_0 :X_4_0 :X_4_1 :X_4_2 :X_9_0 :X_10_0"/>
+    <junction id=":X_16_0" type="internal" x="399.10" y="10.58" incLanes=":X_2_0 SN0_0" intLanes=":X_4_0 :X_4_1 :X_4_2 :X_7_0 :X_8_0 :X_9_0 :X_12_0 :X_12_1 :X_12_2 :X_15_0"/>
+    <junction id=":X_17_0" type="internal" x="408.42" y="0.88" incLanes=":X_7_0 A0_0 A0_1 A0_2" intLanes=":X_1_0 :X_2_0 :X_9_0 :X_10_0 :X_11_0 :X_12_0 :X_12_1 :X_12_2"/>
+    <junction id=":X_18_0" type="internal" x="400.90" y="-10.58" incLanes=":X_10_0 -SN1_0" intLanes=":X_0_0 :X_1_0 :X_4_0 :X_4_1 :X_4_2 :X_7_0 :X_12_0 :X_12_1 :X_12_2 :X_15_0"/>
+    <junction id=":X_19_0" type="internal" x="391.58" y="-0.88" incLanes=":X_15_0 -A1_0 -A1_1 -A1_2" intLanes=":X_1_0 :X_2_0 :X_3_0 :X_4_0 :X_4_1 :X_4_2 :X_9_0 :X_10_0"/>
 
     <connection from="-A1" to="SN1" fromLane="0" toLane="0" via=":X_3_0" tl="X" linkIndex="3" dir="r" state="O"/>
     <connection from="-A1" to="-A0" fromLane="0" toLane="0" via=":X_4_0" tl="X" linkIndex="4" dir="s" state="O"/>

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-12 16:31:19 by Eclipse SUMO netconvert Version 1.15.0
+<!-- generated on 2026-12-12 16:44:17 by Eclipse SUMO netconvert Version 1.15.0
 <configuration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -15,6 +15,10 @@
     <processing>
         <offset.disable-normalization value="true"/>
     </processing>
+
+    <building_defaults>
+        <default.junctions.radius value="9"/>
+    </building_defaults>
 
     <junctions>
         <no-turnarounds value="true"/>
@@ -65,11 +69,11 @@
         <lane id="exit_0" index="0" speed="13.89" length="60.00" width="3.50" shape="331.61,45.09 383.57,15.09"/>
     </edge>
 
-    <junction id="a" type="priority" x="0.00" y="0.00" incLanes="-curves_0 approach_0" intLanes=":a_0_0 :a_1_0" shape="0.00,3.50 0.00,-3.50 0.00,3.50">
+    <junction id="a" type="priority" x="0.00" y="0.00" incLanes="-curves_0 approach_0" intLanes=":a_0_0 :a_1_0" shape="0.00,3.50 0.00,-3.50 0.00,3.50" radius="1.50">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="b" type="priority" x="332.49" y="46.60" incLanes="-exit_0 curves_0" intLanes=":b_0_0 :b_1_0" shape="334.24,49.63 330.74,43.57 334.24,49.63">
+    <junction id="b" type="priority" x="332.49" y="46.60" incLanes="-exit_0 curves_0" intLanes=":b_0_0 :b_1_0" shape="334.24,49.63 330.74,43.57 334.24,49.63" radius="1.50">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-12 16:31:19 by Eclipse SUMO netconvert Version 1.15.0
+<!-- generated on 2026-12-12 16:44:17 by Eclipse SUMO netconvert Version 1.15.0
 <configuration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -15,6 +15,10 @@
     <processing>
         <offset.disable-normalization value="true"/>
     </processing>
+
+    <building_defaults>
+        <default.junctions.radius value="9"/>
+    </building_defaults>
 
     <junctions>
         <no-turnarounds value="true"/>
@@ -66,11 +70,11 @@
     </edge>
 
     <junction id="e" type="dead_end" x="-80.00" y="24.00" incLanes="down_0" intLanes="" shape="-80.00,24.00 -80.00,27.50 -80.00,24.00"/>
-    <junction id="h0" type="priority" x="0.00" y="0.00" incLanes="-bend_0 up_0" intLanes=":h0_0_0 :h0_1_0" shape="-0.02,3.50 0.29,-3.49 -0.11,-3.50 -0.11,3.50">
+    <junction id="h0" type="priority" x="0.00" y="0.00" incLanes="-bend_0 up_0" intLanes=":h0_0_0 :h0_1_0" shape="-0.02,3.50 0.29,-3.49 -0.11,-3.50 -0.11,3.50" radius="1.50">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="h1" type="priority" x="0.00" y="24.00" incLanes="bend_0 -down_0" intLanes=":h1_0_0 :h1_1_0" shape="0.25,27.49 -0.01,20.50 -0.11,27.50">
+    <junction id="h1" type="priority" x="0.00" y="24.00" incLanes="bend_0 -down_0" intLanes=":h1_0_0 :h1_1_0" shape="0.25,27.49 -0.01,20.50 -0.11,27.50" radius="1.50">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-12 16:31:19 by Eclipse SUMO netconvert Version 1.15.0
+<!-- generated on 2026-12-12 16:44:16 by Eclipse SUMO netconvert Version 1.15.0
 <configuration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -15,6 +15,10 @@
     <processing>
         <offset.disable-normalization value="true"/>
     </processing>
+
+    <building_defaults>
+        <default.junctions.radius value="9"/>
+    </building_defaults>
 
     <junctions>
         <no-turnarounds value="true"/>
@@ -48,7 +52,7 @@
     </edge>
 
     <junction id="A" type="dead_end" x="0.00" y="0.00" incLanes="" intLanes="" shape="0.00,0.00 0.00,-7.00"/>
-    <junction id="B" type="priority" x="200.00" y="0.00" incLanes="E0_0 E0_1" intLanes=":B_0_0 :B_0_1" shape="200.00,0.00 200.00,-7.00 200.00,0.00">
+    <junction id="B" type="priority" x="200.00" y="0.00" incLanes="E0_0 E0_1" intLanes=":B_0_0 :B_0_1" shape="200.00,0.00 200.00,-7.00 200.00,0.00" radius="1.50">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>

@@ -108,8 +108,8 @@ def urban_grid():
 
 def narrow_street():
     nodes = [("A", 0, 0, "priority"), ("B", 150, 0, "priority"), ("C", 300, 0, "priority")]
-    # One-way, one lane 6.2 m wide: a narrow street whose parking strips are part of the lane.
-    common = dict(numLanes=1, speed=8.33, width=6.2)
+    # One-way, one lane 7.2 m wide: 3.4 m to drive between two 1.9 m parking strips.
+    common = dict(numLanes=1, speed=8.33, width=7.2)
     edges = [dict(id="S0", **{"from": "A"}, to="B", **common),
              dict(id="S1", **{"from": "B"}, to="C", **common)]
     write("narrow_street", nodes, edges)

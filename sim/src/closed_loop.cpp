@@ -225,6 +225,12 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
       req.obstacle_margin = sc.loop.obstacle_margin;
       req.min_width = 2.0 * R + 0.2;
       req.actors = actors;
+      const SignalAhead sig = world.signal_ahead();
+      if (sig.present) {
+        req.signal_distance = sig.distance;
+        req.signal_state = sig.state;
+        req.signal_id = sig.id;
+      }
       const CorridorBuild cb = build_corridor(req);
       const double corridor_ms = ms_since(tc);
       t_corridor += corridor_ms;
@@ -362,8 +368,12 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
         outcome = "timeout";
         reason = "the goal was not reached within " + std::to_string(sc.duration) + " s";
       } else {
-        if (s_ego > best_s + 0.5) {
-          best_s = s_ego;
+        // Waiting at a red light or behind a vehicle is not being stuck.
+        const bool waiting = cb.stop_reason.rfind("red", 0) == 0 ||
+                             cb.stop_reason.rfind("yellow", 0) == 0 ||
+                             cb.stop_reason.rfind("behind", 0) == 0;
+        if (s_ego > best_s + 0.5 || waiting) {
+          best_s = std::max(best_s, s_ego);
           best_s_time = t;
         } else if (t - best_s_time >= sc.loop.stuck_time) {
           outcome = "stuck";

@@ -206,6 +206,20 @@ CorridorBuild build_corridor(const CorridorRequest& r) {
       out.stop_reason = "behind " + out.lead_id;
     }
   }
+  // Red (and yellow, where the car can still stop comfortably) means stop at the line.
+  if (r.signal_distance >= 0.0) {
+    const char st = r.signal_state;
+    const bool red = st == 'r' || st == 'R' || st == 'u';
+    const bool yellow = st == 'y' || st == 'Y';
+    const double comfortable = r.ego.v * r.ego.v / (2.0 * 2.5) + 1.0;
+    if ((red && r.signal_distance > 0.3 * comfortable) || (yellow && r.signal_distance > comfortable)) {
+      const double stop = std::max(0.0, front + r.signal_distance - 1.0);
+      if (stop < limit) {
+        limit = stop;
+        out.stop_reason = std::string(red ? "red" : "yellow") + " light " + r.signal_id;
+      }
+    }
+  }
   out.max_travel = std::isfinite(limit) ? limit : -1.0;
 
   // Trim the intervals to the (possibly shortened) window and offset the reference.

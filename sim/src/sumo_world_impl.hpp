@@ -92,6 +92,7 @@ class SumoWorldT final : public World {
       duration_ = s.duration;
       ego_front_ = s.ego.vehicle.wheelbase + s.ego.vehicle.front_overhang();
       set_ego(ego);
+      pin_parked();
       insert_flows();
       Simulation::step();
       pin_parked();
@@ -107,7 +108,13 @@ class SumoWorldT final : public World {
     const double front = ego_front_;
     const double fx = s.x + front * std::cos(s.theta), fy = s.y + front * std::sin(s.theta);
     try {
-      Vehicle::moveToXY(kEgo, e.edge, e.lane, fx, fy, to_sumo_angle(s.theta), 2);
+      // Keep the ego on its route (traffic lights ahead stay known); off the route's lanes,
+      // place it freely.
+      try {
+        Vehicle::moveToXY(kEgo, e.edge, e.lane, fx, fy, to_sumo_angle(s.theta), 1);
+      } catch (const Exception&) {
+        Vehicle::moveToXY(kEgo, e.edge, e.lane, fx, fy, to_sumo_angle(s.theta), 2);
+      }
       Vehicle::setSpeed(kEgo, s.v);
     } catch (const Exception& ex) {
       throw std::runtime_error(std::string("SUMO: ") + ex.what());
@@ -143,6 +150,22 @@ class SumoWorldT final : public World {
       throw std::runtime_error(std::string("SUMO: ") + e.what());
     }
     return out;
+  }
+
+  SignalAhead signal_ahead() override {
+    SignalAhead a;
+    try {
+      const auto tls = Vehicle::getNextTLS(kEgo);
+      if (!tls.empty()) {
+        a.present = true;
+        a.id = tls.front().id;
+        a.distance = tls.front().dist;
+        a.state = tls.front().state;
+      }
+    } catch (const Exception&) {
+      // The ego is not on a route SUMO knows (it left the road): no signal.
+    }
+    return a;
   }
 
   void close() override {
@@ -187,12 +210,10 @@ class SumoWorldT final : public World {
   }
 
   // Parked cars keep exactly the pose of the scenario (lateral offset and angle included).
+  // moveToXY also inserts a car SUMO has not inserted yet (its lane space is taken by another
+  // parked car, which SUMO's insertion would refuse).
   void pin_parked() {
-    const auto ids = Vehicle::getIDList();
     for (const Parked& p : parked_) {
-      bool present = false;
-      for (const auto& id : ids) present |= id == p.car.id;
-      if (!present) continue;
       const double h = p.box.heading, L = p.box.length;
       Vehicle::moveToXY(p.car.id, p.car.edge, p.car.lane, p.box.x + 0.5 * L * std::cos(h),
                         p.box.y + 0.5 * L * std::sin(h), to_sumo_angle(h), 2);

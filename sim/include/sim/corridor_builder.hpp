@@ -50,6 +50,11 @@ struct CorridorRequest {
   double min_width = 3.0;       ///< a corridor narrower than this is blocked [m]
   std::vector<Actor> actors;
   IdmParams idm;
+  /// Next traffic light: distance from the front bumper to its stop line [m] and its state;
+  /// distance < 0 for none.
+  double signal_distance = -1.0;
+  char signal_state = 'G';
+  std::string signal_id;
 };
 
 struct CorridorBuild {

@@ -19,6 +19,14 @@ struct EgoPlacement {
   int lane = 0;
 };
 
+/// The next traffic light on the ego's route.
+struct SignalAhead {
+  bool present = false;
+  std::string id;
+  double distance = 0.0;  ///< from the ego's front bumper to the stop line [m]
+  char state = 'G';       ///< SUMO's link state: r/R red, y/Y yellow, g/G green, o/O off, u red-yellow
+};
+
 class World {
  public:
   virtual ~World() = default;
@@ -33,6 +41,8 @@ class World {
   virtual void step() = 0;
   /// Every other vehicle, footprint centre and heading in radians counter-clockwise from +x.
   virtual std::vector<Actor> actors() = 0;
+  /// The next traffic light on the ego's route (present = false if none).
+  virtual SignalAhead signal_ahead() = 0;
   virtual void close() = 0;
   /// Simulator name and version, for the run's provenance.
   virtual std::string version() = 0;
