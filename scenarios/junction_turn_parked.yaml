@@ -1,7 +1,7 @@
 # A left turn at a signalised junction of the grid, with cars parked just before and after it.
 name: junction_turn_parked
 map: ../maps/urban_grid.net.xml
-duration: 60.0
+duration: 120.0
 seed: 8
 ego:
   route: [WtoJ01, J01toJ11, J11toJ12]

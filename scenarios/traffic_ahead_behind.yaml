@@ -11,6 +11,6 @@ ego:
 corridor: {lanes: own_lane}
 traffic:
   flows:
-    - {route: [E0, E1], period: 100.0, lane: 0, speed: 7.0, begin: 0.0, end: 0.5}
+    - {route: [E0, E1], period: 100.0, lane: 0, speed: 7.0, pos: 70.0, begin: 0.0, end: 0.5}
     - {route: [E0, E1], period: 7.0, lane: 0, speed: 13.0, begin: 6.0}
 expect: success

@@ -427,6 +427,26 @@ PlanResult Planner::plan(const PlanningProblem& p, const WarmStart* warm, double
     }
   }
 
+  // At rest against the travel limit the only feasible plans move a few centimetres: the
+  // standing plan is optimal, and the nearly empty feasible set would cost the interior-point
+  // method dozens of iterations. Return it directly.
+  if (d.travel_limited && !r.start_outside_corridor && p.start.v < 0.05 && std::abs(p.start.a) < 0.05) {
+    const double front_s = p0.s + lf * std::cos(d.start.theta - p0.heading);
+    if (d.travel_limit_s - front_s < 0.3) {
+      State hold = d.start;
+      hold.v = 0.0;
+      hold.a = 0.0;
+      r.states.assign(n, hold);
+      r.states[0] = d.start;
+      r.controls.assign(n - 1, Control{0.0, 0.0});
+      r.t.resize(n);
+      for (int k = 0; k < n; ++k) r.t[k] = k * dt;
+      r.guess_states = r.states;
+      r.guess_controls = r.controls;
+      return finish(PlanStatus::kOptimal, "standing at the travel limit");
+    }
+  }
+
   // Initial guess: the previous solution shifted, or the P-controller.
   const auto t_guess = Clock::now();
   if (I.gl.nodes.size() != static_cast<size_t>(opt.quadrature_order)) {

@@ -286,6 +286,13 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
           ++problem_files;
         }
       }
+      if (std::find(opt.dump_cycles.begin(), opt.dump_cycles.end(), cycles) != opt.dump_cycles.end()) {
+        make_dirs(opt.out_dir + "/problems");
+        std::ostringstream name;
+        name << "cycle_" << std::setw(4) << std::setfill('0') << cycles;
+        nlohmann::json pj = problem_to_json(name.str(), prob);
+        write_json_file(opt.out_dir + "/problems/" + name.str() + ".json", pj);
+      }
       rec.cycles << cycles << ',' << t << ',' << planner::to_string(r.status) << ',' << r.iterations
                  << ',' << r.timing.total_ms << ',' << (r.warm_started ? 1 : 0) << ','
                  << (fallback ? 1 : 0) << ',' << corridor_ms << ',' << cb.target_speed << ','

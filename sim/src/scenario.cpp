@@ -239,7 +239,7 @@ Scenario load_scenario(const std::string& path) {
       for (size_t i = 0; i < flows.size(); ++i) {
         const std::string f = "traffic.flows[" + std::to_string(i) + "]";
         const YAML::Node fl = flows[i];
-        r.keys(fl, {"route", "period", "lane", "speed", "begin", "end"}, f);
+        r.keys(fl, {"route", "period", "lane", "speed", "pos", "begin", "end"}, f);
         Flow flow;
         flow.route = r.strings(fl, "route", f + ".route", true);
         flow.period = r.number(fl, "period", f + ".period", 5.0, true);
@@ -248,6 +248,10 @@ Scenario load_scenario(const std::string& path) {
         r.at_least(flow.lane, 0, f + ".lane");
         flow.speed = r.number(fl, "speed", f + ".speed", 10.0, false);
         r.at_least(flow.speed, 0.0, f + ".speed");
+        if (fl["pos"]) {
+          flow.pos = r.number(fl["pos"], f + ".pos");
+          r.at_least(flow.pos, 0.0, f + ".pos");
+        }
         flow.begin = r.number(fl, "begin", f + ".begin", 0.0, false);
         r.at_least(flow.begin, 0.0, f + ".begin");
         if (fl["end"]) flow.end = r.number(fl["end"], f + ".end");
@@ -355,8 +359,12 @@ void validate_scenario(const Scenario& s, const RoadNetwork& net) {
   for (size_t i = 0; i < s.flows.size(); ++i) {
     const std::string f = "traffic.flows[" + std::to_string(i) + "]";
     check_route(s.flows[i].route, f + ".route");
-    if (net.lane(s.flows[i].route[0], s.flows[i].lane) == nullptr) {
+    const Lane* fl = net.lane(s.flows[i].route[0], s.flows[i].lane);
+    if (fl == nullptr) {
       r.fail(f + ".lane", "edge '" + s.flows[i].route[0] + "' has no lane " + std::to_string(s.flows[i].lane));
+    }
+    if (s.flows[i].pos > fl->length) {
+      r.fail(f + ".pos", "beyond the end of lane '" + fl->id + "' (" + std::to_string(fl->length) + " m)");
     }
   }
 }

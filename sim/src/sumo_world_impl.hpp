@@ -203,7 +203,10 @@ class SumoWorldT final : public World {
       while (f.next <= t + 1e-9 && f.next <= f.flow.end && f.next <= duration_) {
         const std::string id = "flow" + std::to_string(i) + "." + std::to_string(f.count++);
         Vehicle::add(id, "flow_route_" + std::to_string(i), "DEFAULT_VEHTYPE", "now",
-                     std::to_string(f.flow.lane), "base", num(f.flow.speed));
+                     std::to_string(f.flow.lane), f.flow.pos >= 0 ? num(f.flow.pos) : "base",
+                     num(f.flow.speed));
+        // The flow's speed is its vehicles' cruising speed, not only their departure speed.
+        Vehicle::setMaxSpeed(id, std::max(0.1, f.flow.speed));
         f.next += f.flow.period;
       }
     }

@@ -22,7 +22,7 @@ std::string joined(int argc, char** argv) {
 }
 
 int cmd_run(const std::string& scenario_file, const std::string& out, bool traci, bool gui,
-            bool no_plans, const std::string& cmdline) {
+            bool no_plans, const std::vector<int>& dump, const std::string& cmdline) {
   sim::Scenario sc;
   sim::RoadNetwork net;
   try {
@@ -46,6 +46,7 @@ int cmd_run(const std::string& scenario_file, const std::string& out, bool traci
   ro.out_dir = out;
   ro.command_line = cmdline;
   ro.write_plans = !no_plans;
+  ro.dump_cycles = dump;
   sim::RunResult r;
   try {
     r = sim::run_scenario(sc, net, *world, ro);
@@ -75,12 +76,14 @@ int main(int argc, char** argv) {
   run->add_flag("--traci", traci, "drive a separate sumo process over TraCI instead of in-process libsumo");
   run->add_flag("--gui", gui, "with --traci: watch the run live in sumo-gui");
   run->add_flag("--no-plans", no_plans, "do not write plans.csv and corridors.csv");
+  std::vector<int> dump;
+  run->add_option("--dump-cycle", dump, "write this cycle's planning problem to problems/ (repeatable)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : 2;  // --help is not an error; every bad argument is
   }
-  if (*run) return cmd_run(scenario, out, traci, gui, no_plans, joined(argc, argv));
+  if (*run) return cmd_run(scenario, out, traci, gui, no_plans, dump, joined(argc, argv));
   return 2;
 }

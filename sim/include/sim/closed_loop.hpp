@@ -7,6 +7,7 @@
 /// compared, rendered and reproduced.
 
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -21,6 +22,7 @@ struct RunOptions {
   std::string command_line;     ///< recorded for reproduction
   bool write_plans = true;      ///< plans.csv and corridors.csv for every cycle
   int max_failed_problem_files = 50;
+  std::vector<int> dump_cycles;   ///< also write these cycles' planning problems (problems/)
 };
 
 struct RunResult {

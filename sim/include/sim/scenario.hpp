@@ -33,7 +33,8 @@ struct Flow {
   std::vector<std::string> route;
   double period = 5.0;        ///< [s] between insertions
   int lane = 0;               ///< departure lane on route[0]
-  double speed = 10.0;        ///< departure speed [m/s]
+  double speed = 10.0;        ///< departure and cruising (maximum) speed [m/s]
+  double pos = -1.0;          ///< departure position on route[0] [m]; < 0: SUMO's "base"
   double begin = 0.0;         ///< first insertion [s]
   double end = std::numeric_limits<double>::infinity();  ///< no insertions after [s]
 };
