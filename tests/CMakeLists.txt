@@ -15,3 +15,16 @@ target_link_libraries(sim_io_tests PRIVATE sim_io GTest::gtest_main)
 target_compile_definitions(sim_io_tests PRIVATE PLANNER_BENCH="$<TARGET_FILE:planner_bench>")
 add_dependencies(sim_io_tests planner_bench)
 gtest_discover_tests(sim_io_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(sim_tests sim/test_corridor_builder.cpp sim/test_sim_units.cpp)
+target_link_libraries(sim_tests PRIVATE sim_core GTest::gtest_main)
+target_compile_definitions(sim_tests PRIVATE TESTBED_MAPS="${CMAKE_SOURCE_DIR}/maps")
+gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)
+
+# End-to-end: each test runs the testbed executable (SUMO in its own process).
+add_executable(closed_loop_tests sim/test_closed_loop.cpp)
+target_link_libraries(closed_loop_tests PRIVATE sim_core GTest::gtest_main)
+target_compile_definitions(closed_loop_tests PRIVATE TESTBED_EXE="$<TARGET_FILE:testbed>"
+                                                     TESTBED_SCENARIOS="${CMAKE_SOURCE_DIR}/scenarios")
+add_dependencies(closed_loop_tests testbed)
+gtest_discover_tests(closed_loop_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -12,14 +12,6 @@ void ensure_sumo_home() {
   if (h == nullptr || *h == '\0') setenv("SUMO_HOME", "/usr/share/sumo", 1);
 }
 
-OrientedBox parked_box(const RoadNetwork& net, const ParkedCar& car) {
-  const Lane* lane = net.lane(car.edge, car.lane);
-  if (lane == nullptr) return {};
-  double heading = 0.0;
-  const Point2 c = lane_point(*lane, car.pos, car.lat, &heading);
-  return {c.x, c.y, heading + car.angle_deg * sumo_detail::kPi / 180.0, car.length, car.width};
-}
-
 std::unique_ptr<World> make_sumo_world(const SumoOptions& o) {
   if (o.traci) return make_traci_world(o);
   using LibsumoWorld = sumo_detail::SumoWorldT<libsumo::Simulation, libsumo::Vehicle,

@@ -27,7 +27,11 @@ int cmd_run(const std::string& scenario_file, const std::string& out, bool traci
   sim::RoadNetwork net;
   try {
     sc = sim::load_scenario(scenario_file);
-    net = sim::RoadNetwork::load(sc.map);
+    try {
+      net = sim::RoadNetwork::load(sc.map);
+    } catch (const sim::InputError& e) {
+      throw sim::InputError(scenario_file, "map", e.what());
+    }
     sim::validate_scenario(sc, net);
     sim::prepare_out_dir(out);
   } catch (const sim::InputError& e) {

@@ -25,6 +25,9 @@ struct Actor {
   double speed = 0.0;
 };
 
+/// The footprint where the scenario puts a parked car.
+OrientedBox parked_box(const RoadNetwork& net, const ParkedCar& car);
+
 /// Intelligent Driver Model parameters for the lead vehicle.
 struct IdmParams {
   double time_headway = 1.2;  ///< T [s]

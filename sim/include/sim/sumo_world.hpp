@@ -20,9 +20,6 @@ struct SumoOptions {
 
 std::unique_ptr<World> make_sumo_world(const SumoOptions& options);
 
-/// The footprint where the scenario puts a parked car.
-OrientedBox parked_box(const RoadNetwork& net, const ParkedCar& car);
-
 /// SUMO_HOME for Debian's sumo-tools if unset (so SUMO neither warns nor looks up schemas).
 void ensure_sumo_home();
 

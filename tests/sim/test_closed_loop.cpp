@@ -1,0 +1,209 @@
+// End-to-end runs of the testbed executable (each in its own process: libsumo holds one
+// simulation per process), asserting on outcomes and figures from the files it writes.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "sim/corridor_builder.hpp"
+#include "sim/road_network.hpp"
+#include "sim/scenario.hpp"
+
+namespace sim {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kScenarios = TESTBED_SCENARIOS;
+const std::string kTestbed = TESTBED_EXE;
+
+struct RunOut {
+  int exit_code = -1;
+  fs::path dir;
+  nlohmann::json summary;
+};
+
+RunOut run(const std::string& scenario, const std::string& extra = "") {
+  RunOut r;
+  r.dir = fs::path(testing::TempDir()) / ("run_" + fs::path(scenario).stem().string() + std::to_string(std::rand()));
+  fs::remove_all(r.dir);
+  const std::string cmd = kTestbed + " run " + scenario + " --out " + r.dir.string() + " " + extra +
+                          " > " + (r.dir.string() + ".log") + " 2>&1";
+  const int rc = std::system(cmd.c_str());
+  r.exit_code = WEXITSTATUS(rc);
+  if (fs::exists(r.dir / "summary.json")) {
+    std::ifstream in(r.dir / "summary.json");
+    r.summary = nlohmann::json::parse(in);
+  }
+  return r;
+}
+
+std::vector<std::map<std::string, std::string>> read_csv(const fs::path& p) {
+  std::ifstream in(p);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> head;
+  {
+    std::stringstream ss(line);
+    std::string c;
+    while (std::getline(ss, c, ',')) head.push_back(c);
+  }
+  std::vector<std::map<std::string, std::string>> rows;
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::string c;
+    std::map<std::string, std::string> row;
+    for (size_t k = 0; k < head.size() && std::getline(ss, c, ','); ++k) row[head[k]] = c;
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+TEST(ClosedLoop, PassesAParkedCarWithClearance) {
+  const RunOut r = run(kScenarios + "/straight_parked_car.yaml");
+  ASSERT_EQ(r.exit_code, 0) << r.summary.dump(2);
+  EXPECT_EQ(r.summary["outcome"], "success");
+  EXPECT_TRUE(r.summary["collisions"].empty());
+  EXPECT_GT(r.summary["min_clearance_m"]["parked"].get<double>(), 0.3);
+  EXPECT_EQ(r.summary["planner_failed_cycles"], 0);
+  // The ego really moved over: it passed beside the car with its rectangle clear of it (the
+  // harness's own check), so its lateral position changed by more than a metre.
+  double y_max = -INFINITY, y0 = NAN;
+  for (const auto& row : read_csv(r.dir / "trajectory.csv")) {
+    const double y = std::stod(row.at("y"));
+    if (std::isnan(y0)) y0 = y;
+    y_max = std::max(y_max, y);
+  }
+  EXPECT_GT(y_max - y0, 1.0);
+  // Parked cars stay exactly where the scenario put them, for the whole run.
+  const Scenario sc = load_scenario(kScenarios + "/straight_parked_car.yaml");
+  const RoadNetwork net = RoadNetwork::load(sc.map);
+  const OrientedBox want = parked_box(net, sc.parked[0]);
+  int rows = 0;
+  for (const auto& row : read_csv(r.dir / "actors.csv")) {
+    if (row.at("id") != "parked_0") continue;
+    ++rows;
+    EXPECT_NEAR(std::stod(row.at("x")), want.x, 1e-6);
+    EXPECT_NEAR(std::stod(row.at("y")), want.y, 1e-6);
+    EXPECT_NEAR(std::stod(row.at("theta")), want.heading, 1e-6);
+  }
+  EXPECT_GT(rows, 300);
+  // Everything a renderer and a reproduction need is there.
+  for (const char* f : {"trajectory.csv", "actors.csv", "cycles.csv", "plans.csv", "corridors.csv",
+                        "scenario.yaml", "run.json"}) {
+    EXPECT_TRUE(fs::exists(r.dir / f)) << f;
+  }
+}
+
+TEST(ClosedLoop, StopsBeforeABlockedLane) {
+  const RunOut r = run(kScenarios + "/blocked_lane.yaml");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_EQ(r.summary["outcome"], "stuck");
+  EXPECT_TRUE(r.summary["collisions"].empty());
+  // The front bumper stays behind where the gap closes (the parked car opposite the van, its
+  // rear at x = 71 - 2.3 on this straight street), but it got close: it did not stop early.
+  double x_max = -INFINITY;
+  for (const auto& row : read_csv(r.dir / "trajectory.csv")) x_max = std::max(x_max, std::stod(row.at("x")));
+  EXPECT_LT(x_max + 4.0, 71.0 - 2.3);
+  EXPECT_GT(x_max + 4.0, 60.0);
+}
+
+TEST(ClosedLoop, TrafficAheadAndBehindWithoutCollision) {
+  const RunOut r = run(kScenarios + "/traffic_ahead_behind.yaml");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_EQ(r.summary["outcome"], "success");
+  EXPECT_TRUE(r.summary["collisions"].empty());
+  EXPECT_GT(r.summary["min_clearance_m"]["traffic"].get<double>(), 0.5);
+  // The slow car ahead made the ego follow it: it never drove much faster than 7 m/s for long.
+  int fast = 0, total = 0;
+  for (const auto& row : read_csv(r.dir / "trajectory.csv")) {
+    ++total;
+    fast += std::stod(row.at("v")) > 9.0;
+  }
+  EXPECT_LT(fast, total / 4);
+}
+
+TEST(ClosedLoop, TurnsThroughAJunction) {
+  const RunOut r = run(kScenarios + "/grid_right_turn.yaml");
+  EXPECT_EQ(r.exit_code, 0) << r.summary.dump(2);
+  EXPECT_EQ(r.summary["outcome"], "success");
+  EXPECT_TRUE(r.summary["collisions"].empty());
+}
+
+TEST(ClosedLoop, RunsOverTraciToo) {
+  const RunOut r = run(kScenarios + "/lane_change.yaml", "--traci --no-plans");
+  EXPECT_EQ(r.exit_code, 0) << r.summary.dump(2);
+  EXPECT_EQ(r.summary["outcome"], "success");
+  EXPECT_FALSE(fs::exists(r.dir / "plans.csv"));
+}
+
+TEST(ClosedLoop, ReproducesAnIdenticalRun) {
+  const RunOut a = run(kScenarios + "/standstill_start.yaml", "--no-plans");
+  const RunOut b = run(kScenarios + "/standstill_start.yaml", "--no-plans");
+  ASSERT_EQ(a.exit_code, 0);
+  auto slurp = [](const fs::path& p) {
+    std::ifstream in(p);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  EXPECT_EQ(slurp(a.dir / "trajectory.csv"), slurp(b.dir / "trajectory.csv"));
+  EXPECT_EQ(slurp(a.dir / "actors.csv"), slurp(b.dir / "actors.csv"));
+}
+
+TEST(Testbed, BadInputExitsTwoAndLeavesNoFinishedRun) {
+  const fs::path dir = fs::path(testing::TempDir()) / "bad_inputs";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string good = kScenarios + "/straight_parked_car.yaml";
+  auto write = [&](const std::string& name, const std::string& from, const std::string& to) {
+    std::ifstream in(good);
+    std::string text((std::istreambuf_iterator<char>(in)), {});
+    const auto at = text.find(from);
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+    // Relative map paths are resolved against the scenario's folder.
+    const std::string map_from = "../maps/";
+    const auto m = text.find(map_from);
+    if (m != std::string::npos) text.replace(m, map_from.size(), std::string(TESTBED_SCENARIOS) + "/../maps/");
+    std::ofstream(dir / name) << text;
+    return (dir / name).string();
+  };
+  struct Case {
+    std::string file, message;
+  };
+  const std::vector<Case> cases = {
+      {write("missing_map.yaml", "straight_2lane.net.xml", "nowhere.net.xml"), "cannot open the network file"},
+      {write("bad_edge.yaml", "route: [E0, E1]", "route: [E0, Q9]"), "ego.route[1]"},
+      {write("negative_speed.yaml", "speed: 3.0", "speed: -3.0"), "ego.start.speed"},
+      {write("off_lane.yaml", "lat: -0.6", "lat: -3.0"), "parked[0].lat"},
+      {write("malformed.yaml", "ego:", "ego: [["), "malformed YAML"},
+  };
+  for (const Case& c : cases) {
+    const fs::path out = dir / (fs::path(c.file).stem().string() + "_out");
+    const std::string log = out.string() + ".log";
+    const int rc = std::system((kTestbed + " run " + c.file + " --out " + out.string() + " 2> " + log).c_str());
+    EXPECT_EQ(WEXITSTATUS(rc), 2) << c.file;
+    std::ifstream in(log);
+    const std::string err((std::istreambuf_iterator<char>(in)), {});
+    EXPECT_NE(err.find(c.file), std::string::npos) << err;
+    EXPECT_NE(err.find(c.message), std::string::npos) << err;
+    EXPECT_FALSE(fs::exists(out / "summary.json"));
+  }
+  // A folder that holds another run's results is not overwritten.
+  const fs::path used = dir / "used";
+  fs::create_directories(used);
+  std::ofstream(used / "summary.json") << "{}";
+  const int rc = std::system((kTestbed + " run " + good + " --out " + used.string() + " 2> /dev/null").c_str());
+  EXPECT_EQ(WEXITSTATUS(rc), 2);
+  std::ifstream in(used / "summary.json");
+  EXPECT_EQ(std::string((std::istreambuf_iterator<char>(in)), {}), "{}");
+  EXPECT_EQ(WEXITSTATUS(std::system((kTestbed + " run --help > /dev/null").c_str())), 0);
+  EXPECT_EQ(WEXITSTATUS(std::system((kTestbed + " run 2> /dev/null").c_str())), 2);
+}
+
+}  // namespace
+}  // namespace sim
