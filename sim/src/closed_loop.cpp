@@ -257,10 +257,9 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
       if (planner::has_trajectory(r.status) && r.warm_started && prob.max_travel < 0.0 &&
           cb.lead_id.empty() && r.states.back().v < 0.3 * prob.target_speed) {
         PlanResult cold = planner.plan(prob, nullptr, 0.0);
-        if (planner::has_trajectory(cold.status) && cold.objective < r.objective) {
-          cold.timing.total_ms += r.timing.total_ms;
-          r = std::move(cold);
-        }
+        const double both_ms = r.timing.total_ms + cold.timing.total_ms;
+        if (planner::has_trajectory(cold.status) && cold.objective < r.objective) r = std::move(cold);
+        r.timing.total_ms = both_ms;  // the cycle's latency includes both solves
       }
       t_plan += ms_since(tp);
       const bool ok = planner::has_trajectory(r.status);

@@ -34,6 +34,24 @@ void apply_notch(std::vector<Interval>& iv, double s0, double s1, bool right_sid
   iv = std::move(out);
 }
 
+// Distance from c along the normal (side +1 left, -1 right) to the junction's outline, capped.
+double junction_reach(const Junction& j, Point2 c, double heading, double side) {
+  const double cap = 6.0;
+  const Point2 d{-side * std::sin(heading), side * std::cos(heading)};
+  double best = cap;
+  const size_t n = j.shape.size();
+  for (size_t k = 0; k < n; ++k) {
+    const Point2 p = j.shape[k], q = j.shape[(k + 1) % n];
+    const double ex = q.x - p.x, ey = q.y - p.y;
+    const double den = d.x * ey - d.y * ex;
+    if (std::abs(den) < 1e-12) continue;
+    const double t = ((p.x - c.x) * ey - (p.y - c.y) * ex) / den;    // along d
+    const double u = ((p.x - c.x) * d.y - (p.y - c.y) * d.x) / den;   // along the edge
+    if (t > 0.0 && u >= 0.0 && u <= 1.0) best = std::min(best, t);
+  }
+  return best;
+}
+
 planner::OffsetProfile profile(const std::vector<Interval>& iv, bool left) {
   planner::OffsetProfile p;
   for (const Interval& x : iv) {
@@ -48,6 +66,36 @@ planner::OffsetProfile profile(const std::vector<Interval>& iv, bool left) {
     q.push_back(e);
   }
   return q;
+}
+
+// Offsetting a polyline far to the inner side of a bend folds it into loops; cut every loop out
+// at its self-intersection (the envelope that remains is the true offset curve).
+Polyline2 remove_loops(Polyline2 p) {
+  auto cross = [](Point2 a, Point2 b, Point2 c, Point2 d, Point2* x) {
+    const double rx = b.x - a.x, ry = b.y - a.y, sx = d.x - c.x, sy = d.y - c.y;
+    const double den = rx * sy - ry * sx;
+    if (std::abs(den) < 1e-12) return false;
+    const double t = ((c.x - a.x) * sy - (c.y - a.y) * sx) / den;
+    const double u = ((c.x - a.x) * ry - (c.y - a.y) * rx) / den;
+    if (t <= 1e-9 || t >= 1.0 - 1e-9 || u <= 1e-9 || u >= 1.0 - 1e-9) return false;
+    *x = {a.x + t * rx, a.y + t * ry};
+    return true;
+  };
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (size_t i = 0; i + 1 < p.size() && !changed; ++i) {
+      // The loops of a fold are local: look a bounded number of points ahead.
+      for (size_t j = i + 2; j + 1 < p.size() && j < i + 200 && !changed; ++j) {
+        Point2 x;
+        if (cross(p[i], p[i + 1], p[j], p[j + 1], &x)) {
+          p.erase(p.begin() + i + 1, p.begin() + j + 1);
+          p.insert(p.begin() + i + 1, x);
+          changed = true;
+        }
+      }
+    }
+  }
+  return p;
 }
 
 }  // namespace
@@ -69,7 +117,9 @@ double idm_acceleration(double v, double v_desired, double gap, double v_lead, c
 
 std::pair<double, double> lane_extent(const RoadNetwork& net, const Lane& lane, CorridorMode mode) {
   double left = 0.5 * lane.width, right = -0.5 * lane.width;
-  if (mode == CorridorMode::kOwnLane || lane.internal) return {left, right};
+  // Inside a junction the parallel internal lanes of the same bundle count as same-direction
+  // lanes (a turn onto a two-lane street may use both).
+  if (mode == CorridorMode::kOwnLane) return {left, right};
   const Edge* e = net.edge(lane.edge);
   // Contiguous passenger lanes on either side (higher index is further left).
   for (int idx = lane.index + 1;; ++idx) {
@@ -110,14 +160,29 @@ CorridorBuild build_corridor(const CorridorRequest& r) {
   double s1 = std::min(path.length(), out.ego_s + front + reach);
   if (s1 - s0 < 5.0) s0 = std::max(0.0, s1 - 5.0);
 
-  // Extents per lane of the path.
+  // Extents per lane of the path; inside a junction, its outline (a car swings wide in a turn
+  // that its lane alone is too tight for), at least the lanes' own extent.
   std::vector<Interval> iv;
   for (size_t k = 0; k < path.pieces().size(); ++k) {
     const PathPiece& p = path.pieces()[k];
     const double a = std::max(p.s0, s0), b = std::min(p.s0 + p.length, s1);
     if (b <= a) continue;
     const auto [left, right] = lane_extent(net, *p.lane, r.mode);
-    iv.push_back({a - s0, b - s0, left, right});
+    const Junction* j = p.lane->internal && r.mode != CorridorMode::kOwnLane
+                            ? net.junction_of(p.lane->id) : nullptr;
+    if (j == nullptr || j->shape.size() < 3) {
+      iv.push_back({a - s0, b - s0, left, right});
+      continue;
+    }
+    const int pieces = std::max(1, static_cast<int>(std::ceil((b - a) / 1.0)));
+    for (int q = 0; q < pieces; ++q) {
+      const double sa = a + (b - a) * q / pieces, sb = a + (b - a) * (q + 1) / pieces;
+      const double sm = 0.5 * (sa + sb);
+      const Point2 c = path.point_at(sm);
+      const double h = path.heading_at(sm);
+      iv.push_back({sa - s0, sb - s0, std::max(left, junction_reach(*j, c, h, 1.0)),
+                    std::min(right, -junction_reach(*j, c, h, -1.0))});
+    }
   }
   if (iv.empty()) iv.push_back({0.0, s1 - s0, 1.75, -1.75});
   iv.front().a = 0.0;
@@ -241,8 +306,8 @@ CorridorBuild build_corridor(const CorridorRequest& r) {
   out.window_s0 = s0;
   out.window_s1 = s0 + len;
   out.reference = path.slice(s0, s0 + len);
-  out.left = planner::offset_polyline(out.reference, profile(trimmed, true), 1.0);
-  out.right = planner::offset_polyline(out.reference, profile(trimmed, false), 1.0);
+  out.left = remove_loops(planner::offset_polyline(out.reference, profile(trimmed, true), 1.0));
+  out.right = remove_loops(planner::offset_polyline(out.reference, profile(trimmed, false), 1.0));
   return out;
 }
 

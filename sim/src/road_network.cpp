@@ -137,6 +137,12 @@ RoadNetwork RoadNetwork::load(const std::string& path) {
     jn.type = j.attribute("type").as_string();
     if (jn.type == "internal") continue;
     parse_shape(j.attribute("shape").as_string(), &jn.shape);
+    std::istringstream lanes(j.attribute("intLanes").as_string());
+    std::string id;
+    while (lanes >> id) {
+      jn.internal_lanes.push_back(id);
+      n.junction_of_lane_[id] = static_cast<int>(n.junctions_.size());
+    }
     n.junctions_.push_back(jn);
   }
   if (n.lanes_.empty()) throw InputError(path, "edge", "the network has no lanes");
@@ -171,6 +177,23 @@ std::vector<const Connection*> RoadNetwork::connections(const std::string& from_
     }
   }
   return out;
+}
+
+const Junction* RoadNetwork::junction_of(const std::string& internal_lane) const {
+  const auto it = junction_of_lane_.find(internal_lane);
+  if (it != junction_of_lane_.end()) return &junctions_[it->second];
+  // Internal lanes behind an internal junction (split turns) are not listed by their junction;
+  // their id is ":<junction>_<link>_<lane>".
+  if (internal_lane.size() < 2 || internal_lane[0] != ':') return nullptr;
+  const auto last = internal_lane.rfind('_');
+  if (last == std::string::npos || last == 0) return nullptr;
+  const auto prev = internal_lane.rfind('_', last - 1);
+  if (prev == std::string::npos || prev <= 1) return nullptr;
+  const std::string id = internal_lane.substr(1, prev - 1);
+  for (const auto& j : junctions_) {
+    if (j.id == id) return &j;
+  }
+  return nullptr;
 }
 
 std::vector<const Lane*> RoadNetwork::via_lanes(const Connection& c) const {

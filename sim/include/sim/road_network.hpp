@@ -46,6 +46,7 @@ struct Junction {
   std::string id;
   std::string type;
   Polyline2 shape;         ///< outline (closed implicitly)
+  std::vector<std::string> internal_lanes;
 };
 
 class RoadNetwork {
@@ -70,6 +71,8 @@ class RoadNetwork {
   std::vector<const Lane*> via_lanes(const Connection& c) const;
   /// The edge running the other way between the same junctions, or null.
   const Edge* opposite(const Edge& e) const;
+  /// The junction an internal lane belongs to, or null.
+  const Junction* junction_of(const std::string& internal_lane) const;
   /// Bounding box of all lane shapes: min x, min y, max x, max y.
   std::array<double, 4> bounds() const;
 
@@ -81,6 +84,7 @@ class RoadNetwork {
   std::vector<Junction> junctions_;
   std::map<std::string, int> lane_index_, edge_index_;
   std::map<std::string, std::string> internal_next_;
+  std::map<std::string, int> junction_of_lane_;
 };
 
 /// Point at SUMO lane position `pos` (scaled from the lane's length to its shape) offset `lat`
