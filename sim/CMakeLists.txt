@@ -11,8 +11,9 @@ if(NOT TESTBED_GIT_REV)
   set(TESTBED_GIT_REV "unknown")
 endif()
 
-# Problem files, plan outputs, statistics: no SUMO, no OpenCV.
+# Geometry, problem files, plan outputs, statistics: no SUMO, no OpenCV.
 add_library(sim_io
+  src/geometry.cpp
   src/plan_io.cpp
   src/problem_io.cpp
 )
@@ -26,7 +27,6 @@ add_library(sim_core
   src/closed_loop.cpp
   src/corridor_builder.cpp
   src/ego.cpp
-  src/geometry.cpp
   src/road_network.cpp
   src/road_surface.cpp
   src/route_path.cpp
@@ -38,8 +38,14 @@ target_link_libraries(sim_core PUBLIC sim_io PRIVATE yaml-cpp pugixml::pugixml B
 add_library(sim_sumo src/sumo_world.cpp src/sumo_world_traci.cpp)
 target_link_libraries(sim_sumo PUBLIC sim_core PRIVATE ${SUMOCPP} ${TRACICPP})
 
+# Reading finished runs back, and drawing them (OpenCV, off-screen).
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+add_library(sim_render src/run_data.cpp src/render.cpp)
+target_include_directories(sim_render PUBLIC ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(sim_render PUBLIC sim_io ${OpenCV_LIBS})
+
 add_executable(planner_bench tools/planner_bench.cpp)
-target_link_libraries(planner_bench PRIVATE sim_io CLI11::CLI11)
+target_link_libraries(planner_bench PRIVATE sim_render CLI11::CLI11)
 
 add_executable(testbed tools/testbed.cpp)
-target_link_libraries(testbed PRIVATE sim_sumo CLI11::CLI11)
+target_link_libraries(testbed PRIVATE sim_sumo sim_render CLI11::CLI11)

@@ -35,6 +35,19 @@ Trajectory p_controller_rollout(const State& start, const Polyline& reference,
     const Projection p = reference.project({s.x, s.y}, projection);
     // Longitudinal: proportional on the speed error, capped by a stop before the travel limit.
     double v_cmd = target_speed;
+    if (target != nullptr) {
+      // Slow down for the bends ahead (within a braking distance): |v^2 kappa| <= 80 % of the
+      // limit at the sharpest point.
+      const double reach = s.v * s.v / (2.0 * params.stop_decel) + 10.0;
+      double kmax_ahead = 0.0;
+      double h_prev = reference.heading_at(p.s);
+      for (double ds = 1.0; ds <= reach; ds += 1.0) {
+        const double h = reference.heading_at(p.s + ds);
+        kmax_ahead = std::max(kmax_ahead, std::abs(h - h_prev));
+        h_prev = h;
+      }
+      if (kmax_ahead > 1e-6) v_cmd = std::min(v_cmd, std::sqrt(0.8 * limits.centri_acc_max / kmax_ahead));
+    }
     if (std::isfinite(travel_limit_s)) {
       const double remaining = std::max(0.0, travel_limit_s - p.s - lf - 0.5);
       v_cmd = std::min(v_cmd, std::sqrt(2.0 * params.stop_decel * remaining));

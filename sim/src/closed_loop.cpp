@@ -91,6 +91,34 @@ struct Recorder {
   }
 };
 
+// The road around the route (lanes and junction outlines) so that a run renders from its files.
+void write_road_csv(const std::string& file, const RoadNetwork& net, const RoutePath& path) {
+  double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+  for (const Point2& p : path.centerline()) {
+    x0 = std::min(x0, p.x);
+    y0 = std::min(y0, p.y);
+    x1 = std::max(x1, p.x);
+    y1 = std::max(y1, p.y);
+  }
+  const double m = 120.0;
+  auto near = [&](const Polyline2& pts) {
+    for (const Point2& p : pts) {
+      if (p.x > x0 - m && p.x < x1 + m && p.y > y0 - m && p.y < y1 + m) return true;
+    }
+    return false;
+  };
+  std::ofstream out = open_csv(file, "kind,id,width,x,y");
+  for (const Lane& l : net.lanes()) {
+    if (!near(l.shape)) continue;
+    const char* kind = l.passenger ? "lane" : "lane_other";
+    for (const Point2& p : l.shape) out << kind << ',' << l.id << ',' << l.width << ',' << p.x << ',' << p.y << '\n';
+  }
+  for (const Junction& j : net.junctions()) {
+    if (j.shape.size() < 3 || !near(j.shape)) continue;
+    for (const Point2& p : j.shape) out << "junction," << j.id << ",0," << p.x << ',' << p.y << '\n';
+  }
+}
+
 std::string csv_text(std::string s) {
   for (char& c : s) {
     if (c == ',' || c == '\n' || c == '"') c = ';';
@@ -155,6 +183,19 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
   run["plan_period_s"] = sc.loop.plan_period;
   run["ego_step_s"] = sc.loop.ego_step;
   run["linear_solver"] = popt.linear_solver;
+  // Enough for a renderer to redraw the run from its files alone.
+  run["vehicle"] = {{"length", veh.length}, {"width", veh.width}, {"wheelbase", veh.wheelbase},
+                    {"rear_overhang", veh.rear_overhang}};
+  run["circles"] = {{"offsets", planner::default_circles(veh).offsets}, {"radius", R}};
+  run["limits"] = {{"a_min", limits.a_min}, {"a_max", limits.a_max}, {"j_min", limits.j_min},
+                   {"j_max", limits.j_max}, {"kappa_max", limits.kappa_max(veh)},
+                   {"dkappa_max", limits.dkappa_max(veh)}, {"centri_acc_max", limits.centri_acc_max},
+                   {"centri_jerk_max", limits.centri_jerk_max}, {"theta_diff_max", limits.theta_diff_max}};
+  run["planner"] = {{"dt", dt}, {"horizon", horizon}, {"time_budget_ms", popt.time_budget_ms},
+                    {"smooth_corridor", popt.smooth_corridor}, {"resample_step", popt.resample_step},
+                    {"smoothing_max_cut", popt.smoothing_max_cut},
+                    {"smoothing_max_bulge", popt.smoothing_max_bulge}};
+  write_road_csv(opt.out_dir + "/road.csv", net, path);
 
   // Outcome state.
   std::string outcome, reason;
@@ -169,6 +210,7 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
   std::vector<Control> active;  // the plan being executed
   double active_t0 = 0.0;
   bool have_prev = false;
+  double prev_t = 0.0;
   PlanResult prev;
   const int substeps = std::max(1, static_cast<int>(std::lround(sc.loop.plan_period / sc.loop.ego_step)));
   const double h = sc.loop.plan_period / substeps;
@@ -250,7 +292,10 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
       prob.dt = dt;
       prob.max_travel = cb.max_travel;
       const auto tp = Clock::now();
-      PlanResult r = planner.plan(prob, have_prev ? &prev.warm_start : nullptr, sc.loop.plan_period);
+      // Warm start from the last successful plan, shifted by the time since it (one period
+      // normally, more after failed cycles).
+      PlanResult r = planner.plan(prob, have_prev ? &prev.warm_start : nullptr,
+                                  have_prev ? t - prev_t : 0.0);
       // A warm start can stay in the local optimum of stopping before an obstacle it could pass
       // (the previous plans approached it slowing down). When the plan stalls although nothing
       // asks it to stop, try a cold start too and keep the better plan.
@@ -271,12 +316,14 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
         active_t0 = t;
         failed_in_row = 0;
         prev = r;
+        prev_t = t;
         have_prev = true;
       } else {
         ++failed;
         ++failed_in_row;
         fallback = true;
-        have_prev = false;
+        // Too old to help after a second of failures.
+        if (t - prev_t > 1.0) have_prev = false;
         if (problem_files < opt.max_failed_problem_files) {
           make_dirs(opt.out_dir + "/failed");
           std::ostringstream name;

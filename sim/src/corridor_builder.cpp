@@ -12,9 +12,17 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// Piecewise-constant lateral extents along the window, in window arc length.
+// Piecewise-linear lateral extents along the window, in window arc length: left/right at a,
+// left_b/right_b at b (equal on lanes; varying inside junctions).
 struct Interval {
-  double a, b, left, right;
+  double a, b, left, right, left_b, right_b;
+  double left_at(double s) const { return b > a ? left + (s - a) / (b - a) * (left_b - left) : left; }
+  double right_at(double s) const { return b > a ? right + (s - a) / (b - a) * (right_b - right) : right; }
+  double min_left() const { return std::min(left, left_b); }
+  double max_right() const { return std::max(right, right_b); }
+  Interval cut(double s0, double s1) const {
+    return {s0, s1, left_at(s0), right_at(s0), left_at(s1), right_at(s1)};
+  }
 };
 
 void apply_notch(std::vector<Interval>& iv, double s0, double s1, bool right_side, double level) {
@@ -24,12 +32,17 @@ void apply_notch(std::vector<Interval>& iv, double s0, double s1, bool right_sid
       out.push_back(x);
       continue;
     }
-    if (x.a < s0) out.push_back({x.a, s0, x.left, x.right});
-    Interval mid{std::max(x.a, s0), std::min(x.b, s1), x.left, x.right};
-    if (right_side) mid.right = std::max(mid.right, level);
-    else mid.left = std::min(mid.left, level);
+    if (x.a < s0) out.push_back(x.cut(x.a, s0));
+    Interval mid = x.cut(std::max(x.a, s0), std::min(x.b, s1));
+    if (right_side) {
+      mid.right = std::max(mid.right, level);
+      mid.right_b = std::max(mid.right_b, level);
+    } else {
+      mid.left = std::min(mid.left, level);
+      mid.left_b = std::min(mid.left_b, level);
+    }
     out.push_back(mid);
-    if (x.b > s1) out.push_back({s1, x.b, x.left, x.right});
+    if (x.b > s1) out.push_back(x.cut(s1, x.b));
   }
   iv = std::move(out);
 }
@@ -55,9 +68,8 @@ double junction_reach(const Junction& j, Point2 c, double heading, double side) 
 planner::OffsetProfile profile(const std::vector<Interval>& iv, bool left) {
   planner::OffsetProfile p;
   for (const Interval& x : iv) {
-    const double v = left ? x.left : x.right;
-    p.push_back({x.a, v});
-    p.push_back({x.b, v});
+    p.push_back({x.a, left ? x.left : x.right});
+    p.push_back({x.b, left ? x.left_b : x.right_b});
   }
   // Drop zero-length repeats (equal s and value) so that walls stay single.
   planner::OffsetProfile q;
@@ -171,20 +183,36 @@ CorridorBuild build_corridor(const CorridorRequest& r) {
     const Junction* j = p.lane->internal && r.mode != CorridorMode::kOwnLane
                             ? net.junction_of(p.lane->id) : nullptr;
     if (j == nullptr || j->shape.size() < 3) {
-      iv.push_back({a - s0, b - s0, left, right});
+      iv.push_back({a - s0, b - s0, left, right, left, right});
       continue;
     }
+    // Rays to the outline, every metre; a junction's outline has notches at every crossing
+    // street, so take the smallest reach within +-2 m and allow at most 2.5 m beyond the lanes.
     const int pieces = std::max(1, static_cast<int>(std::ceil((b - a) / 1.0)));
+    std::vector<double> rl(pieces), rr(pieces);
     for (int q = 0; q < pieces; ++q) {
-      const double sa = a + (b - a) * q / pieces, sb = a + (b - a) * (q + 1) / pieces;
-      const double sm = 0.5 * (sa + sb);
+      const double sm = a + (b - a) * (q + 0.5) / pieces;
       const Point2 c = path.point_at(sm);
       const double h = path.heading_at(sm);
-      iv.push_back({sa - s0, sb - s0, std::max(left, junction_reach(*j, c, h, 1.0)),
-                    std::min(right, -junction_reach(*j, c, h, -1.0))});
+      rl[q] = std::clamp(junction_reach(*j, c, h, 1.0), left, left + 2.5);
+      rr[q] = std::clamp(junction_reach(*j, c, h, -1.0), -right, -right + 2.5);
     }
+    // Linear between the stations' values, so that the boundary has no steps inside the junction.
+    std::vector<double> ml(pieces), mr(pieces), sm(pieces);
+    for (int q = 0; q < pieces; ++q) {
+      ml[q] = rl[q];
+      mr[q] = rr[q];
+      for (int w = std::max(0, q - 2); w <= std::min(pieces - 1, q + 2); ++w) {
+        ml[q] = std::min(ml[q], rl[w]);
+        mr[q] = std::min(mr[q], rr[w]);
+      }
+      sm[q] = a + (b - a) * (q + 0.5) / pieces - s0;
+    }
+    iv.push_back({a - s0, sm[0], ml[0], -mr[0], ml[0], -mr[0]});
+    for (int q = 0; q + 1 < pieces; ++q) iv.push_back({sm[q], sm[q + 1], ml[q], -mr[q], ml[q + 1], -mr[q + 1]});
+    iv.push_back({sm[pieces - 1], b - s0, ml[pieces - 1], -mr[pieces - 1], ml[pieces - 1], -mr[pieces - 1]});
   }
-  if (iv.empty()) iv.push_back({0.0, s1 - s0, 1.75, -1.75});
+  if (iv.empty()) iv.push_back({0.0, s1 - s0, 1.75, -1.75, 1.75, -1.75});
   iv.front().a = 0.0;
   iv.back().b = s1 - s0;
   for (size_t k = 1; k < iv.size(); ++k) iv[k].a = iv[k - 1].b;
@@ -241,9 +269,9 @@ CorridorBuild build_corridor(const CorridorRequest& r) {
     double room_if_right = INFINITY, room_if_left = INFINITY;
     for (const Interval& x : iv) {
       if (x.b <= smin || x.a >= smax) continue;
-      if (lmax > x.right && lmin < x.left) touches = true;
-      room_if_right = std::min(room_if_right, x.left - std::max(x.right, lmax));
-      room_if_left = std::min(room_if_left, std::min(x.left, lmin) - x.right);
+      if (lmax > std::min(x.right, x.right_b) && lmin < std::max(x.left, x.left_b)) touches = true;
+      room_if_right = std::min(room_if_right, x.min_left() - std::max(x.max_right(), lmax));
+      room_if_left = std::min(room_if_left, std::min(x.min_left(), lmin) - x.max_right());
     }
     if (!touches) continue;
     const bool right_side = room_if_right >= room_if_left;
@@ -256,7 +284,7 @@ CorridorBuild build_corridor(const CorridorRequest& r) {
   double limit = INFINITY;
   for (const Interval& x : iv) {
     if (x.b <= ego_rel) continue;
-    if (x.left - x.right < r.min_width) {
+    if (x.min_left() - x.max_right() < r.min_width) {
       const double block = std::max(x.a, ego_rel);  // where it narrows
       limit = std::max(0.0, block + s0 - out.ego_s - 0.3);
       out.stop_reason = "corridor blocked " + std::to_string(block + s0 - out.ego_s) + " m ahead";
@@ -298,10 +326,10 @@ CorridorBuild build_corridor(const CorridorRequest& r) {
   // Trim the intervals to the (possibly shortened) window and offset the reference.
   const double len = std::max(s1 - s0, 1.0);
   std::vector<Interval> trimmed;
-  for (Interval x : iv) {
+  for (const Interval& x : iv) {
     if (x.a >= len) break;
-    x.b = std::min(x.b, len);
-    if (x.b - x.a > 1e-6) trimmed.push_back(x);
+    const Interval y = x.cut(x.a, std::min(x.b, len));
+    if (y.b - y.a > 1e-6) trimmed.push_back(y);
   }
   out.window_s0 = s0;
   out.window_s1 = s0 + len;

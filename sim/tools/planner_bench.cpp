@@ -4,6 +4,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <opencv2/imgcodecs.hpp>
+
 #include <cstdio>
 #include <fstream>
 #include <functional>
@@ -19,6 +21,7 @@
 #include "sim/errors.hpp"
 #include "sim/plan_io.hpp"
 #include "sim/problem_io.hpp"
+#include "sim/render.hpp"
 #include "sim/stats.hpp"
 
 namespace {
@@ -54,6 +57,7 @@ struct Case {
   std::string name;
   PlanningProblem problem;
   bool feasible = true;
+  std::vector<planner::Box> obstacles;
 };
 
 struct Sample {
@@ -111,6 +115,54 @@ std::vector<Sample> run_warm(const Case& c, const SolverOptions& o, int cycles) 
   return out;
 }
 
+// The cold solution drawn like the paper's figures: scene and profiles.
+void render_problem(const std::string& dir, const Case& c, const PlanResult& r,
+                    const std::vector<planner::Box>& obstacles) {
+  sim::SceneInput s;
+  s.reference = r.used_reference;
+  s.left = r.used_left;
+  s.right = r.used_right;
+  s.plan = r.states;
+  s.guess = r.guess_states;
+  s.has_ego = true;
+  s.ego = c.problem.start;
+  s.vehicle = c.problem.vehicle;
+  s.circles = planner::default_circles(c.problem.vehicle);
+  for (const auto& b : obstacles) s.actors.push_back({"obstacle", "parked", {b.x, b.y, b.heading, b.length, b.width}, 0.0});
+  std::ostringstream cap;
+  cap << c.name << ": " << planner::to_string(r.status) << ", " << r.iterations << " iterations, "
+      << std::fixed << std::setprecision(2) << r.timing.total_ms << " ms";
+  s.caption.push_back(cap.str());
+  double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+  for (const auto* st : {&r.states, &r.guess_states}) {
+    for (const auto& x : *st) {
+      x0 = std::min(x0, x.x);
+      y0 = std::min(y0, x.y);
+      x1 = std::max(x1, x.x);
+      y1 = std::max(y1, x.y);
+    }
+  }
+  if (!std::isfinite(x0)) {
+    x0 = c.problem.start.x - 20;
+    x1 = c.problem.start.x + 20;
+    y0 = c.problem.start.y - 10;
+    y1 = c.problem.start.y + 10;
+  }
+  const cv::Mat scene = sim::render_scene(s, sim::View::fit(x0, y0, x1, y1, 1200, 600, 6.0));
+  if (!cv::imwrite(dir + "/scene.png", scene)) throw std::runtime_error(dir + "/scene.png: cannot write");
+  if (!r.states.empty()) {
+    const nlohmann::json lim = sim::problem_to_json(c.name, c.problem);
+    auto series = sim::trajectory_series(r.t, r.states, r.controls, lim);
+    const auto guess = sim::trajectory_series(r.t, r.guess_states, r.guess_controls, lim);
+    for (size_t q = 0; q < series.size(); ++q) {
+      series[q].t2 = guess[q].t;
+      series[q].values2 = guess[q].values;
+    }
+    const cv::Mat prof = sim::render_profile(series, c.name + ": plan (dark) and initial guess (light)", 1000, 900);
+    if (!cv::imwrite(dir + "/profile.png", prof)) throw std::runtime_error(dir + "/profile.png: cannot write");
+  }
+}
+
 void write_problem_outputs(const std::string& dir, const Case& c, const SolverOptions& o,
                            PlanResult* result) {
   sim::make_dirs(dir);
@@ -139,7 +191,7 @@ int main(int argc, char** argv) {
   CLI::App app{"Benchmark the trajectory planner on its built-in problems (cold, warm, ablations)"};
   std::string out_dir, problem_file, only;
   int cold_runs = 20, warm_cycles = 50;
-  bool quick = false;
+  bool quick = false, render = false;
   std::string configs_arg;
   app.add_option("--out", out_dir, "output folder")->required();
   app.add_option("--problem", problem_file, "solve one problem file (JSON) instead");
@@ -148,6 +200,7 @@ int main(int argc, char** argv) {
   app.add_option("--cold-runs", cold_runs, "repetitions of each cold solve")->check(CLI::PositiveNumber);
   app.add_option("--warm-cycles", warm_cycles, "warm replanning cycles")->check(CLI::PositiveNumber);
   app.add_flag("--quick", quick, "5 cold runs, 20 warm cycles");
+  app.add_flag("--render", render, "draw each problem's cold solution (scene.png, profile.png)");
   CLI11_PARSE(app, argc, argv);
   if (quick) {
     cold_runs = 5;
@@ -157,10 +210,22 @@ int main(int argc, char** argv) {
     sim::make_dirs(out_dir);
     if (!problem_file.empty()) {
       const sim::NamedProblem np = sim::load_problem_json(problem_file);
-      Case c{np.name, np.problem, true};
+      Case c{np.name, np.problem, true, {}};
       PlanResult r;
       const std::string dir = out_dir + "/" + c.name;
-      write_problem_outputs(dir, c, SolverOptions{}, &r);
+      SolverOptions o;
+      if (!configs_arg.empty()) {
+        bool found = false;
+        for (auto& cfg : all_configs()) {
+          if (("," + configs_arg + ",").find("," + cfg.name + ",") != std::string::npos) {
+            cfg.apply(o);
+            found = true;
+          }
+        }
+        if (!found) throw std::runtime_error("--configs: no config named " + configs_arg);
+      }
+      write_problem_outputs(dir, c, o, &r);
+      if (render) render_problem(dir, c, r, {});
       nlohmann::json res = {{"status", planner::to_string(r.status)}, {"message", r.message},
                             {"iterations", r.iterations}, {"solve_ms", r.timing.total_ms},
                             {"max_violation", r.max_violation}, {"objective", r.objective},
@@ -174,7 +239,7 @@ int main(int argc, char** argv) {
     std::vector<Case> cases;
     for (auto& b : planner::builtin_problems()) {
       if (!only.empty() && ("," + only + ",").find("," + b.name + ",") == std::string::npos) continue;
-      cases.push_back({b.name, b.problem, b.feasible});
+      cases.push_back({b.name, b.problem, b.feasible, b.obstacles});
     }
     std::vector<Config> configs;
     for (auto& c : all_configs()) {
@@ -185,6 +250,7 @@ int main(int argc, char** argv) {
     for (const Case& c : cases) {
       PlanResult r;
       write_problem_outputs(out_dir + "/" + c.name, c, SolverOptions{}, &r);
+      if (render) render_problem(out_dir + "/" + c.name, c, r, c.obstacles);
       for (const Config& cfg : configs) {
         SolverOptions o;
         cfg.apply(o);

@@ -9,6 +9,8 @@
 
 #include "sim/closed_loop.hpp"
 #include "sim/errors.hpp"
+#include "sim/render.hpp"
+#include "sim/run_data.hpp"
 #include "sim/road_network.hpp"
 #include "sim/scenario.hpp"
 #include "sim/sumo_world.hpp"
@@ -21,8 +23,23 @@ std::string joined(int argc, char** argv) {
   return os.str();
 }
 
+int cmd_render(const std::string& dir, const sim::RenderOptions& o) {
+  try {
+    const sim::RunData run = sim::load_run(dir);
+    for (const auto& f : sim::render_run(run, o)) std::cout << f << "\n";
+  } catch (const sim::InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}
+
 int cmd_run(const std::string& scenario_file, const std::string& out, bool traci, bool gui,
-            bool no_plans, const std::vector<int>& dump, const std::string& cmdline) {
+            bool no_plans, const std::vector<int>& dump, const std::string& cmdline,
+            const sim::RenderOptions* render) {
   sim::Scenario sc;
   sim::RoadNetwork net;
   try {
@@ -58,6 +75,11 @@ int cmd_run(const std::string& scenario_file, const std::string& out, bool traci
     std::cerr << "error: " << e.what() << "\n";
     return 2;
   }
+  if (render != nullptr) {
+    // Drawn from the run's files after the run, so that nothing timed includes drawing.
+    const int rc = cmd_render(out, *render);
+    if (rc != 0) return rc;
+  }
   const auto& s = r.summary;
   std::cout << sc.name << ": " << r.outcome << " (expected " << sc.expect << ") - " << r.reason
             << "\n  " << s["cycles"] << " cycles, " << s["planner_failed_cycles"]
@@ -82,12 +104,43 @@ int main(int argc, char** argv) {
   run->add_flag("--no-plans", no_plans, "do not write plans.csv and corridors.csv");
   std::vector<int> dump;
   run->add_option("--dump-cycle", dump, "write this cycle's planning problem to problems/ (repeatable)");
+  bool render_after = false;
+  run->add_flag("--render", render_after, "draw images/ (and with --video video.avi) after the run");
+  sim::RenderOptions ro;
+  std::string size = "1000x700";
+  auto add_view = [&](CLI::App* a) {
+    a->add_option("--window", ro.window_m, "view across in metres, following the ego (0: whole route)");
+    a->add_option("--size", size, "image size WxH in pixels");
+    a->add_option("--ppm", ro.px_per_m, "pixels per metre (overrides --window, same for every image)");
+    a->add_flag("--video", ro.video, "also write video.avi (10 frames per second, MJPG)");
+  };
+  add_view(run);
+  CLI::App* render = app.add_subcommand("render", "draw a finished run from its files");
+  std::string run_dir;
+  render->add_option("run_dir", run_dir, "the run's folder")->required();
+  render->add_option("--cycle", ro.cycles, "scene images of these cycles (default: first, hardest, last)");
+  add_view(render);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : 2;  // --help is not an error; every bad argument is
   }
-  if (*run) return cmd_run(scenario, out, traci, gui, no_plans, dump, joined(argc, argv));
+  {
+    const auto x = size.find('x');
+    try {
+      ro.width = std::stoi(size.substr(0, x));
+      ro.height = std::stoi(size.substr(x + 1));
+    } catch (...) {
+      std::cerr << "error: --size: expected WxH, got '" << size << "'\n";
+      return 2;
+    }
+    if (x == std::string::npos || ro.width < 100 || ro.height < 100 || ro.width > 8000 || ro.height > 8000) {
+      std::cerr << "error: --size: expected WxH between 100 and 8000, got '" << size << "'\n";
+      return 2;
+    }
+  }
+  if (*run) return cmd_run(scenario, out, traci, gui, no_plans, dump, joined(argc, argv), render_after ? &ro : nullptr);
+  if (*render) return cmd_render(run_dir, ro);
   return 2;
 }
