@@ -4,6 +4,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <sstream>
 
@@ -21,6 +25,56 @@ std::string joined(int argc, char** argv) {
   std::ostringstream os;
   for (int i = 0; i < argc; ++i) os << (i ? " " : "") << argv[i];
   return os.str();
+}
+
+// A table of finished runs: outcome, latency, iterations, speed of the loop, where the time went.
+int cmd_report(const std::vector<std::string>& dirs, const std::string& out) {
+  std::ostringstream md;
+  md << "| scenario | outcome | expected | sim s | cycles | failed | latency p50 / p99 / max ms | "
+        "iterations p50 / max | x real time | planner / corridor / SUMO share |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|\n";
+  int bad = 0, n = 0;
+  for (const auto& d : dirs) {
+    std::ifstream in(d + "/summary.json");
+    if (!in) continue;
+    nlohmann::json s;
+    try {
+      s = nlohmann::json::parse(in);
+    } catch (const std::exception& e) {
+      std::cerr << "error: " << d << "/summary.json: malformed JSON: " << e.what() << "\n";
+      return 2;
+    }
+    ++n;
+    const bool ok = s.value("outcome", "") == s.value("expected", "");
+    bad += !ok;
+    auto num = [](const nlohmann::json& v, int prec) {
+      if (!v.is_number()) return std::string("-");
+      std::ostringstream os;
+      os << std::fixed << std::setprecision(prec) << v.get<double>();
+      return os.str();
+    };
+    const auto& ts = s["time_split_ms"];
+    const double wall = ts.value("wall_total", 0.0);
+    auto share = [&](const char* k) { return wall > 0 ? num(nlohmann::json(ts.value(k, 0.0) / wall), 2) : std::string("-"); };
+    md << "| " << s.value("scenario", d) << " | " << s.value("outcome", "?") << (ok ? "" : " **(unexpected)**")
+       << " | " << s.value("expected", "?") << " | " << num(s["sim_time_s"], 1) << " | " << s.value("cycles", 0)
+       << " | " << s.value("planner_failed_cycles", 0) << " | " << num(s["latency_ms"]["p50"], 2) << " / "
+       << num(s["latency_ms"]["p99"], 2) << " / " << num(s["latency_ms"]["max"], 1) << " | "
+       << num(s["iterations"]["p50"], 0) << " / " << num(s["iterations"]["max"], 0) << " | "
+       << num(s["realtime_factor"], 1) << " | " << share("planner") << " / " << share("corridor") << " / "
+       << share("world") << " |\n";
+  }
+  md << "\n" << n << " runs, " << (n - bad) << " with their expected outcome.\n";
+  std::cout << md.str();
+  if (!out.empty()) {
+    std::ofstream f(out);
+    if (!f) {
+      std::cerr << "error: " << out << ": cannot write\n";
+      return 2;
+    }
+    f << md.str();
+  }
+  return bad == 0 ? 0 : 1;
 }
 
 int cmd_render(const std::string& dir, const sim::RenderOptions& o) {
@@ -120,6 +174,11 @@ int main(int argc, char** argv) {
   render->add_option("run_dir", run_dir, "the run's folder")->required();
   render->add_option("--cycle", ro.cycles, "scene images of these cycles (default: first, hardest, last)");
   add_view(render);
+  CLI::App* report = app.add_subcommand("report", "a table of finished runs (outcome, latency, iterations, speed)");
+  std::vector<std::string> report_dirs;
+  std::string report_out;
+  report->add_option("run_dirs", report_dirs, "run folders")->required();
+  report->add_option("--out", report_out, "also write the table (Markdown) to this file");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -142,5 +201,6 @@ int main(int argc, char** argv) {
   }
   if (*run) return cmd_run(scenario, out, traci, gui, no_plans, dump, joined(argc, argv), render_after ? &ro : nullptr);
   if (*render) return cmd_render(run_dir, ro);
+  if (*report) return cmd_report(report_dirs, report_out);
   return 2;
 }

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -204,6 +205,33 @@ TEST(Testbed, BadInputExitsTwoAndLeavesNoFinishedRun) {
   EXPECT_EQ(WEXITSTATUS(std::system((kTestbed + " run --help > /dev/null").c_str())), 0);
   EXPECT_EQ(WEXITSTATUS(std::system((kTestbed + " run 2> /dev/null").c_str())), 2);
 }
+
+}  // namespace
+}  // namespace sim
+
+namespace sim {
+namespace {
+
+// Every shipped scenario ends with the outcome it expects.
+class ShippedScenario : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ShippedScenario, EndsWithItsExpectedOutcome) {
+  const RunOut r = run(kScenarios + "/" + GetParam() + ".yaml", "--no-plans");
+  EXPECT_EQ(r.exit_code, 0) << r.summary.dump(2);
+  EXPECT_TRUE(r.summary["collisions"].empty());
+}
+
+std::vector<std::string> shipped() {
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(kScenarios)) {
+    if (e.path().extension() == ".yaml") out.push_back(e.path().stem().string());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+INSTANTIATE_TEST_SUITE_P(All, ShippedScenario, ::testing::ValuesIn(shipped()),
+                         [](const auto& info) { return info.param; });
 
 }  // namespace
 }  // namespace sim
