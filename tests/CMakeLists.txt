@@ -28,3 +28,12 @@ target_compile_definitions(closed_loop_tests PRIVATE TESTBED_EXE="$<TARGET_FILE:
                                                      TESTBED_SCENARIOS="${CMAKE_SOURCE_DIR}/scenarios")
 add_dependencies(closed_loop_tests testbed)
 gtest_discover_tests(closed_loop_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# Rendering: known scenes pixel by pixel, and run folders drawn by the testbed executable.
+add_executable(render_tests sim/test_render.cpp)
+target_link_libraries(render_tests PRIVATE sim_render GTest::gtest_main)
+target_compile_definitions(render_tests PRIVATE TESTBED_EXE="$<TARGET_FILE:testbed>"
+                                                TESTBED_SCENARIOS="${CMAKE_SOURCE_DIR}/scenarios"
+                                                PLANNER_BENCH="$<TARGET_FILE:planner_bench>")
+add_dependencies(render_tests testbed planner_bench)
+gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

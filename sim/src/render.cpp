@@ -457,6 +457,16 @@ cv::Mat render_overview(const RunData& run, const View& v) {
 std::vector<std::string> render_run(const RunData& run, const RenderOptions& o) {
   namespace fs = std::filesystem;
   std::vector<std::string> files;
+  // Asked cycles must exist: checked before anything is written.
+  for (int c : o.cycles) {
+    const bool known = std::any_of(run.cycles.begin(), run.cycles.end(),
+                                   [c](const CycleRecord& r) { return r.cycle == c; });
+    if (!known) {
+      throw InputError(run.dir + "/cycles.csv", "cycle",
+                       "no cycle " + std::to_string(c) + " in this run (it has " + std::to_string(run.cycles.size()) +
+                           " cycles)");
+    }
+  }
   const std::string dir = run.dir + "/images";
   make_dirs(dir);
   auto save = [&](const std::string& name, const cv::Mat& img) {

@@ -193,7 +193,7 @@ RunData load_run(const std::string& dir) {
       else throw InputError(co.file, "line " + std::to_string(r + 2) + ", kind", "expected reference, left or right");
     }
   }
-  const Csv rd = read_csv(dir + "/road.csv", false);
+  const Csv rd = read_csv(dir + "/road.csv", true);
   if (!rd.header.empty()) {
     const int kind = rd.col("kind"), id = rd.col("id"), w = rd.col("width"), x = rd.col("x"), y = rd.col("y");
     std::string last;

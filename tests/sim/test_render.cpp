@@ -1,0 +1,473 @@
+// What is on the pictures: known scenes drawn at a known scale must put known things at the pixels
+// computed here by hand; a run's images drawn from its files equal the ones drawn with the run; a
+// broken run folder gives an error naming the file.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "planner/builtin_problems.hpp"
+#include "sim/errors.hpp"
+#include "sim/problem_io.hpp"
+#include "sim/render.hpp"
+#include "sim/run_data.hpp"
+
+namespace sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool same_color(const cv::Mat& img, int col, int row, const cv::Scalar& c, int tol = 0) {
+  const cv::Vec3b p = img.at<cv::Vec3b>(row, col);
+  for (int k = 0; k < 3; ++k) {
+    if (std::abs(int(p[k]) - int(c[k])) > tol) return false;
+  }
+  return true;
+}
+
+// A straight road scene at 10 px/m: view 40 m x 30 m centred at (100, 50), image 400 x 300.
+// Map point (x, y) lands on column (x - 100) * 10 + 200 and row 150 - (y - 50) * 10.
+struct KnownScene {
+  SceneInput in;
+  View view;
+  KnownScene() {
+    view = View::around({100.0, 50.0}, 40.0, 400, 300);
+    for (double x = 80; x <= 120; x += 1.0) {
+      in.reference.push_back({x, 50.0});
+      in.left.push_back({x, 53.0});
+      in.right.push_back({x, 47.0});
+    }
+    for (int k = 0; k <= 20; ++k) {
+      planner::State s;
+      s.x = 95.0 + k;  // plan along y = 51.2, every metre
+      s.y = 51.2;
+      in.plan.push_back(s);
+      planner::State g = s;
+      g.y = 48.0;  // the guess below the reference
+      in.guess.push_back(g);
+    }
+    in.has_ego = true;
+    in.ego.x = 88.0;  // rear-axle centre; heading +x
+    in.ego.y = 50.0;
+    in.ego.theta = 0.0;
+    in.vehicle = planner::VehicleParams{};  // 4.9 x 1.9, rear overhang 0.9
+    in.circles = planner::default_circles(in.vehicle);
+  }
+};
+
+TEST(RenderScene, HasTheAskedSizeAndIsDeterministic) {
+  KnownScene k;
+  const cv::Mat a = render_scene(k.in, k.view), b = render_scene(k.in, k.view);
+  EXPECT_EQ(a.cols, 400);
+  EXPECT_EQ(a.rows, 300);
+  EXPECT_EQ(a.type(), CV_8UC3);
+  EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);
+}
+
+TEST(RenderScene, TrajectoryPointsLandWhereTheScaleSays) {
+  KnownScene k;
+  const cv::Mat img = render_scene(k.in, k.view);
+  // Plan points at x = 95..115, y = 51.2: column 150 + 10 i, row 150 - 12 = 138.
+  for (int i = 0; i <= 20; i += 5) {
+    const int col = 150 + 10 * i, row = 138;
+    EXPECT_TRUE(same_color(img, col, row, colors::kPlan)) << "plan point " << i << " at " << col << "," << row;
+  }
+  // Between the points the plan line keeps its colour (2 px thick, anti-aliased at the edges).
+  EXPECT_TRUE(same_color(img, 155, 138, colors::kPlan, 30));
+  // The guess at y = 48 (row 170), the reference at y = 50 (row 150), left boundary at y = 53
+  // (row 120) and right at y = 47 (row 180), away from the ego and the plan.
+  EXPECT_TRUE(same_color(img, 300, 170, colors::kGuess, 30));
+  EXPECT_TRUE(same_color(img, 330, 150, colors::kReference, 30));
+  EXPECT_TRUE(same_color(img, 330, 120, colors::kLeft, 30));
+  EXPECT_TRUE(same_color(img, 330, 180, colors::kRight, 30));
+  // Nothing of the plan far from its line.
+  EXPECT_FALSE(same_color(img, 250, 100, colors::kPlan, 30));
+  // Moving the plan 1 m up moves its pixels 10 rows up.
+  KnownScene up;
+  for (auto& s : up.in.plan) s.y += 1.0;
+  const cv::Mat img2 = render_scene(up.in, up.view);
+  EXPECT_TRUE(same_color(img2, 200, 128, colors::kPlan));
+  EXPECT_FALSE(same_color(img2, 200, 138, colors::kPlan, 30));
+}
+
+TEST(RenderScene, EgoBoxCoversItsFootprint) {
+  KnownScene k;
+  k.in.plan.clear();
+  k.in.guess.clear();
+  k.in.reference.clear();
+  k.in.left.clear();
+  k.in.right.clear();
+  const cv::Mat img = render_scene(k.in, k.view);
+  // Footprint: x in [88 - 0.9, 88 + 4.0] = [87.1, 92.0], y in [49.05, 50.95]
+  // -> columns [71, 120], rows [140.5, 159.5].
+  const double c0 = 71, c1 = 120, r0 = 140.5, r1 = 159.5;
+  const cv::Scalar white(255, 255, 255);
+  int inside = 0, inside_filled = 0, outside_white = 0;
+  for (int row = 120; row < 180; ++row) {
+    for (int col = 50; col < 140; ++col) {
+      const double x = col + 0.5, y = row + 0.5;
+      const bool in_box = x > c0 + 2 && x < c1 - 2 && y > r0 + 2 && y < r1 - 2;
+      const bool out_box = x < c0 - 2 || x > c1 + 2 || y < r0 - 2 || y > r1 + 2;
+      const bool is_white = same_color(img, col, row, white);
+      if (in_box) {
+        ++inside;
+        // The box is white inside, except where the collision circles' rings cross it.
+        // (anti-aliased: a blend of white and magenta has blue = red >= green).
+        const cv::Vec3b p = img.at<cv::Vec3b>(row, col);
+        const bool ring = std::abs(int(p[0]) - int(p[2])) <= 3 && p[1] <= p[0] && p[0] >= 195;
+        if (is_white || ring) ++inside_filled;
+      }
+      if (out_box && is_white) ++outside_white;
+    }
+  }
+  EXPECT_GT(inside, 500);
+  EXPECT_EQ(inside_filled, inside);
+  EXPECT_EQ(outside_white, 0);
+  // The rings of the two circles: centres at the axle midpoints' offsets, radius r.
+  for (double o : k.in.circles.offsets) {
+    const double cx = (88.0 + o - 100.0) * 10 + 200, cy = 150;
+    const int r = static_cast<int>(std::lround(k.in.circles.radius * 10));
+    // The ring's top (above the box) is magenta-ish, the centre is not.
+    bool ring = false;
+    for (int d = -1; d <= 1 && !ring; ++d) {
+      ring = same_color(img, static_cast<int>(std::lround(cx)), static_cast<int>(cy) - r + d, colors::kCircles, 100);
+    }
+    EXPECT_TRUE(ring) << "circle at offset " << o;
+  }
+}
+
+TEST(RenderScene, ActorsAreOrientedBoxesInTheirColours) {
+  KnownScene k;
+  k.in.plan.clear();
+  k.in.guess.clear();
+  k.in.has_ego = false;
+  ActorSample parked;
+  parked.kind = "parked";
+  parked.box = OrientedBox{110.0, 45.0, 0.0, 4.0, 2.0};
+  ActorSample car;
+  car.kind = "traffic";
+  car.box = OrientedBox{90.0, 58.0, M_PI / 2, 4.0, 2.0};  // pointing north: tall in the image
+  k.in.actors = {parked, car};
+  const cv::Mat img = render_scene(k.in, k.view);
+  EXPECT_TRUE(same_color(img, 300, 200, colors::kParked));  // centre of the parked car
+  EXPECT_TRUE(same_color(img, 315, 200, colors::kParked));  // 1.5 m ahead along x
+  EXPECT_FALSE(same_color(img, 300, 215, colors::kParked, 10));  // 1.5 m to the side: outside
+  EXPECT_TRUE(same_color(img, 100, 70, colors::kTraffic));   // centre of the car
+  EXPECT_TRUE(same_color(img, 100, 55, colors::kTraffic));   // 1.5 m north
+  EXPECT_FALSE(same_color(img, 115, 70, colors::kTraffic, 10));  // 1.5 m east: outside
+}
+
+TEST(RenderProfile, LimitsAreRedLinesAtTheirValues) {
+  std::vector<double> t, v;
+  for (int k = 0; k <= 60; ++k) {
+    t.push_back(0.1 * k);
+    v.push_back(std::sin(0.1 * k));
+  }
+  Series s{"speed", "m/s", t, v, {}, {}, -1.5, 1.5};
+  const cv::Mat img = render_profile({s}, "test", 600, 400);
+  EXPECT_EQ(img.cols, 600);
+  EXPECT_EQ(img.rows, 400);
+  // One panel in a 2-column grid: plot area x in [62, 282), y in [54, 372); the value range is
+  // the limits padded by 6 %: [-1.68, 1.68]. So +1.5 is at row 372 - 3.18 / 3.36 * 318 = 71.0
+  // and -1.5 at row 355.0.
+  auto red_run = [&](const cv::Mat& m, int row) {
+    int n = 0;
+    for (int c = 62; c < 282; ++c) n += same_color(m, c, row, cv::Scalar(0, 0, 220), 40) ? 1 : 0;
+    return n;
+  };
+  EXPECT_GT(red_run(img, 71), 200);
+  EXPECT_GT(red_run(img, 355), 200);
+  EXPECT_LT(red_run(img, 200), 10);
+  // The curve: sin(3.0) = 0.141 at t = 3.0 -> column 62 + 3 / 6 * 220 = 172, row 372 - 1.821 /
+  // 3.36 * 318 = 199.7.
+  EXPECT_TRUE(same_color(img, 172, 200, colors::kPlan, 60));
+  // Without limits there is no red line.
+  Series none = s;
+  none.lo = none.hi = NAN;
+  const cv::Mat img2 = render_profile({none}, "test", 600, 400);
+  for (int row = 54; row < 372; ++row) EXPECT_LT(red_run(img2, row), 10) << row;
+}
+
+TEST(RenderHistograms, BarsAndCutoffWhereTheDataSay) {
+  // 100 times: 25 in [0.5, 1), 50 in [1, 2), 25 in [2, 2.5).
+  std::vector<double> ms, it;
+  for (int k = 0; k < 100; ++k) {
+    ms.push_back(0.5 + 0.1 * (k % 20));
+    it.push_back(3 + k % 7);
+  }
+  const cv::Mat img = render_histograms(ms, it, 50.0, "t", 800, 400);
+  EXPECT_EQ(img.cols, 800);
+  EXPECT_EQ(img.rows, 400);
+  // Time panel: x in [60, 370), the axis to 55 ms (cutoff + 10 %), 1 ms bins; bar heights scale
+  // with the count, the tallest (50) is 286 px. The cutoff is a red line at 60 + 50/55 * 310.
+  auto bar_height = [&](int col) {
+    int n = 0;
+    for (int r = 60; r < 350; ++r) n += same_color(img, col, r, colors::kPlan) ? 1 : 0;
+    return n;
+  };
+  const int bin_w = 310 / 55;  // about 5.6 px
+  EXPECT_NEAR(bar_height(60 + bin_w / 2 + 1), 143, 1);           // bin [0, 1): 25
+  EXPECT_NEAR(bar_height(60 + bin_w + bin_w / 2 + 1), 286, 1);   // bin [1, 2): 50
+  EXPECT_NEAR(bar_height(60 + 2 * bin_w + bin_w / 2 + 1), 143, 1);  // bin [2, 3): 25
+  EXPECT_EQ(bar_height(60 + 4 * bin_w + bin_w / 2), 0);
+  const int cut = 60 + static_cast<int>(std::lround(50.0 / 55.0 * 310));
+  int red = 0;
+  for (int r = 60; r < 350; ++r) red += same_color(img, cut, r, cv::Scalar(0, 0, 220), 40) ? 1 : 0;
+  EXPECT_GT(red, 250);
+  // Iterations panel: x in [460, 770), axis to 10 (max 9 + 1), one-iteration bins of 31 px;
+  // 3..9 iterations: 15, 15, 14, 14, 14, 14, 14 of 100 -> heights 286, 286, 267, ...
+  auto it_height = [&](int b) {
+    int n = 0;
+    const int col = 460 + 31 * b + 15;
+    for (int r = 60; r < 350; ++r) n += same_color(img, col, r, colors::kPlan) ? 1 : 0;
+    return n;
+  };
+  EXPECT_EQ(it_height(2), 0);
+  EXPECT_NEAR(it_height(3), 286, 1);
+  EXPECT_NEAR(it_height(5), 286.0 * 14 / 15, 1);
+}
+
+// ---- run folders -------------------------------------------------------------------------
+
+struct RunFolder {
+  fs::path dir;
+  int exit_code = -1;
+};
+
+int sh(const std::string& cmd) {
+  const int rc = std::system(cmd.c_str());
+  return WEXITSTATUS(rc);
+}
+
+// One short closed-loop run rendered as it finishes, shared by the tests below.
+const RunFolder& rendered_run() {
+  static RunFolder r = [] {
+    RunFolder f;
+    f.dir = fs::path(testing::TempDir()) / ("render_run_" + std::to_string(::getpid()));
+    fs::remove_all(f.dir);
+    f.exit_code = sh(std::string(TESTBED_EXE) + " run " + TESTBED_SCENARIOS +
+                     "/straight_parked_car.yaml --out " + f.dir.string() +
+                     " --render --size 500x350 --window 50 > " + f.dir.string() + ".log 2>&1");
+    return f;
+  }();
+  return r;
+}
+
+fs::path copy_run(const fs::path& from, const std::string& name) {
+  const fs::path to = fs::path(testing::TempDir()) / (name + std::to_string(::getpid()));
+  fs::remove_all(to);
+  fs::copy(from, to, fs::copy_options::recursive);
+  fs::remove_all(to / "images");
+  fs::remove(to / "video.avi");
+  return to;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(RenderRun, ImagesDrawnWithTheRunEqualImagesDrawnFromItsFiles) {
+  const RunFolder& r = rendered_run();
+  ASSERT_EQ(r.exit_code, 0) << slurp(r.dir.string() + ".log");
+  const fs::path images = r.dir / "images";
+  for (const char* f : {"overview.png", "profile_run.png", "latency_hist.png"}) {
+    EXPECT_TRUE(fs::exists(images / f)) << f;
+  }
+  int scenes = 0;
+  for (const auto& e : fs::directory_iterator(images)) {
+    scenes += e.path().filename().string().rfind("cycle_", 0) == 0 ? 1 : 0;
+  }
+  EXPECT_GE(scenes, 2);
+  // The same run, drawn later from a copy of its files alone.
+  const fs::path copy = copy_run(r.dir, "render_copy_");
+  ASSERT_EQ(sh(std::string(TESTBED_EXE) + " render " + copy.string() + " --size 500x350 --window 50 > /dev/null"), 0);
+  int compared = 0;
+  for (const auto& e : fs::directory_iterator(images)) {
+    const cv::Mat a = cv::imread(e.path().string()), b = cv::imread((copy / "images" / e.path().filename()).string());
+    ASSERT_FALSE(a.empty()) << e.path();
+    ASSERT_FALSE(b.empty()) << e.path().filename();
+    ASSERT_EQ(a.size(), b.size()) << e.path().filename();
+    EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0) << e.path().filename();
+    ++compared;
+  }
+  EXPECT_GE(compared, 5);
+  // A scene image has the asked size, and the ego (white box) is at the centre of the view.
+  const cv::Mat scene = cv::imread((images / "cycle_0000.png").string());
+  ASSERT_FALSE(scene.empty());
+  EXPECT_EQ(scene.cols, 500);
+  EXPECT_EQ(scene.rows, 350);
+  // The view follows the ego with the rear axle at the centre; the box reaches 4 m ahead: at 10
+  // px/m, 20 px ahead of the centre is inside the box.
+  EXPECT_TRUE(same_color(scene, 270, 175, cv::Scalar(255, 255, 255), 0) ||
+              same_color(scene, 270, 175, colors::kPlan, 60) || same_color(scene, 270, 175, colors::kReference, 60));
+}
+
+TEST(RenderRun, RenderingChangesNothingThePlannerDid) {
+  // Drawing happens after the run: the same scenario without --render plans the same cycles with
+  // the same statuses and iterations (solve times are wall clock and vary).
+  const RunFolder& r = rendered_run();
+  ASSERT_EQ(r.exit_code, 0);
+  const fs::path plain = fs::path(testing::TempDir()) / ("render_plain_" + std::to_string(::getpid()));
+  fs::remove_all(plain);
+  ASSERT_EQ(sh(std::string(TESTBED_EXE) + " run " + TESTBED_SCENARIOS + "/straight_parked_car.yaml --out " +
+               plain.string() + " > /dev/null 2>&1"),
+            0);
+  EXPECT_FALSE(fs::exists(plain / "images"));
+  const RunData a = load_run(r.dir.string()), b = load_run(plain.string());
+  ASSERT_EQ(a.cycles.size(), b.cycles.size());
+  for (size_t k = 0; k < a.cycles.size(); ++k) {
+    EXPECT_EQ(a.cycles[k].status, b.cycles[k].status) << k;
+    EXPECT_EQ(a.cycles[k].iterations, b.cycles[k].iterations) << k;
+    EXPECT_EQ(a.cycles[k].warm_start, b.cycles[k].warm_start) << k;
+  }
+  EXPECT_EQ(slurp(r.dir / "trajectory.csv"), slurp(plain / "trajectory.csv"));
+}
+
+TEST(RenderRun, ChosenCyclesAndTheirProfiles) {
+  const RunFolder& r = rendered_run();
+  ASSERT_EQ(r.exit_code, 0);
+  const fs::path copy = copy_run(r.dir, "render_cycles_");
+  ASSERT_EQ(sh(std::string(TESTBED_EXE) + " render " + copy.string() + " --cycle 7 --cycle 42 --size 300x200 > /dev/null"), 0);
+  for (const char* f : {"cycle_0007.png", "cycle_0042.png", "profile_cycle_0007.png", "profile_cycle_0042.png"}) {
+    EXPECT_TRUE(fs::exists(copy / "images" / f)) << f;
+  }
+  EXPECT_FALSE(fs::exists(copy / "images" / "cycle_0000.png"));
+  const cv::Mat s = cv::imread((copy / "images" / "cycle_0042.png").string());
+  EXPECT_EQ(s.cols, 300);
+  EXPECT_EQ(s.rows, 200);
+  // A cycle that the run does not have is an error, not an empty picture.
+  EXPECT_EQ(sh(std::string(TESTBED_EXE) + " render " + copy.string() + " --cycle 99999 > /dev/null 2>&1"), 2);
+}
+
+TEST(RenderRun, VideoHasOneFramePerCycle) {
+  const RunFolder& r = rendered_run();
+  ASSERT_EQ(r.exit_code, 0);
+  const fs::path copy = copy_run(r.dir, "render_video_");
+  ASSERT_EQ(sh(std::string(TESTBED_EXE) + " render " + copy.string() + " --video --size 320x240 > /dev/null"), 0);
+  cv::VideoCapture cap((copy / "video.avi").string());
+  ASSERT_TRUE(cap.isOpened());
+  const RunData run = load_run(copy.string());
+  int frames = 0;
+  cv::Mat f;
+  while (cap.read(f)) {
+    if (frames == 0) {
+      EXPECT_EQ(f.cols, 320);
+      EXPECT_EQ(f.rows, 240);
+    }
+    ++frames;
+  }
+  EXPECT_EQ(frames, static_cast<int>(run.cycles.size()));
+  EXPECT_NEAR(cap.get(cv::CAP_PROP_FPS), 10.0, 1e-6);
+}
+
+// Each broken folder: the exit code is 2, the message names the file, no images are written.
+void expect_render_error(const fs::path& dir, const std::string& names) {
+  const std::string log = dir.string() + ".err";
+  EXPECT_EQ(sh(std::string(TESTBED_EXE) + " render " + dir.string() + " > /dev/null 2> " + log), 2) << names;
+  const std::string err = slurp(log);
+  EXPECT_NE(err.find(names), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir / "images" / "overview.png"));
+  EXPECT_THROW(load_run(dir.string()), InputError);
+}
+
+TEST(RenderRun, MissingOrMalformedFilesAreNamed) {
+  const RunFolder& r = rendered_run();
+  ASSERT_EQ(r.exit_code, 0);
+  for (const char* f : {"trajectory.csv", "summary.json", "run.json", "cycles.csv", "road.csv"}) {
+    const fs::path d = copy_run(r.dir, std::string("render_missing_") + f);
+    fs::remove(d / f);
+    expect_render_error(d, f);
+  }
+  {
+    const fs::path d = copy_run(r.dir, "render_badjson_");
+    std::ofstream(d / "run.json") << "{\"vehicle\": [1, 2";
+    expect_render_error(d, "run.json");
+  }
+  {
+    const fs::path d = copy_run(r.dir, "render_badcsv_");
+    std::ofstream(d / "cycles.csv", std::ios::app) << "12,zero,optimal,x\n";
+    expect_render_error(d, "cycles.csv");
+  }
+  {
+    const fs::path d = copy_run(r.dir, "render_nan_");
+    std::string t = slurp(d / "trajectory.csv");
+    const auto nl = t.find('\n');
+    const auto comma = t.find(',', nl + 1);
+    t.replace(nl + 1, comma - nl - 1, "nan");
+    std::ofstream(d / "trajectory.csv") << t;
+    expect_render_error(d, "trajectory.csv");
+  }
+  {
+    const fs::path d = copy_run(r.dir, "render_plans_");
+    std::ofstream(d / "plans.csv", std::ios::app) << "3,banana,0,1,2,3,4,5,6\n";
+    expect_render_error(d, "plans.csv");
+  }
+  EXPECT_EQ(sh(std::string(TESTBED_EXE) + " render /nonexistent/run > /dev/null 2>&1"), 2);
+}
+
+// planner_bench --render draws the cold solution: the plan's states land on plan-coloured pixels
+// of a 1200 x 600 scene that fits the plan and its guess with 6 m margins.
+TEST(PlannerBenchRender, SceneShowsThePlanWhereItIs) {
+  const fs::path dir = fs::path(testing::TempDir()) / ("bench_render_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  write_json_file((dir / "p.json").string(), problem_to_json("curve", planner::builtin_problem("s_curve").problem));
+  ASSERT_EQ(sh(std::string(PLANNER_BENCH) + " --problem " + (dir / "p.json").string() + " --out " +
+               (dir / "out").string() + " --render > /dev/null"),
+            0);
+  const cv::Mat scene = cv::imread((dir / "out/curve/scene.png").string());
+  const cv::Mat prof = cv::imread((dir / "out/curve/profile.png").string());
+  ASSERT_FALSE(scene.empty());
+  ASSERT_FALSE(prof.empty());
+  EXPECT_EQ(scene.cols, 1200);
+  EXPECT_EQ(scene.rows, 600);
+  // The plan's states from trajectory.csv (t,x,y,...) and the guess from guess.csv.
+  auto read_xy = [](const fs::path& f) {
+    std::vector<Point2> out;
+    std::ifstream in(f);
+    std::string line;
+    std::getline(in, line);
+    while (std::getline(in, line)) {
+      std::stringstream ss(line);
+      std::string t, x, y;
+      std::getline(ss, t, ',');
+      std::getline(ss, x, ',');
+      std::getline(ss, y, ',');
+      out.push_back({std::stod(x), std::stod(y)});
+    }
+    return out;
+  };
+  const auto plan = read_xy(dir / "out/curve/trajectory.csv"), guess = read_xy(dir / "out/curve/guess.csv");
+  ASSERT_GT(plan.size(), 10u);
+  double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
+  for (const auto* v : {&plan, &guess}) {
+    for (const auto& p : *v) {
+      x0 = std::min(x0, p.x);
+      y0 = std::min(y0, p.y);
+      x1 = std::max(x1, p.x);
+      y1 = std::max(y1, p.y);
+    }
+  }
+  const double ppm = std::min(1200 / (x1 - x0 + 12), 600 / (y1 - y0 + 12));
+  int hits = 0, tried = 0;
+  for (size_t k = plan.size() / 2; k < plan.size(); k += 5) {  // ahead of the ego box
+    const int col = static_cast<int>(std::lround((plan[k].x - 0.5 * (x0 + x1)) * ppm + 600));
+    const int row = static_cast<int>(std::lround(300 - (plan[k].y - 0.5 * (y0 + y1)) * ppm));
+    ++tried;
+    hits += same_color(scene, col, row, colors::kPlan, 40) ? 1 : 0;
+  }
+  EXPECT_EQ(hits, tried);
+}
+
+}  // namespace
+}  // namespace sim
