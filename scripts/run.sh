@@ -18,6 +18,6 @@ for s in scenarios/*.yaml; do
   tail -n 2 "$out/runs/$name.log"
 done
 echo
-./build/sim/testbed report "$out"/runs/*/ --out "$out/scenarios.md" || true
+./build/sim/testbed report "$out"/runs/*/ --out "$out/scenarios.md" --hist "$out/latency_hist_all.png" || true
 ln -sfn "$(basename "$out")" results/latest
-echo "results in $out/ (planner_bench/summary.csv, runs/<scenario>/, scenarios.md)"
+echo "results in $out/ (planner_bench/summary.csv, runs/<scenario>/, scenarios.md, latency_hist_all.png)"

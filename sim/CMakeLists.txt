@@ -5,11 +5,13 @@ find_package(pugixml REQUIRED)
 find_library(SUMOCPP sumocpp REQUIRED)
 find_library(TRACICPP tracicpp REQUIRED)
 
-execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE TESTBED_GIT_REV OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT TESTBED_GIT_REV)
-  set(TESTBED_GIT_REV "unknown")
-endif()
+# The git revision recorded in every output, refreshed at each build (not only at configure).
+set(TESTBED_GIT_REV_FILE ${CMAKE_CURRENT_BINARY_DIR}/generated/git_revision.inc)
+add_custom_target(git_revision
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${TESTBED_GIT_REV_FILE}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/git_revision.cmake
+  BYPRODUCTS ${TESTBED_GIT_REV_FILE}
+  COMMENT "git revision")
 
 # Geometry, problem files, plan outputs, statistics: no SUMO, no OpenCV.
 add_library(sim_io
@@ -19,8 +21,9 @@ add_library(sim_io
 )
 target_include_directories(sim_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(sim_io PUBLIC planner nlohmann_json::nlohmann_json PRIVATE PkgConfig::IPOPT)
-target_compile_definitions(sim_io PRIVATE TESTBED_GIT_REVISION="${TESTBED_GIT_REV}"
-                                          TESTBED_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+target_include_directories(sim_io PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_compile_definitions(sim_io PRIVATE TESTBED_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+add_dependencies(sim_io git_revision)
 
 # The closed loop against the World interface: maps, scenarios, corridor, ego, checks, recording.
 add_library(sim_core

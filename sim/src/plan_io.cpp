@@ -9,9 +9,7 @@
 #include <stdexcept>
 #include <thread>
 
-#ifndef TESTBED_GIT_REVISION
-#define TESTBED_GIT_REVISION "unknown"
-#endif
+#include "git_revision.inc"  // generated at build time: TESTBED_GIT_REVISION
 #ifndef TESTBED_BUILD_TYPE
 #define TESTBED_BUILD_TYPE "unknown"
 #endif

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include <fstream>
 #include <iomanip>
@@ -28,7 +29,7 @@ std::string joined(int argc, char** argv) {
 }
 
 // A table of finished runs: outcome, latency, iterations, speed of the loop, where the time went.
-int cmd_report(const std::vector<std::string>& dirs, const std::string& out) {
+int cmd_report(const std::vector<std::string>& dirs, const std::string& out, const std::string& hist) {
   std::ostringstream md;
   md << "| scenario | outcome | expected | sim s | cycles | failed | latency p50 / p99 / max ms | "
         "iterations p50 / max | x real time | planner / corridor / SUMO share |\n"
@@ -65,6 +66,27 @@ int cmd_report(const std::vector<std::string>& dirs, const std::string& out) {
        << share("world") << " |\n";
   }
   md << "\n" << n << " runs, " << (n - bad) << " with their expected outcome.\n";
+  if (!hist.empty()) {
+    // Computation time and iterations of every cycle of every run, in one figure (Fig. 6).
+    std::vector<double> ms, it;
+    double cutoff = 50.0;
+    try {
+      for (const auto& d : dirs) {
+        if (!std::ifstream(d + "/summary.json")) continue;
+        const sim::RunData r = sim::load_run(d);
+        if (r.run.contains("planner")) cutoff = r.run["planner"].value("time_budget_ms", cutoff);
+        for (const auto& c : r.cycles) {
+          ms.push_back(c.solve_ms);
+          it.push_back(c.iterations);
+        }
+      }
+      const cv::Mat img = sim::render_histograms(ms, it, cutoff, std::to_string(n) + " runs: planner per cycle", 1000, 500);
+      if (!cv::imwrite(hist, img)) throw std::runtime_error(hist + ": cannot write the image");
+    } catch (const std::exception& e) {
+      std::cerr << "error: " << e.what() << "\n";
+      return 2;
+    }
+  }
   std::cout << md.str();
   if (!out.empty()) {
     std::ofstream f(out);
@@ -179,6 +201,8 @@ int main(int argc, char** argv) {
   std::string report_out;
   report->add_option("run_dirs", report_dirs, "run folders")->required();
   report->add_option("--out", report_out, "also write the table (Markdown) to this file");
+  std::string report_hist;
+  report->add_option("--hist", report_hist, "also draw the histograms of all runs' cycles (PNG)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -201,6 +225,6 @@ int main(int argc, char** argv) {
   }
   if (*run) return cmd_run(scenario, out, traci, gui, no_plans, dump, joined(argc, argv), render_after ? &ro : nullptr);
   if (*render) return cmd_render(run_dir, ro);
-  if (*report) return cmd_report(report_dirs, report_out);
+  if (*report) return cmd_report(report_dirs, report_out, report_hist);
   return 2;
 }

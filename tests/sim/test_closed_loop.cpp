@@ -142,6 +142,14 @@ TEST(ClosedLoop, RunsOverTraciToo) {
   EXPECT_EQ(r.exit_code, 0) << r.summary.dump(2);
   EXPECT_EQ(r.summary["outcome"], "success");
   EXPECT_FALSE(fs::exists(r.dir / "plans.csv"));
+  // The same simulation as in-process libsumo: the same ego path and traffic, byte for byte.
+  const RunOut l = run(kScenarios + "/lane_change.yaml", "--no-plans");
+  auto slurp = [](const fs::path& p) {
+    std::ifstream in(p);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  EXPECT_EQ(slurp(r.dir / "trajectory.csv"), slurp(l.dir / "trajectory.csv"));
+  EXPECT_EQ(slurp(r.dir / "actors.csv"), slurp(l.dir / "actors.csv"));
 }
 
 TEST(ClosedLoop, ReproducesAnIdenticalRun) {
