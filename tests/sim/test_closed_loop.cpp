@@ -214,6 +214,24 @@ TEST(Testbed, BadInputExitsTwoAndLeavesNoFinishedRun) {
   EXPECT_EQ(WEXITSTATUS(std::system((kTestbed + " run 2> /dev/null").c_str())), 2);
 }
 
+// An error inside SUMO (here a routes file with an unknown edge) ends the run as `error` with
+// SUMO's message: exit 2 and a summary that says so.
+TEST(Testbed, SumoErrorEndsTheRunAsError) {
+  const fs::path dir = fs::path(testing::TempDir()) / "sumo_error";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ifstream in(kScenarios + "/traffic_ahead_behind.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  text.replace(text.find("../maps/"), 8, std::string(TESTBED_SCENARIOS) + "/../maps/");
+  text.replace(text.find("traffic:\n"), 9, "traffic:\n  route_file: bad.rou.xml\n");
+  std::ofstream(dir / "s.yaml") << text;
+  std::ofstream(dir / "bad.rou.xml") << "<routes>\n<vehicle id=\"v\" depart=\"3\"><route edges=\"E0 NOPE\"/></vehicle>\n</routes>\n";
+  const RunOut r = run((dir / "s.yaml").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.summary["outcome"], "error");
+  EXPECT_NE(r.summary["reason"].get<std::string>().find("NOPE"), std::string::npos) << r.summary["reason"];
+}
+
 }  // namespace
 }  // namespace sim
 

@@ -349,6 +349,54 @@ TEST(RenderRun, ChosenCyclesAndTheirProfiles) {
   EXPECT_EQ(sh(std::string(TESTBED_EXE) + " render " + copy.string() + " --cycle 99999 > /dev/null 2>&1"), 2);
 }
 
+// The scale bar's length in pixels: between its two end ticks, 5 rows above the bar.
+int scale_bar_px(const cv::Mat& img) {
+  std::vector<int> starts;
+  const int row = img.rows - 30;
+  for (int c = 1; c < img.cols / 2; ++c) {
+    const bool k = same_color(img, c, row, cv::Scalar(0, 0, 0), 30);
+    const bool prev = same_color(img, c - 1, row, cv::Scalar(0, 0, 0), 30);
+    if (k && !prev) starts.push_back(c);
+  }
+  return starts.size() == 2 ? starts[1] - starts[0] : -1;
+}
+
+TEST(RenderRun, ViewScaleIsTheAskedOne) {
+  const RunFolder& r = rendered_run();
+  ASSERT_EQ(r.exit_code, 0);
+  // --ppm 8 on a 500 px image: a 10 m bar (1-2-5 of 0.2 * 500 / 8 = 12.5 m) of 80 px in every scene.
+  const fs::path a = copy_run(r.dir, "render_ppm_");
+  ASSERT_EQ(sh(std::string(TESTBED_EXE) + " render " + a.string() + " --ppm 8 --size 500x300 --cycle 0 --cycle 200 > /dev/null"), 0);
+  for (const char* f : {"cycle_0000.png", "cycle_0200.png"}) {
+    const cv::Mat img = cv::imread((a / "images" / f).string());
+    ASSERT_FALSE(img.empty()) << f;
+    EXPECT_EQ(scale_bar_px(img), 80) << f;
+  }
+  // --window 0: the whole route, with 30 m margins, at the largest scale that fits.
+  const fs::path b = copy_run(r.dir, "render_whole_");
+  ASSERT_EQ(sh(std::string(TESTBED_EXE) + " render " + b.string() + " --window 0 --size 600x400 --cycle 100 > /dev/null"), 0);
+  const RunData run = load_run(b.string());
+  double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
+  for (const auto& s : run.trajectory) {
+    x0 = std::min(x0, s.s.x);
+    x1 = std::max(x1, s.s.x);
+    y0 = std::min(y0, s.s.y);
+    y1 = std::max(y1, s.s.y);
+  }
+  const double ppm = std::min(600 / (x1 - x0 + 60), 400 / (y1 - y0 + 60));
+  const double want_m = 0.2 * 600 / ppm;  // the bar is the 1-2-5 value near this
+  const cv::Mat img = cv::imread((b / "images" / "cycle_0100.png").string());
+  ASSERT_FALSE(img.empty());
+  const double bar_m = scale_bar_px(img) / ppm;
+  EXPECT_GT(bar_m, want_m / 2.5);
+  EXPECT_LT(bar_m, want_m * 2.5);
+  const double e = std::pow(10.0, std::floor(std::log10(bar_m + 1e-9)));
+  const double mant = bar_m / e;
+  EXPECT_TRUE(std::abs(mant - 1) < 0.05 || std::abs(mant - 2) < 0.1 || std::abs(mant - 5) < 0.2 ||
+              std::abs(mant - 10) < 0.5)
+      << bar_m;
+}
+
 TEST(RenderRun, VideoHasOneFramePerCycle) {
   const RunFolder& r = rendered_run();
   ASSERT_EQ(r.exit_code, 0);
