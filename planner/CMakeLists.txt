@@ -3,6 +3,7 @@ add_library(planner
   src/corridor.cpp
   src/initial_guess.cpp
   src/ipopt_adapter.cpp
+  src/ipopt_clock.cpp
   src/kinematics.cpp
   src/nlp.cpp
   src/planner.cpp

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "ipopt_adapter.hpp"
+#include "ipopt_clock.hpp"
 #include "planner/corridor.hpp"
 #include "planner/initial_guess.hpp"
 #include "planner/nlp.hpp"
@@ -560,6 +561,7 @@ PlanResult Planner::plan(const PlanningProblem& p, const WarmStart* warm, double
     const int m_eq = nlp.constraint_sets().front()->rows(nlp.data());  // dynamics
     ldl_set_kkt_layout(nv, m_eq, m - m_eq);
   }
+  ipopt_clock::fast.store(opt.fast_ipopt_clock, std::memory_order_relaxed);
   const auto t_solve = Clock::now();
   Ipopt::ApplicationReturnStatus app_status;
   try {

@@ -50,6 +50,7 @@ std::vector<Config> all_configs() {
       {"mumps", [](SolverOptions& o) { o.linear_solver = "mumps"; }},
       {"no_solver_reuse", [](SolverOptions& o) { o.reuse_solver = false; }},
       {"corridor_guess", [](SolverOptions& o) { o.guess_follows_corridor = true; }},
+      {"rusage_clock", [](SolverOptions& o) { o.fast_ipopt_clock = false; }},
   };
 }
 
@@ -200,6 +201,9 @@ int main(int argc, char** argv) {
   app.add_option("--cold-runs", cold_runs, "repetitions of each cold solve")->check(CLI::PositiveNumber);
   app.add_option("--warm-cycles", warm_cycles, "warm replanning cycles")->check(CLI::PositiveNumber);
   app.add_flag("--quick", quick, "5 cold runs, 20 warm cycles");
+  double budget_ms = -1.0;
+  app.add_option("--budget-ms", budget_ms, "with --problem: the wall-clock cutoff instead of 50 ms (0: none)")
+      ->check(CLI::NonNegativeNumber);
   app.add_flag("--render", render, "draw each problem's cold solution (scene.png, profile.png)");
   CLI11_PARSE(app, argc, argv);
   if (quick) {
@@ -224,6 +228,7 @@ int main(int argc, char** argv) {
         }
         if (!found) throw std::runtime_error("--configs: no config named " + configs_arg);
       }
+      if (budget_ms >= 0.0) o.time_budget_ms = budget_ms > 0.0 ? budget_ms : 1e9;
       write_problem_outputs(dir, c, o, &r);
       if (render) render_problem(dir, c, r, {});
       nlohmann::json res = {{"status", planner::to_string(r.status)}, {"message", r.message},

@@ -9,6 +9,7 @@
 
 #include "planner/builtin_problems.hpp"
 #include "planner/planner.hpp"
+#include "../../planner/src/ipopt_clock.hpp"
 
 namespace planner {
 namespace {
@@ -371,6 +372,28 @@ TEST(Planner, LimitedMemoryHessianStillSolves) {
   o.time_budget_ms = 5000.0;
   const PlanResult r = Planner(o).plan(builtin_problem("cruise_6s").problem);
   EXPECT_TRUE(has_trajectory(r.status)) << r.message;
+}
+
+
+// Ipopt's task timers are routed to the planner's clock (libipopt calls CpuTime through its PLT,
+// so the planner's definition wins), and which clock they read changes nothing of the solution.
+TEST(Planner, IpoptTimersUseThePlannersClock) {
+  const auto b = builtin_problem("s_curve");
+  SolverOptions fast, slow;
+  slow.fast_ipopt_clock = false;
+  const auto before = ipopt_clock::calls.load();
+  const PlanResult a = Planner(fast).plan(b.problem);
+  const auto after = ipopt_clock::calls.load();
+  EXPECT_GT(after - before, 10u * static_cast<unsigned>(a.iterations));
+  const PlanResult c = Planner(slow).plan(b.problem);
+  EXPECT_GT(ipopt_clock::calls.load(), after);
+  ASSERT_EQ(a.status, c.status);
+  EXPECT_EQ(a.iterations, c.iterations);
+  ASSERT_EQ(a.states.size(), c.states.size());
+  for (size_t k = 0; k < a.states.size(); ++k) {
+    EXPECT_EQ(a.states[k].x, c.states[k].x);
+    EXPECT_EQ(a.states[k].y, c.states[k].y);
+  }
 }
 
 }  // namespace

@@ -99,6 +99,9 @@ struct SolverOptions {
   double constr_viol_tol = 1e-5;                 ///< feasibility of the returned trajectory
   bool warm_start = true;                        ///< use WarmStart data when offered
   bool reuse_solver = true;                      ///< ReOptimizeTNLP on a kept application
+  /// Ipopt's task timers read the monotonic clock instead of making two getrusage() calls each
+  /// (process-wide while a solve runs; Ipopt's max_cpu_time then counts wall time).
+  bool fast_ipopt_clock = true;
   std::string mu_strategy = "monotone";          ///< Ipopt mu_strategy
   double warm_mu_init = 1e-6;                    ///< barrier parameter of a warm start
   double cold_bound_push = 1e-4;                 ///< cold start: Ipopt bound_push/bound_frac
