@@ -89,6 +89,56 @@ std::vector<PathElement> fillet_path(const Polyline2& raw, const FilletRule& rul
   return out;
 }
 
+// Bridges small dents of a boundary. Where the boundary between two of its protruding corners
+// (sharp corners that turn away from the corridor, or reversals, or its ends) lies entirely on the obstacle's
+// side of the straight chord between them, no deeper than fill_depth and no longer than
+// fill_span, the chord replaces it. The chain then lies in the chord's closed obstacle-side
+// half-plane, so the swap only removes drivable area. What it removes: the gap between two parked
+// cars, and the jagged inner corners that road outlines make at junctions, which otherwise give
+// Ipopt a new active vertex at every step of a circle along them.
+Polyline2 fill_dents(const Polyline2& raw, double towards, const SmoothingOptions& o) {
+  Polyline2 p;
+  for (const Point2& q : raw) {
+    if (p.empty() || std::hypot(q.x - p.back().x, q.y - p.back().y) > 1e-9) p.push_back(q);
+  }
+  const size_t n = p.size();
+  if (n < 4 || !(o.fill_depth > 0.0) || !(o.fill_span > 0.0)) return p;
+  std::vector<double> s(n, 0.0);
+  std::vector<char> candidate(n, 0);
+  for (size_t k = 1; k < n; ++k) s[k] = s[k - 1] + std::hypot(p[k].x - p[k - 1].x, p[k].y - p[k - 1].y);
+  for (size_t k = 1; k + 1 < n; ++k) {
+    const double h1 = std::atan2(p[k].y - p[k - 1].y, p[k].x - p[k - 1].x);
+    const double h2 = std::atan2(p[k + 1].y - p[k].y, p[k + 1].x - p[k].x);
+    const double turn = std::remainder(h2 - h1, 2.0 * kPi);
+    candidate[k] = std::abs(turn) >= 3.0 || (turn * towards < 0.0 && std::abs(turn) > o.gentle_angle);
+  }
+  candidate[0] = candidate[n - 1] = 1;  // the ends are cut points of the window
+  // All of p[i+1 .. j-1] on the obstacle's side of the chord p[i] -> p[j], within fill_depth.
+  auto chord_ok = [&](size_t i, size_t j) {
+    const double dx = p[j].x - p[i].x, dy = p[j].y - p[i].y, len = std::hypot(dx, dy);
+    if (len < 1e-6) return false;
+    for (size_t m = i + 1; m < j; ++m) {
+      const double side = towards * (dx * (p[m].y - p[i].y) - dy * (p[m].x - p[i].x)) / len;
+      if (side > 1e-9 || side < -o.fill_depth) return false;
+    }
+    return true;
+  };
+  Polyline2 out;
+  size_t i = 0;
+  while (i + 1 < n) {
+    out.push_back(p[i]);
+    size_t next = i + 1;
+    if (candidate[i]) {
+      for (size_t j = i + 2; j < n && s[j] - s[i] <= o.fill_span; ++j) {
+        if (candidate[j] && chord_ok(i, j)) next = j;
+      }
+    }
+    i = next;
+  }
+  out.push_back(p[n - 1]);
+  return out;
+}
+
 }  // namespace
 
 SmoothedPath smooth_boundary(const Polyline2& pts, CorridorSide corridor, const SmoothingOptions& o) {
@@ -103,7 +153,7 @@ SmoothedPath smooth_boundary(const Polyline2& pts, CorridorSide corridor, const 
     *bulge = std::max(*bulge, t * q);
     return t;
   };
-  out.elements = fillet_path(pts, rule, o.min_angle, &out.margin);
+  out.elements = fillet_path(fill_dents(pts, towards, o), rule, o.min_angle, &out.margin);
   return out;
 }
 

@@ -175,6 +175,72 @@ TEST(Smoothing, NeverMovesIntoTheObstacle) {
   }
 }
 
+// Two parked cars (notches into the corridor below a left road edge at y = 3) with a gap
+// between them: a shallow gap is bridged from car to car, a deep one is kept.
+TEST(Smoothing, BridgesShallowDentsBetweenProtrudingCorners) {
+  auto edge = [](double car_level) {
+    return Polyline2{{0, 3}, {10, 3}, {10, car_level}, {15, car_level}, {15, 3}, {17, 3},
+                     {17, car_level}, {22, car_level}, {22, 3}, {40, 3}};
+  };
+  auto y_at_16 = [](const SmoothedPath& sp) {
+    const Polyline path(sp.elements, 0.05, false);
+    double y = NAN;
+    for (const Point2& p : path.points()) {
+      if (std::abs(p.x - 16.0) < 0.03) y = std::isnan(y) ? p.y : std::max(y, p.y);
+    }
+    return y;
+  };
+  // 0.8 m deep, 2 m long: bridged at the cars' level.
+  const SmoothedPath shallow = smooth_boundary(edge(2.2), CorridorSide::kRightOfBoundary, SmoothingOptions{});
+  EXPECT_NEAR(y_at_16(shallow), 2.2, 1e-6);
+  // 1.5 m deep: the gap stays (its fillets cut at most max_cut from the corners).
+  const SmoothedPath deep = smooth_boundary(edge(1.5), CorridorSide::kRightOfBoundary, SmoothingOptions{});
+  EXPECT_GT(y_at_16(deep), 2.9);
+  // Bridging off: the shallow gap stays too.
+  SmoothingOptions off;
+  off.fill_span = 0.0;
+  EXPECT_GT(y_at_16(smooth_boundary(edge(2.2), CorridorSide::kRightOfBoundary, off)), 2.9);
+  // The other side: seen from a corridor above the edge, the cars are dents (away from the
+  // corridor) and the gap is a bump, which is never bridged.
+  EXPECT_GT(y_at_16(smooth_boundary(edge(2.2), CorridorSide::kLeftOfBoundary, SmoothingOptions{})), 2.9);
+}
+
+// Jagged junction outlines: a road edge with random 0.2-0.9 m spikes every metre comes out with
+// far fewer corners, never on the obstacle's side of the raw edge, and smooth bends (no
+// protruding corners) come out as without bridging.
+TEST(Smoothing, BridgingCleansJaggedEdgesAndLeavesBendsAlone) {
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> spike(0.2, 0.9);
+  Polyline2 raw;
+  for (int k = 0; k <= 30; ++k) {
+    raw.push_back({static_cast<double>(k), 3.0});
+    if (k < 30) raw.push_back({k + 0.5, 3.0 + spike(rng)});  // dents away from the corridor
+  }
+  SmoothingOptions off;
+  off.fill_span = 0.0;
+  const SmoothedPath on = smooth_boundary(raw, CorridorSide::kRightOfBoundary, SmoothingOptions{});
+  const SmoothedPath no = smooth_boundary(raw, CorridorSide::kRightOfBoundary, off);
+  EXPECT_LT(on.elements.size() * 5, no.elements.size());
+  const Polyline smooth(on.elements, 0.05, false);
+  double y_max = -INFINITY;
+  for (const Point2& p : smooth.points()) y_max = std::max(y_max, p.y);
+  EXPECT_NEAR(y_max, 3.0, 1e-9);  // every spike bridged: the edge is the straight line y = 3
+  const Polyline raw_poly(raw, false);
+  for (const Point2& p : smooth.points()) {
+    ASSERT_LE(raw_poly.project(p, ProjectionMethod::kLinear).dist, on.margin + 1e-9) << p.x << "," << p.y;
+  }
+  const Polyline2 bend = make_path({0, 0}, 0.0, {{10.0, 0.0}, {40.0, 1.0 / 25.0}, {20.0, 0.0}}, 1.0);
+  for (auto side : {CorridorSide::kRightOfBoundary, CorridorSide::kLeftOfBoundary}) {
+    const SmoothedPath a = smooth_boundary(bend, side, SmoothingOptions{});
+    const SmoothedPath b = smooth_boundary(bend, side, off);
+    ASSERT_EQ(a.elements.size(), b.elements.size());
+    for (size_t k = 0; k < a.elements.size(); ++k) {
+      EXPECT_EQ(a.elements[k].a.x, b.elements[k].a.x);
+      EXPECT_EQ(a.elements[k].a.y, b.elements[k].a.y);
+    }
+  }
+}
+
 TEST(Smoothing, MakesBendsTangentContinuous) {
   const Polyline2 raw = make_path({0, 0}, 0.0, {{10.0, 0.0}, {40.0, 1.0 / 25.0}, {20.0, 0.0}}, 1.0);
   const SmoothedPath sp = smooth_boundary(raw, CorridorSide::kRightOfBoundary, SmoothingOptions{});

@@ -20,6 +20,8 @@ struct SmoothingOptions {
   double max_bulge = 0.01;    ///< ... and a gentle reflex corner's fillet bulges at most this [m]
   double gentle_angle = 0.5;  ///< reflex corners turning more [rad] (obstacle corners) stay sharp
   double step = 0.1;          ///< arcs are sampled at this spacing [m]
+  double fill_depth = 1.0;    ///< dents between protruding corners are bridged up to this deep [m]
+  double fill_span = 10.0;    ///< ... and this long along the boundary [m] (0: no bridging)
 };
 
 /// Lines and arcs, and how far the path may lie on the obstacle's side of the raw polygon.
@@ -30,6 +32,10 @@ struct SmoothedPath {
 
 /// Rounds the corners of a corridor boundary without ever moving it into an obstacle.
 ///
+/// - First, small dents are bridged: where the boundary between two protruding corners lies
+///   entirely on the obstacle's side of the chord between them (at most `fill_depth` deep and
+///   `fill_span` long), the chord replaces it (the gap between two parked cars, the jagged inner
+///   corner of a junction outline). That only removes drivable area.
 /// - A corner that turns towards the corridor (its interior angle is below 180 degrees, e.g.
 ///   where a parked car's end meets the road edge, or the outer side of a bend) gets a circular
 ///   fillet tangent to both edges. The fillet lies inside the corridor's wedge, so it only
