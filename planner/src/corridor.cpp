@@ -46,14 +46,21 @@ std::vector<PathElement> fillet_path(const Polyline2& raw, const FilletRule& rul
   const std::vector<PathElement> lines = line_elements(raw);
   const size_t ne = lines.size();
   std::vector<double> tangent(ne + 1, 0.0), turn(ne + 1, 0.0);
+  // Which corners get a fillet at all: a fillet may use all of an edge whose other corner keeps
+  // its vertex (an obstacle's protruding corner), and half of an edge shared with another fillet.
+  std::vector<char> wants(ne + 1, 0);
   for (size_t i = 1; i < ne; ++i) {
-    const PathElement& e1 = lines[i - 1];
-    const PathElement& e2 = lines[i];
-    turn[i] = std::remainder(e2.heading_a - e1.heading_a, 2.0 * kPi);
+    turn[i] = std::remainder(lines[i].heading_a - lines[i - 1].heading_a, 2.0 * kPi);
     const double a = std::abs(turn[i]);
     if (a < min_angle || a >= 3.0) continue;
-    // Fillets of neighbouring corners may use up to half of each edge.
-    tangent[i] = rule(turn[i], 0.5 * std::min(e1.length, e2.length), bulge);
+    double unused = 0.0;
+    wants[i] = rule(turn[i], std::numeric_limits<double>::infinity(), &unused) > 1e-9;
+  }
+  for (size_t i = 1; i < ne; ++i) {
+    if (!wants[i]) continue;
+    const double room1 = lines[i - 1].length * (wants[i - 1] ? 0.5 : 1.0);
+    const double room2 = lines[i].length * (wants[i + 1] ? 0.5 : 1.0);
+    tangent[i] = rule(turn[i], std::min(room1, room2), bulge);
   }
   std::vector<PathElement> out;
   Point2 cur = lines[0].a;
@@ -147,7 +154,9 @@ SmoothedPath smooth_boundary(const Polyline2& pts, CorridorSide corridor, const 
   SmoothedPath out;
   const FilletRule rule = [&](double turn, double half, double* bulge) {
     const double q = std::tan(0.25 * std::abs(turn));  // cut (or bulge) = tangent * tan(turn / 4)
-    if (turn * towards > 0.0) return std::min(half, o.max_cut / q);
+    // Towards the corridor: cut at most max_cut, but round at least to min_radius (tangent =
+    // radius * tan(turn / 2)), area that the collision circles of that radius cannot reach.
+    if (turn * towards > 0.0) return std::min(half, std::max(o.max_cut / q, o.min_radius * std::tan(0.5 * std::abs(turn))));
     if (std::abs(turn) > o.gentle_angle) return 0.0;
     const double t = std::min(half, o.max_bulge / q);
     *bulge = std::max(*bulge, t * q);

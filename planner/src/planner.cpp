@@ -210,8 +210,10 @@ struct Planner::Impl {
   bool app_solved_once = false;
   std::vector<double> x0, zl0, zu0, lam0;
 
-  CorridorOptions corridor_options() const {
+  CorridorOptions corridor_options(const PlanningProblem& p) const {
     CorridorOptions c;
+    c.smoothing.min_radius = opt.smoothing_min_radius >= 0.0 ? opt.smoothing_min_radius
+                                                             : default_circles(p.vehicle).radius;
     c.smooth = opt.smooth_corridor;
     c.resample = opt.resample_corridor;
     c.step = opt.resample_step;
@@ -231,9 +233,9 @@ struct Planner::Impl {
   }
 
   void prepare(const PlanningProblem& p) {
-    const CorridorOptions c = corridor_options();
+    const CorridorOptions c = corridor_options(p);
     const bool same_opts = c.smooth == raw_copt.smooth && c.resample == raw_copt.resample &&
-                           c.step == raw_copt.step &&
+                           c.step == raw_copt.step && c.smoothing.min_radius == raw_copt.smoothing.min_radius &&
                            c.smoothing.max_cut == raw_copt.smoothing.max_cut &&
                            c.smoothing.max_bulge == raw_copt.smoothing.max_bulge &&
                            c.build_index == raw_copt.build_index;

@@ -365,6 +365,7 @@ SceneInput cycle_scene(const RunData& run, int cycle) {
     co.smoothing.step = co.step;
     co.smoothing.max_cut = p.value("smoothing_max_cut", co.smoothing.max_cut);
     co.smoothing.max_bulge = p.value("smoothing_max_bulge", co.smoothing.max_bulge);
+    co.smoothing.min_radius = p.value("smoothing_min_radius", 0.0);  // runs before it had none
     co.build_index = false;
     try {
       const auto c = planner::prepare_corridor(cor->second.reference, cor->second.left, cor->second.right, co);

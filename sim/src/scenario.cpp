@@ -408,6 +408,7 @@ void apply_planner_overrides(const Scenario& s, planner::SolverOptions* o, plann
         {"tol", &planner::SolverOptions::tol},
         {"resample_step", &planner::SolverOptions::resample_step},
         {"smoothing_max_cut", &planner::SolverOptions::smoothing_max_cut},
+        {"smoothing_min_radius", &planner::SolverOptions::smoothing_min_radius},
         {"warm_mu_init", &planner::SolverOptions::warm_mu_init}};
     if (auto it = limits.find(key); it != limits.end()) {
       l->*(it->second) = num();

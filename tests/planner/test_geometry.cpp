@@ -163,15 +163,19 @@ TEST(Smoothing, NeverMovesIntoTheObstacle) {
     prof.push_back({100.0, 3.0});
     const Polyline2 ref = make_path({0, 0}, 0.0, {{40.0, 0.0}, {60.0, 0.01 * (trial % 5 - 2)}}, 1.0);
     const Polyline2 raw = offset_polyline(ref, prof, 1.0);
-    const SmoothedPath sp = smooth_boundary(raw, CorridorSide::kRightOfBoundary, SmoothingOptions{});
-    const Polyline smooth(sp.elements, 0.05, false);
-    const Polyline raw_poly(raw, false);
-    for (const Point2& p : smooth.points()) {
-      // Corridor is to the right of the left boundary: signed distance must be <= +margin.
-      const double d = raw_poly.project(p, ProjectionMethod::kLinear).dist;
-      ASSERT_LE(d, sp.margin + 1e-9) << "trial " << trial << " at (" << p.x << ", " << p.y << ")";
+    SmoothingOptions round;
+    round.min_radius = 1.38;  // the default car's circles
+    for (const SmoothingOptions& o : {SmoothingOptions{}, round}) {
+      const SmoothedPath sp = smooth_boundary(raw, CorridorSide::kRightOfBoundary, o);
+      const Polyline smooth(sp.elements, 0.05, false);
+      const Polyline raw_poly(raw, false);
+      for (const Point2& p : smooth.points()) {
+        // Corridor is to the right of the left boundary: signed distance must be <= +margin.
+        const double d = raw_poly.project(p, ProjectionMethod::kLinear).dist;
+        ASSERT_LE(d, sp.margin + 1e-9) << "trial " << trial << " at (" << p.x << ", " << p.y << ")";
+      }
+      ASSERT_LE(sp.margin, SmoothingOptions{}.max_bulge + 1e-12);
     }
-    ASSERT_LE(sp.margin, SmoothingOptions{}.max_bulge + 1e-12);
   }
 }
 
@@ -239,6 +243,28 @@ TEST(Smoothing, BridgingCleansJaggedEdgesAndLeavesBendsAlone) {
       EXPECT_EQ(a.elements[k].a.y, b.elements[k].a.y);
     }
   }
+}
+
+// Where a parked car's rear face meets the road edge, the corner is rounded to the circles'
+// radius (that loses nothing the circles could reach), using the whole face up to the car's
+// sharp corner; without min_radius, max_cut limits it.
+TEST(Smoothing, ConcaveCornersGetAtLeastTheCirclesRadius) {
+  const Polyline2 edge{{0, 3}, {10, 3}, {10, 1}, {15, 1}, {15, 3}, {30, 3}};
+  auto first_arc_radius = [](const SmoothedPath& sp) {
+    for (const PathElement& e : sp.elements) {
+      if (e.kappa != 0.0) return 1.0 / std::abs(e.kappa);
+    }
+    return 0.0;
+  };
+  SmoothingOptions o;
+  o.min_radius = 1.38;
+  EXPECT_NEAR(first_arc_radius(smooth_boundary(edge, CorridorSide::kRightOfBoundary, o)), 1.38, 1e-9);
+  // 90 degrees: cut = radius (sqrt 2 - 1), so max_cut 0.3 gives a radius of 0.724.
+  EXPECT_NEAR(first_arc_radius(smooth_boundary(edge, CorridorSide::kRightOfBoundary, SmoothingOptions{})),
+              0.3 / (std::sqrt(2.0) - 1.0), 1e-9);
+  // A 1 m deep car: the face allows a radius of 1 m only.
+  const Polyline2 shallow{{0, 3}, {10, 3}, {10, 2}, {15, 2}, {15, 3}, {30, 3}};
+  EXPECT_NEAR(first_arc_radius(smooth_boundary(shallow, CorridorSide::kRightOfBoundary, o)), 1.0, 1e-9);
 }
 
 TEST(Smoothing, MakesBendsTangentContinuous) {

@@ -20,6 +20,11 @@ struct SmoothingOptions {
   double max_bulge = 0.01;    ///< ... and a gentle reflex corner's fillet bulges at most this [m]
   double gentle_angle = 0.5;  ///< reflex corners turning more [rad] (obstacle corners) stay sharp
   double step = 0.1;          ///< arcs are sampled at this spacing [m]
+  /// Corners turning towards the corridor are rounded to at least this radius [m] (as the edges
+  /// allow): with the circles' radius, that removes only area the circles cannot reach, and the
+  /// circles' clearance stays smooth in the corner (a smaller fillet leaves the distance's kink
+  /// along the corner's bisector where the circles touch both edges).
+  double min_radius = 0.0;
   double fill_depth = 1.0;    ///< dents between protruding corners are bridged up to this deep [m]
   double fill_span = 10.0;    ///< ... and this long along the boundary [m] (0: no bridging)
 };
@@ -39,8 +44,9 @@ struct SmoothedPath {
 /// - A corner that turns towards the corridor (its interior angle is below 180 degrees, e.g.
 ///   where a parked car's end meets the road edge, or the outer side of a bend) gets a circular
 ///   fillet tangent to both edges. The fillet lies inside the corridor's wedge, so it only
-///   removes drivable area; it is as large as half of each adjacent edge allows (neighbouring
-///   fillets then join at the edge midpoints) and cuts at most `max_cut` from the corner.
+///   removes drivable area; it is as large as half of each adjacent edge allows (all of an edge
+///   whose other end keeps a sharp corner; neighbouring fillets join at the edge midpoints),
+///   cuts at most `max_cut` from the corner unless `min_radius` asks for a larger radius.
 /// - A gentle corner that turns away from the corridor (the inner side of a bend sampled as a
 ///   polygon) gets the same fillet limited to a bulge of `max_bulge` onto the obstacle's side;
 ///   the largest such bulge is returned as a margin that the collision constraint adds to the

@@ -92,6 +92,9 @@ struct SolverOptions {
   double resample_step = 0.1;                    ///< [m]
   double smoothing_max_cut = 0.3;                ///< fillets cut corridor corners at most this [m]
   double smoothing_max_bulge = 0.01;             ///< gentle reflex fillets bulge at most this [m]
+  /// Corners turning towards the corridor are rounded to at least this radius [m]; < 0: the
+  /// collision circles' radius (which loses no area the circles could reach).
+  double smoothing_min_radius = -1.0;
   bool smooth_huber = true;                      ///< pseudo-Huber instead of the exact Huber loss
   double time_budget_ms = 50.0;                  ///< wall-clock cutoff of one plan() call
   int max_iterations = 300;
