@@ -12,7 +12,8 @@ gtest_discover_tests(planner_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(sim_io_tests sim/test_problem_io.cpp)
 target_link_libraries(sim_io_tests PRIVATE sim_io GTest::gtest_main)
-target_compile_definitions(sim_io_tests PRIVATE PLANNER_BENCH="$<TARGET_FILE:planner_bench>")
+target_compile_definitions(sim_io_tests PRIVATE PLANNER_BENCH="$<TARGET_FILE:planner_bench>"
+                                                TESTBED_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(sim_io_tests planner_bench)
 gtest_discover_tests(sim_io_tests DISCOVERY_TIMEOUT 60)
 

@@ -41,26 +41,35 @@ using FilletRule = std::function<double(double turn, double half, double* bulge)
 
 // Replaces corners by circular arcs tangent to both edges; returns lines and arcs.
 std::vector<PathElement> fillet_path(const Polyline2& raw, const FilletRule& rule, double min_angle,
-                                     double* bulge) {
+                                     double sharp_angle, double* bulge) {
   // Consecutive duplicates would have no direction.
   const std::vector<PathElement> lines = line_elements(raw);
   const size_t ne = lines.size();
   std::vector<double> tangent(ne + 1, 0.0), turn(ne + 1, 0.0);
-  // Which corners get a fillet at all: a fillet may use all of an edge whose other corner keeps
-  // its vertex (an obstacle's protruding corner), and half of an edge shared with another fillet.
-  std::vector<char> wants(ne + 1, 0);
+  // Sharp corners (an obstacle's face meeting a road edge) are filleted first and may take all of
+  // an edge whose other corner is gentle (half of one shared with another sharp corner); gentle
+  // corners (polygonal bends) then use what is left, half of an edge shared with a gentle one.
+  std::vector<double> want(ne + 1, 0.0);
+  std::vector<char> sharp(ne + 1, 0);
   for (size_t i = 1; i < ne; ++i) {
     turn[i] = std::remainder(lines[i].heading_a - lines[i - 1].heading_a, 2.0 * kPi);
     const double a = std::abs(turn[i]);
     if (a < min_angle || a >= 3.0) continue;
     double unused = 0.0;
-    wants[i] = rule(turn[i], std::numeric_limits<double>::infinity(), &unused) > 1e-9;
+    want[i] = rule(turn[i], std::numeric_limits<double>::infinity(), &unused);
+    sharp[i] = a > sharp_angle;
   }
-  for (size_t i = 1; i < ne; ++i) {
-    if (!wants[i]) continue;
-    const double room1 = lines[i - 1].length * (wants[i - 1] ? 0.5 : 1.0);
-    const double room2 = lines[i].length * (wants[i + 1] ? 0.5 : 1.0);
-    tangent[i] = rule(turn[i], std::min(room1, room2), bulge);
+  auto wants = [&](size_t i) { return i > 0 && i < ne && want[i] > 1e-9; };
+  for (int pass = 0; pass < 2; ++pass) {
+    for (size_t i = 1; i < ne; ++i) {
+      if (!wants(i) || static_cast<bool>(sharp[i]) != (pass == 0)) continue;
+      auto room = [&](double len, size_t other) {
+        if (!wants(other)) return len;
+        if (pass == 0) return sharp[other] ? 0.5 * len : len;
+        return sharp[other] ? std::max(0.0, len - tangent[other]) : 0.5 * len;
+      };
+      tangent[i] = rule(turn[i], std::min(room(lines[i - 1].length, i - 1), room(lines[i].length, i + 1)), bulge);
+    }
   }
   std::vector<PathElement> out;
   Point2 cur = lines[0].a;
@@ -146,6 +155,83 @@ Polyline2 fill_dents(const Polyline2& raw, double towards, const SmoothingOption
   return out;
 }
 
+// Makes room for the large fillet of a sharp corner that turns towards the corridor (where a
+// parked car's face meets a road edge sampled along a bend): the boundary within the fillet's
+// tangent length on either side is replaced by the chord to the corner when it lies wholly on the
+// obstacle's side of that chord (the outer side of a bend, at most fill_depth from it), which
+// again only removes drivable area.
+Polyline2 straighten_at_concave_corners(const Polyline2& p, double towards, const SmoothingOptions& o) {
+  const size_t n = p.size();
+  if (n < 4 || !(o.min_radius > 0.0)) return p;
+  std::vector<double> s(n, 0.0), turn(n, 0.0);
+  for (size_t k = 1; k < n; ++k) s[k] = s[k - 1] + std::hypot(p[k].x - p[k - 1].x, p[k].y - p[k - 1].y);
+  for (size_t k = 1; k + 1 < n; ++k) {
+    turn[k] = std::remainder(std::atan2(p[k + 1].y - p[k].y, p[k + 1].x - p[k].x) -
+                                 std::atan2(p[k].y - p[k - 1].y, p[k].x - p[k - 1].x),
+                             2.0 * kPi);
+  }
+  auto sharp = [&](size_t k) { return k > 0 && k + 1 < n && std::abs(turn[k]) > o.gentle_angle; };
+  auto chord_ok = [&](size_t i, size_t j) {
+    const double dx = p[j].x - p[i].x, dy = p[j].y - p[i].y, len = std::hypot(dx, dy);
+    if (len < 1e-6) return false;
+    for (size_t m = i + 1; m < j; ++m) {
+      const double side = towards * (dx * (p[m].y - p[i].y) - dy * (p[m].x - p[i].x)) / len;
+      if (side > 1e-9 || side < -o.fill_depth) return false;
+    }
+    return true;
+  };
+  std::vector<char> drop(n, 0);
+  for (size_t i = 1; i + 1 < n; ++i) {
+    if (!(turn[i] * towards > 0.0 && sharp(i)) || std::abs(turn[i]) >= 3.0) continue;
+    const double need = o.min_radius * std::tan(0.5 * std::abs(turn[i]));
+    // Backwards: the farthest vertex within `need` (plus one sample) over gentle vertices only.
+    size_t b = i - 1;
+    for (size_t k = i - 1; k > 0 && !sharp(k) && s[i] - s[k] < need; --k) {
+      if (chord_ok(k - 1, i)) b = k - 1;
+    }
+    for (size_t m = b + 1; m < i; ++m) drop[m] = 1;
+    size_t e = i + 1;
+    for (size_t k = i + 1; k + 1 < n && !sharp(k) && s[k] - s[i] < need; ++k) {
+      if (chord_ok(i, k + 1)) e = k + 1;
+    }
+    for (size_t m = i + 1; m < e; ++m) drop[m] = 1;
+  }
+  Polyline2 out;
+  for (size_t k = 0; k < n; ++k) {
+    if (!drop[k]) out.push_back(p[k]);
+  }
+  return out;
+}
+
+// Drops the vertices of (nearly) straight runs: each output segment passes within `tol` of every
+// input vertex it replaces (the admissible chord directions from the run's first vertex are the
+// intersection of each vertex's cone of half-angle asin(tol / distance)). Fillets may then use
+// the whole straight run instead of one sample spacing.
+Polyline2 merge_straight_runs(const Polyline2& p, double tol) {
+  if (p.size() < 3) return p;
+  Polyline2 out{p[0]};
+  size_t a = 0;
+  while (a + 1 < p.size()) {
+    const Point2 o = p[a];
+    const double h0 = std::atan2(p[a + 1].y - o.y, p[a + 1].x - o.x);
+    double lo = -INFINITY, hi = INFINITY, last_d = 0.0;
+    size_t end = a + 1;
+    for (size_t k = a + 1; k < p.size(); ++k) {
+      const double dx = p[k].x - o.x, dy = p[k].y - o.y, d = std::hypot(dx, dy);
+      const double phi = std::remainder(std::atan2(dy, dx) - h0, 2.0 * kPi);
+      if (d <= last_d || phi < lo || phi > hi) break;
+      end = k;
+      last_d = d;
+      const double half = d > tol ? std::asin(tol / d) : kPi;
+      lo = std::max(lo, phi - half);
+      hi = std::min(hi, phi + half);
+    }
+    out.push_back(p[end]);
+    a = end;
+  }
+  return out;
+}
+
 }  // namespace
 
 SmoothedPath smooth_boundary(const Polyline2& pts, CorridorSide corridor, const SmoothingOptions& o) {
@@ -162,7 +248,11 @@ SmoothedPath smooth_boundary(const Polyline2& pts, CorridorSide corridor, const 
     *bulge = std::max(*bulge, t * q);
     return t;
   };
-  out.elements = fillet_path(fill_dents(pts, towards, o), rule, o.min_angle, &out.margin);
+  constexpr double kStraightTol = 1e-3;  // [m], added to the margin below
+  const Polyline2 clean =
+      merge_straight_runs(straighten_at_concave_corners(fill_dents(pts, towards, o), towards, o), kStraightTol);
+  out.elements = fillet_path(clean, rule, o.min_angle, o.gentle_angle, &out.margin);
+  if (clean.size() < pts.size()) out.margin = std::max(out.margin, kStraightTol);
   return out;
 }
 
@@ -172,7 +262,7 @@ SmoothedPath smooth_reference(const Polyline2& pts, const SmoothingOptions& o) {
   const FilletRule rule = [&](double turn, double half, double*) {
     return std::min(half, o.max_cut / std::tan(0.25 * std::abs(turn)));
   };
-  out.elements = fillet_path(pts, rule, o.min_angle, &out.margin);
+  out.elements = fillet_path(pts, rule, o.min_angle, o.gentle_angle, &out.margin);
   out.margin = 0.0;
   return out;
 }

@@ -1,5 +1,7 @@
 #include "planner/nlp.hpp"
 
+#include <sstream>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -918,6 +920,45 @@ double TrajectoryNlp::max_violation() {
     v = std::max(v, eval_.x[k] - xhi_[k]);
   }
   return v;
+}
+
+std::vector<TrajectoryNlp::Violation> TrajectoryNlp::worst_violations(int top) {
+  constraint_values();
+  std::vector<std::pair<double, int>> rows;  // (amount, row); rows >= m_ are variable bounds
+  for (int r = 0; r < m_; ++r) {
+    const double v = std::max(glo_[r] - g_tmp_[r], g_tmp_[r] - ghi_[r]);
+    if (v > 0.0 || !std::isfinite(g_tmp_[r])) rows.push_back({std::isfinite(v) ? v : INFINITY, r});
+  }
+  for (int k = 0; k < num_vars(); ++k) {
+    const double v = std::max(xlo_[k] - eval_.x[k], eval_.x[k] - xhi_[k]);
+    if (v > 0.0) rows.push_back({v, m_ + k});
+  }
+  std::sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  static const char* kVarNames[] = {"x", "y", "theta", "kappa", "v", "a", "j", "dkappa"};
+  std::vector<Violation> out;
+  const int nc = data_.num_circles();
+  for (const auto& [amount, row] : rows) {
+    if (static_cast<int>(out.size()) >= top) break;
+    std::ostringstream os;
+    if (row >= m_) {
+      const int k = row - m_;
+      os << "bound on " << kVarNames[k % kBlockSize] << " of state " << k / kBlockSize + 1;
+    } else {
+      size_t c = 0;
+      while (c + 1 < cons_.size() && con_offset_[c + 1] <= row) ++c;
+      const int local = row - con_offset_[c];
+      const std::string name = cons_[c]->name();
+      os << name << ": ";
+      if (name == "corridor") {
+        os << "state " << local / (2 * nc) + 1 << " circle " << (local % (2 * nc)) / 2 << " "
+           << (local % 2 == 0 ? "left" : "right") << " boundary";
+      } else {
+        os << "row " << local;
+      }
+    }
+    out.push_back({os.str(), amount});
+  }
+  return out;
 }
 
 }  // namespace planner

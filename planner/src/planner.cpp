@@ -137,6 +137,10 @@ CollisionCircles default_circles(const VehicleParams& veh) {
   return c;
 }
 
+double corridor_min_radius(const SolverOptions& o, const VehicleParams& veh) {
+  return o.smoothing_min_radius >= 0.0 ? o.smoothing_min_radius : default_circles(veh).radius + 0.5;
+}
+
 int num_states(const PlanningProblem& p) {
   return static_cast<int>(std::lround(p.horizon / p.dt)) + 1;
 }
@@ -212,8 +216,7 @@ struct Planner::Impl {
 
   CorridorOptions corridor_options(const PlanningProblem& p) const {
     CorridorOptions c;
-    c.smoothing.min_radius = opt.smoothing_min_radius >= 0.0 ? opt.smoothing_min_radius
-                                                             : default_circles(p.vehicle).radius;
+    c.smoothing.min_radius = corridor_min_radius(opt, p.vehicle);
     c.smooth = opt.smooth_corridor;
     c.resample = opt.resample_corridor;
     c.step = opt.resample_step;
@@ -631,6 +634,19 @@ PlanResult Planner::plan(const PlanningProblem& p, const WarmStart* warm, double
   } else {
     xs = nullptr;
     if (has_trajectory(st)) st = PlanStatus::kSolverError;
+  }
+  if (xs == nullptr && A.finalized && static_cast<int>(A.x.size()) == nv) {
+    // Where the last iterate fails: the worst violated constraints, for the message.
+    nlp.set_x(A.x.data());
+    r.last_iterate = unpack(nlp.data().start, A.x, n).states;
+    std::ostringstream os;
+    os << "last iterate violates";
+    bool any = false;
+    for (const auto& v : nlp.worst_violations(2)) {
+      os << (any ? ";" : "") << " " << v.what << " by " << v.amount;
+      any = true;
+    }
+    if (any) why = why.empty() ? os.str() : why + "; " + os.str();
   }
   if (xs != nullptr) {
     Trajectory sol = unpack(nlp.data().start, *xs, n);

@@ -232,7 +232,7 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
                     {"smooth_corridor", popt.smooth_corridor}, {"resample_step", popt.resample_step},
                     {"smoothing_max_cut", popt.smoothing_max_cut},
                     {"smoothing_max_bulge", popt.smoothing_max_bulge},
-                    {"smoothing_min_radius", popt.smoothing_min_radius >= 0.0 ? popt.smoothing_min_radius : R}};
+                    {"smoothing_min_radius", planner::corridor_min_radius(popt, veh)}};
   write_road_csv(opt.out_dir + "/road.csv", net, path);
 
   // Outcome state.

@@ -114,5 +114,23 @@ TEST(PlannerBench, SolvesAProblemFile) {
   EXPECT_FALSE(fs::exists(dir / "out2" / "broken"));
 }
 
+// A cycle of the Berlin run that used to fail: the end of the 6 s horizon lands behind a parked
+// van, where the front circle touches both the road edge and the van's rear face. With corners
+// rounded only to the cut limit, the clearance has a kink along the corner's bisector and Ipopt
+// cycled for 300 iterations; rounded to more than the circles' radius, it converges quickly.
+TEST(ClosedLoopProblems, HorizonEndingBehindAParkedVanConverges) {
+  const NamedProblem np = load_problem_json(std::string(TESTBED_DATA) + "/berlin_van_behind_horizon.json");
+  planner::SolverOptions o;
+  o.guess_follows_corridor = true;  // as in the closed loop
+  o.time_budget_ms = 1e6;           // iterations, not time
+  for (bool corridor_guess : {true, false}) {
+    o.guess_follows_corridor = corridor_guess;
+    const planner::PlanResult r = planner::Planner(o).plan(np.problem);
+    EXPECT_EQ(r.status, planner::PlanStatus::kOptimal) << r.message;
+    EXPECT_LE(r.iterations, 30) << "corridor guess " << corridor_guess;
+    EXPECT_LE(r.max_violation, 1e-5);
+  }
+}
+
 }  // namespace
 }  // namespace sim

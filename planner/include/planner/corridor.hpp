@@ -21,9 +21,10 @@ struct SmoothingOptions {
   double gentle_angle = 0.5;  ///< reflex corners turning more [rad] (obstacle corners) stay sharp
   double step = 0.1;          ///< arcs are sampled at this spacing [m]
   /// Corners turning towards the corridor are rounded to at least this radius [m] (as the edges
-  /// allow): with the circles' radius, that removes only area the circles cannot reach, and the
-  /// circles' clearance stays smooth in the corner (a smaller fillet leaves the distance's kink
-  /// along the corner's bisector where the circles touch both edges).
+  /// allow). Larger than the collision circles, it keeps their clearance smooth in the corner (a
+  /// smaller fillet leaves the distance's kink along the corner's bisector where a circle touches
+  /// both edges); the area lost is small (a 90-degree corner: the circle's closest approach moves
+  /// (radius - circle radius)(sqrt 2 - 1) along the bisector).
   double min_radius = 0.0;
   double fill_depth = 1.0;    ///< dents between protruding corners are bridged up to this deep [m]
   double fill_span = 10.0;    ///< ... and this long along the boundary [m] (0: no bridging)

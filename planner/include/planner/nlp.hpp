@@ -155,6 +155,13 @@ class TrajectoryNlp {
 
   /// Max violation of the constraints and variable bounds at the current x.
   double max_violation();
+  /// The `top` most violated constraint rows at the current x, worst first, described for a
+  /// reader ("corridor: state 60 circle 1 right boundary").
+  struct Violation {
+    std::string what;
+    double amount = 0.0;
+  };
+  std::vector<Violation> worst_violations(int top);
   double projection_ms() const { return eval_.projection_ms; }
   void reset_projection_time() { eval_.projection_ms = 0.0; }
 

@@ -93,7 +93,7 @@ struct SolverOptions {
   double smoothing_max_cut = 0.3;                ///< fillets cut corridor corners at most this [m]
   double smoothing_max_bulge = 0.01;             ///< gentle reflex fillets bulge at most this [m]
   /// Corners turning towards the corridor are rounded to at least this radius [m]; < 0: the
-  /// collision circles' radius (which loses no area the circles could reach).
+  /// collision circles' radius + 0.5 m (see corridor_min_radius).
   double smoothing_min_radius = -1.0;
   bool smooth_huber = true;                      ///< pseudo-Huber instead of the exact Huber loss
   double time_budget_ms = 50.0;                  ///< wall-clock cutoff of one plan() call
@@ -153,6 +153,14 @@ struct CollisionCircles {
 /// keeps the whole rectangle inside (the distance to a line is affine along the body).
 CollisionCircles default_circles(const VehicleParams& veh);
 
+/// The radius to which corridor corners turning towards the corridor are rounded at least:
+/// `smoothing_min_radius`, or if that is < 0 the circles' radius plus 0.5 m. A fillet larger
+/// than the circles keeps their clearance smooth in the corner: with a smaller one, the distance
+/// to the boundary has a kink along the corner's bisector exactly where a circle touches both
+/// edges, and Ipopt cycles between the two edges' normals (measured: 300 iterations without
+/// converging when the horizon ends behind a parked car, 13 with the larger fillet).
+double corridor_min_radius(const SolverOptions& o, const VehicleParams& veh);
+
 enum class PlanStatus {
   kOptimal,         ///< converged to tol
   kAcceptable,      ///< converged to Ipopt's acceptable level
@@ -197,6 +205,9 @@ struct PlanResult {
   std::vector<State> states;          ///< n states, states[0] = start (empty if none)
   std::vector<Control> controls;      ///< n-1 controls, controls[k] from state k to k+1
   std::vector<State> guess_states;    ///< initial guess (P-controller or shifted warm start)
+  /// Without a trajectory to return (timeout, infeasible): Ipopt's last iterate, for diagnosis
+  /// only (it violates constraints; the message names the worst).
+  std::vector<State> last_iterate;
   std::vector<Control> guess_controls;
   int iterations = 0;
   bool warm_started = false;
