@@ -397,22 +397,30 @@ PlanResult Planner::plan(const PlanningProblem& p, const WarmStart* warm, double
   const double side_lower[2] = {R + cor.left_margin, R + cor.right_margin};
   d.corridor_lower.resize((n - 1) * 2 * nc);
   for (size_t q = 0; q < d.corridor_lower.size(); ++q) d.corridor_lower[q] = side_lower[q % 2];
+  // A start within kStartBand of a circle's bound (inside) is treated like one just outside: a
+  // car heading towards the boundary may not be able to turn away within the first step (its
+  // curvature changes only at the curvature rate), and the strict bound would make the problem
+  // infeasible by fractions of a millimetre.
+  constexpr double kStartBand = 0.02;  // [m]
   if (worst > 1e-9) {
     r.start_outside_corridor = true;
     r.start_violation_m = worst;
+  }
+  if (worst > -kStartBand) {
     // The allowed deficit fades out along a smootherstep (zero slope and curvature at the
     // start): a car cannot move sideways at once, its lateral motion starts with the jerk.
     for (int q = 0; q < 2 * nc; ++q) {
-      if (deficit[q] <= 0.0) continue;
-      const double t_rec =
-          std::clamp(deficit[q] / opt.recovery_rate + 1.5, 2.0, 0.8 * p.horizon);
+      const double def = deficit[q] + kStartBand;
+      if (def <= 0.0) continue;
+      const double t_rec = std::clamp(def / opt.recovery_rate + 1.5, 2.0, 0.8 * p.horizon);
       for (int i = 1; i < n; ++i) {
         const double u = std::min(1.0, i * dt / t_rec);
         const double fade = u * u * u * (10.0 - 15.0 * u + 6.0 * u * u);
-        d.corridor_lower[(i - 1) * 2 * nc + q] = side_lower[q % 2] - deficit[q] * (1.0 - fade);
+        d.corridor_lower[(i - 1) * 2 * nc + q] = side_lower[q % 2] - def * (1.0 - fade);
       }
     }
-  } else {
+  }
+  if (worst <= 1e-9) {
     // A corridor narrower than the circles within the shortest stopping distance cannot be
     // passed: report it without solving.
     const double progress = p.limits.theta_diff_max < 0.5 * kPi

@@ -132,5 +132,19 @@ TEST(ClosedLoopProblems, HorizonEndingBehindAParkedVanConverges) {
   }
 }
 
+// A cycle of the hairpin run that was reported infeasible: the start is inside the corridor by
+// a fraction of a millimetre less than the circles need after one step, heading towards the
+// boundary. The start band relaxes the first states' bounds by at most 2 cm (fading out).
+TEST(ClosedLoopProblems, StartJustInsideTheBoundaryIsSolved) {
+  const NamedProblem np = load_problem_json(std::string(TESTBED_DATA) + "/hairpin_start_at_boundary.json");
+  planner::SolverOptions o;
+  o.guess_follows_corridor = true;
+  o.time_budget_ms = 1e6;
+  const planner::PlanResult r = planner::Planner(o).plan(np.problem);
+  EXPECT_EQ(r.status, planner::PlanStatus::kOptimal) << r.message;
+  EXPECT_LE(r.iterations, 30);
+  EXPECT_FALSE(r.start_outside_corridor);
+}
+
 }  // namespace
 }  // namespace sim
