@@ -393,24 +393,38 @@ PlanResult Planner::plan(const PlanningProblem& p, const WarmStart* warm, double
     }
   }
   const double worst = *std::max_element(deficit.begin(), deficit.end());
+  // Where the circles will be after the first step whatever the controls (within one step the
+  // curvature and acceleration barely change): a start heading at a boundary can be inside now
+  // and unavoidably too close after 0.1 s.
+  std::vector<double> deficit1(2 * nc, 0.0);
+  {
+    const State s1 = integrate_step(d.start, Control{0.0, 0.0}, dt, opt.quadrature_order);
+    const double c = std::cos(s1.theta), s = std::sin(s1.theta);
+    for (int k = 0; k < nc; ++k) {
+      const Point2 centre{s1.x + d.circles.offsets[k] * c, s1.y + d.circles.offsets[k] * s};
+      deficit1[2 * k] = R + cor.left_margin + cor.left.project(centre, opt.projection).dist;
+      deficit1[2 * k + 1] = R + cor.right_margin - cor.right.project(centre, opt.projection).dist;
+    }
+  }
   // The smoothing's margins widen the clearance from each boundary.
   const double side_lower[2] = {R + cor.left_margin, R + cor.right_margin};
   d.corridor_lower.resize((n - 1) * 2 * nc);
   for (size_t q = 0; q < d.corridor_lower.size(); ++q) d.corridor_lower[q] = side_lower[q % 2];
-  // A start within kStartBand of a circle's bound (inside) is treated like one just outside: a
-  // car heading towards the boundary may not be able to turn away within the first step (its
-  // curvature changes only at the curvature rate), and the strict bound would make the problem
-  // infeasible by fractions of a millimetre.
+  // A start within kStartBand of a circle's bound (inside), now or after the first step, is
+  // treated like one just outside: a car heading towards the boundary cannot turn away within the
+  // first step (its curvature changes only at the curvature rate), and the strict bound would
+  // make the problem infeasible by fractions of a millimetre.
   constexpr double kStartBand = 0.02;  // [m]
   if (worst > 1e-9) {
     r.start_outside_corridor = true;
     r.start_violation_m = worst;
   }
-  if (worst > -kStartBand) {
+  const double worst1 = *std::max_element(deficit1.begin(), deficit1.end());
+  if (worst > -kStartBand || worst1 > -kStartBand) {
     // The allowed deficit fades out along a smootherstep (zero slope and curvature at the
     // start): a car cannot move sideways at once, its lateral motion starts with the jerk.
     for (int q = 0; q < 2 * nc; ++q) {
-      const double def = deficit[q] + kStartBand;
+      const double def = std::max(deficit[q], deficit1[q]) + kStartBand;
       if (def <= 0.0) continue;
       const double t_rec = std::clamp(def / opt.recovery_rate + 1.5, 2.0, 0.8 * p.horizon);
       for (int i = 1; i < n; ++i) {

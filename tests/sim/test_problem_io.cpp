@@ -136,14 +136,18 @@ TEST(ClosedLoopProblems, HorizonEndingBehindAParkedVanConverges) {
 // a fraction of a millimetre less than the circles need after one step, heading towards the
 // boundary. The start band relaxes the first states' bounds by at most 2 cm (fading out).
 TEST(ClosedLoopProblems, StartJustInsideTheBoundaryIsSolved) {
-  const NamedProblem np = load_problem_json(std::string(TESTBED_DATA) + "/hairpin_start_at_boundary.json");
-  planner::SolverOptions o;
-  o.guess_follows_corridor = true;
-  o.time_budget_ms = 1e6;
-  const planner::PlanResult r = planner::Planner(o).plan(np.problem);
-  EXPECT_EQ(r.status, planner::PlanStatus::kOptimal) << r.message;
-  EXPECT_LE(r.iterations, 30);
-  EXPECT_FALSE(r.start_outside_corridor);
+  // And one of Bad Hersfeld's: inside now, but heading at the boundary so that the first step
+  // ends too close whatever the controls.
+  for (const char* f : {"hairpin_start_at_boundary.json", "hersfeld_heading_at_boundary.json"}) {
+    const NamedProblem np = load_problem_json(std::string(TESTBED_DATA) + "/" + f);
+    planner::SolverOptions o;
+    o.guess_follows_corridor = true;
+    o.time_budget_ms = 1e6;
+    const planner::PlanResult r = planner::Planner(o).plan(np.problem);
+    EXPECT_EQ(r.status, planner::PlanStatus::kOptimal) << f << ": " << r.message;
+    EXPECT_LE(r.iterations, 30) << f;
+    EXPECT_FALSE(r.start_outside_corridor) << f;
+  }
 }
 
 }  // namespace
