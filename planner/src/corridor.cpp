@@ -105,6 +105,19 @@ std::vector<PathElement> fillet_path(const Polyline2& raw, const FilletRule& rul
   return out;
 }
 
+// True when p[i+1 .. j-1] all lie on the obstacle's side of the chord p[i] -> p[j] (or on it) and
+// within max_depth of it: then the chain lies in the chord's closed obstacle-side half-plane,
+// and replacing it by the chord only removes drivable area.
+bool chain_behind_chord(const Polyline2& p, size_t i, size_t j, double towards, double max_depth) {
+  const double dx = p[j].x - p[i].x, dy = p[j].y - p[i].y, len = std::hypot(dx, dy);
+  if (len < 1e-6) return false;
+  for (size_t m = i + 1; m < j; ++m) {
+    const double side = towards * (dx * (p[m].y - p[i].y) - dy * (p[m].x - p[i].x)) / len;
+    if (side > 1e-9 || side < -max_depth) return false;
+  }
+  return true;
+}
+
 // Bridges small dents of a boundary. Where the boundary between two of its protruding corners
 // (sharp corners that turn away from the corridor, or reversals, or its ends) lies entirely on the obstacle's
 // side of the straight chord between them, no deeper than fill_depth and no longer than
@@ -129,16 +142,7 @@ Polyline2 fill_dents(const Polyline2& raw, double towards, const SmoothingOption
     candidate[k] = std::abs(turn) >= 3.0 || (turn * towards < 0.0 && std::abs(turn) > o.gentle_angle);
   }
   candidate[0] = candidate[n - 1] = 1;  // the ends are cut points of the window
-  // All of p[i+1 .. j-1] on the obstacle's side of the chord p[i] -> p[j], within fill_depth.
-  auto chord_ok = [&](size_t i, size_t j) {
-    const double dx = p[j].x - p[i].x, dy = p[j].y - p[i].y, len = std::hypot(dx, dy);
-    if (len < 1e-6) return false;
-    for (size_t m = i + 1; m < j; ++m) {
-      const double side = towards * (dx * (p[m].y - p[i].y) - dy * (p[m].x - p[i].x)) / len;
-      if (side > 1e-9 || side < -o.fill_depth) return false;
-    }
-    return true;
-  };
+  auto chord_ok = [&](size_t i, size_t j) { return chain_behind_chord(p, i, j, towards, o.fill_depth); };
   Polyline2 out;
   size_t i = 0;
   while (i + 1 < n) {
@@ -171,15 +175,7 @@ Polyline2 straighten_at_concave_corners(const Polyline2& p, double towards, cons
                              2.0 * kPi);
   }
   auto sharp = [&](size_t k) { return k > 0 && k + 1 < n && std::abs(turn[k]) > o.gentle_angle; };
-  auto chord_ok = [&](size_t i, size_t j) {
-    const double dx = p[j].x - p[i].x, dy = p[j].y - p[i].y, len = std::hypot(dx, dy);
-    if (len < 1e-6) return false;
-    for (size_t m = i + 1; m < j; ++m) {
-      const double side = towards * (dx * (p[m].y - p[i].y) - dy * (p[m].x - p[i].x)) / len;
-      if (side > 1e-9 || side < -o.fill_depth) return false;
-    }
-    return true;
-  };
+  auto chord_ok = [&](size_t i, size_t j) { return chain_behind_chord(p, i, j, towards, o.fill_depth); };
   std::vector<char> drop(n, 0);
   for (size_t i = 1; i + 1 < n; ++i) {
     if (!(turn[i] * towards > 0.0 && sharp(i)) || std::abs(turn[i]) >= 3.0) continue;

@@ -383,29 +383,24 @@ PlanResult Planner::plan(const PlanningProblem& p, const WarmStart* warm, double
   // Collision circles of the start: relax their bounds near the start when outside.
   const int nc = d.num_circles();
   const double R = d.circles.radius;
-  std::vector<double> deficit(2 * nc, 0.0);
-  {
-    const double c = std::cos(d.start.theta), s = std::sin(d.start.theta);
+  // How far each circle of a state is short of its clearance from each boundary (< 0: inside).
+  auto deficits = [&](const State& st) {
+    std::vector<double> out(2 * nc, 0.0);
+    const double c = std::cos(st.theta), s = std::sin(st.theta);
     for (int k = 0; k < nc; ++k) {
-      const Point2 centre{d.start.x + d.circles.offsets[k] * c, d.start.y + d.circles.offsets[k] * s};
-      deficit[2 * k] = R + cor.left_margin + cor.left.project(centre, opt.projection).dist;
-      deficit[2 * k + 1] = R + cor.right_margin - cor.right.project(centre, opt.projection).dist;
+      const Point2 centre{st.x + d.circles.offsets[k] * c, st.y + d.circles.offsets[k] * s};
+      out[2 * k] = R + cor.left_margin + cor.left.project(centre, opt.projection).dist;
+      out[2 * k + 1] = R + cor.right_margin - cor.right.project(centre, opt.projection).dist;
     }
-  }
+    return out;
+  };
+  const std::vector<double> deficit = deficits(d.start);
   const double worst = *std::max_element(deficit.begin(), deficit.end());
   // Where the circles will be after the first step whatever the controls (within one step the
   // curvature and acceleration barely change): a start heading at a boundary can be inside now
   // and unavoidably too close after 0.1 s.
-  std::vector<double> deficit1(2 * nc, 0.0);
-  {
-    const State s1 = integrate_step(d.start, Control{0.0, 0.0}, dt, opt.quadrature_order);
-    const double c = std::cos(s1.theta), s = std::sin(s1.theta);
-    for (int k = 0; k < nc; ++k) {
-      const Point2 centre{s1.x + d.circles.offsets[k] * c, s1.y + d.circles.offsets[k] * s};
-      deficit1[2 * k] = R + cor.left_margin + cor.left.project(centre, opt.projection).dist;
-      deficit1[2 * k + 1] = R + cor.right_margin - cor.right.project(centre, opt.projection).dist;
-    }
-  }
+  const std::vector<double> deficit1 =
+      deficits(integrate_step(d.start, Control{0.0, 0.0}, dt, opt.quadrature_order));
   // The smoothing's margins widen the clearance from each boundary.
   const double side_lower[2] = {R + cor.left_margin, R + cor.right_margin};
   d.corridor_lower.resize((n - 1) * 2 * nc);
