@@ -10,15 +10,16 @@ namespace planner {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kRawStep = 1.0;   // corridors come at the paper's 1 m resolution
-constexpr double kMargin = 0.2;    // obstacle footprint margin [m]
+constexpr double kRawStep = 1.0;  // corridors come at the paper's 1 m resolution
+constexpr double kMargin = 0.2;   // obstacle footprint margin [m]
 
 // A profile at constant offset with rectangular notches [s0, s1] pushed to `level`.
 struct Notch {
   double s0, s1, level;
 };
 OffsetProfile notched(double length, double base, std::vector<Notch> notches, bool left) {
-  std::sort(notches.begin(), notches.end(), [](const Notch& a, const Notch& b) { return a.s0 < b.s0; });
+  std::sort(notches.begin(), notches.end(),
+            [](const Notch& a, const Notch& b) { return a.s0 < b.s0; });
   OffsetProfile p{{0.0, base}};
   for (const auto& n : notches) {
     const double lvl = left ? std::min(base, n.level) : std::max(base, n.level);
@@ -108,9 +109,9 @@ std::vector<BuiltinProblem> builtin_problems() {
     const Polyline2 ref = make_path({0, 0}, 0.0, {{L, 0.0}}, 0.5);
     const Box car = box_on_straight(20.0, 25.0, -2.0, 0.4);
     b.obstacles = {car};
-    b.problem = base_problem(ref, notched(L, hl + lane, {}, true),
-                             notched(L, -hl, {{20.0 - kMargin, 25.0 + kMargin, 0.4 + kMargin}}, false),
-                             3.0, 8.0);
+    b.problem = base_problem(
+        ref, notched(L, hl + lane, {}, true),
+        notched(L, -hl, {{20.0 - kMargin, 25.0 + kMargin, 0.4 + kMargin}}, false), 3.0, 8.0);
     b.problem.horizon = 8.0;
     all.push_back(b);
   }
@@ -143,8 +144,8 @@ std::vector<BuiltinProblem> builtin_problems() {
     b.description = "S-curve of 25 m radii at 8 m/s";
     const double R = 25.0;
     const Polyline2 ref = make_path(
-        {0, 0}, 0.0, {{10.0, 0.0}, {0.5 * kPi * R, 1.0 / R}, {0.5 * kPi * R, -1.0 / R}, {80.0, 0.0}},
-        0.5);
+        {0, 0}, 0.0,
+        {{10.0, 0.0}, {0.5 * kPi * R, 1.0 / R}, {0.5 * kPi * R, -1.0 / R}, {80.0, 0.0}}, 0.5);
     const double L = polyline_length(ref);
     b.problem = base_problem(ref, notched(L, hl, {}, true), notched(L, -hl, {}, false), 8.0, 8.0);
     all.push_back(b);
@@ -166,8 +167,8 @@ std::vector<BuiltinProblem> builtin_problems() {
     b.description = "two lanes at 15 m/s, reference switched to the left lane";
     const double L = 300.0;
     const Polyline2 ref = make_path({0, lane}, 0.0, {{L, 0.0}}, 0.5);
-    b.problem = base_problem(ref, notched(L, hl, {}, true), notched(L, -hl - lane, {}, false), 15.0,
-                             15.0);
+    b.problem =
+        base_problem(ref, notched(L, hl, {}, true), notched(L, -hl - lane, {}, false), 15.0, 15.0);
     b.problem.start.y = 0.0;
     all.push_back(b);
   }
@@ -185,8 +186,7 @@ std::vector<BuiltinProblem> builtin_problems() {
     b.name = "high_speed_curve";
     b.description = "25 m/s on a 400 m radius curve";
     const double R = 400.0;
-    const Polyline2 ref =
-        make_path({0, 0}, 0.0, {{20.0, 0.0}, {300.0, 1.0 / R}, {60.0, 0.0}}, 0.5);
+    const Polyline2 ref = make_path({0, 0}, 0.0, {{20.0, 0.0}, {300.0, 1.0 / R}, {60.0, 0.0}}, 0.5);
     const double L = polyline_length(ref);
     b.problem = base_problem(ref, notched(L, hl, {}, true), notched(L, -hl, {}, false), 25.0, 25.0);
     all.push_back(b);

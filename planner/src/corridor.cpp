@@ -1,13 +1,13 @@
 #include "planner/corridor.hpp"
 
-#include "planner/initial_guess.hpp"
-
 #include <algorithm>
 #include <boost/geometry.hpp>
 #include <cmath>
 #include <functional>
 #include <limits>
 #include <stdexcept>
+
+#include "planner/initial_guess.hpp"
 
 namespace planner {
 namespace {
@@ -68,7 +68,8 @@ std::vector<PathElement> fillet_path(const Polyline2& raw, const FilletRule& rul
         if (pass == 0) return sharp[other] ? 0.5 * len : len;
         return sharp[other] ? std::max(0.0, len - tangent[other]) : 0.5 * len;
       };
-      tangent[i] = rule(turn[i], std::min(room(lines[i - 1].length, i - 1), room(lines[i].length, i + 1)), bulge);
+      tangent[i] = rule(
+          turn[i], std::min(room(lines[i - 1].length, i - 1), room(lines[i].length, i + 1)), bulge);
     }
   }
   std::vector<PathElement> out;
@@ -119,8 +120,8 @@ bool chain_behind_chord(const Polyline2& p, size_t i, size_t j, double towards, 
 }
 
 // Bridges small dents of a boundary. Where the boundary between two of its protruding corners
-// (sharp corners that turn away from the corridor, or reversals, or its ends) lies entirely on the obstacle's
-// side of the straight chord between them, no deeper than fill_depth and no longer than
+// (sharp corners that turn away from the corridor, or reversals, or its ends) lies entirely on the
+// obstacle's side of the straight chord between them, no deeper than fill_depth and no longer than
 // fill_span, the chord replaces it. The chain then lies in the chord's closed obstacle-side
 // half-plane, so the swap only removes drivable area. What it removes: the gap between two parked
 // cars, and the jagged inner corners that road outlines make at junctions, which otherwise give
@@ -134,15 +135,19 @@ Polyline2 fill_dents(const Polyline2& raw, double towards, const SmoothingOption
   if (n < 4 || !(o.fill_depth > 0.0) || !(o.fill_span > 0.0)) return p;
   std::vector<double> s(n, 0.0);
   std::vector<char> candidate(n, 0);
-  for (size_t k = 1; k < n; ++k) s[k] = s[k - 1] + std::hypot(p[k].x - p[k - 1].x, p[k].y - p[k - 1].y);
+  for (size_t k = 1; k < n; ++k)
+    s[k] = s[k - 1] + std::hypot(p[k].x - p[k - 1].x, p[k].y - p[k - 1].y);
   for (size_t k = 1; k + 1 < n; ++k) {
     const double h1 = std::atan2(p[k].y - p[k - 1].y, p[k].x - p[k - 1].x);
     const double h2 = std::atan2(p[k + 1].y - p[k].y, p[k + 1].x - p[k].x);
     const double turn = std::remainder(h2 - h1, 2.0 * kPi);
-    candidate[k] = std::abs(turn) >= 3.0 || (turn * towards < 0.0 && std::abs(turn) > o.gentle_angle);
+    candidate[k] =
+        std::abs(turn) >= 3.0 || (turn * towards < 0.0 && std::abs(turn) > o.gentle_angle);
   }
   candidate[0] = candidate[n - 1] = 1;  // the ends are cut points of the window
-  auto chord_ok = [&](size_t i, size_t j) { return chain_behind_chord(p, i, j, towards, o.fill_depth); };
+  auto chord_ok = [&](size_t i, size_t j) {
+    return chain_behind_chord(p, i, j, towards, o.fill_depth);
+  };
   Polyline2 out;
   size_t i = 0;
   while (i + 1 < n) {
@@ -164,18 +169,22 @@ Polyline2 fill_dents(const Polyline2& raw, double towards, const SmoothingOption
 // tangent length on either side is replaced by the chord to the corner when it lies wholly on the
 // obstacle's side of that chord (the outer side of a bend, at most fill_depth from it), which
 // again only removes drivable area.
-Polyline2 straighten_at_concave_corners(const Polyline2& p, double towards, const SmoothingOptions& o) {
+Polyline2 straighten_at_concave_corners(const Polyline2& p, double towards,
+                                        const SmoothingOptions& o) {
   const size_t n = p.size();
   if (n < 4 || !(o.min_radius > 0.0)) return p;
   std::vector<double> s(n, 0.0), turn(n, 0.0);
-  for (size_t k = 1; k < n; ++k) s[k] = s[k - 1] + std::hypot(p[k].x - p[k - 1].x, p[k].y - p[k - 1].y);
+  for (size_t k = 1; k < n; ++k)
+    s[k] = s[k - 1] + std::hypot(p[k].x - p[k - 1].x, p[k].y - p[k - 1].y);
   for (size_t k = 1; k + 1 < n; ++k) {
     turn[k] = std::remainder(std::atan2(p[k + 1].y - p[k].y, p[k + 1].x - p[k].x) -
                                  std::atan2(p[k].y - p[k - 1].y, p[k].x - p[k - 1].x),
                              2.0 * kPi);
   }
   auto sharp = [&](size_t k) { return k > 0 && k + 1 < n && std::abs(turn[k]) > o.gentle_angle; };
-  auto chord_ok = [&](size_t i, size_t j) { return chain_behind_chord(p, i, j, towards, o.fill_depth); };
+  auto chord_ok = [&](size_t i, size_t j) {
+    return chain_behind_chord(p, i, j, towards, o.fill_depth);
+  };
   std::vector<char> drop(n, 0);
   for (size_t i = 1; i + 1 < n; ++i) {
     if (!(turn[i] * towards > 0.0 && sharp(i)) || std::abs(turn[i]) >= 3.0) continue;
@@ -230,7 +239,8 @@ Polyline2 merge_straight_runs(const Polyline2& p, double tol) {
 
 }  // namespace
 
-SmoothedPath smooth_boundary(const Polyline2& pts, CorridorSide corridor, const SmoothingOptions& o) {
+SmoothedPath smooth_boundary(const Polyline2& pts, CorridorSide corridor,
+                             const SmoothingOptions& o) {
   // Turning towards the corridor: the corridor's interior angle is below 180 degrees there.
   const double towards = corridor == CorridorSide::kLeftOfBoundary ? 1.0 : -1.0;
   SmoothedPath out;
@@ -238,15 +248,16 @@ SmoothedPath smooth_boundary(const Polyline2& pts, CorridorSide corridor, const 
     const double q = std::tan(0.25 * std::abs(turn));  // cut (or bulge) = tangent * tan(turn / 4)
     // Towards the corridor: cut at most max_cut, but round at least to min_radius (tangent =
     // radius * tan(turn / 2)), area that the collision circles of that radius cannot reach.
-    if (turn * towards > 0.0) return std::min(half, std::max(o.max_cut / q, o.min_radius * std::tan(0.5 * std::abs(turn))));
+    if (turn * towards > 0.0)
+      return std::min(half, std::max(o.max_cut / q, o.min_radius * std::tan(0.5 * std::abs(turn))));
     if (std::abs(turn) > o.gentle_angle) return 0.0;
     const double t = std::min(half, o.max_bulge / q);
     *bulge = std::max(*bulge, t * q);
     return t;
   };
   constexpr double kStraightTol = 1e-3;  // [m], added to the margin below
-  const Polyline2 clean =
-      merge_straight_runs(straighten_at_concave_corners(fill_dents(pts, towards, o), towards, o), kStraightTol);
+  const Polyline2 clean = merge_straight_runs(
+      straighten_at_concave_corners(fill_dents(pts, towards, o), towards, o), kStraightTol);
   out.elements = fillet_path(clean, rule, o.min_angle, o.gentle_angle, &out.margin);
   if (clean.size() < pts.size()) out.margin = std::max(out.margin, kStraightTol);
   return out;
@@ -268,8 +279,8 @@ bool polylines_intersect(const Polyline2& a, const Polyline2& b) {
   return bg::intersects(to_boost(a), to_boost(b));
 }
 
-std::unique_ptr<PreparedCorridor> prepare_corridor(const Polyline2& reference, const Polyline2& left,
-                                                   const Polyline2& right,
+std::unique_ptr<PreparedCorridor> prepare_corridor(const Polyline2& reference,
+                                                   const Polyline2& left, const Polyline2& right,
                                                    const CorridorOptions& o) {
   // Validate the raw input first so that errors name what the caller passed.
   make_polyline(reference, false, "reference");

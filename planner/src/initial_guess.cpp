@@ -46,7 +46,8 @@ Trajectory p_controller_rollout(const State& start, const Polyline& reference,
         kmax_ahead = std::max(kmax_ahead, std::abs(h - h_prev));
         h_prev = h;
       }
-      if (kmax_ahead > 1e-6) v_cmd = std::min(v_cmd, std::sqrt(0.8 * limits.centri_acc_max / kmax_ahead));
+      if (kmax_ahead > 1e-6)
+        v_cmd = std::min(v_cmd, std::sqrt(0.8 * limits.centri_acc_max / kmax_ahead));
     }
     if (std::isfinite(travel_limit_s)) {
       const double remaining = std::max(0.0, travel_limit_s - p.s - lf - 0.5);

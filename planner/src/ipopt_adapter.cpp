@@ -11,8 +11,8 @@ class ScopedTimer {
  public:
   explicit ScopedTimer(double& acc) : acc_(acc), t0_(std::chrono::steady_clock::now()) {}
   ~ScopedTimer() {
-    acc_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0_)
-                .count();
+    acc_ +=
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0_).count();
   }
 
  private:
@@ -129,8 +129,8 @@ bool IpoptAdapter::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool new_x, 
 }
 
 bool IpoptAdapter::eval_h(Ipopt::Index, const Ipopt::Number* x, bool new_x,
-                          Ipopt::Number obj_factor, Ipopt::Index, const Ipopt::Number* lambda,
-                          bool, Ipopt::Index, Ipopt::Index* iRow, Ipopt::Index* jCol,
+                          Ipopt::Number obj_factor, Ipopt::Index, const Ipopt::Number* lambda, bool,
+                          Ipopt::Index, Ipopt::Index* iRow, Ipopt::Index* jCol,
                           Ipopt::Number* values) {
   ScopedTimer t(eval_ms);
   if (values == nullptr) {
@@ -159,9 +159,9 @@ void IpoptAdapter::finalize_solution(Ipopt::SolverReturn st, Ipopt::Index n,
 }
 
 bool IpoptAdapter::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter, Ipopt::Number,
-                                         Ipopt::Number, Ipopt::Number, Ipopt::Number,
-                                         Ipopt::Number, Ipopt::Number, Ipopt::Number,
-                                         Ipopt::Number, Ipopt::Index, const Ipopt::IpoptData*,
+                                         Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number,
+                                         Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Index,
+                                         const Ipopt::IpoptData*,
                                          Ipopt::IpoptCalculatedQuantities*) {
   iterations = iter;
   if (have_x_) {

@@ -38,7 +38,8 @@ void add_heading_hessian(double t, double c, StepHessian& H) {
 
 GaussLegendre GaussLegendre::make(int order) {
   if (order < 1 || order > 64) {
-    throw std::invalid_argument("quadrature order must be in [1, 64], got " + std::to_string(order));
+    throw std::invalid_argument("quadrature order must be in [1, 64], got " +
+                                std::to_string(order));
   }
   GaussLegendre q;
   q.nodes.resize(order);
@@ -103,8 +104,8 @@ StepIncrement StepModel::increment(const State& s0, const Control& u) const {
 
 State StepModel::integrate(const State& s0, const Control& u) const {
   const StepIncrement d = increment(s0, u);
-  return {s0.x + d.dx, s0.y + d.dy, s0.theta + d.dtheta, s0.kappa + d.dkappa, s0.v + d.dv,
-          s0.a + d.da};
+  return {s0.x + d.dx,         s0.y + d.dy, s0.theta + d.dtheta,
+          s0.kappa + d.dkappa, s0.v + d.dv, s0.a + d.da};
 }
 
 StepGradient StepModel::gradient(const State& s0, const Control& u) const {
@@ -146,7 +147,8 @@ void StepModel::weighted_hessian(const State& s0, const Control& u, double wx, d
     const auto gth = heading_gradient(s0, u, t);
     const double w = w_[i];
     // f = wx cos(th) sp + wy sin(th) sp
-    // d2f = sp (-wx c - wy s) gth gth^T + sp (-wx s + wy c) d2th + (-wx s + wy c)(gth gsp^T + gsp gth^T)
+    // d2f = sp (-wx c - wy s) gth gth^T + sp (-wx s + wy c) d2th + (-wx s + wy c)(gth gsp^T + gsp
+    // gth^T)
     const double q = -wx * s + wy * c;
     const double c1 = w * sp * (-wx * c - wy * s);
     const double c2 = w * sp * q;
@@ -160,7 +162,10 @@ void StepModel::weighted_hessian(const State& s0, const Control& u, double wx, d
         const int b = kStepV + k;
         const double v = c3 * gth[a] * gsp[k];
         // gth gsp^T + gsp gth^T, accumulated into the lower triangle
-        if (a >= b) H[a][b] += v; else H[b][a] += v;
+        if (a >= b)
+          H[a][b] += v;
+        else
+          H[b][a] += v;
         if (a == b) H[a][b] += v;
       }
     }

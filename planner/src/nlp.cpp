@@ -1,11 +1,10 @@
 #include "planner/nlp.hpp"
 
-#include <sstream>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <sstream>
 #include <stdexcept>
 #include <utility>
 
@@ -364,7 +363,8 @@ class StateConstraint : public ConstraintSet {
   virtual int local_vars(int* v) const = 0;
   virtual bool has_hessian() const { return true; }
   virtual void row_bounds(const NlpData& d, int i, int r, double* lo, double* hi) const = 0;
-  virtual double local(const Evaluation& e, int i, int r, int level, double* g, double* H) const = 0;
+  virtual double local(const Evaluation& e, int i, int r, int level, double* g,
+                       double* H) const = 0;
 };
 
 // Signed clearance of each collision circle to each boundary: -d_left >= R, d_right >= R.
@@ -753,7 +753,10 @@ Control Evaluation::control(int i) const {
 
 // ---------------------------------------------------------------------------------------------
 TrajectoryNlp::TrajectoryNlp(NlpData data)
-    : data_(std::move(data)), costs_(make_cost_terms()), cons_(make_constraint_sets()), eval_(data_) {
+    : data_(std::move(data)),
+      costs_(make_cost_terms()),
+      cons_(make_constraint_sets()),
+      eval_(data_) {
   if (data_.n < 2) throw std::invalid_argument("n: needs at least two states");
   if (data_.reference == nullptr || data_.left == nullptr || data_.right == nullptr) {
     throw std::invalid_argument("corridor: polylines missing");
@@ -800,8 +803,10 @@ TrajectoryNlp::TrajectoryNlp(NlpData data)
     map.reserve(pats[b].size());
     for (const auto& e : pats[b]) map.push_back(slot.at({e.row, e.col}));
     max_block = std::max(max_block, map.size());
-    if (b < costs_.size()) cost_hess_map_.push_back(std::move(map));
-    else con_hess_map_.push_back(std::move(map));
+    if (b < costs_.size())
+      cost_hess_map_.push_back(std::move(map));
+    else
+      con_hess_map_.push_back(std::move(map));
   }
   scratch_.resize(max_block);
   g_tmp_.resize(m_);
@@ -876,7 +881,8 @@ void TrajectoryNlp::objective_gradient(double* grad) {
 
 const std::vector<double>& TrajectoryNlp::constraint_values() {
   if (!g_valid_) {
-    for (size_t c = 0; c < cons_.size(); ++c) cons_[c]->values(eval_, g_tmp_.data() + con_offset_[c]);
+    for (size_t c = 0; c < cons_.size(); ++c)
+      cons_[c]->values(eval_, g_tmp_.data() + con_offset_[c]);
     g_valid_ = true;
   }
   return g_tmp_;
@@ -933,7 +939,8 @@ std::vector<TrajectoryNlp::Violation> TrajectoryNlp::worst_violations(int top) {
     const double v = std::max(xlo_[k] - eval_.x[k], eval_.x[k] - xhi_[k]);
     if (v > 0.0) rows.push_back({v, m_ + k});
   }
-  std::sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::sort(rows.begin(), rows.end(),
+            [](const auto& a, const auto& b) { return a.first > b.first; });
   static const char* kVarNames[] = {"x", "y", "theta", "kappa", "v", "a", "j", "dkappa"};
   std::vector<Violation> out;
   const int nc = data_.num_circles();

@@ -1,7 +1,6 @@
 #include "planner/planner.hpp"
 
 #include <IpIpoptApplication.hpp>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -113,13 +112,20 @@ Trajectory unpack(const State& start, const std::vector<double>& x, int n) {
 
 const char* to_string(PlanStatus s) {
   switch (s) {
-    case PlanStatus::kOptimal: return "optimal";
-    case PlanStatus::kAcceptable: return "acceptable";
-    case PlanStatus::kFeasibleCutoff: return "feasible_cutoff";
-    case PlanStatus::kTimeout: return "timeout";
-    case PlanStatus::kInfeasible: return "infeasible";
-    case PlanStatus::kInvalidInput: return "invalid_input";
-    case PlanStatus::kSolverError: return "solver_error";
+    case PlanStatus::kOptimal:
+      return "optimal";
+    case PlanStatus::kAcceptable:
+      return "acceptable";
+    case PlanStatus::kFeasibleCutoff:
+      return "feasible_cutoff";
+    case PlanStatus::kTimeout:
+      return "timeout";
+    case PlanStatus::kInfeasible:
+      return "infeasible";
+    case PlanStatus::kInvalidInput:
+      return "invalid_input";
+    case PlanStatus::kSolverError:
+      return "solver_error";
   }
   return "unknown";
 }
@@ -177,10 +183,12 @@ std::string validate_problem(const PlanningProblem& p) {
   first(check_positive("limits.steer_rate_max", l.steer_rate_max));
   first(check_finite("limits.a_min", l.a_min));
   first(check_finite("limits.a_max", l.a_max));
-  if (e.empty() && !(l.a_min < 0.0 && l.a_max > 0.0)) first("limits.a_min/a_max: need a_min < 0 < a_max");
+  if (e.empty() && !(l.a_min < 0.0 && l.a_max > 0.0))
+    first("limits.a_min/a_max: need a_min < 0 < a_max");
   first(check_finite("limits.j_min", l.j_min));
   first(check_finite("limits.j_max", l.j_max));
-  if (e.empty() && !(l.j_min < 0.0 && l.j_max > 0.0)) first("limits.j_min/j_max: need j_min < 0 < j_max");
+  if (e.empty() && !(l.j_min < 0.0 && l.j_max > 0.0))
+    first("limits.j_min/j_max: need j_min < 0 < j_max");
   first(check_positive("limits.centri_acc_max", l.centri_acc_max));
   first(check_positive("limits.centri_jerk_max", l.centri_jerk_max));
   first(check_positive("limits.theta_diff_max", l.theta_diff_max));
@@ -238,7 +246,8 @@ struct Planner::Impl {
   void prepare(const PlanningProblem& p) {
     const CorridorOptions c = corridor_options(p);
     const bool same_opts = c.smooth == raw_copt.smooth && c.resample == raw_copt.resample &&
-                           c.step == raw_copt.step && c.smoothing.min_radius == raw_copt.smoothing.min_radius &&
+                           c.step == raw_copt.step &&
+                           c.smoothing.min_radius == raw_copt.smoothing.min_radius &&
                            c.smoothing.max_cut == raw_copt.smoothing.max_cut &&
                            c.smoothing.max_bulge == raw_copt.smoothing.max_bulge &&
                            c.build_index == raw_copt.build_index;
@@ -281,11 +290,13 @@ struct Planner::Impl {
     // problems: 89 instead of 141 iterations.
     o->SetNumericValue("bound_push", opt.cold_bound_push);
     o->SetNumericValue("bound_frac", opt.cold_bound_push);
-    if (opt.linear_solver == "mumps") o->SetIntegerValue("mumps_mem_percent", opt.mumps_mem_percent);
+    if (opt.linear_solver == "mumps")
+      o->SetIntegerValue("mumps_mem_percent", opt.mumps_mem_percent);
     for (const auto& [key, value] : opt.ipopt_options) {
       char* end = nullptr;
       const long iv = std::strtol(value.c_str(), &end, 10);
-      if (end != value.c_str() && *end == '\0' && o->SetIntegerValue(key, static_cast<int>(iv))) continue;
+      if (end != value.c_str() && *end == '\0' && o->SetIntegerValue(key, static_cast<int>(iv)))
+        continue;
       const double dv = std::strtod(value.c_str(), &end);
       if (end != value.c_str() && *end == '\0' && o->SetNumericValue(key, dv)) continue;
       o->SetStringValue(key, value);
@@ -432,9 +443,8 @@ PlanResult Planner::plan(const PlanningProblem& p, const WarmStart* warm, double
   if (worst <= 1e-9) {
     // A corridor narrower than the circles within the shortest stopping distance cannot be
     // passed: report it without solving.
-    const double progress = p.limits.theta_diff_max < 0.5 * kPi
-                                ? d_stop * std::cos(p.limits.theta_diff_max)
-                                : 0.0;
+    const double progress =
+        p.limits.theta_diff_max < 0.5 * kPi ? d_stop * std::cos(p.limits.theta_diff_max) : 0.0;
     const double s_hi = p0.s + lf * std::cos(d.start.theta - p0.heading) + progress;
     const double s_end = std::min(s_hi, d.travel_limited ? d.travel_limit_s : s_hi);
     for (double s = p0.s; s <= s_end; s += 0.5) {
@@ -453,7 +463,8 @@ PlanResult Planner::plan(const PlanningProblem& p, const WarmStart* warm, double
   // At rest against the travel limit the only feasible plans move a few centimetres: the
   // standing plan is optimal, and the nearly empty feasible set would cost the interior-point
   // method dozens of iterations. Return it directly.
-  if (d.travel_limited && !r.start_outside_corridor && p.start.v < 0.05 && std::abs(p.start.a) < 0.05) {
+  if (d.travel_limited && !r.start_outside_corridor && p.start.v < 0.05 &&
+      std::abs(p.start.a) < 0.05) {
     const double front_s = p0.s + lf * std::cos(d.start.theta - p0.heading);
     if (d.travel_limit_s - front_s < 0.3) {
       State hold = d.start;
@@ -475,11 +486,10 @@ PlanResult Planner::plan(const PlanningProblem& p, const WarmStart* warm, double
   if (I.gl.nodes.size() != static_cast<size_t>(opt.quadrature_order)) {
     I.gl = GaussLegendre::make(opt.quadrature_order);
   }
-  const bool use_warm = opt.warm_start && warm != nullptr && warm->valid &&
-                        warm->reference_id == p.reference_id && warm->n == n &&
-                        std::abs(warm->dt - dt) < 1e-12 && std::isfinite(elapsed_s) &&
-                        elapsed_s >= 0.0 &&
-                        warm->z_lower.size() == static_cast<size_t>(kBlockSize * (n - 1));
+  const bool use_warm =
+      opt.warm_start && warm != nullptr && warm->valid && warm->reference_id == p.reference_id &&
+      warm->n == n && std::abs(warm->dt - dt) < 1e-12 && std::isfinite(elapsed_s) &&
+      elapsed_s >= 0.0 && warm->z_lower.size() == static_cast<size_t>(kBlockSize * (n - 1));
   Trajectory guess;
   const StepModel step(dt, opt.quadrature_order);
   PControllerParams pc;
@@ -587,8 +597,8 @@ PlanResult Planner::plan(const PlanningProblem& p, const WarmStart* warm, double
   const auto t_solve = Clock::now();
   Ipopt::ApplicationReturnStatus app_status;
   try {
-    app_status = I.app_solved_once ? I.app->ReOptimizeTNLP(I.adapter)
-                                   : I.app->OptimizeTNLP(I.adapter);
+    app_status =
+        I.app_solved_once ? I.app->ReOptimizeTNLP(I.adapter) : I.app->OptimizeTNLP(I.adapter);
     I.app_solved_once = true;
   } catch (const std::exception& e) {
     I.app = nullptr;
@@ -620,7 +630,7 @@ PlanResult Planner::plan(const PlanningProblem& p, const WarmStart* warm, double
     case Ipopt::Maximum_Iterations_Exceeded:
     case Ipopt::Maximum_CpuTime_Exceeded:
       why = app_status == Ipopt::User_Requested_Stop ? "time budget reached"
-                                                      : "iteration or CPU limit reached";
+                                                     : "iteration or CPU limit reached";
       st = A.have_best ? PlanStatus::kFeasibleCutoff : PlanStatus::kTimeout;
       xs = A.have_best ? &A.best_x : nullptr;
       break;

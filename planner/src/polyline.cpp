@@ -18,7 +18,7 @@ using BSegment = bg::model::segment<BPoint>;
 using IndexValue = std::pair<BSegment, int>;
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kDuplicate = 1e-6;  // points closer than this are one point [m]
+constexpr double kDuplicate = 1e-6;    // points closer than this are one point [m]
 constexpr double kSmoothJoint = 1e-6;  // heading jump below which a joint is tangent-continuous
 
 double wrap_to_pi(double a) { return std::remainder(a, 2.0 * kPi); }
@@ -182,7 +182,8 @@ double Polyline::element_distance(Point2 p, int k) const {
   if (e.kappa == 0.0) return std::sqrt(squared_distance_to_segment(p, e.a, e.b));
   Point2 u;
   const double sigma = arc_angle(e, p, &u) / e.kappa;
-  if (sigma >= 0.0 && sigma <= e.length) return std::abs(std::hypot(u.x, u.y) - 1.0 / std::abs(e.kappa));
+  if (sigma >= 0.0 && sigma <= e.length)
+    return std::abs(std::hypot(u.x, u.y) - 1.0 / std::abs(e.kappa));
   return std::min(std::hypot(p.x - e.a.x, p.y - e.a.y), std::hypot(p.x - e.b.x, p.y - e.b.y));
 }
 
@@ -280,7 +281,8 @@ Projection Polyline::project_on_element(Point2 p, int k) const {
       r.curvature = e.kappa;
       return r;
     }
-    const double da = std::hypot(p.x - e.a.x, p.y - e.a.y), db = std::hypot(p.x - e.b.x, p.y - e.b.y);
+    const double da = std::hypot(p.x - e.a.x, p.y - e.a.y),
+                 db = std::hypot(p.x - e.b.x, p.y - e.b.y);
     joint = da <= db ? k : k + 1;
   }
   // The foot is a corner (or an end of the path): Euclidean distance to it, signed by the side
@@ -290,8 +292,9 @@ Projection Polyline::project_on_element(Point2 p, int k) const {
   r.foot = v;
   const double dx = p.x - v.x, dy = p.y - v.y;
   const double rr = std::hypot(dx, dy);
-  const double h_in = joint > 0 ? elems_[joint - 1].heading_a + elems_[joint - 1].kappa * elems_[joint - 1].length
-                                : elems_[0].heading_a;
+  const double h_in =
+      joint > 0 ? elems_[joint - 1].heading_a + elems_[joint - 1].kappa * elems_[joint - 1].length
+                : elems_[0].heading_a;
   const double h_out = joint < ne ? elems_[joint].heading_a : h_in;
   double nx = -std::sin(h_in) - std::sin(h_out), ny = std::cos(h_in) + std::cos(h_out);
   if (std::hypot(nx, ny) < 1e-12) {  // a cusp: the incoming normal
@@ -382,7 +385,8 @@ Polyline2 resample(const Polyline2& pts, double step) {
 
 double polyline_length(const Polyline2& pts) {
   double s = 0.0;
-  for (size_t i = 1; i < pts.size(); ++i) s += std::hypot(pts[i].x - pts[i - 1].x, pts[i].y - pts[i - 1].y);
+  for (size_t i = 1; i < pts.size(); ++i)
+    s += std::hypot(pts[i].x - pts[i - 1].x, pts[i].y - pts[i - 1].y);
   return s;
 }
 

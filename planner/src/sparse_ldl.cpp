@@ -72,8 +72,7 @@ void SparseLdl::analyse(const SymmetricTriplets& t, const std::vector<int>& sign
   for (int k = 0; k < n; ++k) entries.push_back({k, k});
   std::vector<int> order(entries.size());
   for (size_t q = 0; q < order.size(); ++q) order[q] = static_cast<int>(q);
-  std::sort(order.begin(), order.end(),
-            [&](int x, int y) { return entries[x] < entries[y]; });
+  std::sort(order.begin(), order.end(), [&](int x, int y) { return entries[x] < entries[y]; });
   cp_.assign(n + 1, 0);
   ci_.clear();
   std::vector<int> slot_of(entries.size());
@@ -301,10 +300,9 @@ CacheEntry* analyse_entry(int n, int nz, const ipfint* irn, const ipfint* icn) {
   const std::uint64_t hash = structure_hash(n, nz, irn, icn);
   if (CacheEntry* e = find_entry(hash, n, nz)) return e;
   if (g_cache.size() >= kCacheSize) {
-    auto oldest = std::min_element(g_cache.begin(), g_cache.end(),
-                                   [](const CacheEntry& a, const CacheEntry& b) {
-                                     return a.last_use < b.last_use;
-                                   });
+    auto oldest = std::min_element(
+        g_cache.begin(), g_cache.end(),
+        [](const CacheEntry& a, const CacheEntry& b) { return a.last_use < b.last_use; });
     g_cache.erase(oldest);
   }
   SymmetricTriplets t;

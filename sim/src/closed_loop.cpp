@@ -80,7 +80,8 @@ struct Recorder {
   }
   void corridor_rows(int cycle, const CorridorBuild& c) {
     if (!write_plans) return;
-    for (const auto& p : c.reference) corridors << cycle << ",reference," << p.x << ',' << p.y << '\n';
+    for (const auto& p : c.reference)
+      corridors << cycle << ",reference," << p.x << ',' << p.y << '\n';
     for (const auto& p : c.left) corridors << cycle << ",left," << p.x << ',' << p.y << '\n';
     for (const auto& p : c.right) corridors << cycle << ",right," << p.x << ',' << p.y << '\n';
   }
@@ -111,11 +112,13 @@ void write_road_csv(const std::string& file, const RoadNetwork& net, const Route
   for (const Lane& l : net.lanes()) {
     if (!near(l.shape)) continue;
     const char* kind = l.passenger ? "lane" : "lane_other";
-    for (const Point2& p : l.shape) out << kind << ',' << l.id << ',' << l.width << ',' << p.x << ',' << p.y << '\n';
+    for (const Point2& p : l.shape)
+      out << kind << ',' << l.id << ',' << l.width << ',' << p.x << ',' << p.y << '\n';
   }
   for (const Junction& j : net.junctions()) {
     if (j.shape.size() < 3 || !near(j.shape)) continue;
-    for (const Point2& p : j.shape) out << "junction," << j.id << ",0," << p.x << ',' << p.y << '\n';
+    for (const Point2& p : j.shape)
+      out << "junction," << j.id << ",0," << p.x << ',' << p.y << '\n';
   }
 }
 
@@ -135,7 +138,8 @@ double curve_speed(const Polyline2& ref, Point2 p, double behind, double ahead, 
   }
   // Arc length of each sample.
   std::vector<double> s(ref.size(), 0.0);
-  for (size_t k = 1; k < ref.size(); ++k) s[k] = s[k - 1] + std::hypot(ref[k].x - ref[k - 1].x, ref[k].y - ref[k - 1].y);
+  for (size_t k = 1; k < ref.size(); ++k)
+    s[k] = s[k - 1] + std::hypot(ref[k].x - ref[k - 1].x, ref[k].y - ref[k - 1].y);
   auto at = [&](double q) {
     q = std::clamp(q, 0.0, s.back());
     const size_t i = static_cast<size_t>(std::upper_bound(s.begin(), s.end(), q) - s.begin());
@@ -221,15 +225,25 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
   run["ego_step_s"] = sc.loop.ego_step;
   run["linear_solver"] = popt.linear_solver;
   // Enough for a renderer to redraw the run from its files alone.
-  run["vehicle"] = {{"length", veh.length}, {"width", veh.width}, {"wheelbase", veh.wheelbase},
+  run["vehicle"] = {{"length", veh.length},
+                    {"width", veh.width},
+                    {"wheelbase", veh.wheelbase},
                     {"rear_overhang", veh.rear_overhang}};
   run["circles"] = {{"offsets", planner::default_circles(veh).offsets}, {"radius", R}};
-  run["limits"] = {{"a_min", limits.a_min}, {"a_max", limits.a_max}, {"j_min", limits.j_min},
-                   {"j_max", limits.j_max}, {"kappa_max", limits.kappa_max(veh)},
-                   {"dkappa_max", limits.dkappa_max(veh)}, {"centri_acc_max", limits.centri_acc_max},
-                   {"centri_jerk_max", limits.centri_jerk_max}, {"theta_diff_max", limits.theta_diff_max}};
-  run["planner"] = {{"dt", dt}, {"horizon", horizon}, {"time_budget_ms", popt.time_budget_ms},
-                    {"smooth_corridor", popt.smooth_corridor}, {"resample_step", popt.resample_step},
+  run["limits"] = {{"a_min", limits.a_min},
+                   {"a_max", limits.a_max},
+                   {"j_min", limits.j_min},
+                   {"j_max", limits.j_max},
+                   {"kappa_max", limits.kappa_max(veh)},
+                   {"dkappa_max", limits.dkappa_max(veh)},
+                   {"centri_acc_max", limits.centri_acc_max},
+                   {"centri_jerk_max", limits.centri_jerk_max},
+                   {"theta_diff_max", limits.theta_diff_max}};
+  run["planner"] = {{"dt", dt},
+                    {"horizon", horizon},
+                    {"time_budget_ms", popt.time_budget_ms},
+                    {"smooth_corridor", popt.smooth_corridor},
+                    {"resample_step", popt.resample_step},
                     {"smoothing_max_cut", popt.smoothing_max_cut},
                     {"smoothing_max_bulge", popt.smoothing_max_bulge},
                     {"smoothing_min_radius", planner::corridor_min_radius(popt, veh)}};
@@ -250,7 +264,8 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
   bool have_prev = false;
   double prev_t = 0.0;
   PlanResult prev;
-  const int substeps = std::max(1, static_cast<int>(std::lround(sc.loop.plan_period / sc.loop.ego_step)));
+  const int substeps =
+      std::max(1, static_cast<int>(std::lround(sc.loop.plan_period / sc.loop.ego_step)));
   const double h = sc.loop.plan_period / substeps;
   double t = 0.0;
 
@@ -288,7 +303,8 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
       // A scheduled lane change switches the reference line (a cold start of the planner).
       if (sc.ego.lane_change.time >= 0 && lane_epoch == 0 && t >= sc.ego.lane_change.time) {
         const int ri = std::max(0, path.pieces()[path.piece_at(s_ego)].route_index);
-        path = RoutePath::build(net, sc.ego.route, sc.ego.start_lane, sc.file, ri, sc.ego.lane_change.lane);
+        path = RoutePath::build(net, sc.ego.route, sc.ego.start_lane, sc.file, ri,
+                                sc.ego.lane_change.lane);
         lane_epoch = 1;
       }
       // Corridor from the map around the ego.
@@ -332,19 +348,21 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
       const auto tp = Clock::now();
       // Warm start from the last successful plan, shifted by the time since it (one period
       // normally, more after failed cycles).
-      PlanResult r = planner.plan(prob, have_prev ? &prev.warm_start : nullptr,
-                                  have_prev ? t - prev_t : 0.0);
+      PlanResult r =
+          planner.plan(prob, have_prev ? &prev.warm_start : nullptr, have_prev ? t - prev_t : 0.0);
       // A warm start can stay in the local optimum of stopping before an obstacle it could pass
       // (the previous plans approached it slowing down). When the plan stalls although nothing
       // asks it to stop, try a cold start too and keep the better plan.
       // Slow for a bend (the road's curvature near the plan's end) is not a stall.
       if (planner::has_trajectory(r.status) && r.warm_started && prob.max_travel < 0.0 &&
           cb.lead_id.empty() && r.states.back().v < 0.3 * prob.target_speed &&
-          r.states.back().v < 0.3 * curve_speed(r.used_reference, {r.states.back().x, r.states.back().y}, 5.0,
-                                                 15.0, limits.centri_acc_max)) {
+          r.states.back().v < 0.3 * curve_speed(r.used_reference,
+                                                {r.states.back().x, r.states.back().y}, 5.0, 15.0,
+                                                limits.centri_acc_max)) {
         PlanResult cold = planner.plan(prob, nullptr, 0.0);
         const double both_ms = r.timing.total_ms + cold.timing.total_ms;
-        if (planner::has_trajectory(cold.status) && cold.objective < r.objective) r = std::move(cold);
+        if (planner::has_trajectory(cold.status) && cold.objective < r.objective)
+          r = std::move(cold);
         r.timing.total_ms = both_ms;  // the cycle's latency includes both solves
       }
       t_plan += ms_since(tp);
@@ -369,11 +387,13 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
           make_dirs(opt.out_dir + "/failed");
           std::ostringstream name;
           name << "cycle_" << std::setw(4) << std::setfill('0') << cycles;
-          write_json_file(opt.out_dir + "/failed/" + name.str() + ".json", problem_to_json(name.str(), prob));
+          write_json_file(opt.out_dir + "/failed/" + name.str() + ".json",
+                          problem_to_json(name.str(), prob));
           ++problem_files;
         }
       }
-      if (std::find(opt.dump_cycles.begin(), opt.dump_cycles.end(), cycles) != opt.dump_cycles.end()) {
+      if (std::find(opt.dump_cycles.begin(), opt.dump_cycles.end(), cycles) !=
+          opt.dump_cycles.end()) {
         make_dirs(opt.out_dir + "/problems");
         std::ostringstream name;
         name << "cycle_" << std::setw(4) << std::setfill('0') << cycles;
@@ -392,8 +412,9 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
       }
       if (failed_in_row >= sc.loop.max_failed_cycles) {
         outcome = "planner_failure";
-        reason = std::to_string(failed_in_row) + " planner failures in a row, last: " +
-                 planner::to_string(r.status) + (r.message.empty() ? "" : " (" + r.message + ")");
+        reason = std::to_string(failed_in_row) +
+                 " planner failures in a row, last: " + planner::to_string(r.status) +
+                 (r.message.empty() ? "" : " (" + r.message + ")");
         break;
       }
 
@@ -418,7 +439,8 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
           b.x += a.speed * dtk * std::cos(b.heading);
           b.y += a.speed * dtk * std::sin(b.heading);
           const double centre = std::hypot(b.x - fp.x, b.y - fp.y);
-          const double reach = 0.5 * std::hypot(b.length, b.width) + 0.5 * std::hypot(fp.length, fp.width);
+          const double reach =
+              0.5 * std::hypot(b.length, b.width) + 0.5 * std::hypot(fp.length, fp.width);
           double& mc = a.kind == Actor::Kind::kParked ? min_parked : min_traffic;
           if (centre - reach > mc) continue;
           const double d = distance(fp, b);
@@ -435,7 +457,8 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
             if (!road.on_road(c, 0.1)) {
               outcome = "off_road";
               std::ostringstream os;
-              os << "a corner of the ego left the road at (" << c.x << ", " << c.y << "), t = " << tk << " s";
+              os << "a corner of the ego left the road at (" << c.x << ", " << c.y
+                 << "), t = " << tk << " s";
               reason = os.str();
               break;
             }
@@ -472,8 +495,8 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
         } else if (t - best_s_time >= sc.loop.stuck_time) {
           outcome = "stuck";
           std::ostringstream os;
-          os << "no progress for " << sc.loop.stuck_time << " s, "
-             << std::max(0.0, s_goal - s_ego) << " m before the goal";
+          os << "no progress for " << sc.loop.stuck_time << " s, " << std::max(0.0, s_goal - s_ego)
+             << " m before the goal";
           if (!cb.stop_reason.empty()) os << " (" << cb.stop_reason << ")";
           reason = os.str();
         }
@@ -500,18 +523,32 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
     const double x = percentile(v, p);
     return std::isnan(x) ? nlohmann::json(nullptr) : nlohmann::json(x);
   };
-  sj["latency_ms"] = {{"p50", pct(latency, 50)}, {"p90", pct(latency, 90)}, {"p99", pct(latency, 99)},
-                      {"max", latency.empty() ? nlohmann::json(nullptr) : nlohmann::json(max_of(latency))}};
-  sj["iterations"] = {{"p50", pct(iterations, 50)}, {"p90", pct(iterations, 90)},
-                      {"max", iterations.empty() ? nlohmann::json(nullptr) : nlohmann::json(max_of(iterations))}};
-  auto finite_or_null = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
-  sj["min_clearance_m"] = {{"parked", finite_or_null(min_parked)}, {"traffic", finite_or_null(min_traffic)}};
+  sj["latency_ms"] = {
+      {"p50", pct(latency, 50)},
+      {"p90", pct(latency, 90)},
+      {"p99", pct(latency, 99)},
+      {"max", latency.empty() ? nlohmann::json(nullptr) : nlohmann::json(max_of(latency))}};
+  sj["iterations"] = {
+      {"p50", pct(iterations, 50)},
+      {"p90", pct(iterations, 90)},
+      {"max", iterations.empty() ? nlohmann::json(nullptr) : nlohmann::json(max_of(iterations))}};
+  auto finite_or_null = [](double v) {
+    return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+  };
+  sj["min_clearance_m"] = {{"parked", finite_or_null(min_parked)},
+                           {"traffic", finite_or_null(min_traffic)}};
   sj["collisions"] = collisions;
-  sj["comfort"] = {{"max_abs_a", max_abs_a}, {"max_abs_j", max_abs_j}, {"max_lat_acc", max_lat},
+  sj["comfort"] = {{"max_abs_a", max_abs_a},
+                   {"max_abs_j", max_abs_j},
+                   {"max_lat_acc", max_lat},
                    {"max_abs_dkappa", max_dk}};
-  sj["ego"] = {{"length", veh.length}, {"width", veh.width}, {"wheelbase", veh.wheelbase},
+  sj["ego"] = {{"length", veh.length},
+               {"width", veh.width},
+               {"wheelbase", veh.wheelbase},
                {"rear_axle_to_center", veh.rear_axle_to_center()}};
-  sj["time_split_ms"] = {{"planner", t_plan}, {"corridor", t_corridor}, {"world", t_world},
+  sj["time_split_ms"] = {{"planner", t_plan},
+                         {"corridor", t_corridor},
+                         {"world", t_world},
                          {"wall_total", wall_s * 1000.0}};
   sj["realtime_factor"] = wall_s > 0 ? sim_time / wall_s : 0.0;
   write_json_file(opt.out_dir + "/summary.json", sj);

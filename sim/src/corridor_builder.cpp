@@ -16,8 +16,12 @@ constexpr double kPi = 3.14159265358979323846;
 // left_b/right_b at b (equal on lanes; varying inside junctions).
 struct Interval {
   double a, b, left, right, left_b, right_b;
-  double left_at(double s) const { return b > a ? left + (s - a) / (b - a) * (left_b - left) : left; }
-  double right_at(double s) const { return b > a ? right + (s - a) / (b - a) * (right_b - right) : right; }
+  double left_at(double s) const {
+    return b > a ? left + (s - a) / (b - a) * (left_b - left) : left;
+  }
+  double right_at(double s) const {
+    return b > a ? right + (s - a) / (b - a) * (right_b - right) : right;
+  }
   double min_left() const { return std::min(left, left_b); }
   double max_right() const { return std::max(right, right_b); }
   Interval cut(double s0, double s1) const {
@@ -59,7 +63,7 @@ double junction_reach(const Junction& j, Point2 c, double heading, double side) 
     const double den = d.x * ey - d.y * ex;
     if (std::abs(den) < 1e-12) continue;
     const double t = ((p.x - c.x) * ey - (p.y - c.y) * ex) / den;    // along d
-    const double u = ((p.x - c.x) * d.y - (p.y - c.y) * d.x) / den;   // along the edge
+    const double u = ((p.x - c.x) * d.y - (p.y - c.y) * d.x) / den;  // along the edge
     if (t > 0.0 && u >= 0.0 && u <= 1.0) best = std::min(best, t);
   }
   return best;
@@ -74,7 +78,9 @@ planner::OffsetProfile profile(const std::vector<Interval>& iv, bool left) {
   // Drop zero-length repeats (equal s and value) so that walls stay single.
   planner::OffsetProfile q;
   for (const auto& e : p) {
-    if (!q.empty() && std::abs(q.back().first - e.first) < 1e-9 && std::abs(q.back().second - e.second) < 1e-9) continue;
+    if (!q.empty() && std::abs(q.back().first - e.first) < 1e-9 &&
+        std::abs(q.back().second - e.second) < 1e-9)
+      continue;
     q.push_back(e);
   }
   return q;
@@ -122,7 +128,9 @@ OrientedBox parked_box(const RoadNetwork& net, const ParkedCar& car) {
 
 double idm_acceleration(double v, double v_desired, double gap, double v_lead, const IdmParams& p) {
   const double v0 = std::max(v_desired, 0.1);
-  const double s_star = p.min_gap + std::max(0.0, v * p.time_headway + v * (v - v_lead) / (2.0 * std::sqrt(p.accel * p.decel)));
+  const double s_star =
+      p.min_gap +
+      std::max(0.0, v * p.time_headway + v * (v - v_lead) / (2.0 * std::sqrt(p.accel * p.decel)));
   const double g = std::max(gap, 0.1);
   return p.accel * (1.0 - std::pow(v / v0, 4) - (s_star / g) * (s_star / g));
 }
@@ -181,7 +189,8 @@ CorridorBuild build_corridor(const CorridorRequest& r) {
     if (b <= a) continue;
     const auto [left, right] = lane_extent(net, *p.lane, r.mode);
     const Junction* j = p.lane->internal && r.mode != CorridorMode::kOwnLane
-                            ? net.junction_of(p.lane->id) : nullptr;
+                            ? net.junction_of(p.lane->id)
+                            : nullptr;
     if (j == nullptr || j->shape.size() < 3) {
       iv.push_back({a - s0, b - s0, left, right, left, right});
       continue;
@@ -209,8 +218,10 @@ CorridorBuild build_corridor(const CorridorRequest& r) {
       sm[q] = a + (b - a) * (q + 0.5) / pieces - s0;
     }
     iv.push_back({a - s0, sm[0], ml[0], -mr[0], ml[0], -mr[0]});
-    for (int q = 0; q + 1 < pieces; ++q) iv.push_back({sm[q], sm[q + 1], ml[q], -mr[q], ml[q + 1], -mr[q + 1]});
-    iv.push_back({sm[pieces - 1], b - s0, ml[pieces - 1], -mr[pieces - 1], ml[pieces - 1], -mr[pieces - 1]});
+    for (int q = 0; q + 1 < pieces; ++q)
+      iv.push_back({sm[q], sm[q + 1], ml[q], -mr[q], ml[q + 1], -mr[q + 1]});
+    iv.push_back(
+        {sm[pieces - 1], b - s0, ml[pieces - 1], -mr[pieces - 1], ml[pieces - 1], -mr[pieces - 1]});
   }
   if (iv.empty()) iv.push_back({0.0, s1 - s0, 1.75, -1.75, 1.75, -1.75});
   iv.front().a = 0.0;
@@ -229,9 +240,11 @@ CorridorBuild build_corridor(const CorridorRequest& r) {
   double lead_s = std::numeric_limits<double>::infinity(), lead_speed = 0.0;
   for (const Actor& a : r.actors) {
     OrientedBox box = a.box;
-    const double rel = std::remainder(a.box.heading - ref.heading_at(std::clamp(
-                                          ref.project({a.box.x, a.box.y}, planner::ProjectionMethod::kLinear).s, 0.0, ref.length())),
-                                      2.0 * kPi);
+    const double rel = std::remainder(
+        a.box.heading - ref.heading_at(std::clamp(
+                            ref.project({a.box.x, a.box.y}, planner::ProjectionMethod::kLinear).s,
+                            0.0, ref.length())),
+        2.0 * kPi);
     const bool oncoming = std::abs(rel) > 0.75 * kPi;
     if (a.kind == Actor::Kind::kParked) {
       box = box.inflated(r.obstacle_margin);
@@ -243,7 +256,8 @@ CorridorBuild build_corridor(const CorridorRequest& r) {
       box = box.inflated(r.obstacle_margin);
     } else {
       // Traffic in our lane ahead is the lead vehicle for the car-following rule.
-      const planner::Projection pa = ref.project({a.box.x, a.box.y}, planner::ProjectionMethod::kLinear);
+      const planner::Projection pa =
+          ref.project({a.box.x, a.box.y}, planner::ProjectionMethod::kLinear);
       const double s_a = pa.s + s0;
       if (!oncoming && s_a > out.ego_s && std::abs(pa.dist) < lane_half + 0.5 * a.box.width - 0.3) {
         const double rear = s_a - 0.5 * a.box.length;
@@ -301,7 +315,8 @@ CorridorBuild build_corridor(const CorridorRequest& r) {
     out.lead_gap = lead_s - (out.ego_s + front);
     const double a_idm = idm_acceleration(r.ego.v, r.target_speed, out.lead_gap, lead_speed, r.idm);
     out.target_speed = std::clamp(r.ego.v + a_idm * r.idm.horizon, 0.0, r.target_speed);
-    const double lead_limit = std::max(0.0, lead_s + lead_speed * r.idm.horizon - r.idm.min_gap - out.ego_s);
+    const double lead_limit =
+        std::max(0.0, lead_s + lead_speed * r.idm.horizon - r.idm.min_gap - out.ego_s);
     if (lead_limit < limit) {
       limit = lead_limit;
       out.stop_reason = "behind " + out.lead_id;
@@ -313,7 +328,8 @@ CorridorBuild build_corridor(const CorridorRequest& r) {
     const bool red = st == 'r' || st == 'R' || st == 'u';
     const bool yellow = st == 'y' || st == 'Y';
     const double comfortable = r.ego.v * r.ego.v / (2.0 * 2.5) + 1.0;
-    if ((red && r.signal_distance > 0.3 * comfortable) || (yellow && r.signal_distance > comfortable)) {
+    if ((red && r.signal_distance > 0.3 * comfortable) ||
+        (yellow && r.signal_distance > comfortable)) {
       const double stop = std::max(0.0, front + r.signal_distance - 1.0);
       if (stop < limit) {
         limit = stop;

@@ -11,8 +11,8 @@ planner::State derivative(const planner::State& x, const planner::Control& u) {
 }
 
 planner::State add(const planner::State& a, const planner::State& b, double k) {
-  return {a.x + k * b.x, a.y + k * b.y, a.theta + k * b.theta, a.kappa + k * b.kappa, a.v + k * b.v,
-          a.a + k * b.a};
+  return {a.x + k * b.x,         a.y + k * b.y, a.theta + k * b.theta,
+          a.kappa + k * b.kappa, a.v + k * b.v, a.a + k * b.a};
 }
 
 }  // namespace

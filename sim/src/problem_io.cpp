@@ -52,7 +52,8 @@ planner::Polyline2 polyline(const json& j, const std::string& key, const std::st
       throw InputError(file, f, "expected [x, y] with two numbers");
     }
     const double x = p[0].get<double>(), y = p[1].get<double>();
-    if (!std::isfinite(x) || !std::isfinite(y)) throw InputError(file, f, "expected finite numbers");
+    if (!std::isfinite(x) || !std::isfinite(y))
+      throw InputError(file, f, "expected finite numbers");
     out.push_back({x, y});
   }
   if (out.size() < 2) throw InputError(file, key, "expected at least two points");
@@ -65,24 +66,37 @@ json polyline_json(const planner::Polyline2& pts) {
   return a;
 }
 
-const std::set<std::string> kDerived = {"n", "length", "width", "wheelbase", "circle_offsets",
-                                        "circle_radius", "kappa_max", "dkappa_max", "a_min",
-                                        "a_max", "j_min", "j_max", "centri_acc_max",
-                                        "centri_jerk_max", "theta_diff_max"};
+const std::set<std::string> kDerived = {"n",
+                                        "length",
+                                        "width",
+                                        "wheelbase",
+                                        "circle_offsets",
+                                        "circle_radius",
+                                        "kappa_max",
+                                        "dkappa_max",
+                                        "a_min",
+                                        "a_max",
+                                        "j_min",
+                                        "j_max",
+                                        "centri_acc_max",
+                                        "centri_jerk_max",
+                                        "theta_diff_max"};
 
 }  // namespace
 
 NamedProblem problem_from_json(const json& j, const std::string& file) {
-  std::set<std::string> top = {"name", "dt", "horizon", "start", "target_speed", "vehicle",
-                               "reference", "left", "right", "reference_id", "max_travel",
-                               "limits", "weights"};
+  std::set<std::string> top = {"name",       "dt",        "horizon", "start", "target_speed",
+                               "vehicle",    "reference", "left",    "right", "reference_id",
+                               "max_travel", "limits",    "weights"};
   top.insert(kDerived.begin(), kDerived.end());
   check_keys(j, top, file, "");
   NamedProblem out;
   planner::PlanningProblem& p = out.problem;
-  if (!j.contains("name") || !j["name"].is_string()) throw InputError(file, "name", "expected a string");
+  if (!j.contains("name") || !j["name"].is_string())
+    throw InputError(file, "name", "expected a string");
   out.name = j["name"].get<std::string>();
-  if (out.name.empty() || out.name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_-") != std::string::npos) {
+  if (out.name.empty() ||
+      out.name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_-") != std::string::npos) {
     throw InputError(file, "name", "expected [a-z0-9_-]+, got '" + out.name + "'");
   }
   p.dt = number(j, "dt", file, "");
@@ -115,8 +129,9 @@ NamedProblem problem_from_json(const json& j, const std::string& file) {
   optional_number(j, "max_travel", &p.max_travel, file, "");
   if (j.contains("limits")) {
     const json& l = j["limits"];
-    check_keys(l, {"steer_max", "steer_rate_max", "a_min", "a_max", "j_min", "j_max",
-                   "centri_acc_max", "centri_jerk_max", "theta_diff_max"},
+    check_keys(l,
+               {"steer_max", "steer_rate_max", "a_min", "a_max", "j_min", "j_max", "centri_acc_max",
+                "centri_jerk_max", "theta_diff_max"},
                file, "limits.");
     optional_number(l, "steer_max", &p.limits.steer_max, file, "limits.");
     optional_number(l, "steer_rate_max", &p.limits.steer_rate_max, file, "limits.");
@@ -130,9 +145,10 @@ NamedProblem problem_from_json(const json& j, const std::string& file) {
   }
   if (j.contains("weights")) {
     const json& w = j["weights"];
-    check_keys(w, {"centri_acc", "centri_jerk", "dkappa", "jerk", "lat", "speed", "huber_lat",
-                   "huber_speed"},
-               file, "weights.");
+    check_keys(
+        w,
+        {"centri_acc", "centri_jerk", "dkappa", "jerk", "lat", "speed", "huber_lat", "huber_speed"},
+        file, "weights.");
     optional_number(w, "centri_acc", &p.weights.centri_acc, file, "weights.");
     optional_number(w, "centri_jerk", &p.weights.centri_jerk, file, "weights.");
     optional_number(w, "dkappa", &p.weights.dkappa, file, "weights.");
@@ -144,7 +160,8 @@ NamedProblem problem_from_json(const json& j, const std::string& file) {
   }
   if (std::string err = planner::validate_problem(p); !err.empty()) {
     const auto colon = err.find(':');
-    throw InputError(file, err.substr(0, colon), err.substr(colon == std::string::npos ? 0 : colon + 2));
+    throw InputError(file, err.substr(0, colon),
+                     err.substr(colon == std::string::npos ? 0 : colon + 2));
   }
   // Derived keys must agree with what they are derived from: a reader may have edited one.
   const json derived = problem_to_json(out.name, p);
@@ -153,7 +170,9 @@ NamedProblem problem_from_json(const json& j, const std::string& file) {
     const json& a = j.at(key);
     const json& b = derived.at(key);
     bool same = a.type() == b.type() || (a.is_number() && b.is_number());
-    if (same && a.is_number()) same = std::abs(a.get<double>() - b.get<double>()) <= 1e-9 * (1.0 + std::abs(b.get<double>()));
+    if (same && a.is_number())
+      same =
+          std::abs(a.get<double>() - b.get<double>()) <= 1e-9 * (1.0 + std::abs(b.get<double>()));
     if (same && a.is_array()) {
       same = a.size() == b.size();
       for (size_t i = 0; same && i < a.size(); ++i) {
@@ -161,8 +180,10 @@ NamedProblem problem_from_json(const json& j, const std::string& file) {
       }
     }
     if (!same) {
-      throw InputError(file, key, "is derived (" + b.dump() + ") and disagrees with the problem; "
-                                  "edit the source field instead");
+      throw InputError(file, key,
+                       "is derived (" + b.dump() +
+                           ") and disagrees with the problem; "
+                           "edit the source field instead");
     }
   }
   return out;
@@ -188,23 +209,35 @@ json problem_to_json(const std::string& name, const planner::PlanningProblem& p)
   j["name"] = name;
   j["dt"] = p.dt;
   j["horizon"] = p.horizon;
-  j["start"] = {{"x", p.start.x}, {"y", p.start.y}, {"theta", p.start.theta},
+  j["start"] = {{"x", p.start.x},         {"y", p.start.y}, {"theta", p.start.theta},
                 {"kappa", p.start.kappa}, {"v", p.start.v}, {"a", p.start.a}};
   j["target_speed"] = p.target_speed;
-  j["vehicle"] = {{"length", p.vehicle.length}, {"width", p.vehicle.width},
-                  {"wheelbase", p.vehicle.wheelbase}, {"rear_overhang", p.vehicle.rear_overhang}};
+  j["vehicle"] = {{"length", p.vehicle.length},
+                  {"width", p.vehicle.width},
+                  {"wheelbase", p.vehicle.wheelbase},
+                  {"rear_overhang", p.vehicle.rear_overhang}};
   j["reference"] = polyline_json(p.reference);
   j["left"] = polyline_json(p.left);
   j["right"] = polyline_json(p.right);
   j["reference_id"] = p.reference_id;
   j["max_travel"] = p.max_travel;
-  j["limits"] = {{"steer_max", l.steer_max}, {"steer_rate_max", l.steer_rate_max},
-                 {"a_min", l.a_min}, {"a_max", l.a_max}, {"j_min", l.j_min}, {"j_max", l.j_max},
-                 {"centri_acc_max", l.centri_acc_max}, {"centri_jerk_max", l.centri_jerk_max},
+  j["limits"] = {{"steer_max", l.steer_max},
+                 {"steer_rate_max", l.steer_rate_max},
+                 {"a_min", l.a_min},
+                 {"a_max", l.a_max},
+                 {"j_min", l.j_min},
+                 {"j_max", l.j_max},
+                 {"centri_acc_max", l.centri_acc_max},
+                 {"centri_jerk_max", l.centri_jerk_max},
                  {"theta_diff_max", l.theta_diff_max}};
-  j["weights"] = {{"centri_acc", w.centri_acc}, {"centri_jerk", w.centri_jerk},
-                  {"dkappa", w.dkappa}, {"jerk", w.jerk}, {"lat", w.lat}, {"speed", w.speed},
-                  {"huber_lat", w.huber_lat}, {"huber_speed", w.huber_speed}};
+  j["weights"] = {{"centri_acc", w.centri_acc},
+                  {"centri_jerk", w.centri_jerk},
+                  {"dkappa", w.dkappa},
+                  {"jerk", w.jerk},
+                  {"lat", w.lat},
+                  {"speed", w.speed},
+                  {"huber_lat", w.huber_lat},
+                  {"huber_speed", w.huber_speed}};
   // Derived, for readers (renderers, scripts).
   j["n"] = planner::num_states(p);
   j["length"] = p.vehicle.length;
@@ -232,7 +265,8 @@ void write_json_file(const std::string& path, const json& j) {
     out << j.dump(2) << "\n";
     if (!out) throw std::runtime_error(path + ": write failed");
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error(path + ": rename failed");
+  if (std::rename(tmp.c_str(), path.c_str()) != 0)
+    throw std::runtime_error(path + ": rename failed");
 }
 
 }  // namespace sim

@@ -5,11 +5,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>
-#include <sstream>
-
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
+#include <sstream>
 
 #include "planner/corridor.hpp"
 #include "sim/errors.hpp"
@@ -32,7 +31,8 @@ std::vector<cv::Point> to_px(const planner::Polyline2& pts, const View& v) {
   return out;
 }
 
-void polyline(cv::Mat& img, const planner::Polyline2& pts, const View& v, const cv::Scalar& c, int thick) {
+void polyline(cv::Mat& img, const planner::Polyline2& pts, const View& v, const cv::Scalar& c,
+              int thick) {
   if (pts.size() < 2) return;
   const auto px = to_px(pts, v);
   cv::polylines(img, px, false, c, thick, cv::LINE_AA);
@@ -64,7 +64,8 @@ planner::Polyline2 offset(const planner::Polyline2& p, double d) {
   return out;
 }
 
-void box(cv::Mat& img, const OrientedBox& b, const View& v, const cv::Scalar& fill, const cv::Scalar& edge) {
+void box(cv::Mat& img, const OrientedBox& b, const View& v, const cv::Scalar& fill,
+         const cv::Scalar& edge) {
   const auto c = b.corners();
   const planner::Polyline2 pts(c.begin(), c.end());
   polygon(img, pts, v, fill);
@@ -75,12 +76,14 @@ void box(cv::Mat& img, const OrientedBox& b, const View& v, const cv::Scalar& fi
   polyline(img, {f1, f2}, v, edge, 2);
 }
 
-void text(cv::Mat& img, const std::string& s, cv::Point at, double scale, const cv::Scalar& c, bool backdrop) {
+void text(cv::Mat& img, const std::string& s, cv::Point at, double scale, const cv::Scalar& c,
+          bool backdrop) {
   int base = 0;
   const cv::Size sz = cv::getTextSize(s, kFont, scale, 1, &base);
   if (backdrop) {
-    cv::rectangle(img, cv::Point(at.x - 3, at.y - sz.height - 3), cv::Point(at.x + sz.width + 3, at.y + base + 1),
-                  cv::Scalar(255, 255, 255), cv::FILLED);
+    cv::rectangle(img, cv::Point(at.x - 3, at.y - sz.height - 3),
+                  cv::Point(at.x + sz.width + 3, at.y + base + 1), cv::Scalar(255, 255, 255),
+                  cv::FILLED);
   }
   cv::putText(img, s, at, kFont, scale, c, 1, cv::LINE_AA);
 }
@@ -106,7 +109,8 @@ void scale_bar_and_north(cv::Mat& img, const View& v) {
   cv::line(img, a, b, cv::Scalar(0, 0, 0), 3);
   cv::line(img, a + cv::Point(0, -6), a + cv::Point(0, 6), cv::Scalar(0, 0, 0), 2);
   cv::line(img, b + cv::Point(0, -6), b + cv::Point(0, 6), cv::Scalar(0, 0, 0), 2);
-  text(img, fmt(len, len < 1 ? 1 : 0) + " m", cv::Point(20, v.height - 33), 0.5, cv::Scalar(0, 0, 0), false);
+  text(img, fmt(len, len < 1 ? 1 : 0) + " m", cv::Point(20, v.height - 33), 0.5,
+       cv::Scalar(0, 0, 0), false);
   const cv::Point n0(v.width - 30, 60), n1(v.width - 30, 25);
   cv::arrowedLine(img, n0, n1, cv::Scalar(0, 0, 0), 2, cv::LINE_AA, 0, 0.3);
   text(img, "N", cv::Point(v.width - 36, 78), 0.55, cv::Scalar(0, 0, 0), false);
@@ -154,7 +158,8 @@ cv::Mat render_scene(const SceneInput& s, const View& v) {
   cv::Mat img(v.height, v.width, CV_8UC3, colors::kBackground);
   if (s.road) draw_road(img, *s.road, v);
   for (const ActorSample& a : s.actors) {
-    box(img, a.box, v, a.kind == "parked" ? colors::kParked : colors::kTraffic, cv::Scalar(60, 60, 60));
+    box(img, a.box, v, a.kind == "parked" ? colors::kParked : colors::kTraffic,
+        cv::Scalar(60, 60, 60));
   }
   polyline(img, s.reference, v, colors::kReference, 2);
   polyline(img, s.left, v, colors::kLeft, 2);
@@ -168,15 +173,18 @@ cv::Mat render_scene(const SceneInput& s, const View& v) {
   if (s.has_ego) {
     box(img, footprint(s.ego, s.vehicle), v, cv::Scalar(255, 255, 255), colors::kEgo);
     for (double o : s.circles.offsets) {
-      const cv::Point2d c = v.px({s.ego.x + o * std::cos(s.ego.theta), s.ego.y + o * std::sin(s.ego.theta)});
+      const cv::Point2d c =
+          v.px({s.ego.x + o * std::cos(s.ego.theta), s.ego.y + o * std::sin(s.ego.theta)});
       cv::circle(img, cv::Point(std::lround(c.x), std::lround(c.y)),
-                 static_cast<int>(std::lround(s.circles.radius * v.px_per_m)), colors::kCircles, 1, cv::LINE_AA);
+                 static_cast<int>(std::lround(s.circles.radius * v.px_per_m)), colors::kCircles, 1,
+                 cv::LINE_AA);
     }
   }
   polyline(img, states_line(s.plan), v, colors::kPlan, 2);
   for (const auto& x : s.plan) {
     const cv::Point2d c = v.px({x.x, x.y});
-    cv::circle(img, cv::Point(std::lround(c.x), std::lround(c.y)), 2, colors::kPlan, cv::FILLED, cv::LINE_AA);
+    cv::circle(img, cv::Point(std::lround(c.x), std::lround(c.y)), 2, colors::kPlan, cv::FILLED,
+               cv::LINE_AA);
   }
   scale_bar_and_north(img, v);
   int y = 22;
@@ -187,8 +195,10 @@ cv::Mat render_scene(const SceneInput& s, const View& v) {
   return img;
 }
 
-std::vector<Series> trajectory_series(const std::vector<double>& t, const std::vector<planner::State>& s,
-                                      const std::vector<planner::Control>& u, const nlohmann::json& lim) {
+std::vector<Series> trajectory_series(const std::vector<double>& t,
+                                      const std::vector<planner::State>& s,
+                                      const std::vector<planner::Control>& u,
+                                      const nlohmann::json& lim) {
   auto L = [&lim](const char* k) { return lim.contains(k) ? lim[k].get<double>() : NAN; };
   std::vector<Series> out(8);
   out[0] = {"heading", "rad", {}, {}, {}, {}, NAN, NAN};
@@ -198,11 +208,18 @@ std::vector<Series> trajectory_series(const std::vector<double>& t, const std::v
   out[4] = {"acceleration", "m/s^2", {}, {}, {}, {}, L("a_min"), L("a_max")};
   out[5] = {"jerk", "m/s^3", {}, {}, {}, {}, L("j_min"), L("j_max")};
   out[6] = {"centripetal acc.", "m/s^2", {}, {}, {}, {}, -L("centri_acc_max"), L("centri_acc_max")};
-  out[7] = {"centripetal jerk", "m/s^3", {}, {}, {}, {}, -L("centri_jerk_max"), L("centri_jerk_max")};
+  out[7] = {"centripetal jerk",  "m/s^3", {}, {}, {}, {}, -L("centri_jerk_max"),
+            L("centri_jerk_max")};
   for (size_t k = 0; k < s.size() && k < t.size(); ++k) {
     const planner::State& x = s[k];
     planner::Control c = k < u.size() ? u[k] : (u.empty() ? planner::Control{} : u.back());
-    const double vals[8] = {x.theta, x.kappa, c.dkappa, x.v, x.a, c.j, x.v * x.v * x.kappa,
+    const double vals[8] = {x.theta,
+                            x.kappa,
+                            c.dkappa,
+                            x.v,
+                            x.a,
+                            c.j,
+                            x.v * x.v * x.kappa,
                             2 * x.v * x.a * x.kappa + x.v * x.v * c.dkappa};
     for (int q = 0; q < 8; ++q) {
       out[q].t.push_back(t[k]);
@@ -212,14 +229,16 @@ std::vector<Series> trajectory_series(const std::vector<double>& t, const std::v
   return out;
 }
 
-cv::Mat render_profile(const std::vector<Series>& series, const std::string& title, int width, int height) {
+cv::Mat render_profile(const std::vector<Series>& series, const std::string& title, int width,
+                       int height) {
   cv::Mat img(height, width, CV_8UC3, cv::Scalar(255, 255, 255));
   text(img, title, cv::Point(10, 22), 0.6, cv::Scalar(0, 0, 0), false);
   const int cols = 2, rows = static_cast<int>((series.size() + 1) / 2);
   const int top = 34, cell_w = width / cols, cell_h = (height - top) / std::max(rows, 1);
   for (size_t k = 0; k < series.size(); ++k) {
     const Series& s = series[k];
-    const int cx = static_cast<int>(k % cols) * cell_w, cy = top + static_cast<int>(k / cols) * cell_h;
+    const int cx = static_cast<int>(k % cols) * cell_w,
+              cy = top + static_cast<int>(k / cols) * cell_h;
     const cv::Rect area(cx + 62, cy + 20, cell_w - 80, cell_h - 48);
     // Ranges include the limits so they are visible.
     double t0 = INFINITY, t1 = -INFINITY, v0 = INFINITY, v1 = -INFINITY;
@@ -259,41 +278,52 @@ cv::Mat render_profile(const std::vector<Series>& series, const std::string& tit
     const double tstep = nice((t1 - t0) / 5), vstep = nice((v1 - v0) / 4);
     for (double tt = std::ceil(t0 / tstep) * tstep; tt <= t1 + 1e-9; tt += tstep) {
       const int x = static_cast<int>(std::lround(X(tt)));
-      cv::line(img, cv::Point(x, area.y + area.height), cv::Point(x, area.y + area.height + 4), cv::Scalar(0, 0, 0), 1);
-      cv::line(img, cv::Point(x, area.y), cv::Point(x, area.y + area.height), cv::Scalar(230, 230, 230), 1);
-      text(img, fmt(tt, tstep < 1 ? 1 : 0), cv::Point(x - 10, area.y + area.height + 17), 0.38, cv::Scalar(0, 0, 0), false);
+      cv::line(img, cv::Point(x, area.y + area.height), cv::Point(x, area.y + area.height + 4),
+               cv::Scalar(0, 0, 0), 1);
+      cv::line(img, cv::Point(x, area.y), cv::Point(x, area.y + area.height),
+               cv::Scalar(230, 230, 230), 1);
+      text(img, fmt(tt, tstep < 1 ? 1 : 0), cv::Point(x - 10, area.y + area.height + 17), 0.38,
+           cv::Scalar(0, 0, 0), false);
     }
     for (double vv = std::ceil(v0 / vstep) * vstep; vv <= v1 + 1e-9; vv += vstep) {
       const int y = static_cast<int>(std::lround(Y(vv)));
       cv::line(img, cv::Point(area.x - 4, y), cv::Point(area.x, y), cv::Scalar(0, 0, 0), 1);
-      cv::line(img, cv::Point(area.x, y), cv::Point(area.x + area.width, y), cv::Scalar(230, 230, 230), 1);
+      cv::line(img, cv::Point(area.x, y), cv::Point(area.x + area.width, y),
+               cv::Scalar(230, 230, 230), 1);
       const int prec = vstep >= 1 ? 0 : vstep >= 0.1 ? 1 : vstep >= 0.01 ? 2 : 3;
-      text(img, fmt(std::abs(vv) < 1e-12 ? 0.0 : vv, prec), cv::Point(cx + 4, y + 4), 0.38, cv::Scalar(0, 0, 0), false);
+      text(img, fmt(std::abs(vv) < 1e-12 ? 0.0 : vv, prec), cv::Point(cx + 4, y + 4), 0.38,
+           cv::Scalar(0, 0, 0), false);
     }
     cv::rectangle(img, area, cv::Scalar(0, 0, 0), 1);
     for (double l : {s.lo, s.hi}) {
       if (!std::isfinite(l)) continue;
       const int y = static_cast<int>(std::lround(Y(l)));
-      cv::line(img, cv::Point(area.x, y), cv::Point(area.x + area.width, y), cv::Scalar(0, 0, 220), 1, cv::LINE_AA);
+      cv::line(img, cv::Point(area.x, y), cv::Point(area.x + area.width, y), cv::Scalar(0, 0, 220),
+               1, cv::LINE_AA);
     }
-    auto curve = [&](const std::vector<double>& ts, const std::vector<double>& vs, const cv::Scalar& c) {
+    auto curve = [&](const std::vector<double>& ts, const std::vector<double>& vs,
+                     const cv::Scalar& c) {
       std::vector<cv::Point> pts;
       for (size_t q = 0; q < ts.size() && q < vs.size(); ++q) {
         if (!std::isfinite(vs[q])) continue;
-        pts.emplace_back(static_cast<int>(std::lround(X(ts[q]))), static_cast<int>(std::lround(Y(vs[q]))));
+        pts.emplace_back(static_cast<int>(std::lround(X(ts[q]))),
+                         static_cast<int>(std::lround(Y(vs[q]))));
       }
       if (pts.size() >= 2) cv::polylines(img, pts, false, c, 2, cv::LINE_AA);
     };
     curve(s.t2, s.values2, colors::kGuess);
     curve(s.t, s.values, colors::kPlan);
-    text(img, s.name + " [" + s.unit + "]", cv::Point(area.x, area.y - 5), 0.45, cv::Scalar(0, 0, 0), false);
-    text(img, "t [s]", cv::Point(area.x + area.width - 28, area.y + area.height + 30), 0.38, cv::Scalar(0, 0, 0), false);
+    text(img, s.name + " [" + s.unit + "]", cv::Point(area.x, area.y - 5), 0.45,
+         cv::Scalar(0, 0, 0), false);
+    text(img, "t [s]", cv::Point(area.x + area.width - 28, area.y + area.height + 30), 0.38,
+         cv::Scalar(0, 0, 0), false);
   }
   return img;
 }
 
-cv::Mat render_histograms(const std::vector<double>& solve_ms, const std::vector<double>& iterations,
-                          double cutoff_ms, const std::string& title, int width, int height) {
+cv::Mat render_histograms(const std::vector<double>& solve_ms,
+                          const std::vector<double>& iterations, double cutoff_ms,
+                          const std::string& title, int width, int height) {
   cv::Mat img(height, width, CV_8UC3, cv::Scalar(255, 255, 255));
   text(img, title, cv::Point(10, 22), 0.6, cv::Scalar(0, 0, 0), false);
   auto hist = [&](const std::vector<double>& data, double bin, double xmax, const cv::Rect& area,
@@ -304,38 +334,52 @@ cv::Mat render_histograms(const std::vector<double>& solve_ms, const std::vector
     const int cmax = std::max(1, *std::max_element(counts.begin(), counts.end()));
     cv::rectangle(img, area, cv::Scalar(0, 0, 0), 1);
     for (int b = 0; b < nb; ++b) {
-      const int x0 = area.x + static_cast<int>(std::lround(static_cast<double>(b) / nb * area.width));
-      const int x1 = area.x + static_cast<int>(std::lround(static_cast<double>(b + 1) / nb * area.width));
-      const int h = static_cast<int>(std::lround(static_cast<double>(counts[b]) / cmax * (area.height - 4)));
-      if (h > 0) cv::rectangle(img, cv::Point(x0 + 1, area.y + area.height - h), cv::Point(std::max(x0 + 1, x1 - 1), area.y + area.height),
-                               colors::kPlan, cv::FILLED);
+      const int x0 =
+          area.x + static_cast<int>(std::lround(static_cast<double>(b) / nb * area.width));
+      const int x1 =
+          area.x + static_cast<int>(std::lround(static_cast<double>(b + 1) / nb * area.width));
+      const int h =
+          static_cast<int>(std::lround(static_cast<double>(counts[b]) / cmax * (area.height - 4)));
+      if (h > 0)
+        cv::rectangle(img, cv::Point(x0 + 1, area.y + area.height - h),
+                      cv::Point(std::max(x0 + 1, x1 - 1), area.y + area.height), colors::kPlan,
+                      cv::FILLED);
     }
     const double xs = nice(xmax / 6);
     for (double x = 0; x <= xmax + 1e-9; x += xs) {
       const int px = area.x + static_cast<int>(std::lround(x / xmax * area.width));
-      cv::line(img, cv::Point(px, area.y + area.height), cv::Point(px, area.y + area.height + 4), cv::Scalar(0, 0, 0), 1);
-      text(img, fmt(x, xs < 1 ? 1 : 0), cv::Point(px - 8, area.y + area.height + 18), 0.4, cv::Scalar(0, 0, 0), false);
+      cv::line(img, cv::Point(px, area.y + area.height), cv::Point(px, area.y + area.height + 4),
+               cv::Scalar(0, 0, 0), 1);
+      text(img, fmt(x, xs < 1 ? 1 : 0), cv::Point(px - 8, area.y + area.height + 18), 0.4,
+           cv::Scalar(0, 0, 0), false);
     }
     const double ys = std::max(1.0, nice(cmax / 4.0));
     for (double c = 0; c <= cmax + 1e-9; c += ys) {
-      const int py = area.y + area.height - static_cast<int>(std::lround(c / cmax * (area.height - 4)));
+      const int py =
+          area.y + area.height - static_cast<int>(std::lround(c / cmax * (area.height - 4)));
       cv::line(img, cv::Point(area.x - 4, py), cv::Point(area.x, py), cv::Scalar(0, 0, 0), 1);
       text(img, fmt(c, 0), cv::Point(area.x - 40, py + 4), 0.4, cv::Scalar(0, 0, 0), false);
     }
     if (std::isfinite(mark) && mark <= xmax) {
       const int px = area.x + static_cast<int>(std::lround(mark / xmax * area.width));
-      cv::line(img, cv::Point(px, area.y), cv::Point(px, area.y + area.height), cv::Scalar(0, 0, 220), 2);
-      text(img, "cutoff " + fmt(mark, 0) + " ms", cv::Point(px - 90, area.y + 16), 0.45, cv::Scalar(0, 0, 220), false);
+      cv::line(img, cv::Point(px, area.y), cv::Point(px, area.y + area.height),
+               cv::Scalar(0, 0, 220), 2);
+      text(img, "cutoff " + fmt(mark, 0) + " ms", cv::Point(px - 90, area.y + 16), 0.45,
+           cv::Scalar(0, 0, 220), false);
     }
     text(img, label, cv::Point(area.x, area.y - 6), 0.5, cv::Scalar(0, 0, 0), false);
-    text(img, std::to_string(data.size()) + " cycles", cv::Point(area.x + area.width - 90, area.y - 6), 0.45, cv::Scalar(0, 0, 0), false);
+    text(img, std::to_string(data.size()) + " cycles",
+         cv::Point(area.x + area.width - 90, area.y - 6), 0.45, cv::Scalar(0, 0, 0), false);
   };
   const int half = width / 2;
-  const double tmax = std::max(cutoff_ms * 1.1, max_of(solve_ms.empty() ? std::vector<double>{1.0} : solve_ms) * 1.02);
+  const double tmax = std::max(
+      cutoff_ms * 1.1, max_of(solve_ms.empty() ? std::vector<double>{1.0} : solve_ms) * 1.02);
   hist(solve_ms, std::max(0.5, nice(tmax / 60)), tmax, cv::Rect(60, 60, half - 90, height - 110),
        "computation time [ms]", cutoff_ms);
-  const double imax = std::max(10.0, max_of(iterations.empty() ? std::vector<double>{1.0} : iterations) + 1);
-  hist(iterations, 1.0, imax, cv::Rect(half + 60, 60, half - 90, height - 110), "iterations per cycle", NAN);
+  const double imax =
+      std::max(10.0, max_of(iterations.empty() ? std::vector<double>{1.0} : iterations) + 1);
+  hist(iterations, 1.0, imax, cv::Rect(half + 60, 60, half - 90, height - 110),
+       "iterations per cycle", NAN);
   return img;
 }
 
@@ -355,8 +399,8 @@ SceneInput cycle_scene(const RunData& run, int cycle) {
     }
   }
   const auto cor = run.corridors.find(cycle);
-  if (cor != run.corridors.end() && cor->second.reference.size() >= 2 && cor->second.left.size() >= 2 &&
-      cor->second.right.size() >= 2) {
+  if (cor != run.corridors.end() && cor->second.reference.size() >= 2 &&
+      cor->second.left.size() >= 2 && cor->second.right.size() >= 2) {
     // The corridor as the optimizer used it: the same preprocessing as the planner's.
     planner::CorridorOptions co;
     const auto& p = run.run["planner"];
@@ -368,7 +412,8 @@ SceneInput cycle_scene(const RunData& run, int cycle) {
     co.smoothing.min_radius = p.value("smoothing_min_radius", 0.0);  // runs before it had none
     co.build_index = false;
     try {
-      const auto c = planner::prepare_corridor(cor->second.reference, cor->second.left, cor->second.right, co);
+      const auto c =
+          planner::prepare_corridor(cor->second.reference, cor->second.left, cor->second.right, co);
       s.reference = c->reference.points();
       s.left = c->left.points();
       s.right = c->right.points();
@@ -389,7 +434,8 @@ SceneInput cycle_scene(const RunData& run, int cycle) {
   s.circles = run.circles;
   s.actors = run.actors_at(t);
   std::ostringstream cap;
-  cap << run.summary.value("scenario", std::string("run")) << "   t = " << fmt(t, 1) << " s   cycle " << cycle;
+  cap << run.summary.value("scenario", std::string("run")) << "   t = " << fmt(t, 1)
+      << " s   cycle " << cycle;
   s.caption.push_back(cap.str());
   std::ostringstream st;
   st << "planner: " << status << ", " << iters << " iterations, " << fmt(ms, 2) << " ms";
@@ -408,7 +454,9 @@ cv::Mat render_overview(const RunData& run, const View& v) {
   double vmax = 0.1;
   for (const auto& s : run.trajectory) vmax = std::max(vmax, s.s.v);
   auto color_of = [&](double speed) {
-    cv::Mat one(1, 1, CV_8UC1, cv::Scalar(static_cast<int>(std::lround(255.0 * std::clamp(speed / vmax, 0.0, 1.0)))));
+    cv::Mat one(
+        1, 1, CV_8UC1,
+        cv::Scalar(static_cast<int>(std::lround(255.0 * std::clamp(speed / vmax, 0.0, 1.0)))));
     cv::Mat c;
     cv::applyColorMap(one, c, cv::COLORMAP_JET);
     const cv::Vec3b b = c.at<cv::Vec3b>(0, 0);
@@ -417,8 +465,9 @@ cv::Mat render_overview(const RunData& run, const View& v) {
   for (size_t k = 1; k < run.trajectory.size(); ++k) {
     const cv::Point2d a = v.px({run.trajectory[k - 1].s.x, run.trajectory[k - 1].s.y});
     const cv::Point2d b = v.px({run.trajectory[k].s.x, run.trajectory[k].s.y});
-    cv::line(img, cv::Point(std::lround(a.x), std::lround(a.y)), cv::Point(std::lround(b.x), std::lround(b.y)),
-             color_of(run.trajectory[k].s.v), 3, cv::LINE_AA);
+    cv::line(img, cv::Point(std::lround(a.x), std::lround(a.y)),
+             cv::Point(std::lround(b.x), std::lround(b.y)), color_of(run.trajectory[k].s.v), 3,
+             cv::LINE_AA);
   }
   // Where the planner fell back, and the collision spot.
   for (const CycleRecord& c : run.cycles) {
@@ -433,7 +482,8 @@ cv::Mat render_overview(const RunData& run, const View& v) {
     for (const auto& c : run.summary["collisions"]) {
       const planner::State e = run.ego_at(c.value("time", 0.0));
       const cv::Point2d p = v.px({e.x, e.y});
-      cv::circle(img, cv::Point(std::lround(p.x), std::lround(p.y)), 12, cv::Scalar(0, 0, 255), 3, cv::LINE_AA);
+      cv::circle(img, cv::Point(std::lround(p.x), std::lround(p.y)), 12, cv::Scalar(0, 0, 255), 3,
+                 cv::LINE_AA);
     }
   }
   // Colour bar.
@@ -448,10 +498,12 @@ cv::Mat render_overview(const RunData& run, const View& v) {
   text(img, "m/s", cv::Point(bar.x - 4, bar.y + bar.height + 34), 0.45, cv::Scalar(0, 0, 0), false);
   scale_bar_and_north(img, v);
   std::ostringstream cap;
-  cap << run.summary.value("scenario", std::string("run")) << ": " << run.summary.value("outcome", std::string("?"))
-      << " after " << fmt(run.summary.value("sim_time_s", 0.0), 1) << " s";
+  cap << run.summary.value("scenario", std::string("run")) << ": "
+      << run.summary.value("outcome", std::string("?")) << " after "
+      << fmt(run.summary.value("sim_time_s", 0.0), 1) << " s";
   text(img, cap.str(), cv::Point(10, 22), 0.6, cv::Scalar(0, 0, 0), true);
-  text(img, "x: planner fell back   o: collision", cv::Point(10, 46), 0.5, cv::Scalar(0, 0, 0), true);
+  text(img, "x: planner fell back   o: collision", cv::Point(10, 46), 0.5, cv::Scalar(0, 0, 0),
+       true);
   return img;
 }
 
@@ -464,8 +516,8 @@ std::vector<std::string> render_run(const RunData& run, const RenderOptions& o) 
                                    [c](const CycleRecord& r) { return r.cycle == c; });
     if (!known) {
       throw InputError(run.dir + "/cycles.csv", "cycle",
-                       "no cycle " + std::to_string(c) + " in this run (it has " + std::to_string(run.cycles.size()) +
-                           " cycles)");
+                       "no cycle " + std::to_string(c) + " in this run (it has " +
+                           std::to_string(run.cycles.size()) + " cycles)");
     }
   }
   const std::string dir = run.dir + "/images";
@@ -499,9 +551,10 @@ std::vector<std::string> render_run(const RunData& run, const RenderOptions& o) 
                      (run.trajectory[k + 1].s.kappa - run.trajectory[k].s.kappa) / dt});
       }
     }
-    save("profile_run.png", render_profile(trajectory_series(t, st, u, run.run["limits"]),
-                                           run.summary.value("scenario", std::string("run")) + ": executed trajectory",
-                                           o.width, static_cast<int>(o.width * 0.9)));
+    save("profile_run.png",
+         render_profile(trajectory_series(t, st, u, run.run["limits"]),
+                        run.summary.value("scenario", std::string("run")) + ": executed trajectory",
+                        o.width, static_cast<int>(o.width * 0.9)));
   }
   {
     std::vector<double> ms, it;
@@ -509,9 +562,12 @@ std::vector<std::string> render_run(const RunData& run, const RenderOptions& o) 
       ms.push_back(c.solve_ms);
       it.push_back(c.iterations);
     }
-    const double cutoff = run.run.contains("planner") ? run.run["planner"].value("time_budget_ms", 50.0) : 50.0;
-    save("latency_hist.png", render_histograms(ms, it, cutoff, run.summary.value("scenario", std::string("run")) +
-                                                                  ": planner per cycle", o.width, o.width / 2));
+    const double cutoff =
+        run.run.contains("planner") ? run.run["planner"].value("time_budget_ms", 50.0) : 50.0;
+    save("latency_hist.png", render_histograms(ms, it, cutoff,
+                                               run.summary.value("scenario", std::string("run")) +
+                                                   ": planner per cycle",
+                                               o.width, o.width / 2));
   }
   // Scene images: the asked cycles, or the first, the hardest and the last.
   std::vector<int> cycles = o.cycles;
@@ -527,8 +583,9 @@ std::vector<std::string> render_run(const RunData& run, const RenderOptions& o) 
   }
   const double ppm = o.px_per_m > 0 ? o.px_per_m : o.width / std::max(o.window_m, 1.0);
   auto scene_view = [&](const planner::State& e) {
-    View v = o.window_m > 0 || o.px_per_m > 0 ? View::around({e.x, e.y}, o.width / ppm, o.width, o.height)
-                                              : View::fit(x0, y0, x1, y1, o.width, o.height, 30.0);
+    View v = o.window_m > 0 || o.px_per_m > 0
+                 ? View::around({e.x, e.y}, o.width / ppm, o.width, o.height)
+                 : View::fit(x0, y0, x1, y1, o.width, o.height, 30.0);
     return v;
   };
   for (int c : cycles) {
@@ -549,13 +606,14 @@ std::vector<std::string> render_run(const RunData& run, const RenderOptions& o) 
         series[q].values2 = guess[q].values;
       }
       save("profile_cycle_" + name.str() + ".png",
-           render_profile(series, s.caption.front() + ": plan (dark) and initial guess (light)", o.width,
-                          static_cast<int>(o.width * 0.9)));
+           render_profile(series, s.caption.front() + ": plan (dark) and initial guess (light)",
+                          o.width, static_cast<int>(o.width * 0.9)));
     }
   }
   if (o.video) {
     const std::string f = run.dir + "/video.avi";
-    cv::VideoWriter vw(f, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10.0, cv::Size(o.width, o.height));
+    cv::VideoWriter vw(f, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10.0,
+                       cv::Size(o.width, o.height));
     if (!vw.isOpened()) throw std::runtime_error(f + ": cannot open a video writer (MJPG)");
     for (const CycleRecord& c : run.cycles) {
       const SceneInput s = cycle_scene(run, c.cycle);

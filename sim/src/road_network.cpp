@@ -1,12 +1,11 @@
 #include "sim/road_network.hpp"
 
-#include <pugixml.hpp>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
+#include <pugixml.hpp>
 #include <sstream>
 
 #include "planner/polyline.hpp"
@@ -78,8 +77,9 @@ RoadNetwork RoadNetwork::load(const std::string& path) {
     if (ok.status == pugi::status_file_not_found || ok.status == pugi::status_io_error) {
       throw InputError(path, "", "cannot open the network file");
     }
-    throw InputError(path, "", std::string("malformed XML: ") + ok.description() + " at byte " +
-                                   std::to_string(ok.offset));
+    throw InputError(path, "",
+                     std::string("malformed XML: ") + ok.description() + " at byte " +
+                         std::to_string(ok.offset));
   }
   const pugi::xml_node net = doc.child("net");
   if (!net) throw InputError(path, "net", "not a SUMO network (no <net> element)");
@@ -102,7 +102,8 @@ RoadNetwork RoadNetwork::load(const std::string& path) {
       lane.speed = l.attribute("speed").as_double(13.89);
       lane.length = l.attribute("length").as_double(0.0);
       lane.internal = edge.internal;
-      lane.passenger = allows_passenger(l.attribute("allow").as_string(), l.attribute("disallow").as_string());
+      lane.passenger =
+          allows_passenger(l.attribute("allow").as_string(), l.attribute("disallow").as_string());
       if (!parse_shape(l.attribute("shape").as_string(), &lane.shape) || lane.shape.size() < 2) {
         throw InputError(path, "lane " + lane.id + ".shape", "expected at least two x,y points");
       }
@@ -110,8 +111,10 @@ RoadNetwork RoadNetwork::load(const std::string& path) {
       n.lanes_.push_back(lane);
     }
     std::vector<int> idx;
-    for (size_t k = n.lanes_.size(); k-- > 0 && n.lanes_[k].edge == edge.id;) idx.push_back(static_cast<int>(k));
-    std::sort(idx.begin(), idx.end(), [&n](int a, int b) { return n.lanes_[a].index < n.lanes_[b].index; });
+    for (size_t k = n.lanes_.size(); k-- > 0 && n.lanes_[k].edge == edge.id;)
+      idx.push_back(static_cast<int>(k));
+    std::sort(idx.begin(), idx.end(),
+              [&n](int a, int b) { return n.lanes_[a].index < n.lanes_[b].index; });
     edge.lanes = idx;
     n.edge_index_[edge.id] = static_cast<int>(n.edges_.size());
     n.edges_.push_back(edge);
@@ -126,7 +129,8 @@ RoadNetwork RoadNetwork::load(const std::string& path) {
     if (con.from_edge.empty()) continue;
     if (con.from_edge[0] == ':') {
       // An internal lane that continues through another internal lane (split left turns).
-      if (!con.via.empty()) n.internal_next_[con.from_edge + "_" + std::to_string(con.from_lane)] = con.via;
+      if (!con.via.empty())
+        n.internal_next_[con.from_edge + "_" + std::to_string(con.from_lane)] = con.via;
       continue;
     }
     n.connections_.push_back(con);
@@ -172,7 +176,8 @@ std::vector<const Connection*> RoadNetwork::connections(const std::string& from_
                                                         const std::string& to_edge) const {
   std::vector<const Connection*> out;
   for (const auto& c : connections_) {
-    if (c.from_edge == from_edge && c.to_edge == to_edge && (from_lane < 0 || c.from_lane == from_lane)) {
+    if (c.from_edge == from_edge && c.to_edge == to_edge &&
+        (from_lane < 0 || c.from_lane == from_lane)) {
       out.push_back(&c);
     }
   }
@@ -218,8 +223,9 @@ const Edge* RoadNetwork::opposite(const Edge& e) const {
 }
 
 std::array<double, 4> RoadNetwork::bounds() const {
-  std::array<double, 4> b{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
-                          -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+  std::array<double, 4> b{
+      std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+      -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
   for (const auto& l : lanes_) {
     for (const auto& p : l.shape) {
       b[0] = std::min(b[0], p.x);

@@ -2,7 +2,6 @@
 
 #include <boost/geometry.hpp>
 #include <boost/geometry/index/rtree.hpp>
-
 #include <vector>
 
 #include "sim/geometry.hpp"
@@ -49,7 +48,8 @@ RoadSurface::RoadSurface(const RoadNetwork& net) : index_(std::make_unique<Index
       x1 = std::max(x1, p.x);
       y1 = std::max(y1, p.y);
     }
-    jv.push_back({BBox(BPoint(x0, y0), BPoint(x1, y1)), static_cast<int>(index_->junctions.size())});
+    jv.push_back(
+        {BBox(BPoint(x0, y0), BPoint(x1, y1)), static_cast<int>(index_->junctions.size())});
     index_->junctions.push_back(j.shape);
   }
   index_->seg_tree = decltype(index_->seg_tree)(sv.begin(), sv.end());

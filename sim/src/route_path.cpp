@@ -18,7 +18,8 @@ RoutePath RoutePath::build(const RoadNetwork& net, const std::vector<std::string
   int current = start_lane;
   for (size_t i = 0; i < route.size(); ++i) {
     const Edge* e = net.edge(route[i]);
-    if (e == nullptr) throw InputError(file, "ego.route", "edge '" + route[i] + "' is not in the map");
+    if (e == nullptr)
+      throw InputError(file, "ego.route", "edge '" + route[i] + "' is not in the map");
     if (lane_from >= 0 && static_cast<int>(i) >= lane_from && net.lane(route[i], lane) != nullptr) {
       current = lane;
     }
@@ -28,7 +29,8 @@ RoutePath RoutePath::build(const RoadNetwork& net, const std::vector<std::string
       // Prefer the current lane if it continues; else the connecting lane nearest to it.
       const auto cons = net.connections(route[i], -1, route[i + 1]);
       if (cons.empty()) {
-        throw InputError(file, "ego.route", "edge '" + route[i + 1] + "' does not connect to '" + route[i] + "'");
+        throw InputError(file, "ego.route",
+                         "edge '" + route[i + 1] + "' does not connect to '" + route[i] + "'");
       }
       int best = 1 << 30;
       for (const Connection* c : cons) {
@@ -39,20 +41,25 @@ RoutePath RoutePath::build(const RoadNetwork& net, const std::vector<std::string
           next = c;
         }
       }
-      if (next == nullptr) throw InputError(file, "ego.route", "no passenger connection from '" + route[i] + "'");
+      if (next == nullptr)
+        throw InputError(file, "ego.route", "no passenger connection from '" + route[i] + "'");
       l = net.lane(route[i], next->from_lane);
     }
     if (l == nullptr) {
       // The edge has fewer lanes than the index we came with: its nearest passenger lane.
       for (int k : e->lanes) {
         const Lane& c = net.lanes()[k];
-        if (c.passenger && (l == nullptr || std::abs(c.index - current) < std::abs(l->index - current))) l = &c;
+        if (c.passenger &&
+            (l == nullptr || std::abs(c.index - current) < std::abs(l->index - current)))
+          l = &c;
       }
-      if (l == nullptr) throw InputError(file, "ego.route", "edge '" + route[i] + "' has no passenger lane");
+      if (l == nullptr)
+        throw InputError(file, "ego.route", "edge '" + route[i] + "' has no passenger lane");
     }
     path.pieces_.push_back({l, 0.0, shape_length(l->shape), static_cast<int>(i)});
     if (next != nullptr) {
-      for (const Lane* v : net.via_lanes(*next)) path.pieces_.push_back({v, 0.0, shape_length(v->shape), -1});
+      for (const Lane* v : net.via_lanes(*next))
+        path.pieces_.push_back({v, 0.0, shape_length(v->shape), -1});
       current = next->to_lane;
     }
   }
@@ -61,8 +68,12 @@ RoutePath RoutePath::build(const RoadNetwork& net, const std::vector<std::string
   for (auto& piece : path.pieces_) {
     piece.s0 = s;
     for (const auto& p : piece.lane->shape) {
-      if (!path.line_.empty() && std::hypot(p.x - path.line_.back().x, p.y - path.line_.back().y) < 1e-3) continue;
-      const double d = path.line_.empty() ? 0.0 : std::hypot(p.x - path.line_.back().x, p.y - path.line_.back().y);
+      if (!path.line_.empty() &&
+          std::hypot(p.x - path.line_.back().x, p.y - path.line_.back().y) < 1e-3)
+        continue;
+      const double d = path.line_.empty()
+                           ? 0.0
+                           : std::hypot(p.x - path.line_.back().x, p.y - path.line_.back().y);
       path.line_s_.push_back(path.line_s_.empty() ? 0.0 : path.line_s_.back() + d);
       path.line_.push_back(p);
     }
@@ -70,7 +81,8 @@ RoutePath RoutePath::build(const RoadNetwork& net, const std::vector<std::string
     path.id_ += (path.id_.empty() ? "" : ">") + piece.lane->id;
   }
   path.length_ = s;
-  if (path.line_.size() < 2) throw InputError(file, "ego.route", "the route's lanes have no length");
+  if (path.line_.size() < 2)
+    throw InputError(file, "ego.route", "the route's lanes have no length");
   return path;
 }
 
@@ -98,7 +110,8 @@ Point2 RoutePath::point_at(double s) const {
   const size_t k = std::clamp<size_t>(it - line_s_.begin(), 1, line_.size() - 1);
   const double seg = line_s_[k] - line_s_[k - 1];
   const double f = seg > 0 ? (s - line_s_[k - 1]) / seg : 0.0;
-  return {line_[k - 1].x + f * (line_[k].x - line_[k - 1].x), line_[k - 1].y + f * (line_[k].y - line_[k - 1].y)};
+  return {line_[k - 1].x + f * (line_[k].x - line_[k - 1].x),
+          line_[k - 1].y + f * (line_[k].y - line_[k - 1].y)};
 }
 
 double RoutePath::heading_at(double s) const {
@@ -119,7 +132,8 @@ Polyline2 RoutePath::slice(double s0, double s1) const {
   return out;
 }
 
-planner::Projection RoutePath::project_near(Point2 p, double s_hint, double back, double ahead) const {
+planner::Projection RoutePath::project_near(Point2 p, double s_hint, double back,
+                                            double ahead) const {
   const double s0 = std::max(0.0, s_hint - back);
   const planner::Polyline win(slice(s0, s_hint + ahead), false);
   planner::Projection pr = win.project(p, planner::ProjectionMethod::kLinear);

@@ -134,7 +134,9 @@ RunData load_run(const std::string& dir) {
     const int t = tr.col("t"), x = tr.col("x"), y = tr.col("y"), th = tr.col("theta"),
               k = tr.col("kappa"), v = tr.col("v"), a = tr.col("a");
     for (size_t r = 0; r < tr.rows.size(); ++r) {
-      d.trajectory.push_back({tr.num(r, t), {tr.num(r, x), tr.num(r, y), tr.num(r, th), tr.num(r, k), tr.num(r, v), tr.num(r, a)}});
+      d.trajectory.push_back(
+          {tr.num(r, t),
+           {tr.num(r, x), tr.num(r, y), tr.num(r, th), tr.num(r, k), tr.num(r, v), tr.num(r, a)}});
     }
   }
   const Csv ac = read_csv(dir + "/actors.csv", true);
@@ -148,18 +150,22 @@ RunData load_run(const std::string& dir) {
         d.actor_times.push_back(tt);
         d.actors.emplace_back();
       }
-      d.actors.back().push_back({ac.rows[r][id], ac.rows[r][kind],
-                                 {ac.num(r, x), ac.num(r, y), ac.num(r, th), ac.num(r, L), ac.num(r, W)},
-                                 ac.num(r, sp)});
+      d.actors.back().push_back(
+          {ac.rows[r][id],
+           ac.rows[r][kind],
+           {ac.num(r, x), ac.num(r, y), ac.num(r, th), ac.num(r, L), ac.num(r, W)},
+           ac.num(r, sp)});
     }
   }
   const Csv cy = read_csv(dir + "/cycles.csv", true);
   {
-    const int c = cy.col("cycle"), t = cy.col("t"), st = cy.col("status"), it = cy.col("iterations"),
-              ms = cy.col("solve_ms"), w = cy.col("warm_start"), f = cy.col("fallback");
+    const int c = cy.col("cycle"), t = cy.col("t"), st = cy.col("status"),
+              it = cy.col("iterations"), ms = cy.col("solve_ms"), w = cy.col("warm_start"),
+              f = cy.col("fallback");
     for (size_t r = 0; r < cy.rows.size(); ++r) {
       d.cycles.push_back({static_cast<int>(cy.num(r, c)), cy.num(r, t), cy.rows[r][st],
-                          static_cast<int>(cy.num(r, it)), cy.num(r, ms), cy.num(r, w) != 0, cy.num(r, f) != 0});
+                          static_cast<int>(cy.num(r, it)), cy.num(r, ms), cy.num(r, w) != 0,
+                          cy.num(r, f) != 0});
     }
   }
   const Csv pl = read_csv(dir + "/plans.csv", false);
@@ -169,14 +175,16 @@ RunData load_run(const std::string& dir) {
               j = pl.col("j"), dk = pl.col("dkappa");
     for (size_t r = 0; r < pl.rows.size(); ++r) {
       PlanRecord& p = d.plans[static_cast<int>(pl.num(r, c))];
-      const planner::State s{pl.num(r, x), pl.num(r, y), pl.num(r, th), pl.num(r, k), pl.num(r, v), pl.num(r, a)};
+      const planner::State s{pl.num(r, x), pl.num(r, y), pl.num(r, th),
+                             pl.num(r, k), pl.num(r, v), pl.num(r, a)};
       if (pl.rows[r][kind] == "plan") {
         p.states.push_back(s);
         p.controls.push_back({pl.num(r, j), pl.num(r, dk)});
       } else if (pl.rows[r][kind] == "guess") {
         p.guess.push_back(s);
       } else {
-        throw InputError(pl.file, "line " + std::to_string(r + 2) + ", kind", "expected plan or guess");
+        throw InputError(pl.file, "line " + std::to_string(r + 2) + ", kind",
+                         "expected plan or guess");
       }
     }
   }
@@ -187,15 +195,21 @@ RunData load_run(const std::string& dir) {
       CorridorRecord& cr = d.corridors[static_cast<int>(co.num(r, c))];
       const planner::Point2 p{co.num(r, x), co.num(r, y)};
       const std::string& k = co.rows[r][kind];
-      if (k == "reference") cr.reference.push_back(p);
-      else if (k == "left") cr.left.push_back(p);
-      else if (k == "right") cr.right.push_back(p);
-      else throw InputError(co.file, "line " + std::to_string(r + 2) + ", kind", "expected reference, left or right");
+      if (k == "reference")
+        cr.reference.push_back(p);
+      else if (k == "left")
+        cr.left.push_back(p);
+      else if (k == "right")
+        cr.right.push_back(p);
+      else
+        throw InputError(co.file, "line " + std::to_string(r + 2) + ", kind",
+                         "expected reference, left or right");
     }
   }
   const Csv rd = read_csv(dir + "/road.csv", true);
   if (!rd.header.empty()) {
-    const int kind = rd.col("kind"), id = rd.col("id"), w = rd.col("width"), x = rd.col("x"), y = rd.col("y");
+    const int kind = rd.col("kind"), id = rd.col("id"), w = rd.col("width"), x = rd.col("x"),
+              y = rd.col("y");
     std::string last;
     for (size_t r = 0; r < rd.rows.size(); ++r) {
       const std::string& k = rd.rows[r][kind];

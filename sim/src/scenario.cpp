@@ -22,7 +22,8 @@ struct Reader {
     throw InputError(file, field, what);
   }
 
-  void keys(const YAML::Node& n, const std::set<std::string>& allowed, const std::string& field) const {
+  void keys(const YAML::Node& n, const std::set<std::string>& allowed,
+            const std::string& field) const {
     if (!n.IsMap()) fail(field, "expected a mapping");
     for (auto it = n.begin(); it != n.end(); ++it) {
       const std::string k = it->first.as<std::string>();
@@ -102,23 +103,27 @@ std::string resolve(const std::string& scenario_file, const std::string& rel) {
 }
 
 bool valid_name(const std::string& s) {
-  return !s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_-") == std::string::npos;
+  return !s.empty() &&
+         s.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_-") == std::string::npos;
 }
 
 }  // namespace
 
 const char* to_string(CorridorMode m) {
   switch (m) {
-    case CorridorMode::kOwnLane: return "own_lane";
-    case CorridorMode::kSameDirection: return "same_direction";
-    case CorridorMode::kWholeRoad: return "whole_road";
+    case CorridorMode::kOwnLane:
+      return "own_lane";
+    case CorridorMode::kSameDirection:
+      return "same_direction";
+    case CorridorMode::kWholeRoad:
+      return "whole_road";
   }
   return "?";
 }
 
 bool is_outcome(const std::string& s) {
-  static const std::set<std::string> all = {"success", "collision", "off_road", "timeout",
-                                            "stuck", "planner_failure", "error"};
+  static const std::set<std::string> all = {"success", "collision",       "off_road", "timeout",
+                                            "stuck",   "planner_failure", "error"};
   return all.count(s) > 0;
 }
 
@@ -134,8 +139,9 @@ Scenario load_scenario(const std::string& path) {
     r.fail("", std::string("cannot read: ") + e.what());
   }
   if (!root || !root.IsMap()) r.fail("", "expected a mapping at the top level");
-  r.keys(root, {"name", "map", "duration", "seed", "ego", "corridor", "parked", "traffic", "planner",
-                "expect", "loop"},
+  r.keys(root,
+         {"name", "map", "duration", "seed", "ego", "corridor", "parked", "traffic", "planner",
+          "expect", "loop"},
          "");
   Scenario s;
   s.file = path;
@@ -146,7 +152,8 @@ Scenario load_scenario(const std::string& path) {
   r.at_least(s.duration, 0.0, "duration", true);
   if (root["seed"]) {
     const double seed = r.number(root["seed"], "seed");
-    if (seed < 0 || seed != std::floor(seed) || seed > 9e15) r.fail("seed", "expected a non-negative integer");
+    if (seed < 0 || seed != std::floor(seed) || seed > 9e15)
+      r.fail("seed", "expected a non-negative integer");
     s.seed = static_cast<std::uint64_t>(seed);
   }
 
@@ -198,10 +205,14 @@ Scenario load_scenario(const std::string& path) {
   if (const YAML::Node c = root["corridor"]) {
     r.keys(c, {"lanes"}, "corridor");
     const std::string m = r.text(c, "lanes", "corridor.lanes", "same_direction", false);
-    if (m == "own_lane") s.corridor = CorridorMode::kOwnLane;
-    else if (m == "same_direction") s.corridor = CorridorMode::kSameDirection;
-    else if (m == "whole_road") s.corridor = CorridorMode::kWholeRoad;
-    else r.fail("corridor.lanes", "expected own_lane, same_direction or whole_road, got '" + m + "'");
+    if (m == "own_lane")
+      s.corridor = CorridorMode::kOwnLane;
+    else if (m == "same_direction")
+      s.corridor = CorridorMode::kSameDirection;
+    else if (m == "whole_road")
+      s.corridor = CorridorMode::kWholeRoad;
+    else
+      r.fail("corridor.lanes", "expected own_lane, same_direction or whole_road, got '" + m + "'");
   }
 
   if (const YAML::Node parked = root["parked"]) {
@@ -232,7 +243,8 @@ Scenario load_scenario(const std::string& path) {
     const std::string rf = r.text(t, "route_file", "traffic.route_file", "", false);
     if (!rf.empty()) {
       s.route_file = resolve(path, rf);
-      if (!fs::exists(s.route_file)) r.fail("traffic.route_file", "file not found: " + s.route_file);
+      if (!fs::exists(s.route_file))
+        r.fail("traffic.route_file", "file not found: " + s.route_file);
     }
     if (const YAML::Node flows = t["flows"]) {
       if (!flows.IsSequence()) r.fail("traffic.flows", "expected a list");
@@ -287,20 +299,25 @@ Scenario load_scenario(const std::string& path) {
   if (root["expect"]) {
     s.expect = r.text(root, "expect", "expect", "success", false);
     if (!is_outcome(s.expect)) {
-      r.fail("expect", "expected one of success, collision, off_road, timeout, stuck, "
-                       "planner_failure, error; got '" + s.expect + "'");
+      r.fail("expect",
+             "expected one of success, collision, off_road, timeout, stuck, "
+             "planner_failure, error; got '" +
+                 s.expect + "'");
     }
   }
 
   if (const YAML::Node lp = root["loop"]) {
     r.keys(lp, {"obstacle_margin", "stuck_time", "max_failed_cycles", "goal_tolerance"}, "loop");
-    s.loop.obstacle_margin = r.number(lp, "obstacle_margin", "loop.obstacle_margin", s.loop.obstacle_margin, false);
+    s.loop.obstacle_margin =
+        r.number(lp, "obstacle_margin", "loop.obstacle_margin", s.loop.obstacle_margin, false);
     r.at_least(s.loop.obstacle_margin, 0.0, "loop.obstacle_margin");
     s.loop.stuck_time = r.number(lp, "stuck_time", "loop.stuck_time", s.loop.stuck_time, false);
     r.at_least(s.loop.stuck_time, 0.0, "loop.stuck_time", true);
-    s.loop.max_failed_cycles = r.integer(lp, "max_failed_cycles", "loop.max_failed_cycles", s.loop.max_failed_cycles, false);
+    s.loop.max_failed_cycles = r.integer(lp, "max_failed_cycles", "loop.max_failed_cycles",
+                                         s.loop.max_failed_cycles, false);
     r.at_least(s.loop.max_failed_cycles, 1, "loop.max_failed_cycles");
-    s.loop.goal_tolerance = r.number(lp, "goal_tolerance", "loop.goal_tolerance", s.loop.goal_tolerance, false);
+    s.loop.goal_tolerance =
+        r.number(lp, "goal_tolerance", "loop.goal_tolerance", s.loop.goal_tolerance, false);
     r.at_least(s.loop.goal_tolerance, 0.0, "loop.goal_tolerance");
   }
   return s;
@@ -312,7 +329,8 @@ void validate_scenario(const Scenario& s, const RoadNetwork& net) {
     for (size_t i = 0; i < route.size(); ++i) {
       const Edge* e = net.edge(route[i]);
       if (e == nullptr || e->internal) {
-        r.fail(field + "[" + std::to_string(i) + "]", "edge '" + route[i] + "' is not in the map " + net.path());
+        r.fail(field + "[" + std::to_string(i) + "]",
+               "edge '" + route[i] + "' is not in the map " + net.path());
       }
       if (i > 0 && net.connections(route[i - 1], -1, route[i]).empty()) {
         r.fail(field + "[" + std::to_string(i) + "]",
@@ -323,23 +341,29 @@ void validate_scenario(const Scenario& s, const RoadNetwork& net) {
   check_route(s.ego.route, "ego.route");
   const Lane* start = net.lane(s.ego.route[0], s.ego.start_lane);
   if (start == nullptr) {
-    r.fail("ego.start.lane", "edge '" + s.ego.route[0] + "' has no lane " + std::to_string(s.ego.start_lane));
+    r.fail("ego.start.lane",
+           "edge '" + s.ego.route[0] + "' has no lane " + std::to_string(s.ego.start_lane));
   }
-  if (!start->passenger) r.fail("ego.start.lane", "lane '" + start->id + "' is not for passenger cars");
+  if (!start->passenger)
+    r.fail("ego.start.lane", "lane '" + start->id + "' is not for passenger cars");
   if (s.ego.start_pos > start->length) {
-    r.fail("ego.start.pos", "beyond the end of lane '" + start->id + "' (" + std::to_string(start->length) + " m)");
+    r.fail("ego.start.pos",
+           "beyond the end of lane '" + start->id + "' (" + std::to_string(start->length) + " m)");
   }
   bool goal_on_route = false;
   for (const auto& e : s.ego.route) goal_on_route |= e == s.ego.goal_edge;
   if (!goal_on_route) r.fail("ego.goal.edge", "edge '" + s.ego.goal_edge + "' is not on ego.route");
   const Lane* goal = net.lane(s.ego.goal_edge, 0);
   if (goal && s.ego.goal_pos > goal->length) {
-    r.fail("ego.goal.pos", "beyond the end of edge '" + s.ego.goal_edge + "' (" + std::to_string(goal->length) + " m)");
+    r.fail("ego.goal.pos", "beyond the end of edge '" + s.ego.goal_edge + "' (" +
+                               std::to_string(goal->length) + " m)");
   }
   if (s.ego.lane_change.time >= 0.0) {
     bool any = false;
     for (const auto& e : s.ego.route) any |= net.lane(e, s.ego.lane_change.lane) != nullptr;
-    if (!any) r.fail("ego.lane_change.lane", "no edge of the route has lane " + std::to_string(s.ego.lane_change.lane));
+    if (!any)
+      r.fail("ego.lane_change.lane",
+             "no edge of the route has lane " + std::to_string(s.ego.lane_change.lane));
   }
   for (size_t i = 0; i < s.parked.size(); ++i) {
     const ParkedCar& c = s.parked[i];
@@ -347,12 +371,15 @@ void validate_scenario(const Scenario& s, const RoadNetwork& net) {
     const Edge* e = net.edge(c.edge);
     if (e == nullptr) r.fail(f + ".edge", "edge '" + c.edge + "' is not in the map " + net.path());
     const Lane* l = net.lane(c.edge, c.lane);
-    if (l == nullptr) r.fail(f + ".lane", "edge '" + c.edge + "' has no lane " + std::to_string(c.lane));
-    if (c.pos > l->length) r.fail(f + ".pos", "beyond the end of lane '" + l->id + "' (" + std::to_string(l->length) + " m)");
+    if (l == nullptr)
+      r.fail(f + ".lane", "edge '" + c.edge + "' has no lane " + std::to_string(c.lane));
+    if (c.pos > l->length)
+      r.fail(f + ".pos",
+             "beyond the end of lane '" + l->id + "' (" + std::to_string(l->length) + " m)");
     if (std::abs(c.lat) > 0.5 * l->width) {
       std::ostringstream os;
-      os << "the car's centre is off its lane: |lat| = " << std::abs(c.lat) << " > half the lane width "
-         << 0.5 * l->width;
+      os << "the car's centre is off its lane: |lat| = " << std::abs(c.lat)
+         << " > half the lane width " << 0.5 * l->width;
       r.fail(f + ".lat", os.str());
     }
   }
@@ -361,10 +388,12 @@ void validate_scenario(const Scenario& s, const RoadNetwork& net) {
     check_route(s.flows[i].route, f + ".route");
     const Lane* fl = net.lane(s.flows[i].route[0], s.flows[i].lane);
     if (fl == nullptr) {
-      r.fail(f + ".lane", "edge '" + s.flows[i].route[0] + "' has no lane " + std::to_string(s.flows[i].lane));
+      r.fail(f + ".lane",
+             "edge '" + s.flows[i].route[0] + "' has no lane " + std::to_string(s.flows[i].lane));
     }
     if (s.flows[i].pos > fl->length) {
-      r.fail(f + ".pos", "beyond the end of lane '" + fl->id + "' (" + std::to_string(fl->length) + " m)");
+      r.fail(f + ".pos",
+             "beyond the end of lane '" + fl->id + "' (" + std::to_string(fl->length) + " m)");
     }
   }
 }
@@ -426,11 +455,13 @@ void apply_planner_overrides(const Scenario& s, planner::SolverOptions* o, plann
       (key == "max_iterations" ? o->max_iterations : o->quadrature_order) = static_cast<int>(v);
     } else if (key == "linear_solver") {
       static const std::set<std::string> ok = {"ldl", "mumps", "ma27", "ma57", "ma97"};
-      if (!ok.count(value)) r.fail(field, "expected ldl, mumps, ma27, ma57 or ma97, got '" + value + "'");
+      if (!ok.count(value))
+        r.fail(field, "expected ldl, mumps, ma27, ma57 or ma97, got '" + value + "'");
       o->linear_solver = value;
     } else if (key == "projection") {
       if (value != "index" && value != "linear") r.fail(field, "expected index or linear");
-      o->projection = value == "index" ? planner::ProjectionMethod::kIndex : planner::ProjectionMethod::kLinear;
+      o->projection =
+          value == "index" ? planner::ProjectionMethod::kIndex : planner::ProjectionMethod::kLinear;
     } else if (key == "exact_hessian") {
       o->exact_hessian = flag();
     } else if (key == "smooth_corridor") {

@@ -1,6 +1,7 @@
+#include "sim/sumo_world.hpp"
+
 #include <libsumo/libsumo.h>
 
-#include "sim/sumo_world.hpp"
 #include "sumo_world_impl.hpp"
 
 namespace sim {

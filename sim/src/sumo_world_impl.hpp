@@ -32,7 +32,8 @@ inline std::string num(double v) {
 }
 
 // The API is libsumo or libtraci: the same static classes in two namespaces.
-template <class Simulation, class Vehicle, class VehicleType, class Route, class Exception = libsumo::TraCIException>
+template <class Simulation, class Vehicle, class VehicleType, class Route,
+          class Exception = libsumo::TraCIException>
 class SumoWorldT final : public World {
  public:
   explicit SumoWorldT(const SumoOptions& o) : opt_(o) {}
@@ -41,15 +42,24 @@ class SumoWorldT final : public World {
   void start(const Scenario& s, const RoadNetwork& net, const EgoPlacement& ego) override {
     ensure_sumo_home();
     std::vector<std::string> cmd = {opt_.gui ? "sumo-gui" : "sumo",
-                                    "-n", s.map,
-                                    "--step-length", num(opt_.step),
-                                    "--seed", std::to_string(s.seed),
-                                    "--no-step-log", "true",
-                                    "--no-warnings", "true",
-                                    "--xml-validation", "never",
-                                    "--collision.action", "none",
-                                    "--time-to-teleport", "-1",
-                                    "--begin", "0"};
+                                    "-n",
+                                    s.map,
+                                    "--step-length",
+                                    num(opt_.step),
+                                    "--seed",
+                                    std::to_string(s.seed),
+                                    "--no-step-log",
+                                    "true",
+                                    "--no-warnings",
+                                    "true",
+                                    "--xml-validation",
+                                    "never",
+                                    "--collision.action",
+                                    "none",
+                                    "--time-to-teleport",
+                                    "-1",
+                                    "--begin",
+                                    "0"};
     if (!s.route_file.empty()) {
       cmd.push_back("-r");
       cmd.push_back(s.route_file);

@@ -3,15 +3,13 @@
 // summary.csv and per-problem trajectory.csv, corridor.csv, problem.json.
 
 #include <CLI/CLI.hpp>
-
-#include <opencv2/imgcodecs.hpp>
-
 #include <cstdio>
 #include <fstream>
 #include <functional>
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -39,7 +37,8 @@ struct Config {
 std::vector<Config> all_configs() {
   return {
       {"default", [](SolverOptions&) {}},
-      {"linear_projection", [](SolverOptions& o) { o.projection = planner::ProjectionMethod::kLinear; }},
+      {"linear_projection",
+       [](SolverOptions& o) { o.projection = planner::ProjectionMethod::kLinear; }},
       {"raw_corridor",
        [](SolverOptions& o) {
          o.smooth_corridor = false;
@@ -108,7 +107,8 @@ std::vector<Sample> run_warm(const Case& c, const SolverOptions& o, int cycles) 
       prev = std::move(r);
     } else {
       // Keep executing the last good plan: drop its first step.
-      prev.states.erase(prev.states.begin(), prev.states.begin() + std::min<size_t>(shift, prev.states.size() - 1));
+      prev.states.erase(prev.states.begin(),
+                        prev.states.begin() + std::min<size_t>(shift, prev.states.size() - 1));
       prev.warm_start.valid = false;
       if (prev.states.size() < 2) break;
     }
@@ -129,7 +129,8 @@ void render_problem(const std::string& dir, const Case& c, const PlanResult& r,
   s.ego = c.problem.start;
   s.vehicle = c.problem.vehicle;
   s.circles = planner::default_circles(c.problem.vehicle);
-  for (const auto& b : obstacles) s.actors.push_back({"obstacle", "parked", {b.x, b.y, b.heading, b.length, b.width}, 0.0});
+  for (const auto& b : obstacles)
+    s.actors.push_back({"obstacle", "parked", {b.x, b.y, b.heading, b.length, b.width}, 0.0});
   std::ostringstream cap;
   cap << c.name << ": " << planner::to_string(r.status) << ", " << r.iterations << " iterations, "
       << std::fixed << std::setprecision(2) << r.timing.total_ms << " ms";
@@ -150,7 +151,8 @@ void render_problem(const std::string& dir, const Case& c, const PlanResult& r,
     y1 = c.problem.start.y + 10;
   }
   const cv::Mat scene = sim::render_scene(s, sim::View::fit(x0, y0, x1, y1, 1200, 600, 6.0));
-  if (!cv::imwrite(dir + "/scene.png", scene)) throw std::runtime_error(dir + "/scene.png: cannot write");
+  if (!cv::imwrite(dir + "/scene.png", scene))
+    throw std::runtime_error(dir + "/scene.png: cannot write");
   if (!r.states.empty()) {
     const nlohmann::json lim = sim::problem_to_json(c.name, c.problem);
     auto series = sim::trajectory_series(r.t, r.states, r.controls, lim);
@@ -159,8 +161,10 @@ void render_problem(const std::string& dir, const Case& c, const PlanResult& r,
       series[q].t2 = guess[q].t;
       series[q].values2 = guess[q].values;
     }
-    const cv::Mat prof = sim::render_profile(series, c.name + ": plan (dark) and initial guess (light)", 1000, 900);
-    if (!cv::imwrite(dir + "/profile.png", prof)) throw std::runtime_error(dir + "/profile.png: cannot write");
+    const cv::Mat prof =
+        sim::render_profile(series, c.name + ": plan (dark) and initial guess (light)", 1000, 900);
+    if (!cv::imwrite(dir + "/profile.png", prof))
+      throw std::runtime_error(dir + "/profile.png: cannot write");
   }
 }
 
@@ -198,11 +202,14 @@ int main(int argc, char** argv) {
   app.add_option("--problem", problem_file, "solve one problem file (JSON) instead");
   app.add_option("--only", only, "comma-separated problem names");
   app.add_option("--configs", configs_arg, "comma-separated configs (default: all)");
-  app.add_option("--cold-runs", cold_runs, "repetitions of each cold solve")->check(CLI::PositiveNumber);
-  app.add_option("--warm-cycles", warm_cycles, "warm replanning cycles")->check(CLI::PositiveNumber);
+  app.add_option("--cold-runs", cold_runs, "repetitions of each cold solve")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--warm-cycles", warm_cycles, "warm replanning cycles")
+      ->check(CLI::PositiveNumber);
   app.add_flag("--quick", quick, "5 cold runs, 20 warm cycles");
   double budget_ms = -1.0;
-  app.add_option("--budget-ms", budget_ms, "with --problem: the wall-clock cutoff instead of 50 ms (0: none)")
+  app.add_option("--budget-ms", budget_ms,
+                 "with --problem: the wall-clock cutoff instead of 50 ms (0: none)")
       ->check(CLI::NonNegativeNumber);
   app.add_flag("--render", render, "draw each problem's cold solution (scene.png, profile.png)");
   CLI11_PARSE(app, argc, argv);
@@ -231,9 +238,12 @@ int main(int argc, char** argv) {
       if (budget_ms >= 0.0) o.time_budget_ms = budget_ms > 0.0 ? budget_ms : 1e9;
       write_problem_outputs(dir, c, o, &r);
       if (render) render_problem(dir, c, r, {});
-      nlohmann::json res = {{"status", planner::to_string(r.status)}, {"message", r.message},
-                            {"iterations", r.iterations}, {"solve_ms", r.timing.total_ms},
-                            {"max_violation", r.max_violation}, {"objective", r.objective},
+      nlohmann::json res = {{"status", planner::to_string(r.status)},
+                            {"message", r.message},
+                            {"iterations", r.iterations},
+                            {"solve_ms", r.timing.total_ms},
+                            {"max_violation", r.max_violation},
+                            {"objective", r.objective},
                             {"start_outside_corridor", r.start_outside_corridor}};
       sim::write_json_file(dir + "/result.json", res);
       std::cout << c.name << ": " << planner::to_string(r.status) << " in " << r.iterations
@@ -243,12 +253,15 @@ int main(int argc, char** argv) {
     }
     std::vector<Case> cases;
     for (auto& b : planner::builtin_problems()) {
-      if (!only.empty() && ("," + only + ",").find("," + b.name + ",") == std::string::npos) continue;
+      if (!only.empty() && ("," + only + ",").find("," + b.name + ",") == std::string::npos)
+        continue;
       cases.push_back({b.name, b.problem, b.feasible, b.obstacles});
     }
     std::vector<Config> configs;
     for (auto& c : all_configs()) {
-      if (!configs_arg.empty() && ("," + configs_arg + ",").find("," + c.name + ",") == std::string::npos) continue;
+      if (!configs_arg.empty() &&
+          ("," + configs_arg + ",").find("," + c.name + ",") == std::string::npos)
+        continue;
       configs.push_back(c);
     }
     std::vector<Row> rows;
@@ -268,11 +281,12 @@ int main(int argc, char** argv) {
     std::ofstream csv(out_dir + "/summary.csv");
     csv << "problem,config,mode,runs,success,iter_p50,iter_p90,iter_max,le3_share,ms_p50,ms_p90,"
            "ms_p99,ms_max,eval_share,proj_share\n";
-    std::cout << std::left << std::setw(18) << "problem" << std::setw(18) << "config" << std::setw(6)
-              << "mode" << std::right << std::setw(6) << "runs" << std::setw(8) << "success"
-              << std::setw(7) << "it_p50" << std::setw(7) << "it_max" << std::setw(7) << "le3"
-              << std::setw(8) << "ms_p50" << std::setw(8) << "ms_p99" << std::setw(7) << "eval"
-              << std::setw(7) << "proj" << "\n";
+    std::cout << std::left << std::setw(18) << "problem" << std::setw(18) << "config"
+              << std::setw(6) << "mode" << std::right << std::setw(6) << "runs" << std::setw(8)
+              << "success" << std::setw(7) << "it_p50" << std::setw(7) << "it_max" << std::setw(7)
+              << "le3" << std::setw(8) << "ms_p50" << std::setw(8) << "ms_p99" << std::setw(7)
+              << "eval" << std::setw(7) << "proj"
+              << "\n";
     for (const Row& row : rows) {
       std::vector<double> it, ms;
       double ok = 0, le3 = 0, solve = 0, eval = 0, proj = 0;
@@ -288,19 +302,19 @@ int main(int argc, char** argv) {
       const double n = static_cast<double>(row.samples.size());
       const double success = n > 0 ? ok / n : NAN, le3s = n > 0 ? le3 / n : NAN;
       const double es = solve > 0 ? eval / solve : NAN, ps = solve > 0 ? proj / solve : NAN;
-      csv << row.problem << ',' << row.config << ',' << row.mode << ',' << row.samples.size()
-          << ',' << fmt(success) << ',' << fmt(sim::percentile(it, 50), 1) << ','
-          << fmt(sim::percentile(it, 90), 1) << ',' << fmt(sim::max_of(it), 0) << ','
-          << fmt(le3s) << ',' << fmt(sim::percentile(ms, 50)) << ','
-          << fmt(sim::percentile(ms, 90)) << ',' << fmt(sim::percentile(ms, 99)) << ','
-          << fmt(sim::max_of(ms)) << ',' << fmt(es) << ',' << fmt(ps) << '\n';
+      csv << row.problem << ',' << row.config << ',' << row.mode << ',' << row.samples.size() << ','
+          << fmt(success) << ',' << fmt(sim::percentile(it, 50), 1) << ','
+          << fmt(sim::percentile(it, 90), 1) << ',' << fmt(sim::max_of(it), 0) << ',' << fmt(le3s)
+          << ',' << fmt(sim::percentile(ms, 50)) << ',' << fmt(sim::percentile(ms, 90)) << ','
+          << fmt(sim::percentile(ms, 99)) << ',' << fmt(sim::max_of(ms)) << ',' << fmt(es) << ','
+          << fmt(ps) << '\n';
       std::cout << std::left << std::setw(18) << row.problem << std::setw(18) << row.config
                 << std::setw(6) << row.mode << std::right << std::setw(6) << row.samples.size()
-                << std::setw(8) << fmt(success, 2) << std::setw(7) << fmt(sim::percentile(it, 50), 1)
-                << std::setw(7) << fmt(sim::max_of(it), 0) << std::setw(7) << fmt(le3s, 2)
-                << std::setw(8) << fmt(sim::percentile(ms, 50), 2) << std::setw(8)
-                << fmt(sim::percentile(ms, 99), 2) << std::setw(7) << fmt(es, 2) << std::setw(7)
-                << fmt(ps, 2) << "\n";
+                << std::setw(8) << fmt(success, 2) << std::setw(7)
+                << fmt(sim::percentile(it, 50), 1) << std::setw(7) << fmt(sim::max_of(it), 0)
+                << std::setw(7) << fmt(le3s, 2) << std::setw(8) << fmt(sim::percentile(ms, 50), 2)
+                << std::setw(8) << fmt(sim::percentile(ms, 99), 2) << std::setw(7) << fmt(es, 2)
+                << std::setw(7) << fmt(ps, 2) << "\n";
     }
     nlohmann::json meta = sim::provenance();
     meta["cold_runs"] = cold_runs;

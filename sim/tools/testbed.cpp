@@ -3,20 +3,18 @@
 // 2 bad input or an internal error.
 
 #include <CLI/CLI.hpp>
-
-#include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
-
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
 #include "sim/closed_loop.hpp"
 #include "sim/errors.hpp"
 #include "sim/render.hpp"
-#include "sim/run_data.hpp"
 #include "sim/road_network.hpp"
+#include "sim/run_data.hpp"
 #include "sim/scenario.hpp"
 #include "sim/sumo_world.hpp"
 
@@ -29,7 +27,8 @@ std::string joined(int argc, char** argv) {
 }
 
 // A table of finished runs: outcome, latency, iterations, speed of the loop, where the time went.
-int cmd_report(const std::vector<std::string>& dirs, const std::string& out, const std::string& hist) {
+int cmd_report(const std::vector<std::string>& dirs, const std::string& out,
+               const std::string& hist) {
   std::ostringstream md;
   md << "| scenario | outcome | expected | sim s | cycles | failed | latency p50 / p99 / max ms | "
         "iterations p50 / max | x real time | planner / corridor / SUMO share |\n"
@@ -56,14 +55,17 @@ int cmd_report(const std::vector<std::string>& dirs, const std::string& out, con
     };
     const auto& ts = s["time_split_ms"];
     const double wall = ts.value("wall_total", 0.0);
-    auto share = [&](const char* k) { return wall > 0 ? num(nlohmann::json(ts.value(k, 0.0) / wall), 2) : std::string("-"); };
-    md << "| " << s.value("scenario", d) << " | " << s.value("outcome", "?") << (ok ? "" : " **(unexpected)**")
-       << " | " << s.value("expected", "?") << " | " << num(s["sim_time_s"], 1) << " | " << s.value("cycles", 0)
-       << " | " << s.value("planner_failed_cycles", 0) << " | " << num(s["latency_ms"]["p50"], 2) << " / "
+    auto share = [&](const char* k) {
+      return wall > 0 ? num(nlohmann::json(ts.value(k, 0.0) / wall), 2) : std::string("-");
+    };
+    md << "| " << s.value("scenario", d) << " | " << s.value("outcome", "?")
+       << (ok ? "" : " **(unexpected)**") << " | " << s.value("expected", "?") << " | "
+       << num(s["sim_time_s"], 1) << " | " << s.value("cycles", 0) << " | "
+       << s.value("planner_failed_cycles", 0) << " | " << num(s["latency_ms"]["p50"], 2) << " / "
        << num(s["latency_ms"]["p99"], 2) << " / " << num(s["latency_ms"]["max"], 1) << " | "
        << num(s["iterations"]["p50"], 0) << " / " << num(s["iterations"]["max"], 0) << " | "
-       << num(s["realtime_factor"], 1) << " | " << share("planner") << " / " << share("corridor") << " / "
-       << share("world") << " |\n";
+       << num(s["realtime_factor"], 1) << " | " << share("planner") << " / " << share("corridor")
+       << " / " << share("world") << " |\n";
   }
   md << "\n" << n << " runs, " << (n - bad) << " with their expected outcome.\n";
   if (!hist.empty()) {
@@ -80,7 +82,8 @@ int cmd_report(const std::vector<std::string>& dirs, const std::string& out, con
           it.push_back(c.iterations);
         }
       }
-      const cv::Mat img = sim::render_histograms(ms, it, cutoff, std::to_string(n) + " runs: planner per cycle", 1000, 500);
+      const cv::Mat img = sim::render_histograms(
+          ms, it, cutoff, std::to_string(n) + " runs: planner per cycle", 1000, 500);
       if (!cv::imwrite(hist, img)) throw std::runtime_error(hist + ": cannot write the image");
     } catch (const std::exception& e) {
       std::cerr << "error: " << e.what() << "\n";
@@ -160,8 +163,8 @@ int cmd_run(const std::string& scenario_file, const std::string& out, bool traci
   std::cout << sc.name << ": " << r.outcome << " (expected " << sc.expect << ") - " << r.reason
             << "\n  " << s["cycles"] << " cycles, " << s["planner_failed_cycles"]
             << " failed; latency p50 " << s["latency_ms"]["p50"] << " ms, p99 "
-            << s["latency_ms"]["p99"] << " ms; iterations p50 " << s["iterations"]["p50"]
-            << "; " << s["realtime_factor"] << "x real time\n";
+            << s["latency_ms"]["p99"] << " ms; iterations p50 " << s["iterations"]["p50"] << "; "
+            << s["realtime_factor"] << "x real time\n";
   return sim::exit_code(sc, r);
 }
 
@@ -175,28 +178,35 @@ int main(int argc, char** argv) {
   CLI::App* run = app.add_subcommand("run", "run one scenario in closed loop");
   run->add_option("scenario", scenario, "scenario file (YAML)")->required();
   run->add_option("--out", out, "output folder (new or empty)")->required();
-  run->add_flag("--traci", traci, "drive a separate sumo process over TraCI instead of in-process libsumo");
+  run->add_flag("--traci", traci,
+                "drive a separate sumo process over TraCI instead of in-process libsumo");
   run->add_flag("--gui", gui, "with --traci: watch the run live in sumo-gui");
   run->add_flag("--no-plans", no_plans, "do not write plans.csv and corridors.csv");
   std::vector<int> dump;
-  run->add_option("--dump-cycle", dump, "write this cycle's planning problem to problems/ (repeatable)");
+  run->add_option("--dump-cycle", dump,
+                  "write this cycle's planning problem to problems/ (repeatable)");
   bool render_after = false;
-  run->add_flag("--render", render_after, "draw images/ (and with --video video.avi) after the run");
+  run->add_flag("--render", render_after,
+                "draw images/ (and with --video video.avi) after the run");
   sim::RenderOptions ro;
   std::string size = "1000x700";
   auto add_view = [&](CLI::App* a) {
-    a->add_option("--window", ro.window_m, "view across in metres, following the ego (0: whole route)");
+    a->add_option("--window", ro.window_m,
+                  "view across in metres, following the ego (0: whole route)");
     a->add_option("--size", size, "image size WxH in pixels");
-    a->add_option("--ppm", ro.px_per_m, "pixels per metre (overrides --window, same for every image)");
+    a->add_option("--ppm", ro.px_per_m,
+                  "pixels per metre (overrides --window, same for every image)");
     a->add_flag("--video", ro.video, "also write video.avi (10 frames per second, MJPG)");
   };
   add_view(run);
   CLI::App* render = app.add_subcommand("render", "draw a finished run from its files");
   std::string run_dir;
   render->add_option("run_dir", run_dir, "the run's folder")->required();
-  render->add_option("--cycle", ro.cycles, "scene images of these cycles (default: first, hardest, last)");
+  render->add_option("--cycle", ro.cycles,
+                     "scene images of these cycles (default: first, hardest, last)");
   add_view(render);
-  CLI::App* report = app.add_subcommand("report", "a table of finished runs (outcome, latency, iterations, speed)");
+  CLI::App* report = app.add_subcommand(
+      "report", "a table of finished runs (outcome, latency, iterations, speed)");
   std::vector<std::string> report_dirs;
   std::string report_out;
   report->add_option("run_dirs", report_dirs, "run folders")->required();
@@ -218,12 +228,15 @@ int main(int argc, char** argv) {
       std::cerr << "error: --size: expected WxH, got '" << size << "'\n";
       return 2;
     }
-    if (x == std::string::npos || ro.width < 100 || ro.height < 100 || ro.width > 8000 || ro.height > 8000) {
+    if (x == std::string::npos || ro.width < 100 || ro.height < 100 || ro.width > 8000 ||
+        ro.height > 8000) {
       std::cerr << "error: --size: expected WxH between 100 and 8000, got '" << size << "'\n";
       return 2;
     }
   }
-  if (*run) return cmd_run(scenario, out, traci, gui, no_plans, dump, joined(argc, argv), render_after ? &ro : nullptr);
+  if (*run)
+    return cmd_run(scenario, out, traci, gui, no_plans, dump, joined(argc, argv),
+                   render_after ? &ro : nullptr);
   if (*render) return cmd_render(run_dir, ro);
   if (*report) return cmd_report(report_dirs, report_out, report_hist);
   return 2;

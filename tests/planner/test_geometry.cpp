@@ -18,7 +18,8 @@ constexpr double kPi = 3.14159265358979323846;
 // Independent reference: distance from p to segment ab.
 double seg_dist(Point2 p, Point2 a, Point2 b) {
   const double dx = b.x - a.x, dy = b.y - a.y;
-  const double t = std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+  const double t =
+      std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
   return std::hypot(a.x + t * dx - p.x, a.y + t * dy - p.y);
 }
 
@@ -161,7 +162,8 @@ TEST(Smoothing, NeverMovesIntoTheObstacle) {
       s = s1;
     }
     prof.push_back({100.0, 3.0});
-    const Polyline2 ref = make_path({0, 0}, 0.0, {{40.0, 0.0}, {60.0, 0.01 * (trial % 5 - 2)}}, 1.0);
+    const Polyline2 ref =
+        make_path({0, 0}, 0.0, {{40.0, 0.0}, {60.0, 0.01 * (trial % 5 - 2)}}, 1.0);
     const Polyline2 raw = offset_polyline(ref, prof, 1.0);
     SmoothingOptions round;
     round.min_radius = 1.38;  // the default car's circles
@@ -183,8 +185,8 @@ TEST(Smoothing, NeverMovesIntoTheObstacle) {
 // between them: a shallow gap is bridged from car to car, a deep one is kept.
 TEST(Smoothing, BridgesShallowDentsBetweenProtrudingCorners) {
   auto edge = [](double car_level) {
-    return Polyline2{{0, 3}, {10, 3}, {10, car_level}, {15, car_level}, {15, 3}, {17, 3},
-                     {17, car_level}, {22, car_level}, {22, 3}, {40, 3}};
+    return Polyline2{{0, 3},  {10, 3},         {10, car_level}, {15, car_level}, {15, 3},
+                     {17, 3}, {17, car_level}, {22, car_level}, {22, 3},         {40, 3}};
   };
   auto y_at_16 = [](const SmoothedPath& sp) {
     const Polyline path(sp.elements, 0.05, false);
@@ -195,10 +197,12 @@ TEST(Smoothing, BridgesShallowDentsBetweenProtrudingCorners) {
     return y;
   };
   // 0.8 m deep, 2 m long: bridged at the cars' level.
-  const SmoothedPath shallow = smooth_boundary(edge(2.2), CorridorSide::kRightOfBoundary, SmoothingOptions{});
+  const SmoothedPath shallow =
+      smooth_boundary(edge(2.2), CorridorSide::kRightOfBoundary, SmoothingOptions{});
   EXPECT_NEAR(y_at_16(shallow), 2.2, 1e-6);
   // 1.5 m deep: the gap stays (its fillets cut at most max_cut from the corners).
-  const SmoothedPath deep = smooth_boundary(edge(1.5), CorridorSide::kRightOfBoundary, SmoothingOptions{});
+  const SmoothedPath deep =
+      smooth_boundary(edge(1.5), CorridorSide::kRightOfBoundary, SmoothingOptions{});
   EXPECT_GT(y_at_16(deep), 2.9);
   // Bridging off: the shallow gap stays too.
   SmoothingOptions off;
@@ -206,7 +210,8 @@ TEST(Smoothing, BridgesShallowDentsBetweenProtrudingCorners) {
   EXPECT_GT(y_at_16(smooth_boundary(edge(2.2), CorridorSide::kRightOfBoundary, off)), 2.9);
   // The other side: seen from a corridor above the edge, the cars are dents (away from the
   // corridor) and the gap is a bump, which is never bridged.
-  EXPECT_GT(y_at_16(smooth_boundary(edge(2.2), CorridorSide::kLeftOfBoundary, SmoothingOptions{})), 2.9);
+  EXPECT_GT(y_at_16(smooth_boundary(edge(2.2), CorridorSide::kLeftOfBoundary, SmoothingOptions{})),
+            2.9);
 }
 
 // Jagged junction outlines: a road edge with random 0.2-0.9 m spikes every metre comes out with
@@ -231,9 +236,11 @@ TEST(Smoothing, BridgingCleansJaggedEdgesAndLeavesBendsAlone) {
   EXPECT_NEAR(y_max, 3.0, 1e-9);  // every spike bridged: the edge is the straight line y = 3
   const Polyline raw_poly(raw, false);
   for (const Point2& p : smooth.points()) {
-    ASSERT_LE(raw_poly.project(p, ProjectionMethod::kLinear).dist, on.margin + 1e-9) << p.x << "," << p.y;
+    ASSERT_LE(raw_poly.project(p, ProjectionMethod::kLinear).dist, on.margin + 1e-9)
+        << p.x << "," << p.y;
   }
-  const Polyline2 bend = make_path({0, 0}, 0.0, {{10.0, 0.0}, {40.0, 1.0 / 25.0}, {20.0, 0.0}}, 1.0);
+  const Polyline2 bend =
+      make_path({0, 0}, 0.0, {{10.0, 0.0}, {40.0, 1.0 / 25.0}, {20.0, 0.0}}, 1.0);
   for (auto side : {CorridorSide::kRightOfBoundary, CorridorSide::kLeftOfBoundary}) {
     const SmoothedPath a = smooth_boundary(bend, side, SmoothingOptions{});
     const SmoothedPath b = smooth_boundary(bend, side, off);
@@ -258,13 +265,16 @@ TEST(Smoothing, ConcaveCornersGetAtLeastTheCirclesRadius) {
   };
   SmoothingOptions o;
   o.min_radius = 1.38;
-  EXPECT_NEAR(first_arc_radius(smooth_boundary(edge, CorridorSide::kRightOfBoundary, o)), 1.38, 1e-9);
+  EXPECT_NEAR(first_arc_radius(smooth_boundary(edge, CorridorSide::kRightOfBoundary, o)), 1.38,
+              1e-9);
   // 90 degrees: cut = radius (sqrt 2 - 1), so max_cut 0.3 gives a radius of 0.724.
-  EXPECT_NEAR(first_arc_radius(smooth_boundary(edge, CorridorSide::kRightOfBoundary, SmoothingOptions{})),
-              0.3 / (std::sqrt(2.0) - 1.0), 1e-9);
+  EXPECT_NEAR(
+      first_arc_radius(smooth_boundary(edge, CorridorSide::kRightOfBoundary, SmoothingOptions{})),
+      0.3 / (std::sqrt(2.0) - 1.0), 1e-9);
   // A 1 m deep car: the face allows a radius of 1 m only.
   const Polyline2 shallow{{0, 3}, {10, 3}, {10, 2}, {15, 2}, {15, 3}, {30, 3}};
-  EXPECT_NEAR(first_arc_radius(smooth_boundary(shallow, CorridorSide::kRightOfBoundary, o)), 1.0, 1e-9);
+  EXPECT_NEAR(first_arc_radius(smooth_boundary(shallow, CorridorSide::kRightOfBoundary, o)), 1.0,
+              1e-9);
 }
 
 TEST(Smoothing, MakesBendsTangentContinuous) {

@@ -42,15 +42,17 @@ TEST(GaussLegendre, RejectsBadOrders) {
 // integrated with classical RK4 at a fine step.
 State rk4(State s, const Control& u, double h, int steps) {
   auto f = [&u](const State& x) {
-    return State{x.v * std::cos(x.theta), x.v * std::sin(x.theta), x.kappa * x.v, u.dkappa, x.a, u.j};
+    return State{
+        x.v * std::cos(x.theta), x.v * std::sin(x.theta), x.kappa * x.v, u.dkappa, x.a, u.j};
   };
   auto add = [](const State& a, const State& b, double k) {
-    return State{a.x + k * b.x, a.y + k * b.y, a.theta + k * b.theta, a.kappa + k * b.kappa,
-                 a.v + k * b.v, a.a + k * b.a};
+    return State{a.x + k * b.x,         a.y + k * b.y, a.theta + k * b.theta,
+                 a.kappa + k * b.kappa, a.v + k * b.v, a.a + k * b.a};
   };
   const double dt = h / steps;
   for (int i = 0; i < steps; ++i) {
-    const State k1 = f(s), k2 = f(add(s, k1, dt / 2)), k3 = f(add(s, k2, dt / 2)), k4 = f(add(s, k3, dt));
+    const State k1 = f(s), k2 = f(add(s, k1, dt / 2)), k3 = f(add(s, k2, dt / 2)),
+                k4 = f(add(s, k3, dt));
     s = {s.x + dt / 6 * (k1.x + 2 * k2.x + 2 * k3.x + k4.x),
          s.y + dt / 6 * (k1.y + 2 * k2.y + 2 * k3.y + k4.y),
          s.theta + dt / 6 * (k1.theta + 2 * k2.theta + 2 * k3.theta + k4.theta),
@@ -63,8 +65,8 @@ State rk4(State s, const Control& u, double h, int steps) {
 
 TEST(StepModel, MatchesFineNumericalIntegrationUpTo30MetresPerSecond) {
   std::mt19937 rng(3);
-  std::uniform_real_distribution<double> v(0.0, 30.0), a(-4.0, 2.5), j(-4.0, 4.0),
-      k(-0.2, 0.2), dk(-0.2, 0.2), th(-3.0, 3.0);
+  std::uniform_real_distribution<double> v(0.0, 30.0), a(-4.0, 2.5), j(-4.0, 4.0), k(-0.2, 0.2),
+      dk(-0.2, 0.2), th(-3.0, 3.0);
   const StepModel model(0.1, 10);
   double worst = 0.0;
   for (int trial = 0; trial < 500; ++trial) {
@@ -86,8 +88,8 @@ TEST(StepModel, GradientAndHessianMatchFiniteDifferences) {
   std::uniform_real_distribution<double> u01(-1.0, 1.0);
   const StepModel model(0.1, 10);
   for (int trial = 0; trial < 20; ++trial) {
-    double z[kStepVars] = {u01(rng) * 3, u01(rng) * 0.2, 5 + 5 * u01(rng), u01(rng) * 2,
-                           u01(rng) * 3, u01(rng) * 0.2};
+    double z[kStepVars] = {u01(rng) * 3, u01(rng) * 0.2, 5 + 5 * u01(rng),
+                           u01(rng) * 2, u01(rng) * 3,   u01(rng) * 0.2};
     auto make = [](const double* zz, State* s, Control* c) {
       *s = {0.0, 0.0, zz[0], zz[1], zz[2], zz[3]};
       *c = {zz[4], zz[5]};
@@ -117,7 +119,8 @@ TEST(StepModel, GradientAndHessianMatchFiniteDifferences) {
       const StepGradient gp = model.gradient(sp, cp), gm = model.gradient(sm, cm);
       for (int r = 0; r < kStepVars; ++r) {
         const double fd = (wx * (gp.gx[r] - gm.gx[r]) + wy * (gp.gy[r] - gm.gy[r]) +
-                           wt * (gp.gtheta[r] - gm.gtheta[r])) / (2 * h);
+                           wt * (gp.gtheta[r] - gm.gtheta[r])) /
+                          (2 * h);
         EXPECT_NEAR(H[r][k], fd, 1e-5 * std::max(1.0, std::abs(fd)));
       }
     }
@@ -132,7 +135,8 @@ TEST(StepModel, HeadingIsThePapersClosedForm) {
                         (0.5 * s0.kappa * u.j + s0.a * u.dkappa) * t * t * t / 3.0 +
                         u.dkappa * u.j * std::pow(t, 4) / 8.0;
   EXPECT_NEAR(heading_increment(s0, u, t), expect, 1e-15);
-  EXPECT_NEAR(StepModel(t, 10).increment(s0, u).dtheta, rk4(s0, u, t, 1000).theta - s0.theta, 1e-12);
+  EXPECT_NEAR(StepModel(t, 10).increment(s0, u).dtheta, rk4(s0, u, t, 1000).theta - s0.theta,
+              1e-12);
 }
 
 }  // namespace

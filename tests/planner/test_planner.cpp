@@ -7,9 +7,9 @@
 #include <cmath>
 #include <string>
 
+#include "../../planner/src/ipopt_clock.hpp"
 #include "planner/builtin_problems.hpp"
 #include "planner/planner.hpp"
-#include "../../planner/src/ipopt_clock.hpp"
 
 namespace planner {
 namespace {
@@ -18,19 +18,22 @@ namespace {
 
 State rk4_step(State s, const Control& u, double h, int steps) {
   auto f = [&u](const State& x) {
-    return State{x.v * std::cos(x.theta), x.v * std::sin(x.theta), x.kappa * x.v, u.dkappa, x.a, u.j};
+    return State{
+        x.v * std::cos(x.theta), x.v * std::sin(x.theta), x.kappa * x.v, u.dkappa, x.a, u.j};
   };
   auto add = [](const State& a, const State& b, double k) {
-    return State{a.x + k * b.x, a.y + k * b.y, a.theta + k * b.theta, a.kappa + k * b.kappa,
-                 a.v + k * b.v, a.a + k * b.a};
+    return State{a.x + k * b.x,         a.y + k * b.y, a.theta + k * b.theta,
+                 a.kappa + k * b.kappa, a.v + k * b.v, a.a + k * b.a};
   };
   const double dt = h / steps;
   for (int i = 0; i < steps; ++i) {
-    const State k1 = f(s), k2 = f(add(s, k1, dt / 2)), k3 = f(add(s, k2, dt / 2)), k4 = f(add(s, k3, dt));
-    s = add(s, State{k1.x + 2 * k2.x + 2 * k3.x + k4.x, k1.y + 2 * k2.y + 2 * k3.y + k4.y,
-                     k1.theta + 2 * k2.theta + 2 * k3.theta + k4.theta,
-                     k1.kappa + 2 * k2.kappa + 2 * k3.kappa + k4.kappa,
-                     k1.v + 2 * k2.v + 2 * k3.v + k4.v, k1.a + 2 * k2.a + 2 * k3.a + k4.a},
+    const State k1 = f(s), k2 = f(add(s, k1, dt / 2)), k3 = f(add(s, k2, dt / 2)),
+                k4 = f(add(s, k3, dt));
+    s = add(s,
+            State{k1.x + 2 * k2.x + 2 * k3.x + k4.x, k1.y + 2 * k2.y + 2 * k3.y + k4.y,
+                  k1.theta + 2 * k2.theta + 2 * k3.theta + k4.theta,
+                  k1.kappa + 2 * k2.kappa + 2 * k3.kappa + k4.kappa,
+                  k1.v + 2 * k2.v + 2 * k3.v + k4.v, k1.a + 2 * k2.a + 2 * k3.a + k4.a},
             dt / 6);
   }
   return s;
@@ -111,8 +114,8 @@ void check_trajectory(const BuiltinProblem& b, const PlanResult& r) {
   EXPECT_LT(worst_pos, 1e-3) << b.name;
   // Radius of the circles: the corners from each axle.
   const double hw = 0.5 * p.vehicle.width;
-  const double R = std::max(std::hypot(p.vehicle.rear_overhang, hw),
-                            std::hypot(p.vehicle.front_overhang(), hw));
+  const double R =
+      std::max(std::hypot(p.vehicle.rear_overhang, hw), std::hypot(p.vehicle.front_overhang(), hw));
   for (int k = 1; k < n; ++k) {
     const State& x = r.states[k];
     const Control& u = r.controls[k - 1];
@@ -243,7 +246,8 @@ TEST(Planner, StopsBeforeTheTravelLimit) {
   const VehicleParams& v = p.vehicle;
   for (const State& s : r.states) {
     // Straight road along +x from x = 0: the front bumper's x.
-    EXPECT_LE(s.x + (v.wheelbase + v.front_overhang()) * std::cos(s.theta), p.start.x + 25.0 + 1e-3);
+    EXPECT_LE(s.x + (v.wheelbase + v.front_overhang()) * std::cos(s.theta),
+              p.start.x + 25.0 + 1e-3);
   }
   EXPECT_LT(r.states.back().v, 0.2);
 }
@@ -373,7 +377,6 @@ TEST(Planner, LimitedMemoryHessianStillSolves) {
   const PlanResult r = Planner(o).plan(builtin_problem("cruise_6s").problem);
   EXPECT_TRUE(has_trajectory(r.status)) << r.message;
 }
-
 
 // Ipopt's task timers are routed to the planner's clock (libipopt calls CpuTime through its PLT,
 // so the planner's definition wins), and which clock they read changes nothing of the solution.

@@ -39,14 +39,15 @@ inline NlpFixture make_fixture(const PlanningProblem& p, bool travel_limit = fal
   d.right = &f.corridor->right;
   d.corridor_lower.resize((d.n - 1) * 2 * d.num_circles());
   for (size_t q = 0; q < d.corridor_lower.size(); ++q) {
-    d.corridor_lower[q] = d.circles.radius + (q % 2 == 0 ? f.corridor->left_margin : f.corridor->right_margin);
+    d.corridor_lower[q] =
+        d.circles.radius + (q % 2 == 0 ? f.corridor->left_margin : f.corridor->right_margin);
   }
   d.travel_limited = travel_limit;
   d.travel_limit_s = 30.0;
   const StepModel step(p.dt, 10);
-  const Trajectory t = p_controller_rollout(p.start, f.corridor->reference, p.vehicle, p.limits,
-                                            p.target_speed, d.n, step, ProjectionMethod::kIndex,
-                                            PControllerParams{});
+  const Trajectory t =
+      p_controller_rollout(p.start, f.corridor->reference, p.vehicle, p.limits, p.target_speed, d.n,
+                           step, ProjectionMethod::kIndex, PControllerParams{});
   f.guess.resize(kBlockSize * (d.n - 1));
   for (int i = 1; i < d.n; ++i) {
     double* b = f.guess.data() + var_index(i, 0);

@@ -9,9 +9,8 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "sim/corridor_builder.hpp"
 #include "sim/road_network.hpp"
@@ -32,7 +31,8 @@ struct RunOut {
 
 RunOut run(const std::string& scenario, const std::string& extra = "") {
   RunOut r;
-  r.dir = fs::path(testing::TempDir()) / ("run_" + fs::path(scenario).stem().string() + std::to_string(std::rand()));
+  r.dir = fs::path(testing::TempDir()) /
+          ("run_" + fs::path(scenario).stem().string() + std::to_string(std::rand()));
   fs::remove_all(r.dir);
   const std::string cmd = kTestbed + " run " + scenario + " --out " + r.dir.string() + " " + extra +
                           " > " + (r.dir.string() + ".log") + " 2>&1";
@@ -110,7 +110,8 @@ TEST(ClosedLoop, StopsBeforeABlockedLane) {
   // The front bumper stays behind where the gap closes (the parked car opposite the van, its
   // rear at x = 71 - 2.3 on this straight street), but it got close: it did not stop early.
   double x_max = -INFINITY;
-  for (const auto& row : read_csv(r.dir / "trajectory.csv")) x_max = std::max(x_max, std::stod(row.at("x")));
+  for (const auto& row : read_csv(r.dir / "trajectory.csv"))
+    x_max = std::max(x_max, std::stod(row.at("x")));
   EXPECT_LT(x_max + 4.0, 71.0 - 2.3);
   EXPECT_GT(x_max + 4.0, 60.0);
 }
@@ -177,7 +178,8 @@ TEST(Testbed, BadInputExitsTwoAndLeavesNoFinishedRun) {
     // Relative map paths are resolved against the scenario's folder.
     const std::string map_from = "../maps/";
     const auto m = text.find(map_from);
-    if (m != std::string::npos) text.replace(m, map_from.size(), std::string(TESTBED_SCENARIOS) + "/../maps/");
+    if (m != std::string::npos)
+      text.replace(m, map_from.size(), std::string(TESTBED_SCENARIOS) + "/../maps/");
     std::ofstream(dir / name) << text;
     return (dir / name).string();
   };
@@ -185,7 +187,8 @@ TEST(Testbed, BadInputExitsTwoAndLeavesNoFinishedRun) {
     std::string file, message;
   };
   const std::vector<Case> cases = {
-      {write("missing_map.yaml", "straight_2lane.net.xml", "nowhere.net.xml"), "cannot open the network file"},
+      {write("missing_map.yaml", "straight_2lane.net.xml", "nowhere.net.xml"),
+       "cannot open the network file"},
       {write("bad_edge.yaml", "route: [E0, E1]", "route: [E0, Q9]"), "ego.route[1]"},
       {write("negative_speed.yaml", "speed: 3.0", "speed: -3.0"), "ego.start.speed"},
       {write("off_lane.yaml", "lat: -0.6", "lat: -3.0"), "parked[0].lat"},
@@ -194,7 +197,8 @@ TEST(Testbed, BadInputExitsTwoAndLeavesNoFinishedRun) {
   for (const Case& c : cases) {
     const fs::path out = dir / (fs::path(c.file).stem().string() + "_out");
     const std::string log = out.string() + ".log";
-    const int rc = std::system((kTestbed + " run " + c.file + " --out " + out.string() + " 2> " + log).c_str());
+    const int rc = std::system(
+        (kTestbed + " run " + c.file + " --out " + out.string() + " 2> " + log).c_str());
     EXPECT_EQ(WEXITSTATUS(rc), 2) << c.file;
     std::ifstream in(log);
     const std::string err((std::istreambuf_iterator<char>(in)), {});
@@ -206,7 +210,8 @@ TEST(Testbed, BadInputExitsTwoAndLeavesNoFinishedRun) {
   const fs::path used = dir / "used";
   fs::create_directories(used);
   std::ofstream(used / "summary.json") << "{}";
-  const int rc = std::system((kTestbed + " run " + good + " --out " + used.string() + " 2> /dev/null").c_str());
+  const int rc = std::system(
+      (kTestbed + " run " + good + " --out " + used.string() + " 2> /dev/null").c_str());
   EXPECT_EQ(WEXITSTATUS(rc), 2);
   std::ifstream in(used / "summary.json");
   EXPECT_EQ(std::string((std::istreambuf_iterator<char>(in)), {}), "{}");
@@ -225,11 +230,13 @@ TEST(Testbed, SumoErrorEndsTheRunAsError) {
   text.replace(text.find("../maps/"), 8, std::string(TESTBED_SCENARIOS) + "/../maps/");
   text.replace(text.find("traffic:\n"), 9, "traffic:\n  route_file: bad.rou.xml\n");
   std::ofstream(dir / "s.yaml") << text;
-  std::ofstream(dir / "bad.rou.xml") << "<routes>\n<vehicle id=\"v\" depart=\"3\"><route edges=\"E0 NOPE\"/></vehicle>\n</routes>\n";
+  std::ofstream(dir / "bad.rou.xml") << "<routes>\n<vehicle id=\"v\" depart=\"3\"><route "
+                                        "edges=\"E0 NOPE\"/></vehicle>\n</routes>\n";
   const RunOut r = run((dir / "s.yaml").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.summary["outcome"], "error");
-  EXPECT_NE(r.summary["reason"].get<std::string>().find("NOPE"), std::string::npos) << r.summary["reason"];
+  EXPECT_NE(r.summary["reason"].get<std::string>().find("NOPE"), std::string::npos)
+      << r.summary["reason"];
 }
 
 }  // namespace

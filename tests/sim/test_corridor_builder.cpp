@@ -9,7 +9,6 @@
 #include "planner/corridor.hpp"
 #include "planner/polyline.hpp"
 #include "sim/corridor_builder.hpp"
-#include "sim/corridor_builder.hpp"
 
 #ifndef TESTBED_MAPS
 #error "TESTBED_MAPS must point to maps/"
@@ -55,7 +54,8 @@ double width_at(const CorridorBuild& c, double s) {
   const planner::Polyline left(c.left, false), right(c.right, false);
   const Point2 p = ref.point_at(s);
   const double h = ref.heading_at(s);
-  const Point2 a{p.x + 20 * std::sin(h), p.y - 20 * std::cos(h)}, b{p.x - 20 * std::sin(h), p.y + 20 * std::cos(h)};
+  const Point2 a{p.x + 20 * std::sin(h), p.y - 20 * std::cos(h)},
+      b{p.x - 20 * std::sin(h), p.y + 20 * std::cos(h)};
   const auto lu = left.crossings(a, b), ru = right.crossings(a, b);
   if (lu.empty() || ru.empty()) return NAN;
   return (lu.front() - ru.front()) * 40.0;
@@ -77,7 +77,8 @@ TEST(CorridorBuilder, StraightLaneOwnAndSameDirection) {
 }
 
 TEST(CorridorBuilder, FollowsACurveAtHalfTheLaneWidth) {
-  Fixture f = make("curvy.net.xml", {"approach", "curves", "exit"}, 0, 50.0, CorridorMode::kOwnLane);
+  Fixture f =
+      make("curvy.net.xml", {"approach", "curves", "exit"}, 0, 50.0, CorridorMode::kOwnLane);
   f.req.s_hint = f.path.s_of("curves", 60.0);
   const Lane* l = f.net.lane("curves", 0);
   double h;
@@ -91,16 +92,19 @@ TEST(CorridorBuilder, FollowsACurveAtHalfTheLaneWidth) {
 }
 
 TEST(CorridorBuilder, RunsThroughTheJunctionsInternalLanes) {
-  Fixture f = make("urban_grid.net.xml", {"J20toJ10", "J10toJ11", "J11toJ12"}, 0, 70.0, CorridorMode::kOwnLane);
+  Fixture f = make("urban_grid.net.xml", {"J20toJ10", "J10toJ11", "J11toJ12"}, 0, 70.0,
+                   CorridorMode::kOwnLane);
   bool internal = false;
   for (const PathPiece& p : f.path.pieces()) internal |= p.lane->internal;
   EXPECT_TRUE(internal);
   const CorridorBuild c = build_corridor(f.req);
   // The reference turns right by 90 degrees and has no gaps: its length is the window's.
   EXPECT_NEAR(planner::polyline_length(c.reference), c.window_s1 - c.window_s0, 1e-6);
-  const double h0 = std::atan2(c.reference[1].y - c.reference[0].y, c.reference[1].x - c.reference[0].x);
+  const double h0 =
+      std::atan2(c.reference[1].y - c.reference[0].y, c.reference[1].x - c.reference[0].x);
   const size_t n = c.reference.size();
-  const double h1 = std::atan2(c.reference[n - 1].y - c.reference[n - 2].y, c.reference[n - 1].x - c.reference[n - 2].x);
+  const double h1 = std::atan2(c.reference[n - 1].y - c.reference[n - 2].y,
+                               c.reference[n - 1].x - c.reference[n - 2].x);
   EXPECT_NEAR(std::remainder(h1 - h0, 2 * 3.14159265358979), -0.5 * 3.14159265358979, 0.05);
   // Left and right do not cross.
   EXPECT_FALSE(planner::polylines_intersect(c.left, c.right));

@@ -94,8 +94,9 @@ TEST(PlannerBench, SolvesAProblemFile) {
   fs::create_directories(dir);
   write_json_file((dir / "cruise.json").string(),
                   problem_to_json("cruise", planner::builtin_problem("cruise_6s").problem));
-  const std::string cmd = std::string(PLANNER_BENCH) + " --problem " + (dir / "cruise.json").string() +
-                          " --out " + (dir / "out").string() + " > /dev/null";
+  const std::string cmd = std::string(PLANNER_BENCH) + " --problem " +
+                          (dir / "cruise.json").string() + " --out " + (dir / "out").string() +
+                          " > /dev/null";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   for (const char* f : {"trajectory.csv", "corridor.csv", "problem.json", "result.json"}) {
     EXPECT_TRUE(fs::exists(dir / "out" / "cruise" / f)) << f;
@@ -107,8 +108,9 @@ TEST(PlannerBench, SolvesAProblemFile) {
   EXPECT_NO_THROW(load_problem_json((dir / "out" / "cruise" / "problem.json").string()));
   // A malformed file: exit code 2 and no result.
   std::ofstream(dir / "broken.json") << "[1, 2";
-  const std::string bad = std::string(PLANNER_BENCH) + " --problem " + (dir / "broken.json").string() +
-                          " --out " + (dir / "out2").string() + " 2> /dev/null";
+  const std::string bad = std::string(PLANNER_BENCH) + " --problem " +
+                          (dir / "broken.json").string() + " --out " + (dir / "out2").string() +
+                          " 2> /dev/null";
   const int rc = std::system(bad.c_str());
   EXPECT_EQ(WEXITSTATUS(rc), 2);
   EXPECT_FALSE(fs::exists(dir / "out2" / "broken"));
@@ -119,7 +121,8 @@ TEST(PlannerBench, SolvesAProblemFile) {
 // rounded only to the cut limit, the clearance has a kink along the corner's bisector and Ipopt
 // cycled for 300 iterations; rounded to more than the circles' radius, it converges quickly.
 TEST(ClosedLoopProblems, HorizonEndingBehindAParkedVanConverges) {
-  const NamedProblem np = load_problem_json(std::string(TESTBED_DATA) + "/berlin_van_behind_horizon.json");
+  const NamedProblem np =
+      load_problem_json(std::string(TESTBED_DATA) + "/berlin_van_behind_horizon.json");
   planner::SolverOptions o;
   o.guess_follows_corridor = true;  // as in the closed loop
   o.time_budget_ms = 1e6;           // iterations, not time

@@ -8,10 +8,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
-
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
+#include <sstream>
 
 #include "planner/builtin_problems.hpp"
 #include "sim/errors.hpp"
@@ -77,7 +76,8 @@ TEST(RenderScene, TrajectoryPointsLandWhereTheScaleSays) {
   // Plan points at x = 95..115, y = 51.2: column 150 + 10 i, row 150 - 12 = 138.
   for (int i = 0; i <= 20; i += 5) {
     const int col = 150 + 10 * i, row = 138;
-    EXPECT_TRUE(same_color(img, col, row, colors::kPlan)) << "plan point " << i << " at " << col << "," << row;
+    EXPECT_TRUE(same_color(img, col, row, colors::kPlan))
+        << "plan point " << i << " at " << col << "," << row;
   }
   // Between the points the plan line keeps its colour (2 px thick, anti-aliased at the edges).
   EXPECT_TRUE(same_color(img, 155, 138, colors::kPlan, 30));
@@ -137,7 +137,8 @@ TEST(RenderScene, EgoBoxCoversItsFootprint) {
     // The ring's top (above the box) is magenta-ish, the centre is not.
     bool ring = false;
     for (int d = -1; d <= 1 && !ring; ++d) {
-      ring = same_color(img, static_cast<int>(std::lround(cx)), static_cast<int>(cy) - r + d, colors::kCircles, 100);
+      ring = same_color(img, static_cast<int>(std::lround(cx)), static_cast<int>(cy) - r + d,
+                        colors::kCircles, 100);
     }
     EXPECT_TRUE(ring) << "circle at offset " << o;
   }
@@ -156,11 +157,11 @@ TEST(RenderScene, ActorsAreOrientedBoxesInTheirColours) {
   car.box = OrientedBox{90.0, 58.0, M_PI / 2, 4.0, 2.0};  // pointing north: tall in the image
   k.in.actors = {parked, car};
   const cv::Mat img = render_scene(k.in, k.view);
-  EXPECT_TRUE(same_color(img, 300, 200, colors::kParked));  // centre of the parked car
-  EXPECT_TRUE(same_color(img, 315, 200, colors::kParked));  // 1.5 m ahead along x
+  EXPECT_TRUE(same_color(img, 300, 200, colors::kParked));       // centre of the parked car
+  EXPECT_TRUE(same_color(img, 315, 200, colors::kParked));       // 1.5 m ahead along x
   EXPECT_FALSE(same_color(img, 300, 215, colors::kParked, 10));  // 1.5 m to the side: outside
-  EXPECT_TRUE(same_color(img, 100, 70, colors::kTraffic));   // centre of the car
-  EXPECT_TRUE(same_color(img, 100, 55, colors::kTraffic));   // 1.5 m north
+  EXPECT_TRUE(same_color(img, 100, 70, colors::kTraffic));       // centre of the car
+  EXPECT_TRUE(same_color(img, 100, 55, colors::kTraffic));       // 1.5 m north
   EXPECT_FALSE(same_color(img, 115, 70, colors::kTraffic, 10));  // 1.5 m east: outside
 }
 
@@ -212,9 +213,9 @@ TEST(RenderHistograms, BarsAndCutoffWhereTheDataSay) {
     for (int r = 60; r < 350; ++r) n += same_color(img, col, r, colors::kPlan) ? 1 : 0;
     return n;
   };
-  const int bin_w = 310 / 55;  // about 5.6 px
-  EXPECT_NEAR(bar_height(60 + bin_w / 2 + 1), 143, 1);           // bin [0, 1): 25
-  EXPECT_NEAR(bar_height(60 + bin_w + bin_w / 2 + 1), 286, 1);   // bin [1, 2): 50
+  const int bin_w = 310 / 55;                                       // about 5.6 px
+  EXPECT_NEAR(bar_height(60 + bin_w / 2 + 1), 143, 1);              // bin [0, 1): 25
+  EXPECT_NEAR(bar_height(60 + bin_w + bin_w / 2 + 1), 286, 1);      // bin [1, 2): 50
   EXPECT_NEAR(bar_height(60 + 2 * bin_w + bin_w / 2 + 1), 143, 1);  // bin [2, 3): 25
   EXPECT_EQ(bar_height(60 + 4 * bin_w + bin_w / 2), 0);
   const int cut = 60 + static_cast<int>(std::lround(50.0 / 55.0 * 310));
@@ -290,10 +291,13 @@ TEST(RenderRun, ImagesDrawnWithTheRunEqualImagesDrawnFromItsFiles) {
   EXPECT_GE(scenes, 2);
   // The same run, drawn later from a copy of its files alone.
   const fs::path copy = copy_run(r.dir, "render_copy_");
-  ASSERT_EQ(sh(std::string(TESTBED_EXE) + " render " + copy.string() + " --size 500x350 --window 50 > /dev/null"), 0);
+  ASSERT_EQ(sh(std::string(TESTBED_EXE) + " render " + copy.string() +
+               " --size 500x350 --window 50 > /dev/null"),
+            0);
   int compared = 0;
   for (const auto& e : fs::directory_iterator(images)) {
-    const cv::Mat a = cv::imread(e.path().string()), b = cv::imread((copy / "images" / e.path().filename()).string());
+    const cv::Mat a = cv::imread(e.path().string()),
+                  b = cv::imread((copy / "images" / e.path().filename()).string());
     ASSERT_FALSE(a.empty()) << e.path();
     ASSERT_FALSE(b.empty()) << e.path().filename();
     ASSERT_EQ(a.size(), b.size()) << e.path().filename();
@@ -309,7 +313,8 @@ TEST(RenderRun, ImagesDrawnWithTheRunEqualImagesDrawnFromItsFiles) {
   // The view follows the ego with the rear axle at the centre; the box reaches 4 m ahead: at 10
   // px/m, 20 px ahead of the centre is inside the box.
   EXPECT_TRUE(same_color(scene, 270, 175, cv::Scalar(255, 255, 255), 0) ||
-              same_color(scene, 270, 175, colors::kPlan, 60) || same_color(scene, 270, 175, colors::kReference, 60));
+              same_color(scene, 270, 175, colors::kPlan, 60) ||
+              same_color(scene, 270, 175, colors::kReference, 60));
 }
 
 TEST(RenderRun, RenderingChangesNothingThePlannerDid) {
@@ -317,10 +322,11 @@ TEST(RenderRun, RenderingChangesNothingThePlannerDid) {
   // the same statuses and iterations (solve times are wall clock and vary).
   const RunFolder& r = rendered_run();
   ASSERT_EQ(r.exit_code, 0);
-  const fs::path plain = fs::path(testing::TempDir()) / ("render_plain_" + std::to_string(::getpid()));
+  const fs::path plain =
+      fs::path(testing::TempDir()) / ("render_plain_" + std::to_string(::getpid()));
   fs::remove_all(plain);
-  ASSERT_EQ(sh(std::string(TESTBED_EXE) + " run " + TESTBED_SCENARIOS + "/straight_parked_car.yaml --out " +
-               plain.string() + " > /dev/null 2>&1"),
+  ASSERT_EQ(sh(std::string(TESTBED_EXE) + " run " + TESTBED_SCENARIOS +
+               "/straight_parked_car.yaml --out " + plain.string() + " > /dev/null 2>&1"),
             0);
   EXPECT_FALSE(fs::exists(plain / "images"));
   const RunData a = load_run(r.dir.string()), b = load_run(plain.string());
@@ -337,8 +343,11 @@ TEST(RenderRun, ChosenCyclesAndTheirProfiles) {
   const RunFolder& r = rendered_run();
   ASSERT_EQ(r.exit_code, 0);
   const fs::path copy = copy_run(r.dir, "render_cycles_");
-  ASSERT_EQ(sh(std::string(TESTBED_EXE) + " render " + copy.string() + " --cycle 7 --cycle 42 --size 300x200 > /dev/null"), 0);
-  for (const char* f : {"cycle_0007.png", "cycle_0042.png", "profile_cycle_0007.png", "profile_cycle_0042.png"}) {
+  ASSERT_EQ(sh(std::string(TESTBED_EXE) + " render " + copy.string() +
+               " --cycle 7 --cycle 42 --size 300x200 > /dev/null"),
+            0);
+  for (const char* f :
+       {"cycle_0007.png", "cycle_0042.png", "profile_cycle_0007.png", "profile_cycle_0042.png"}) {
     EXPECT_TRUE(fs::exists(copy / "images" / f)) << f;
   }
   EXPECT_FALSE(fs::exists(copy / "images" / "cycle_0000.png"));
@@ -346,7 +355,9 @@ TEST(RenderRun, ChosenCyclesAndTheirProfiles) {
   EXPECT_EQ(s.cols, 300);
   EXPECT_EQ(s.rows, 200);
   // A cycle that the run does not have is an error, not an empty picture.
-  EXPECT_EQ(sh(std::string(TESTBED_EXE) + " render " + copy.string() + " --cycle 99999 > /dev/null 2>&1"), 2);
+  EXPECT_EQ(
+      sh(std::string(TESTBED_EXE) + " render " + copy.string() + " --cycle 99999 > /dev/null 2>&1"),
+      2);
 }
 
 // The scale bar's length in pixels: between its two end ticks, 5 rows above the bar.
@@ -364,9 +375,12 @@ int scale_bar_px(const cv::Mat& img) {
 TEST(RenderRun, ViewScaleIsTheAskedOne) {
   const RunFolder& r = rendered_run();
   ASSERT_EQ(r.exit_code, 0);
-  // --ppm 8 on a 500 px image: a 10 m bar (1-2-5 of 0.2 * 500 / 8 = 12.5 m) of 80 px in every scene.
+  // --ppm 8 on a 500 px image: a 10 m bar (1-2-5 of 0.2 * 500 / 8 = 12.5 m) of 80 px in every
+  // scene.
   const fs::path a = copy_run(r.dir, "render_ppm_");
-  ASSERT_EQ(sh(std::string(TESTBED_EXE) + " render " + a.string() + " --ppm 8 --size 500x300 --cycle 0 --cycle 200 > /dev/null"), 0);
+  ASSERT_EQ(sh(std::string(TESTBED_EXE) + " render " + a.string() +
+               " --ppm 8 --size 500x300 --cycle 0 --cycle 200 > /dev/null"),
+            0);
   for (const char* f : {"cycle_0000.png", "cycle_0200.png"}) {
     const cv::Mat img = cv::imread((a / "images" / f).string());
     ASSERT_FALSE(img.empty()) << f;
@@ -374,7 +388,9 @@ TEST(RenderRun, ViewScaleIsTheAskedOne) {
   }
   // --window 0: the whole route, with 30 m margins, at the largest scale that fits.
   const fs::path b = copy_run(r.dir, "render_whole_");
-  ASSERT_EQ(sh(std::string(TESTBED_EXE) + " render " + b.string() + " --window 0 --size 600x400 --cycle 100 > /dev/null"), 0);
+  ASSERT_EQ(sh(std::string(TESTBED_EXE) + " render " + b.string() +
+               " --window 0 --size 600x400 --cycle 100 > /dev/null"),
+            0);
   const RunData run = load_run(b.string());
   double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
   for (const auto& s : run.trajectory) {
@@ -401,7 +417,9 @@ TEST(RenderRun, VideoHasOneFramePerCycle) {
   const RunFolder& r = rendered_run();
   ASSERT_EQ(r.exit_code, 0);
   const fs::path copy = copy_run(r.dir, "render_video_");
-  ASSERT_EQ(sh(std::string(TESTBED_EXE) + " render " + copy.string() + " --video --size 320x240 > /dev/null"), 0);
+  ASSERT_EQ(sh(std::string(TESTBED_EXE) + " render " + copy.string() +
+               " --video --size 320x240 > /dev/null"),
+            0);
   cv::VideoCapture cap((copy / "video.avi").string());
   ASSERT_TRUE(cap.isOpened());
   const RunData run = load_run(copy.string());
@@ -421,7 +439,8 @@ TEST(RenderRun, VideoHasOneFramePerCycle) {
 // Each broken folder: the exit code is 2, the message names the file, no images are written.
 void expect_render_error(const fs::path& dir, const std::string& names) {
   const std::string log = dir.string() + ".err";
-  EXPECT_EQ(sh(std::string(TESTBED_EXE) + " render " + dir.string() + " > /dev/null 2> " + log), 2) << names;
+  EXPECT_EQ(sh(std::string(TESTBED_EXE) + " render " + dir.string() + " > /dev/null 2> " + log), 2)
+      << names;
   const std::string err = slurp(log);
   EXPECT_NE(err.find(names), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(dir / "images" / "overview.png"));
@@ -466,10 +485,12 @@ TEST(RenderRun, MissingOrMalformedFilesAreNamed) {
 // planner_bench --render draws the cold solution: the plan's states land on plan-coloured pixels
 // of a 1200 x 600 scene that fits the plan and its guess with 6 m margins.
 TEST(PlannerBenchRender, SceneShowsThePlanWhereItIs) {
-  const fs::path dir = fs::path(testing::TempDir()) / ("bench_render_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::path(testing::TempDir()) / ("bench_render_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
-  write_json_file((dir / "p.json").string(), problem_to_json("curve", planner::builtin_problem("s_curve").problem));
+  write_json_file((dir / "p.json").string(),
+                  problem_to_json("curve", planner::builtin_problem("s_curve").problem));
   ASSERT_EQ(sh(std::string(PLANNER_BENCH) + " --problem " + (dir / "p.json").string() + " --out " +
                (dir / "out").string() + " --render > /dev/null"),
             0);
@@ -495,7 +516,8 @@ TEST(PlannerBenchRender, SceneShowsThePlanWhereItIs) {
     }
     return out;
   };
-  const auto plan = read_xy(dir / "out/curve/trajectory.csv"), guess = read_xy(dir / "out/curve/guess.csv");
+  const auto plan = read_xy(dir / "out/curve/trajectory.csv"),
+             guess = read_xy(dir / "out/curve/guess.csv");
   ASSERT_GT(plan.size(), 10u);
   double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
   for (const auto* v : {&plan, &guess}) {

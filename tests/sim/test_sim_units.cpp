@@ -150,7 +150,8 @@ std::string sub(std::string s, const std::string& from, const std::string& to) {
 std::string base(const std::string& ego_extra = "", const std::string& top_extra = "") {
   return "name: t\nmap: " + kMaps + "/straight_2lane.net.xml\nduration: 10\n" + top_extra +
          "ego:\n  route: [E0, E1]\n  start: {lane: 0, pos: 5.0, speed: 3.0}\n"
-         "  goal: {edge: E1, pos: 50.0}\n  target_speed: 10.0\n" + ego_extra;
+         "  goal: {edge: E1, pos: 50.0}\n  target_speed: 10.0\n" +
+         ego_extra;
 }
 
 TEST(Scenario, ValidFileLoads) { EXPECT_EQ(scenario_error(base()), ""); }
@@ -169,27 +170,33 @@ TEST(Scenario, ErrorsNameTheFileAndField) {
       {sub(base(), "speed: 3.0", "speed: .nan"), "ego.start.speed: expected a finite number"},
       {sub(base(), "[E0, E1]", "[E0, E7]"), "ego.route[1]: edge 'E7' is not in the map"},
       {sub(base(), "[E0, E1]", "[E1, E0]"), "ego.route[1]: edge 'E0' does not connect to 'E1'"},
-      {sub(base(), "lane: 0, pos: 5.0", "lane: 4, pos: 5.0"), "ego.start.lane: edge 'E0' has no lane 4"},
+      {sub(base(), "lane: 0, pos: 5.0", "lane: 4, pos: 5.0"),
+       "ego.start.lane: edge 'E0' has no lane 4"},
       {sub(base(), "edge: E1, pos: 50.0", "edge: E1, pos: 500.0"), "ego.goal.pos: beyond the end"},
-      {base("", "parked:\n  - {edge: E0, lane: 0, pos: 40, lat: 2.0}\n"), "parked[0].lat: the car's centre is off its lane"},
+      {base("", "parked:\n  - {edge: E0, lane: 0, pos: 40, lat: 2.0}\n"),
+       "parked[0].lat: the car's centre is off its lane"},
       {base("", "parked:\n  - {edge: E0, lane: 0, pos: 400}\n"), "parked[0].pos: beyond the end"},
       {base("", "corridor: {lanes: everything}\n"), "corridor.lanes: expected own_lane"},
       {base("", "planner: {time_budget: 3}\n"), "planner.time_budget: unknown planner parameter"},
       {base("", "planner: {linear_solver: pardiso}\n"), "planner.linear_solver: expected ldl"},
       {base("", "expect: win\n"), "expect: expected one of"},
       {sub(base(), "straight_2lane.net.xml", "missing.net.xml"), "cannot open the network file"},
-      {base("", "traffic: {flows: [{route: [E0], period: 0}]}\n"), "traffic.flows[0].period: expected a number > 0"},
+      {base("", "traffic: {flows: [{route: [E0], period: 0}]}\n"),
+       "traffic.flows[0].period: expected a number > 0"},
       {base("", "traffic: {route_file: nope.rou.xml}\n"), "traffic.route_file: file not found"},
   };
   for (const Case& c : cases) {
     const std::string e = scenario_error(c.yaml);
-    EXPECT_NE(e.find(c.expect), std::string::npos) << "expected '" << c.expect << "', got '" << e << "'";
+    EXPECT_NE(e.find(c.expect), std::string::npos)
+        << "expected '" << c.expect << "', got '" << e << "'";
   }
 }
 
 TEST(Scenario, PlannerOverridesApply) {
   const std::string file = testing::TempDir() + "/o.yaml";
-  std::ofstream(file) << base("", "planner: {time_budget_ms: 30, limits: {a_min: -3.0}, weights.lat: 2.5, horizon: 5, linear_solver: mumps}\n");
+  std::ofstream(file) << base("",
+                              "planner: {time_budget_ms: 30, limits: {a_min: -3.0}, weights.lat: "
+                              "2.5, horizon: 5, linear_solver: mumps}\n");
   const Scenario s = load_scenario(file);
   planner::SolverOptions o;
   planner::Limits l;

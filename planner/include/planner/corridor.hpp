@@ -26,8 +26,8 @@ struct SmoothingOptions {
   /// both edges); the area lost is small (a 90-degree corner: the circle's closest approach moves
   /// (radius - circle radius)(sqrt 2 - 1) along the bisector).
   double min_radius = 0.0;
-  double fill_depth = 1.0;    ///< dents between protruding corners are bridged up to this deep [m]
-  double fill_span = 10.0;    ///< ... and this long along the boundary [m] (0: no bridging)
+  double fill_depth = 1.0;  ///< dents between protruding corners are bridged up to this deep [m]
+  double fill_span = 10.0;  ///< ... and this long along the boundary [m] (0: no bridging)
 };
 
 /// Lines and arcs, and how far the path may lie on the obstacle's side of the raw polygon.
@@ -60,7 +60,8 @@ struct SmoothedPath {
 /// The result is made of lines and arcs, tangent-continuous along bends; on a polygon, Ipopt meets
 /// a kink of the feasible set at every vertex of a sampled curve and cycles between them
 /// (measured on the 1 m S-curve).
-SmoothedPath smooth_boundary(const Polyline2& pts, CorridorSide corridor, const SmoothingOptions& o);
+SmoothedPath smooth_boundary(const Polyline2& pts, CorridorSide corridor,
+                             const SmoothingOptions& o);
 
 /// Rounds every corner of a reference line (both directions) with fillets as large as the edges
 /// allow, cutting at most max_cut.
@@ -89,8 +90,8 @@ struct PreparedCorridor {
 /// Validates and preprocesses a corridor. Throws std::invalid_argument with a message naming the
 /// field ("reference", "left", "right") on fewer than two distinct points, non-finite
 /// coordinates, or crossing sides.
-std::unique_ptr<PreparedCorridor> prepare_corridor(const Polyline2& reference, const Polyline2& left,
-                                                   const Polyline2& right,
+std::unique_ptr<PreparedCorridor> prepare_corridor(const Polyline2& reference,
+                                                   const Polyline2& left, const Polyline2& right,
                                                    const CorridorOptions& options);
 
 /// Width of the corridor measured along the reference line's normal at arc length s: the distance

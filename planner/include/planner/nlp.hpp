@@ -63,8 +63,8 @@ struct Evaluation {
   /// Recomputes the projections at x (which must outlive the use of this object).
   void update(const double* x_new);
 
-  State state(int i) const;        ///< state i (the start for i == 0)
-  Control control(int i) const;    ///< controls of the step ending at state i (i >= 1)
+  State state(int i) const;      ///< state i (the start for i == 0)
+  Control control(int i) const;  ///< controls of the step ending at state i (i >= 1)
 };
 
 struct HessEntry {

@@ -28,10 +28,10 @@ struct Projection {
   double s = 0.0;              ///< arc length of the foot from the start [m]
   double s_grad[2] = {0, 0};
   double s_hess[3] = {0, 0, 0};
-  double heading = 0.0;        ///< direction at the foot [rad], unwrapped along the path
+  double heading = 0.0;  ///< direction at the foot [rad], unwrapped along the path
   double heading_grad[2] = {0, 0};
   double heading_hess[3] = {0, 0, 0};
-  double curvature = 0.0;      ///< d heading / d s at the foot [1/m]
+  double curvature = 0.0;  ///< d heading / d s at the foot [1/m]
 };
 
 /// A straight segment (kappa == 0) or a circular arc of signed curvature kappa.
@@ -87,11 +87,11 @@ class Polyline {
   double element_distance(Point2 p, int e) const;
   struct Index;
   std::vector<PathElement> elems_;
-  std::vector<double> elem_s_;        ///< arc length at each element's start, and the total
-  std::vector<double> joint_heading_; ///< mean heading at each joint (size elements + 1)
-  std::vector<bool> joint_sharp_;     ///< joint is a corner (not tangent-continuous)
-  Polyline2 pts_;                     ///< samples
-  std::vector<int> seg_elem_;         ///< element of each sample segment
+  std::vector<double> elem_s_;         ///< arc length at each element's start, and the total
+  std::vector<double> joint_heading_;  ///< mean heading at each joint (size elements + 1)
+  std::vector<bool> joint_sharp_;      ///< joint is a corner (not tangent-continuous)
+  Polyline2 pts_;                      ///< samples
+  std::vector<int> seg_elem_;          ///< element of each sample segment
   std::unique_ptr<Index> index_;
 };
 

@@ -11,8 +11,8 @@
 /// primal diagonal, -eps on the dual diagonal: a quasi-definite matrix has an LDL^T for every
 /// symmetric ordering) and dynamic regularization of tiny pivots, followed by iterative
 /// refinement against the unregularized matrix. The number of negative pivots is the inertia
-/// Ipopt needs to detect non-convexity. The primal/dual split comes from ldl_set_kkt_layout(); without it
-/// no static regularization is applied.
+/// Ipopt needs to detect non-convexity. The primal/dual split comes from ldl_set_kkt_layout();
+/// without it no static regularization is applied.
 
 #include <string>
 #include <vector>
@@ -54,16 +54,16 @@ class SparseLdl {
   void solve_factor(double* x) const;
   int n_ = 0;
   // structure
-  std::vector<int> trow_, tcol_;      // triplets, 0-based
-  std::vector<int> perm_, pinv_;      // new index k <- old perm_[k]
-  std::vector<int> cp_, ci_;          // permuted upper pattern by column (rows < col) + diag
-  std::vector<int> tmap_;             // triplet -> slot in cx_
-  std::vector<int> diag_slot_;        // slot of the diagonal of each permuted column
-  std::vector<int> sign_;             // expected sign per permuted index
+  std::vector<int> trow_, tcol_;  // triplets, 0-based
+  std::vector<int> perm_, pinv_;  // new index k <- old perm_[k]
+  std::vector<int> cp_, ci_;      // permuted upper pattern by column (rows < col) + diag
+  std::vector<int> tmap_;         // triplet -> slot in cx_
+  std::vector<int> diag_slot_;    // slot of the diagonal of each permuted column
+  std::vector<int> sign_;         // expected sign per permuted index
   std::vector<int> parent_, lp_, lnz_;
   std::vector<int> li_;
   // numeric
-  std::vector<double> tval_;          // unregularized values (triplet order)
+  std::vector<double> tval_;  // unregularized values (triplet order)
   std::vector<double> cx_;
   std::vector<double> lx_, d_;
   mutable std::vector<double> y_, r_, dx_, rhs_;

@@ -48,12 +48,13 @@ struct VehicleParams {
 
 /// Kinematic bounds.
 struct Limits {
-  double steer_max = 0.55;       ///< max steering angle [rad]; kappa_max = tan(steer_max)/wheelbase
-  double steer_rate_max = 0.6;   ///< max steering rate [rad/s]; dkappa_max = steer_rate_max/wheelbase
-  double a_min = -4.0;           ///< [m/s^2]
-  double a_max = 2.5;            ///< [m/s^2]
-  double j_min = -4.0;           ///< [m/s^3]
-  double j_max = 4.0;            ///< [m/s^3]
+  double steer_max = 0.55;  ///< max steering angle [rad]; kappa_max = tan(steer_max)/wheelbase
+  double steer_rate_max =
+      0.6;              ///< max steering rate [rad/s]; dkappa_max = steer_rate_max/wheelbase
+  double a_min = -4.0;  ///< [m/s^2]
+  double a_max = 2.5;   ///< [m/s^2]
+  double j_min = -4.0;  ///< [m/s^3]
+  double j_max = 4.0;   ///< [m/s^3]
   double centri_acc_max = 3.0;   ///< |v^2 kappa| [m/s^2]
   double centri_jerk_max = 5.0;  ///< |2 v a kappa + v^2 dkappa| [m/s^3]
   double theta_diff_max = 1.2;   ///< |theta - heading of the reference at the projection| [rad]
@@ -65,15 +66,15 @@ struct Limits {
 
 /// Objective weights and Huber widths.
 struct Weights {
-  double centri_acc = 0.3;    ///< on (v^2 kappa)^2
-  double centri_jerk = 0.3;   ///< on (2 v a kappa + v^2 dkappa)^2
-  double dkappa = 50.0;       ///< on dkappa^2
-  double jerk = 0.5;          ///< on j^2
-  double lat = 1.0;           ///< on Huber(distance to the reference line)
-  double speed = 1.0;         ///< on Huber(v - target speed)
-  double huber_lat = 0.5;     ///< Huber width of the lateral term [m]
-  double huber_speed = 1.0;   ///< Huber width of the speed term [m/s]
-  double terminal = 0.0;      ///< terminal heading/curvature alignment (not in the paper; 0 = off)
+  double centri_acc = 0.3;   ///< on (v^2 kappa)^2
+  double centri_jerk = 0.3;  ///< on (2 v a kappa + v^2 dkappa)^2
+  double dkappa = 50.0;      ///< on dkappa^2
+  double jerk = 0.5;         ///< on j^2
+  double lat = 1.0;          ///< on Huber(distance to the reference line)
+  double speed = 1.0;        ///< on Huber(v - target speed)
+  double huber_lat = 0.5;    ///< Huber width of the lateral term [m]
+  double huber_speed = 1.0;  ///< Huber width of the speed term [m/s]
+  double terminal = 0.0;     ///< terminal heading/curvature alignment (not in the paper; 0 = off)
 };
 
 /// Spatial projection onto polylines.
@@ -81,52 +82,52 @@ enum class ProjectionMethod { kIndex, kLinear };
 
 /// Solver options.
 struct SolverOptions {
-  int quadrature_order = 10;                     ///< Gauss-Legendre nodes per step
+  int quadrature_order = 10;  ///< Gauss-Legendre nodes per step
   /// Linear solver: "ldl" (ours, see sparse_ldl.hpp), "mumps" (Debian's Ipopt default), or
   /// "ma27"/"ma57"/"ma97" with a user's HSL library (libhsl.so, loaded by Ipopt at run time).
   std::string linear_solver = "ldl";
-  bool exact_hessian = true;                     ///< false: Ipopt's limited-memory quasi-Newton
+  bool exact_hessian = true;  ///< false: Ipopt's limited-memory quasi-Newton
   ProjectionMethod projection = ProjectionMethod::kIndex;
-  bool smooth_corridor = true;                   ///< round the corridor's sharp corners
-  bool resample_corridor = true;                 ///< densify polylines to resample_step
-  double resample_step = 0.1;                    ///< [m]
-  double smoothing_max_cut = 0.3;                ///< fillets cut corridor corners at most this [m]
-  double smoothing_max_bulge = 0.01;             ///< gentle reflex fillets bulge at most this [m]
+  bool smooth_corridor = true;        ///< round the corridor's sharp corners
+  bool resample_corridor = true;      ///< densify polylines to resample_step
+  double resample_step = 0.1;         ///< [m]
+  double smoothing_max_cut = 0.3;     ///< fillets cut corridor corners at most this [m]
+  double smoothing_max_bulge = 0.01;  ///< gentle reflex fillets bulge at most this [m]
   /// Corners turning towards the corridor are rounded to at least this radius [m]; < 0: the
   /// collision circles' radius + 0.5 m (see corridor_min_radius).
   double smoothing_min_radius = -1.0;
-  bool smooth_huber = true;                      ///< pseudo-Huber instead of the exact Huber loss
-  double time_budget_ms = 50.0;                  ///< wall-clock cutoff of one plan() call
+  bool smooth_huber = true;      ///< pseudo-Huber instead of the exact Huber loss
+  double time_budget_ms = 50.0;  ///< wall-clock cutoff of one plan() call
   int max_iterations = 300;
-  double tol = 1e-5;                             ///< Ipopt tol
-  double constr_viol_tol = 1e-5;                 ///< feasibility of the returned trajectory
-  bool warm_start = true;                        ///< use WarmStart data when offered
-  bool reuse_solver = true;                      ///< ReOptimizeTNLP on a kept application
+  double tol = 1e-5;              ///< Ipopt tol
+  double constr_viol_tol = 1e-5;  ///< feasibility of the returned trajectory
+  bool warm_start = true;         ///< use WarmStart data when offered
+  bool reuse_solver = true;       ///< ReOptimizeTNLP on a kept application
   /// Ipopt's task timers read the monotonic clock instead of making two getrusage() calls each
   /// (process-wide while a solve runs; Ipopt's max_cpu_time then counts wall time).
   bool fast_ipopt_clock = true;
-  std::string mu_strategy = "monotone";          ///< Ipopt mu_strategy
-  double warm_mu_init = 1e-6;                    ///< barrier parameter of a warm start
-  double cold_bound_push = 1e-4;                 ///< cold start: Ipopt bound_push/bound_frac
-  double warm_bound_push = 1e-9;                 ///< warm start: Ipopt warm_start_bound_push/frac
-  double warm_slack_push = 1e-2;                 ///< ... warm_start_slack_bound_push/frac
-  double warm_mult_push = 1e-9;                  ///< ... warm_start_mult_bound_push
+  std::string mu_strategy = "monotone";  ///< Ipopt mu_strategy
+  double warm_mu_init = 1e-6;            ///< barrier parameter of a warm start
+  double cold_bound_push = 1e-4;         ///< cold start: Ipopt bound_push/bound_frac
+  double warm_bound_push = 1e-9;         ///< warm start: Ipopt warm_start_bound_push/frac
+  double warm_slack_push = 1e-2;         ///< ... warm_start_slack_bound_push/frac
+  double warm_mult_push = 1e-9;          ///< ... warm_start_mult_bound_push
   int mumps_mem_percent = 10;
   /// Initial guess: the paper's P-controller tracks the reference line; with this set it tracks
   /// the reference clamped into the corridor (moving over before an obstacle).
   bool guess_follows_corridor = false;
-  double p_gain_speed = 0.6;                     ///< initial guess: a = k (v_target - v) [1/s]
-  double p_preview_min = 6.0;                    ///< initial guess lateral preview [m]
-  double p_preview_time = 1.2;                   ///< preview = max(min, v * time) [s]
-  double recovery_rate = 0.5;                    ///< start outside corridor: relax at [m/s]
-  int print_level = 0;                           ///< Ipopt print_level
+  double p_gain_speed = 0.6;    ///< initial guess: a = k (v_target - v) [1/s]
+  double p_preview_min = 6.0;   ///< initial guess lateral preview [m]
+  double p_preview_time = 1.2;  ///< preview = max(min, v * time) [s]
+  double recovery_rate = 0.5;   ///< start outside corridor: relax at [m/s]
+  int print_level = 0;          ///< Ipopt print_level
   /// Further Ipopt options by name, applied last (integers, numbers or strings by their text).
   std::vector<std::pair<std::string, std::string>> ipopt_options;
 };
 
 /// The trajectory planning problem (the paper's "Trajectory Planning Problem Input").
 struct PlanningProblem {
-  State start;                 ///< s0, fixed
+  State start;  ///< s0, fixed
   VehicleParams vehicle;
   Limits limits;
   Weights weights;
@@ -184,7 +185,7 @@ struct WarmStart {
   std::vector<Control> controls;  ///< n-1 controls
   std::vector<double> z_lower;    ///< bound multipliers, NLP layout
   std::vector<double> z_upper;
-  std::vector<double> lambda;     ///< constraint multipliers, NLP layout
+  std::vector<double> lambda;  ///< constraint multipliers, NLP layout
 };
 
 /// Where the time of one plan() went [ms, wall clock].
@@ -201,10 +202,10 @@ struct PlanTiming {
 struct PlanResult {
   PlanStatus status = PlanStatus::kSolverError;
   std::string message;
-  std::vector<double> t;              ///< times of the states [s]
-  std::vector<State> states;          ///< n states, states[0] = start (empty if none)
-  std::vector<Control> controls;      ///< n-1 controls, controls[k] from state k to k+1
-  std::vector<State> guess_states;    ///< initial guess (P-controller or shifted warm start)
+  std::vector<double> t;            ///< times of the states [s]
+  std::vector<State> states;        ///< n states, states[0] = start (empty if none)
+  std::vector<Control> controls;    ///< n-1 controls, controls[k] from state k to k+1
+  std::vector<State> guess_states;  ///< initial guess (P-controller or shifted warm start)
   /// Without a trajectory to return (timeout, infeasible): Ipopt's last iterate, for diagnosis
   /// only (it violates constraints; the message names the worst).
   std::vector<State> last_iterate;
@@ -214,9 +215,9 @@ struct PlanResult {
   bool start_outside_corridor = false;  ///< constraints were relaxed near the start
   double start_violation_m = 0.0;       ///< how far the start's circles were outside
   double objective = 0.0;
-  double max_violation = 0.0;           ///< max constraint violation of the returned trajectory
+  double max_violation = 0.0;  ///< max constraint violation of the returned trajectory
   PlanTiming timing;
-  WarmStart warm_start;               ///< valid when has_trajectory(status)
+  WarmStart warm_start;  ///< valid when has_trajectory(status)
   /// The polylines as the optimizer used them (after smoothing and resampling).
   Polyline2 used_reference, used_left, used_right;
 };

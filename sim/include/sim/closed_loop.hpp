@@ -6,10 +6,9 @@
 /// checks, put the ego back into the world, step it; record everything a run needs to be judged,
 /// compared, rendered and reproduced.
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "sim/road_network.hpp"
 #include "sim/scenario.hpp"
@@ -18,17 +17,17 @@
 namespace sim {
 
 struct RunOptions {
-  std::string out_dir;          ///< a new folder (or an empty one)
-  std::string command_line;     ///< recorded for reproduction
-  bool write_plans = true;      ///< plans.csv and corridors.csv for every cycle
+  std::string out_dir;       ///< a new folder (or an empty one)
+  std::string command_line;  ///< recorded for reproduction
+  bool write_plans = true;   ///< plans.csv and corridors.csv for every cycle
   int max_failed_problem_files = 50;
-  std::vector<int> dump_cycles;   ///< also write these cycles' planning problems (problems/)
+  std::vector<int> dump_cycles;  ///< also write these cycles' planning problems (problems/)
 };
 
 struct RunResult {
-  std::string outcome;          ///< success, collision, off_road, timeout, stuck, planner_failure, error
+  std::string outcome;  ///< success, collision, off_road, timeout, stuck, planner_failure, error
   std::string reason;
-  nlohmann::json summary;       ///< what summary.json holds
+  nlohmann::json summary;  ///< what summary.json holds
 };
 
 /// Runs a validated scenario against a started-or-not world (run_scenario starts it) and writes

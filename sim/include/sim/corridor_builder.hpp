@@ -21,7 +21,7 @@ struct Actor {
   enum class Kind { kParked, kTraffic };
   std::string id;
   Kind kind = Kind::kTraffic;
-  OrientedBox box;   ///< footprint (centre, heading, length, width)
+  OrientedBox box;  ///< footprint (centre, heading, length, width)
   double speed = 0.0;
 };
 
@@ -45,12 +45,12 @@ struct CorridorRequest {
   const RoutePath* path = nullptr;
   planner::State ego;
   planner::VehicleParams vehicle;
-  double s_hint = 0.0;          ///< the ego's arc length on the path last cycle
+  double s_hint = 0.0;  ///< the ego's arc length on the path last cycle
   CorridorMode mode = CorridorMode::kSameDirection;
   double target_speed = 10.0;
-  double horizon = 6.0;         ///< [s]
-  double obstacle_margin = 0.3; ///< parked footprints inflated by this [m]
-  double min_width = 3.0;       ///< a corridor narrower than this is blocked [m]
+  double horizon = 6.0;          ///< [s]
+  double obstacle_margin = 0.3;  ///< parked footprints inflated by this [m]
+  double min_width = 3.0;        ///< a corridor narrower than this is blocked [m]
   std::vector<Actor> actors;
   IdmParams idm;
   /// Next traffic light: distance from the front bumper to its stop line [m] and its state;
@@ -62,7 +62,7 @@ struct CorridorRequest {
 
 struct CorridorBuild {
   Polyline2 reference, left, right;
-  double ego_s = 0.0;            ///< rear axle's arc length on the path [m]
+  double ego_s = 0.0;  ///< rear axle's arc length on the path [m]
   double window_s0 = 0.0, window_s1 = 0.0;
   double max_travel = -1.0;      ///< front bumper limit from the ego's projection [m]; < 0: none
   std::string stop_reason;       ///< why there is a travel limit

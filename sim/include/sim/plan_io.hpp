@@ -2,9 +2,8 @@
 /// @file plan_io.hpp
 /// CSV files of planned trajectories and corridors, and the provenance record of a run.
 
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "planner/types.hpp"
 

@@ -12,9 +12,8 @@
 /// circle_radius, kappa_max, dkappa_max and the limits repeated at top level) are accepted and
 /// checked for consistency; any other key is an error.
 
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "planner/types.hpp"
 

@@ -3,10 +3,9 @@
 /// Off-screen images of scenes, runs, profiles and histograms, drawn with OpenCV (no display).
 /// Rendering is deterministic: the same inputs give the same pixels.
 
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
-
-#include <opencv2/core.hpp>
 
 #include "planner/types.hpp"
 #include "sim/run_data.hpp"
@@ -24,20 +23,21 @@ struct View {
   /// A window of `window_m` metres across, centred at c.
   static View around(Point2 c, double window_m, int width, int height);
   /// The box [x0, x1] x [y0, y1] with a margin, at the largest scale that fits.
-  static View fit(double x0, double y0, double x1, double y1, int width, int height, double margin_m);
+  static View fit(double x0, double y0, double x1, double y1, int width, int height,
+                  double margin_m);
 };
 
 /// The paper's colours (BGR).
 namespace colors {
-const cv::Scalar kReference(0, 0, 230);     ///< red
-const cv::Scalar kLeft(0, 210, 255);        ///< yellow
-const cv::Scalar kRight(0, 170, 0);         ///< green
-const cv::Scalar kPlan(140, 40, 0);         ///< dark blue
-const cv::Scalar kGuess(245, 190, 110);     ///< light blue
+const cv::Scalar kReference(0, 0, 230);  ///< red
+const cv::Scalar kLeft(0, 210, 255);     ///< yellow
+const cv::Scalar kRight(0, 170, 0);      ///< green
+const cv::Scalar kPlan(140, 40, 0);      ///< dark blue
+const cv::Scalar kGuess(245, 190, 110);  ///< light blue
 const cv::Scalar kEgo(40, 40, 40);
-const cv::Scalar kCircles(200, 0, 200);     ///< magenta
+const cv::Scalar kCircles(200, 0, 200);  ///< magenta
 const cv::Scalar kParked(150, 150, 150);
-const cv::Scalar kTraffic(0, 140, 255);     ///< orange
+const cv::Scalar kTraffic(0, 140, 255);  ///< orange
 const cv::Scalar kRoad(205, 205, 205);
 const cv::Scalar kBackground(236, 243, 236);
 }  // namespace colors
@@ -65,17 +65,20 @@ struct Series {
 };
 
 /// Panels of time series in a grid (the paper's Fig. 5 profiles).
-cv::Mat render_profile(const std::vector<Series>& series, const std::string& title, int width, int height);
+cv::Mat render_profile(const std::vector<Series>& series, const std::string& title, int width,
+                       int height);
 
 /// The eight profiles of a trajectory: heading, curvature, curvature rate, speed, acceleration,
 /// jerk, centripetal acceleration and jerk, with the limits from a run.json-like object.
-std::vector<Series> trajectory_series(const std::vector<double>& t, const std::vector<planner::State>& s,
+std::vector<Series> trajectory_series(const std::vector<double>& t,
+                                      const std::vector<planner::State>& s,
                                       const std::vector<planner::Control>& u,
                                       const nlohmann::json& limits);
 
 /// Histograms of computation time (with the cutoff marked) and of iterations per cycle.
-cv::Mat render_histograms(const std::vector<double>& solve_ms, const std::vector<double>& iterations,
-                          double cutoff_ms, const std::string& title, int width, int height);
+cv::Mat render_histograms(const std::vector<double>& solve_ms,
+                          const std::vector<double>& iterations, double cutoff_ms,
+                          const std::string& title, int width, int height);
 
 /// The whole run: map around the route, the executed path coloured by speed (with a colour
 /// bar), parked cars, where the planner failed or fell back, the collision spot.
@@ -85,7 +88,7 @@ cv::Mat render_overview(const RunData& run, const View& v);
 SceneInput cycle_scene(const RunData& run, int cycle);
 
 struct RenderOptions {
-  double window_m = 60.0;   ///< view across, following the ego; <= 0: the whole route
+  double window_m = 60.0;  ///< view across, following the ego; <= 0: the whole route
   int width = 1000, height = 700;
   double px_per_m = 0.0;    ///< if > 0 overrides window_m (same scale for every image of a run)
   std::vector<int> cycles;  ///< scene images of these cycles (empty: a few chosen ones)

@@ -20,18 +20,18 @@ using planner::Polyline2;
 struct Lane {
   std::string id;
   std::string edge;
-  int index = 0;           ///< 0 is the rightmost lane
-  double width = 3.2;      ///< [m]
-  double speed = 13.89;    ///< limit [m/s]
-  double length = 0.0;     ///< [m], as SUMO states it
-  Polyline2 shape;         ///< centre line in driving direction
-  bool internal = false;   ///< inside a junction
-  bool passenger = true;   ///< passenger cars may use it
+  int index = 0;          ///< 0 is the rightmost lane
+  double width = 3.2;     ///< [m]
+  double speed = 13.89;   ///< limit [m/s]
+  double length = 0.0;    ///< [m], as SUMO states it
+  Polyline2 shape;        ///< centre line in driving direction
+  bool internal = false;  ///< inside a junction
+  bool passenger = true;  ///< passenger cars may use it
 };
 
 struct Edge {
   std::string id;
-  std::string from, to;    ///< junction ids (empty for internal edges)
+  std::string from, to;  ///< junction ids (empty for internal edges)
   bool internal = false;
   std::vector<int> lanes;  ///< indices into RoadNetwork::lanes(), by lane index
 };
@@ -39,13 +39,13 @@ struct Edge {
 struct Connection {
   std::string from_edge, to_edge;
   int from_lane = 0, to_lane = 0;
-  std::string via;         ///< internal lane id the connection drives through (may be empty)
+  std::string via;  ///< internal lane id the connection drives through (may be empty)
 };
 
 struct Junction {
   std::string id;
   std::string type;
-  Polyline2 shape;         ///< outline (closed implicitly)
+  Polyline2 shape;  ///< outline (closed implicitly)
   std::vector<std::string> internal_lanes;
 };
 

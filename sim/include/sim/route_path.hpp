@@ -14,9 +14,9 @@ namespace sim {
 
 struct PathPiece {
   const Lane* lane = nullptr;
-  double s0 = 0.0;        ///< arc length of the piece's start on the path [m]
-  double length = 0.0;    ///< geometric length of the lane's shape [m]
-  int route_index = -1;   ///< index in the route for normal lanes, -1 for internal lanes
+  double s0 = 0.0;       ///< arc length of the piece's start on the path [m]
+  double length = 0.0;   ///< geometric length of the lane's shape [m]
+  int route_index = -1;  ///< index in the route for normal lanes, -1 for internal lanes
 };
 
 class RoutePath {

@@ -5,10 +5,9 @@
 /// or SUMO.
 
 #include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "planner/types.hpp"
 #include "sim/geometry.hpp"
@@ -60,8 +59,8 @@ struct RunData {
   std::string dir;
   nlohmann::json summary, run;
   std::vector<TimedState> trajectory;
-  std::vector<double> actor_times;                    ///< sorted sample times
-  std::vector<std::vector<ActorSample>> actors;       ///< per actor time
+  std::vector<double> actor_times;               ///< sorted sample times
+  std::vector<std::vector<ActorSample>> actors;  ///< per actor time
   std::vector<CycleRecord> cycles;
   std::map<int, PlanRecord> plans;
   std::map<int, CorridorRecord> corridors;

@@ -19,63 +19,63 @@ enum class CorridorMode { kOwnLane, kSameDirection, kWholeRoad };
 const char* to_string(CorridorMode m);
 
 struct ParkedCar {
-  std::string id;             ///< "parked_<k>"
+  std::string id;  ///< "parked_<k>"
   std::string edge;
   int lane = 0;
-  double pos = 0.0;           ///< along the lane to the car's centre [m]
-  double lat = 0.0;           ///< centre's offset from the lane centre, + left [m]
-  double length = 4.6;        ///< [m]
-  double width = 1.8;         ///< [m]
-  double angle_deg = 0.0;     ///< relative to the lane direction [deg]
+  double pos = 0.0;        ///< along the lane to the car's centre [m]
+  double lat = 0.0;        ///< centre's offset from the lane centre, + left [m]
+  double length = 4.6;     ///< [m]
+  double width = 1.8;      ///< [m]
+  double angle_deg = 0.0;  ///< relative to the lane direction [deg]
 };
 
 struct Flow {
   std::vector<std::string> route;
-  double period = 5.0;        ///< [s] between insertions
-  int lane = 0;               ///< departure lane on route[0]
-  double speed = 10.0;        ///< departure and cruising (maximum) speed [m/s]
-  double pos = -1.0;          ///< departure position on route[0] [m]; < 0: SUMO's "base"
-  double begin = 0.0;         ///< first insertion [s]
+  double period = 5.0;  ///< [s] between insertions
+  int lane = 0;         ///< departure lane on route[0]
+  double speed = 10.0;  ///< departure and cruising (maximum) speed [m/s]
+  double pos = -1.0;    ///< departure position on route[0] [m]; < 0: SUMO's "base"
+  double begin = 0.0;   ///< first insertion [s]
   double end = std::numeric_limits<double>::infinity();  ///< no insertions after [s]
 };
 
 struct LaneChange {
-  double time = -1.0;         ///< switch the reference lane at this time [s]; < 0: none
-  int lane = 0;               ///< to this lane index (on the current and following edges)
+  double time = -1.0;  ///< switch the reference lane at this time [s]; < 0: none
+  int lane = 0;        ///< to this lane index (on the current and following edges)
 };
 
 struct EgoSpec {
   std::vector<std::string> route;
   int start_lane = 0;
-  double start_pos = 0.0;     ///< rear axle, along the lane [m]
-  double start_speed = 0.0;   ///< [m/s]
+  double start_pos = 0.0;    ///< rear axle, along the lane [m]
+  double start_speed = 0.0;  ///< [m/s]
   std::string goal_edge;
-  double goal_pos = 0.0;      ///< [m]
-  double target_speed = 10.0; ///< [m/s]
+  double goal_pos = 0.0;       ///< [m]
+  double target_speed = 10.0;  ///< [m/s]
   planner::VehicleParams vehicle;
   LaneChange lane_change;
 };
 
 /// Settings of the closed loop itself (not in the minimal form; all optional).
 struct LoopSettings {
-  double plan_period = 0.1;       ///< [s] between planner calls (and SUMO steps)
-  double ego_step = 0.01;         ///< [s] integration step of the ego
-  double obstacle_margin = 0.3;   ///< parked cars' footprints are inflated by this [m]
-  double stuck_time = 10.0;       ///< no progress for this long ends the run as stuck [s]
-  int max_failed_cycles = 10;     ///< this many planner failures in a row: planner_failure
-  double goal_tolerance = 1.0;    ///< the goal counts as reached this close before it [m]
+  double plan_period = 0.1;      ///< [s] between planner calls (and SUMO steps)
+  double ego_step = 0.01;        ///< [s] integration step of the ego
+  double obstacle_margin = 0.3;  ///< parked cars' footprints are inflated by this [m]
+  double stuck_time = 10.0;      ///< no progress for this long ends the run as stuck [s]
+  int max_failed_cycles = 10;    ///< this many planner failures in a row: planner_failure
+  double goal_tolerance = 1.0;   ///< the goal counts as reached this close before it [m]
 };
 
 struct Scenario {
-  std::string file;               ///< the YAML file it came from
+  std::string file;  ///< the YAML file it came from
   std::string name;
-  std::string map;                ///< network path, resolved relative to the file
-  double duration = 40.0;         ///< [s]
+  std::string map;         ///< network path, resolved relative to the file
+  double duration = 40.0;  ///< [s]
   std::uint64_t seed = 0;
   EgoSpec ego;
   CorridorMode corridor = CorridorMode::kSameDirection;
   std::vector<ParkedCar> parked;
-  std::string route_file;         ///< SUMO routes file, resolved (may be empty)
+  std::string route_file;  ///< SUMO routes file, resolved (may be empty)
   std::vector<Flow> flows;
   std::map<std::string, std::string> planner;  ///< overrides by parameter name (raw text)
   std::string expect = "success";
@@ -92,8 +92,8 @@ void validate_scenario(const Scenario& s, const RoadNetwork& net);
 /// Applies the `planner:` overrides to the planner's options, limits and weights. Throws
 /// InputError for an unknown name or a bad value.
 void apply_planner_overrides(const Scenario& s, planner::SolverOptions* options,
-                             planner::Limits* limits, planner::Weights* weights,
-                             double* horizon, double* dt);
+                             planner::Limits* limits, planner::Weights* weights, double* horizon,
+                             double* dt);
 
 /// The outcomes a run can end with.
 bool is_outcome(const std::string& s);

@@ -13,9 +13,9 @@
 namespace sim {
 
 struct SumoOptions {
-  bool traci = false;    ///< use libtraci and a separate process
-  bool gui = false;      ///< with libtraci: sumo-gui instead of sumo
-  double step = 0.1;     ///< SUMO step length [s]
+  bool traci = false;  ///< use libtraci and a separate process
+  bool gui = false;    ///< with libtraci: sumo-gui instead of sumo
+  double step = 0.1;   ///< SUMO step length [s]
 };
 
 std::unique_ptr<World> make_sumo_world(const SumoOptions& options);

@@ -14,8 +14,8 @@ namespace sim {
 
 /// Where the ego is in the network, for the simulation's lane mapping.
 struct EgoPlacement {
-  planner::State state;         ///< rear-axle centre
-  std::string edge;             ///< edge the corridor builder says it is on
+  planner::State state;  ///< rear-axle centre
+  std::string edge;      ///< edge the corridor builder says it is on
   int lane = 0;
 };
 
@@ -24,7 +24,7 @@ struct SignalAhead {
   bool present = false;
   std::string id;
   double distance = 0.0;  ///< from the ego's front bumper to the stop line [m]
-  char state = 'G';       ///< SUMO's link state: r/R red, y/Y yellow, g/G green, o/O off, u red-yellow
+  char state = 'G';  ///< SUMO's link state: r/R red, y/Y yellow, g/G green, o/O off, u red-yellow
 };
 
 class World {
