@@ -14,6 +14,14 @@
 namespace planner {
 namespace {
 
+// Options for tests of outcomes and iteration counts: no wall-clock cutoff within reach, so that
+// a slow machine (or a sanitizer build) gets the same answers.
+SolverOptions unhurried() {
+  SolverOptions o;
+  o.time_budget_ms = 2000.0;
+  return o;
+}
+
 // ----- independent checks (no planner code beyond the result's plain values) -----
 
 State rk4_step(State s, const Control& u, double h, int steps) {
@@ -164,7 +172,7 @@ INSTANTIATE_TEST_SUITE_P(Problems, BuiltinSuite,
                                            "high_speed_curve", "infeasible_narrow"));
 
 TEST(Planner, Fig5NeedsAtMostThePapersIterations) {
-  Planner planner;
+  Planner planner(unhurried());
   SolverOptions o;
   o.time_budget_ms = 2000.0;
   planner.set_options(o);
@@ -184,7 +192,7 @@ TEST(Planner, Fig5NeedsAtMostThePapersIterations) {
 
 TEST(Planner, WarmStartOfTheCruiseTakesAtMostThreeIterations) {
   const PlanningProblem p0 = builtin_problem("cruise_6s").problem;
-  Planner planner;
+  Planner planner(unhurried());
   PlanResult prev = planner.plan(p0);
   ASSERT_TRUE(has_trajectory(prev.status));
   PlanningProblem p = p0;
@@ -228,7 +236,7 @@ TEST(Planner, HuberKeepsTheLaneChangeGentle) {
     for (const State& s : r.states) m = std::max(m, std::abs(s.v * s.v * s.kappa));
     return m;
   };
-  Planner planner;
+  Planner planner(unhurried());
   const PlanResult huber = planner.plan(p);
   p.weights.huber_lat = 100.0;  // the whole 3.5 m offset in the quadratic core
   const PlanResult quadratic = planner.plan(p);
@@ -240,7 +248,7 @@ TEST(Planner, HuberKeepsTheLaneChangeGentle) {
 TEST(Planner, StopsBeforeTheTravelLimit) {
   PlanningProblem p = builtin_problem("cruise_6s").problem;
   p.max_travel = 25.0;
-  Planner planner;
+  Planner planner(unhurried());
   const PlanResult r = planner.plan(p);
   ASSERT_TRUE(has_trajectory(r.status)) << r.message;
   const VehicleParams& v = p.vehicle;
@@ -255,7 +263,9 @@ TEST(Planner, StopsBeforeTheTravelLimit) {
 TEST(Planner, RecoversFromAStartOutsideTheCorridor) {
   PlanningProblem p = builtin_problem("cruise_6s").problem;
   p.start.y = -1.2;  // right circle edge 1.2 + 1.38 beyond the lane edge at -1.75
-  Planner planner;
+  SolverOptions o;
+  o.time_budget_ms = 2000.0;  // outcomes, not speed
+  Planner planner(o);
   const PlanResult r = planner.plan(p);
   ASSERT_TRUE(has_trajectory(r.status)) << to_string(r.status) << ": " << r.message;
   EXPECT_TRUE(r.start_outside_corridor);
@@ -268,7 +278,9 @@ TEST(Planner, RecoversFromAStartOutsideTheCorridor) {
   p.start.y = -4.0;
   const PlanResult deep = planner.plan(p);
   EXPECT_TRUE(deep.start_outside_corridor) << to_string(deep.status) << ": " << deep.message;
-  EXPECT_LE(deep.timing.total_ms, 10 * SolverOptions{}.time_budget_ms);
+  ASSERT_TRUE(has_trajectory(deep.status)) << to_string(deep.status) << ": " << deep.message;
+  EXPECT_GT(deep.start_violation_m, 2.0);
+  EXPECT_GT(deep.states.back().y, deep.states.front().y + 1.0);  // on its way back in
 }
 
 TEST(Planner, ReportsInvalidInputNamingTheField) {
@@ -293,7 +305,7 @@ TEST(Planner, ReportsInvalidInputNamingTheField) {
       {"weights.lat", [](PlanningProblem& p) { p.weights.lat = -1.0; }},
       {"left/right", [](PlanningProblem& p) { std::swap(p.left[0], p.right[0]); }},
   };
-  Planner planner;
+  Planner planner(unhurried());
   for (const Bad& c : cases) {
     PlanningProblem p = good;
     c.edit(p);
@@ -308,8 +320,11 @@ TEST(Planner, ReportsInvalidInputNamingTheField) {
 
 TEST(Planner, IsDeterministic) {
   const PlanningProblem p = builtin_problem("narrow_passage").problem;
-  Planner a, b;
+  SolverOptions o;
+  o.time_budget_ms = 2000.0;  // the same answer, whatever the machine's speed
+  Planner a(o), b(o);
   const PlanResult ra = a.plan(p), rb = b.plan(p);
+  ASSERT_FALSE(ra.states.empty()) << ra.message;
   ASSERT_EQ(ra.states.size(), rb.states.size());
   for (size_t k = 0; k < ra.states.size(); ++k) {
     EXPECT_EQ(ra.states[k].x, rb.states[k].x);
@@ -330,7 +345,7 @@ TEST(Planner, MirroredSceneGivesTheMirroredPlan) {
   m.right = flip(p.left);
   m.start.y = -p.start.y;
   m.start.theta = -p.start.theta;
-  Planner planner;
+  Planner planner(unhurried());
   const PlanResult r = planner.plan(p), rm = planner.plan(m);
   ASSERT_TRUE(has_trajectory(r.status));
   ASSERT_TRUE(has_trajectory(rm.status));

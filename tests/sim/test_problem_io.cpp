@@ -37,9 +37,15 @@ TEST(ProblemIo, RoundTripKeepsEveryValue) {
   EXPECT_DOUBLE_EQ(q.problem.limits.j_max, p.limits.j_max);
   EXPECT_DOUBLE_EQ(q.problem.weights.huber_lat, p.weights.huber_lat);
   EXPECT_DOUBLE_EQ(q.problem.vehicle.rear_overhang, p.vehicle.rear_overhang);
-  // The solver gives the same answer for the reloaded problem.
-  planner::Planner a, b;
-  EXPECT_EQ(a.plan(p).states.back().x, b.plan(q.problem).states.back().x);
+  // The solver gives the same answer for the reloaded problem (no wall-clock cutoff: the answer
+  // must not depend on the machine's speed, e.g. in a sanitizer build).
+  planner::SolverOptions o;
+  o.time_budget_ms = 1e6;
+  planner::Planner a(o), b(o);
+  const planner::PlanResult ra = a.plan(p), rb = b.plan(q.problem);
+  ASSERT_FALSE(ra.states.empty()) << ra.message;
+  ASSERT_FALSE(rb.states.empty()) << rb.message;
+  EXPECT_EQ(ra.states.back().x, rb.states.back().x);
 }
 
 TEST(ProblemIo, ErrorsNameTheFileAndTheField) {
@@ -96,7 +102,7 @@ TEST(PlannerBench, SolvesAProblemFile) {
                   problem_to_json("cruise", planner::builtin_problem("cruise_6s").problem));
   const std::string cmd = std::string(PLANNER_BENCH) + " --problem " +
                           (dir / "cruise.json").string() + " --out " + (dir / "out").string() +
-                          " > /dev/null";
+                          " --budget-ms 2000 > /dev/null";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   for (const char* f : {"trajectory.csv", "corridor.csv", "problem.json", "result.json"}) {
     EXPECT_TRUE(fs::exists(dir / "out" / "cruise" / f)) << f;

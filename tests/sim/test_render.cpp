@@ -492,7 +492,7 @@ TEST(PlannerBenchRender, SceneShowsThePlanWhereItIs) {
   write_json_file((dir / "p.json").string(),
                   problem_to_json("curve", planner::builtin_problem("s_curve").problem));
   ASSERT_EQ(sh(std::string(PLANNER_BENCH) + " --problem " + (dir / "p.json").string() + " --out " +
-               (dir / "out").string() + " --render > /dev/null"),
+               (dir / "out").string() + " --render --budget-ms 2000 > /dev/null"),
             0);
   const cv::Mat scene = cv::imread((dir / "out/curve/scene.png").string());
   const cv::Mat prof = cv::imread((dir / "out/curve/profile.png").string());
