@@ -612,6 +612,7 @@ PlanResult Planner::plan(const PlanningProblem& p, const WarmStart* warm, double
   r.timing.eval_ms = A.eval_ms;
   r.timing.projection_ms = nlp.projection_ms();
   r.iterations = A.iterations;
+  r.cut_off_by_time = A.cut_off;
 
   // Pick the trajectory to return.
   const std::vector<double>* xs = nullptr;

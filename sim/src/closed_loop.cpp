@@ -201,6 +201,10 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
   planner::Weights weights;
   double horizon = 6.0, dt = 0.1;
   apply_planner_overrides(sc, &popt, &limits, &weights, &horizon, &dt);
+  if (opt.iteration_budget > 0) {
+    popt.max_iterations = opt.iteration_budget;
+    popt.time_budget_ms = 1e9;  // no wall clock: the run is reproducible on any machine
+  }
   planner::Planner planner(popt);
   const planner::VehicleParams& veh = sc.ego.vehicle;
   const double R = planner::default_circles(veh).radius;
@@ -242,6 +246,8 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
   run["planner"] = {{"dt", dt},
                     {"horizon", horizon},
                     {"time_budget_ms", popt.time_budget_ms},
+                    {"max_iterations", popt.max_iterations},
+                    {"iteration_budget", opt.iteration_budget},
                     {"smooth_corridor", popt.smooth_corridor},
                     {"resample_step", popt.resample_step},
                     {"smoothing_max_cut", popt.smoothing_max_cut},
@@ -251,7 +257,7 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
 
   // Outcome state.
   std::string outcome, reason;
-  int cycles = 0, failed = 0, failed_in_row = 0, problem_files = 0;
+  int cycles = 0, failed = 0, failed_in_row = 0, problem_files = 0, time_cutoffs = 0;
   std::vector<double> latency, iterations;
   double min_parked = INFINITY, min_traffic = INFINITY;
   nlohmann::json collisions = nlohmann::json::array();
@@ -361,10 +367,13 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
                                                 limits.centri_acc_max)) {
         PlanResult cold = planner.plan(prob, nullptr, 0.0);
         const double both_ms = r.timing.total_ms + cold.timing.total_ms;
+        const bool any_cut = r.cut_off_by_time || cold.cut_off_by_time;
         if (planner::has_trajectory(cold.status) && cold.objective < r.objective)
           r = std::move(cold);
         r.timing.total_ms = both_ms;  // the cycle's latency includes both solves
+        r.cut_off_by_time = any_cut;
       }
+      time_cutoffs += r.cut_off_by_time ? 1 : 0;
       t_plan += ms_since(tp);
       const bool ok = planner::has_trajectory(r.status);
       latency.push_back(r.timing.total_ms);
@@ -519,6 +528,9 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
   sj["sim_time_s"] = sim_time;
   sj["cycles"] = cycles;
   sj["planner_failed_cycles"] = failed;
+  // Cycles that the wall clock cut off: with any, the run depends on the machine's speed.
+  sj["time_cutoff_cycles"] = time_cutoffs;
+  sj["reproducible"] = time_cutoffs == 0;
   auto pct = [](const std::vector<double>& v, double p) {
     const double x = percentile(v, p);
     return std::isnan(x) ? nlohmann::json(nullptr) : nlohmann::json(x);

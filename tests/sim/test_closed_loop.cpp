@@ -165,6 +165,28 @@ TEST(ClosedLoop, ReproducesAnIdenticalRun) {
   EXPECT_EQ(slurp(a.dir / "actors.csv"), slurp(b.dir / "actors.csv"));
 }
 
+// With an iteration budget instead of the wall clock, a run depends on nothing but its inputs:
+// the real-map run with the most planner work gives identical files twice, and says so.
+TEST(ClosedLoop, IterationBudgetMakesRunsMachineIndependent) {
+  const RunOut a = run(kScenarios + "/real_berlin_curbstops.yaml", "--no-plans --iteration-budget 60");
+  const RunOut b = run(kScenarios + "/real_berlin_curbstops.yaml", "--no-plans --iteration-budget 60");
+  ASSERT_EQ(a.exit_code, 0) << a.summary.dump(2);
+  auto slurp = [](const fs::path& p) {
+    std::ifstream in(p);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  EXPECT_EQ(slurp(a.dir / "trajectory.csv"), slurp(b.dir / "trajectory.csv"));
+  EXPECT_EQ(a.summary["time_cutoff_cycles"], 0);
+  EXPECT_EQ(a.summary["reproducible"], true);
+  EXPECT_LE(a.summary["iterations"]["max"].get<double>(), 60.0);
+  std::ifstream in(a.dir / "run.json");
+  const nlohmann::json rj = nlohmann::json::parse(in);
+  EXPECT_EQ(rj["planner"]["iteration_budget"], 60);
+  EXPECT_EQ(rj["planner"]["max_iterations"], 60);
+  // A budget must be positive.
+  EXPECT_EQ(run(kScenarios + "/lane_change.yaml", "--iteration-budget 0").exit_code, 2);
+}
+
 TEST(Testbed, BadInputExitsTwoAndLeavesNoFinishedRun) {
   const fs::path dir = fs::path(testing::TempDir()) / "bad_inputs";
   fs::remove_all(dir);

@@ -212,6 +212,7 @@ struct PlanResult {
   std::vector<Control> guess_controls;
   int iterations = 0;
   bool warm_started = false;
+  bool cut_off_by_time = false;  ///< the wall-clock budget ended the solve (not reproducible)
   bool start_outside_corridor = false;  ///< constraints were relaxed near the start
   double start_violation_m = 0.0;       ///< how far the start's circles were outside
   double objective = 0.0;

@@ -22,6 +22,9 @@ struct RunOptions {
   bool write_plans = true;   ///< plans.csv and corridors.csv for every cycle
   int max_failed_problem_files = 50;
   std::vector<int> dump_cycles;  ///< also write these cycles' planning problems (problems/)
+  /// > 0: the planner stops after this many iterations instead of at its wall-clock budget, so
+  /// that the run depends on nothing but its inputs and seed (latency is still measured).
+  int iteration_budget = 0;
 };
 
 struct RunResult {
