@@ -3,6 +3,9 @@
 // 2 bad input or an internal error.
 
 #include <CLI/CLI.hpp>
+#include <unistd.h>
+
+#include <csignal>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -17,6 +20,7 @@
 #include "sim/run_data.hpp"
 #include "sim/scenario.hpp"
 #include "sim/sumo_world.hpp"
+#include "testbed_campaign.hpp"
 
 namespace {
 
@@ -118,7 +122,8 @@ int cmd_render(const std::string& dir, const sim::RenderOptions& o) {
 
 int cmd_run(const std::string& scenario_file, const std::string& out, bool traci, bool gui,
             bool no_plans, const std::vector<int>& dump, int iteration_budget,
-            const std::string& cmdline, const sim::RenderOptions* render) {
+            const std::string& cmdline, const sim::RenderOptions* render,
+            const std::string& fault) {
   sim::Scenario sc;
   sim::RoadNetwork net;
   try {
@@ -137,6 +142,9 @@ int cmd_run(const std::string& scenario_file, const std::string& out, bool traci
     std::cerr << "error: " << e.what() << "\n";
     return 2;
   }
+  if (fault == "crash") std::raise(SIGSEGV);  // tests of the campaign driver only
+  if (fault == "hang")
+    for (;;) ::pause();
   sim::SumoOptions so;
   so.traci = traci || gui;
   so.gui = gui;
@@ -155,6 +163,7 @@ int cmd_run(const std::string& scenario_file, const std::string& out, bool traci
     std::cerr << "error: " << e.what() << "\n";
     return 2;
   }
+  testbed::write_score(out, sc, net);
   if (render != nullptr) {
     // Drawn from the run's files after the run, so that nothing timed includes drawing.
     const int rc = cmd_render(out, *render);
@@ -177,7 +186,14 @@ int main(int argc, char** argv) {
   std::string scenario, out;
   bool traci = false, gui = false, no_plans = false;
   CLI::App* run = app.add_subcommand("run", "run one scenario in closed loop");
-  run->add_option("scenario", scenario, "scenario file (YAML)")->required();
+  run->add_option("scenario", scenario, "scenario file (YAML)");
+  std::string run_campaign_file, run_id;
+  run->add_option("--campaign", run_campaign_file, "with --id: run one run of a campaign file");
+  run->add_option("--id", run_id, "with --campaign: the run's id (as in the campaign's runs.csv)");
+  std::string fault;
+  run->add_option("--fault", fault, "tests only: crash or hang before the run")
+      ->check(CLI::IsMember({"crash", "hang"}))
+      ->group("");
   run->add_option("--out", out, "output folder (new or empty)")->required();
   run->add_flag("--traci", traci,
                 "drive a separate sumo process over TraCI instead of in-process libsumo");
@@ -219,6 +235,8 @@ int main(int argc, char** argv) {
   report->add_option("--out", report_out, "also write the table (Markdown) to this file");
   std::string report_hist;
   report->add_option("--hist", report_hist, "also draw the histograms of all runs' cycles (PNG)");
+  testbed::CampaignArgs campaign_args;
+  testbed::add_campaign_commands(app, &campaign_args);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -240,10 +258,24 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  if (*run)
+  if (*run) {
+    if (run_campaign_file.empty() == scenario.empty() || run_campaign_file.empty() != run_id.empty()) {
+      std::cerr << "error: run: expected a scenario file, or --campaign FILE with --id ID\n";
+      return 2;
+    }
+    if (!run_campaign_file.empty()) {
+      try {
+        scenario = testbed::campaign_run_scenario(run_campaign_file, run_id, &iteration_budget);
+      } catch (const std::exception& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        return 2;
+      }
+    }
     return cmd_run(scenario, out, traci, gui, no_plans, dump, iteration_budget, joined(argc, argv),
-                   render_after ? &ro : nullptr);
+                   render_after ? &ro : nullptr, fault);
+  }
   if (*render) return cmd_render(run_dir, ro);
   if (*report) return cmd_report(report_dirs, report_out, report_hist);
-  return 2;
+  const int rc = testbed::run_campaign_command(campaign_args);
+  return rc >= 0 ? rc : 2;
 }
