@@ -112,7 +112,7 @@ planner::State RunData::ego_at(double t) const {
   return trajectory[k].s;
 }
 
-RunData load_run(const std::string& dir) {
+RunData load_run(const std::string& dir, bool with_plans) {
   if (!fs::is_directory(dir)) throw InputError(dir, "", "not a folder");
   RunData d;
   d.dir = dir;
@@ -168,7 +168,7 @@ RunData load_run(const std::string& dir) {
                           cy.num(r, f) != 0});
     }
   }
-  const Csv pl = read_csv(dir + "/plans.csv", false);
+  const Csv pl = with_plans ? read_csv(dir + "/plans.csv", false) : Csv{};
   if (!pl.header.empty()) {
     const int c = pl.col("cycle"), kind = pl.col("kind"), x = pl.col("x"), y = pl.col("y"),
               th = pl.col("theta"), k = pl.col("kappa"), v = pl.col("v"), a = pl.col("a"),
@@ -188,7 +188,7 @@ RunData load_run(const std::string& dir) {
       }
     }
   }
-  const Csv co = read_csv(dir + "/corridors.csv", false);
+  const Csv co = with_plans ? read_csv(dir + "/corridors.csv", false) : Csv{};
   if (!co.header.empty()) {
     const int c = co.col("cycle"), kind = co.col("kind"), x = co.col("x"), y = co.col("y");
     for (size_t r = 0; r < co.rows.size(); ++r) {

@@ -78,6 +78,11 @@ int cmd_campaign(const CampaignArgs& a) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
   }
+  if (a.check_only) {
+    for (const auto& r : sc::shard_runs(runs, k - 1, n)) std::cout << r.id << "\n";
+    std::cerr << spec.file << ": " << runs.size() << " runs, valid\n";
+    return 0;
+  }
   sc::DriverOptions o;
   o.out_dir = a.out;
   o.jobs = a.jobs;
@@ -191,6 +196,8 @@ void add_campaign_commands(CLI::App& app, CampaignArgs* a) {
   a->campaign->add_option("--jobs", a->jobs, "runs at a time (each its own process)")
       ->check(CLI::Range(1, 256));
   a->campaign->add_option("--shard", a->shard, "run only shard K of N (K/N), e.g. on a cluster");
+  a->campaign->add_flag("--check-only", a->check_only,
+                        "check the campaign file and list its run ids (of the shard); run nothing");
   a->merge = app.add_subcommand("merge", "merge campaign shard folders into one");
   a->merge->add_option("dirs", a->merge_dirs, "shard folders")->required();
   a->merge->add_option("--out", a->merge_out, "merged campaign folder")->required();
@@ -223,7 +230,7 @@ std::string campaign_run_scenario(const std::string& file, const std::string& id
 
 bool write_score(const std::string& out, const sim::Scenario& scen, const sim::RoadNetwork& net) {
   try {
-    const sim::RunData run = sim::load_run(out);
+    const sim::RunData run = sim::load_run(out, false);
     const sc::RunMetrics m = sc::measure_run(run, scen, net);
     sc::write_atomic(out + "/score.json", sc::to_json(m, sc::score(m)).dump(2) + "\n");
     return true;

@@ -14,6 +14,7 @@ namespace testbed {
 struct CampaignArgs {
   std::string file, out, shard = "1/1";
   int jobs = 1;
+  bool check_only = false;
   std::vector<std::string> merge_dirs;
   std::string merge_out;
   CLI::App* campaign = nullptr;

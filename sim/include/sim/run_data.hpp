@@ -75,7 +75,8 @@ struct RunData {
 };
 
 /// Reads a run folder. Throws InputError naming the file (and line or field) when a file is
-/// missing or malformed; plans.csv and corridors.csv may be absent (runs with --no-plans).
-RunData load_run(const std::string& dir);
+/// missing or malformed; plans.csv and corridors.csv may be absent (runs with --no-plans), and
+/// are not read with `with_plans = false` (what the score needs is in the other files).
+RunData load_run(const std::string& dir, bool with_plans = true);
 
 }  // namespace sim
