@@ -51,4 +51,5 @@ add_executable(planner_bench tools/planner_bench.cpp)
 target_link_libraries(planner_bench PRIVATE sim_render CLI11::CLI11)
 
 add_executable(testbed tools/testbed.cpp)
-target_link_libraries(testbed PRIVATE sim_sumo sim_render CLI11::CLI11)
+target_link_libraries(testbed PRIVATE sim_sumo sim_render sim_campaign CLI11::CLI11)
+add_subdirectory(campaign)

@@ -38,3 +38,10 @@ target_compile_definitions(render_tests PRIVATE TESTBED_EXE="$<TARGET_FILE:testb
                                                 PLANNER_BENCH="$<TARGET_FILE:planner_bench>")
 add_dependencies(render_tests testbed planner_bench)
 gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# Random scenario families (no SUMO): draws checked against the maps.
+add_executable(random_family_tests sim/test_random_family.cpp)
+target_link_libraries(random_family_tests PRIVATE sim_campaign GTest::gtest_main)
+target_compile_definitions(random_family_tests PRIVATE TESTBED_MAPS="${CMAKE_SOURCE_DIR}/maps"
+                                                       TESTBED_FAMILIES="${CMAKE_SOURCE_DIR}/scenarios/families")
+gtest_discover_tests(random_family_tests DISCOVERY_TIMEOUT 60)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "sim/errors.hpp"
 
@@ -119,6 +120,30 @@ double RoutePath::heading_at(double s) const {
   const auto it = std::upper_bound(line_s_.begin(), line_s_.end(), s);
   const size_t k = std::clamp<size_t>(it - line_s_.begin(), 1, line_.size() - 1);
   return std::atan2(line_[k].y - line_[k - 1].y, line_[k].x - line_[k - 1].x);
+}
+
+std::vector<PathTurn> RoutePath::turns() const {
+  std::vector<PathTurn> out;
+  // Headings from chords over 1 m, so that SUMO's tiny end segments do not count as turns.
+  auto chord = [this](double a, double b) {
+    const Point2 p = point_at(a), q = point_at(b);
+    return std::atan2(q.y - p.y, q.x - p.x);
+  };
+  for (size_t k = 0; k < pieces_.size(); ++k) {
+    if (!pieces_[k].lane->internal) continue;
+    size_t e = k;
+    while (e + 1 < pieces_.size() && pieces_[e + 1].lane->internal) ++e;
+    PathTurn t;
+    t.s0 = pieces_[k].s0;
+    t.s1 = pieces_[e].s0 + pieces_[e].length;
+    const double in = chord(t.s0 - 1.0, t.s0), outh = chord(t.s1, t.s1 + 1.0);
+    t.angle = std::remainder(outh - in, 2.0 * 3.14159265358979323846);
+    t.radius = std::abs(t.angle) < kTurnKinkAngle ? std::numeric_limits<double>::infinity()
+                                                  : (t.s1 - t.s0) / std::abs(t.angle);
+    out.push_back(t);
+    k = e;
+  }
+  return out;
 }
 
 Polyline2 RoutePath::slice(double s0, double s1) const {

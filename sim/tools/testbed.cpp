@@ -3,6 +3,7 @@
 // 2 bad input or an internal error.
 
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -10,6 +11,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
+#include "sim/campaign/random_family.hpp"
 #include "sim/closed_loop.hpp"
 #include "sim/errors.hpp"
 #include "sim/render.hpp"
@@ -169,6 +171,31 @@ int cmd_run(const std::string& scenario_file, const std::string& out, bool traci
   return sim::exit_code(sc, r);
 }
 
+// Draws one scenario of a random family into a scenario file (written whole or not at all).
+int cmd_draw(const std::string& family_file, std::uint64_t seed, const std::string& out) {
+  namespace fs = std::filesystem;
+  try {
+    const sim::RandomFamily f = sim::load_random_family(family_file);
+    const sim::RoadNetwork net = sim::RoadNetwork::load(f.map);
+    const fs::path out_dir = fs::absolute(out).parent_path();
+    const std::string map_ref = fs::relative(fs::absolute(f.map), out_dir).generic_string();
+    const std::string name = f.name + "_" + std::to_string(seed);
+    const sim::DrawnScenario d = sim::draw_scenario(f, net, seed, map_ref, name);
+    const std::string tmp = out + ".tmp";
+    {
+      std::ofstream o(tmp);
+      if (!(o << d.yaml) || !o.flush()) throw std::runtime_error(out + ": cannot write");
+    }
+    fs::rename(tmp, out);
+    std::cout << out << ": " << d.note << " (attempt " << d.attempts << ", expect " << d.expect
+              << ")\n";
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -219,6 +246,12 @@ int main(int argc, char** argv) {
   report->add_option("--out", report_out, "also write the table (Markdown) to this file");
   std::string report_hist;
   report->add_option("--hist", report_hist, "also draw the histograms of all runs' cycles (PNG)");
+  CLI::App* draw = app.add_subcommand("draw", "draw one scenario of a random family");
+  std::string family_file, draw_out;
+  std::uint64_t draw_seed = 0;
+  draw->add_option("family", family_file, "family file (YAML, one family entry)")->required();
+  draw->add_option("--seed", draw_seed, "seed of the draw")->required();
+  draw->add_option("--out", draw_out, "scenario file to write")->required();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -245,5 +278,6 @@ int main(int argc, char** argv) {
                    render_after ? &ro : nullptr);
   if (*render) return cmd_render(run_dir, ro);
   if (*report) return cmd_report(report_dirs, report_out, report_hist);
+  if (*draw) return cmd_draw(family_file, draw_seed, draw_out);
   return 2;
 }

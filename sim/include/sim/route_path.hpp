@@ -12,6 +12,18 @@
 
 namespace sim {
 
+/// A turn through a junction: a run of internal lanes between two normal lanes of the path.
+struct PathTurn {
+  double s0 = 0.0, s1 = 0.0;  ///< arc length of the internal lanes' start and end [m]
+  double angle = 0.0;         ///< heading change [rad], + left (headings over 1 m either side)
+  /// (s1 - s0) / |angle| [m]; infinite for |angle| < kink_angle (a kink the car cuts).
+  double radius = 0.0;
+};
+
+/// Heading changes below this are kinks a car cuts within its lane, not turns [rad] (30 deg:
+/// at the minimum turning radius of 4.9 m the cut is under 0.17 m).
+constexpr double kTurnKinkAngle = 0.5235987755982988;
+
 struct PathPiece {
   const Lane* lane = nullptr;
   double s0 = 0.0;       ///< arc length of the piece's start on the path [m]
@@ -44,6 +56,8 @@ class RoutePath {
   /// Point on the centre line at s (clamped).
   Point2 point_at(double s) const;
   double heading_at(double s) const;
+  /// The junction passages of the path with their radius, in order.
+  std::vector<PathTurn> turns() const;
   /// Projection of p onto the path near s_hint (searches [s_hint - back, s_hint + ahead]).
   planner::Projection project_near(Point2 p, double s_hint, double back = 30.0,
                                    double ahead = 60.0) const;

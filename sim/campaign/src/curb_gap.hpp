@@ -1,0 +1,21 @@
+#pragma once
+// The free width beside parked cars, as the random families decide passability (internal).
+
+#include <vector>
+
+#include "sim/geometry.hpp"
+#include "sim/road_network.hpp"
+#include "sim/route_path.hpp"
+#include "sim/scenario.hpp"
+
+namespace sim {
+
+/// The narrowest free gap beside `target` [m]: at stations every 0.1 m along the path in
+/// [s_from, s_to], the normal to the path is cut by every box (uncut width: the corridor's lane
+/// extents for `mode`), and the widest free piece counts; the minimum over the stations whose
+/// normal crosses `target`. Infinite if no station's normal crosses it.
+double curb_gap(const RoadNetwork& net, const RoutePath& path, CorridorMode mode,
+                const std::vector<OrientedBox>& boxes, const OrientedBox& target, double s_from,
+                double s_to);
+
+}  // namespace sim

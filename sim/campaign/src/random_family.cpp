@@ -1,0 +1,553 @@
+#include "sim/campaign/random_family.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "curb_gap.hpp"
+#include "sim/corridor_builder.hpp"
+#include "sim/errors.hpp"
+#include "sim/route_path.hpp"
+
+namespace sim {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kPi = 3.14159265358979323846;
+
+// ---------------------------------------------------------------------------------------------
+// Parsing
+
+struct FamilyReader {
+  std::string file, where;
+
+  std::string field(const std::string& f) const { return where.empty() ? f : where + "." + f; }
+  [[noreturn]] void fail(const std::string& f, const std::string& what) const {
+    throw InputError(file, field(f), what);
+  }
+  void keys(const YAML::Node& n, const std::set<std::string>& allowed, const std::string& f) const {
+    if (!n.IsMap()) fail(f, "expected a mapping");
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      const std::string k = it->first.as<std::string>();
+      if (!allowed.count(k)) fail(f.empty() ? k : f + "." + k, "unknown key");
+    }
+  }
+  double number(const YAML::Node& n, const std::string& f) const {
+    if (!n.IsScalar()) fail(f, "expected a number");
+    double v;
+    try {
+      v = n.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(f, "expected a number, got '" + n.Scalar() + "'");
+    }
+    if (!std::isfinite(v)) fail(f, "expected a finite number, got '" + n.Scalar() + "'");
+    return v;
+  }
+  void bounded(double v, double lo, double hi, const std::string& f) const {
+    if (v < lo || v > hi) {
+      std::ostringstream os;
+      os << "expected a value in [" << lo << ", " << hi << "], got " << v;
+      fail(f, os.str());
+    }
+  }
+  // A range is [min, max] or one number; both ends within [lo, hi].
+  void range(const YAML::Node& parent, const std::string& key, const std::string& f, double lo,
+             double hi, Range* out) const {
+    const YAML::Node n = parent[key];
+    if (!n) return;
+    if (n.IsScalar()) {
+      out->min = out->max = number(n, f);
+    } else if (n.IsSequence() && n.size() == 2) {
+      out->min = number(n[0], f + "[0]");
+      out->max = number(n[1], f + "[1]");
+    } else {
+      fail(f, "expected [min, max] or a number");
+    }
+    bounded(out->min, lo, hi, f);
+    bounded(out->max, lo, hi, f);
+    if (out->min > out->max) {
+      std::ostringstream os;
+      os << "expected min <= max, got [" << out->min << ", " << out->max << "]";
+      fail(f, os.str());
+    }
+  }
+  void scalar(const YAML::Node& parent, const std::string& key, const std::string& f, double lo,
+              double hi, double* out) const {
+    if (const YAML::Node n = parent[key]) {
+      *out = number(n, f);
+      bounded(*out, lo, hi, f);
+    }
+  }
+  void traffic(const YAML::Node& parent, const std::string& key, const std::string& f,
+               TrafficDraw* out) const {
+    const YAML::Node n = parent[key];
+    if (!n) return;
+    if (n.IsScalar()) {
+      const std::string v = n.Scalar();
+      if (v != "off" && v != "false" && v != "no") fail(f, "expected off or {period, speed}");
+      out->enabled = false;
+      return;
+    }
+    keys(n, {"period", "speed"}, f);
+    out->enabled = true;
+    range(n, "period", f + ".period", 0.5, 600.0, &out->period);
+    if (out->period.min <= 0.0) fail(f + ".period", "expected a period > 0");
+    range(n, "speed", f + ".speed", 0.5, 40.0, &out->speed);
+  }
+  void vehicle(const YAML::Node& n, planner::VehicleParams* vp) const {
+    keys(n, {"length", "width", "wheelbase", "rear_overhang"}, "vehicle");
+    scalar(n, "length", "vehicle.length", 1.0, 20.0, &vp->length);
+    scalar(n, "width", "vehicle.width", 0.5, 4.0, &vp->width);
+    scalar(n, "wheelbase", "vehicle.wheelbase", 0.5, 15.0, &vp->wheelbase);
+    if (!n["rear_overhang"]) vp->rear_overhang = 0.45 * (vp->length - vp->wheelbase);
+    scalar(n, "rear_overhang", "vehicle.rear_overhang", 0.0, 10.0, &vp->rear_overhang);
+    if (vp->wheelbase + vp->rear_overhang > vp->length)
+      fail("vehicle.wheelbase", "wheelbase + rear_overhang exceeds the length");
+  }
+};
+
+bool valid_name(const std::string& s) {
+  return !s.empty() &&
+         s.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_-") == std::string::npos;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Drawing
+
+// Uniform in [a, b], rounded to a millimetre (a thousandth) so that the text written is exactly
+// the value the geometry was checked with.
+double quantised(double v) { return std::round(v * 1000.0) / 1000.0; }
+
+struct Draw {
+  std::mt19937_64 g;
+  double uniform(const Range& r) { return quantised(r.min + (r.max - r.min) * unit_uniform(g)); }
+  size_t pick(size_t n) { return std::min(n - 1, static_cast<size_t>(unit_uniform(g) * n)); }
+};
+
+// The rightmost lane of an edge that passenger cars may use, or null.
+const Lane* curb_lane(const RoadNetwork& net, const std::string& edge) {
+  const Edge* e = net.edge(edge);
+  if (e == nullptr) return nullptr;
+  for (int k : e->lanes) {
+    if (net.lanes()[k].passenger) return &net.lanes()[k];
+  }
+  return nullptr;
+}
+
+// The connection RoutePath::build takes from `lane` of `from` to `to` (the same rule: the
+// nearest passenger lane, first found), or null.
+const Connection* path_connection(const RoadNetwork& net, const std::string& from, int lane,
+                                  const std::string& to) {
+  const Connection* next = nullptr;
+  int best = 1 << 30;
+  for (const Connection* c : net.connections(from, -1, to)) {
+    const Lane* fl = net.lane(from, c->from_lane);
+    const int d = std::abs(c->from_lane - lane);
+    if (fl && fl->passenger && d < best) {
+      best = d;
+      next = c;
+    }
+  }
+  return next;
+}
+
+struct RouteDraw {
+  std::vector<std::string> edges;
+  int start_lane = 0;
+  double start_pos = 0.0;
+  std::string reject;  // why the walk failed (empty: it did not)
+};
+
+// A random walk over the network's connections from a random edge, in the lane the path will
+// use, without U-turns or revisits, until `need` metres of lanes lie ahead of the start.
+RouteDraw walk_route(const RoadNetwork& net, Draw& d, double need) {
+  RouteDraw rd;
+  std::vector<const Edge*> starts;
+  for (const Edge& e : net.edges()) {
+    if (!e.internal && curb_lane(net, e.id) != nullptr) starts.push_back(&e);
+  }
+  if (starts.empty()) {
+    rd.reject = "the map has no edge for passenger cars";
+    return rd;
+  }
+  const Edge* e = starts[d.pick(starts.size())];
+  const Lane* l = curb_lane(net, e->id);
+  rd.start_lane = l->index;
+  rd.start_pos = quantised(std::min(l->length * 0.5, 1.0 + 9.0 * unit_uniform(d.g)));
+  rd.edges.push_back(e->id);
+  double ahead = l->length - rd.start_pos;
+  int lane = l->index;
+  while (ahead < need) {
+    std::vector<const Connection*> options;
+    const Edge* opp = net.opposite(*e);
+    for (const Connection& c : net.connections()) {
+      if (c.from_edge != e->id || c.from_lane != lane) continue;
+      const Edge* to = net.edge(c.to_edge);
+      const Lane* tl = net.lane(c.to_edge, c.to_lane);
+      if (to == nullptr || to->internal || tl == nullptr || !tl->passenger || to == opp) continue;
+      if (std::find(rd.edges.begin(), rd.edges.end(), to->id) != rd.edges.end()) continue;
+      bool dup = false;
+      for (const Connection* o : options) dup |= o->to_edge == c.to_edge;
+      if (!dup) options.push_back(&c);
+    }
+    if (options.empty()) {
+      rd.reject = "dead end after " + std::to_string(rd.edges.size()) + " edges";
+      return rd;
+    }
+    const Connection* c =
+        path_connection(net, e->id, lane, options[d.pick(options.size())]->to_edge);
+    if (c == nullptr || c->from_lane != lane) {
+      rd.reject = "the path would change lanes at a junction";
+      return rd;
+    }
+    for (const Lane* v : net.via_lanes(*c)) ahead += v->length;
+    e = net.edge(c->to_edge);
+    lane = c->to_lane;
+    ahead += net.lane(e->id, lane)->length;
+    rd.edges.push_back(e->id);
+  }
+  return rd;
+}
+
+std::string quoted(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
+std::string num(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.3f", v);
+  std::string s = buf;
+  // Shortest form of the millimetre value: "1.500" -> "1.5", "2.000" -> "2.0".
+  while (s.size() > 1 && s.back() == '0' && s[s.size() - 2] != '.') s.pop_back();
+  return s == "-0.0" ? "0.0" : s;
+}
+
+std::string route_text(const std::vector<std::string>& r) {
+  std::string s = "[";
+  for (size_t i = 0; i < r.size(); ++i) s += (i ? ", " : "") + quoted(r[i]);
+  return s + "]";
+}
+
+// The longest run of edges opposite to the route's (in reverse order), connected for cars.
+std::vector<std::string> oncoming_route(const RoadNetwork& net,
+                                        const std::vector<std::string>& route) {
+  std::vector<std::string> best, cur;
+  for (auto it = route.rbegin(); it != route.rend(); ++it) {
+    const Edge* o = net.opposite(*net.edge(*it));
+    if (o == nullptr || curb_lane(net, o->id) == nullptr) {
+      cur.clear();
+      continue;
+    }
+    if (!cur.empty() &&
+        path_connection(net, cur.back(), curb_lane(net, cur.back())->index, o->id) == nullptr)
+      cur.clear();
+    cur.push_back(o->id);
+    if (cur.size() > best.size()) best = cur;
+  }
+  return best;
+}
+
+}  // namespace
+
+double unit_uniform(std::mt19937_64& g) {
+  return static_cast<double>(g() >> 11) * (1.0 / 9007199254740992.0);
+}
+
+double passable_gap(const planner::VehicleParams& veh, double margin) {
+  return 2.0 * planner::default_circles(veh).radius + 2.0 * margin;
+}
+
+double narrow_gap(const planner::VehicleParams& veh, double margin) {
+  return veh.width + 2.0 * margin;
+}
+
+double min_turning_radius(const planner::VehicleParams& veh, double steer_max) {
+  return veh.wheelbase / std::tan(steer_max);
+}
+
+RandomFamily parse_random_family(const YAML::Node& node, const std::string& file,
+                                 const std::string& where, const std::string& base_dir) {
+  FamilyReader r{file, where};
+  r.keys(node,
+         {"name", "map", "route_length", "parked", "gap", "corridor", "traffic", "start_speed",
+          "target_speed", "duration", "obstacle_margin", "vehicle", "steer_max", "max_attempts"},
+         "");
+  RandomFamily f;
+  if (const YAML::Node n = node["name"]) {
+    if (!n.IsScalar() || !valid_name(n.Scalar())) r.fail("name", "expected [a-z0-9_-]+");
+    f.name = n.Scalar();
+  }
+  const YAML::Node m = node["map"];
+  if (!m) r.fail("map", "missing (expected a .net.xml path)");
+  if (!m.IsScalar()) r.fail("map", "expected a path");
+  const fs::path mp(m.Scalar());
+  f.map = (mp.is_absolute() ? mp : fs::path(base_dir) / mp).lexically_normal().string();
+  if (!fs::exists(f.map)) r.fail("map", "file not found: " + f.map);
+  r.range(node, "route_length", "route_length", 10.0, 5000.0, &f.route_length);
+  if (const YAML::Node p = node["parked"]) {
+    r.keys(p, {"density", "length", "width", "lateral_offset", "angle"}, "parked");
+    r.range(p, "density", "parked.density", 0.0, 20.0, &f.parked_density);
+    r.range(p, "length", "parked.length", 2.0, 20.0, &f.parked_length);
+    r.range(p, "width", "parked.width", 1.0, 3.0, &f.parked_width);
+    r.range(p, "lateral_offset", "parked.lateral_offset", -1.0, 2.0, &f.parked_lateral_offset);
+    r.range(p, "angle", "parked.angle", -45.0, 45.0, &f.parked_angle_deg);
+  }
+  if (const YAML::Node g = node["gap"]) {
+    const std::string v = g.IsScalar() ? g.Scalar() : "";
+    if (v == "passable")
+      f.gap = GapClass::kPassable;
+    else if (v == "narrow")
+      f.gap = GapClass::kNarrow;
+    else
+      r.fail("gap", "expected passable or narrow, got '" + v + "'");
+  }
+  if (const YAML::Node c = node["corridor"]) {
+    const std::string v = c.IsScalar() ? c.Scalar() : "";
+    if (v == "own_lane")
+      f.corridor = CorridorMode::kOwnLane;
+    else if (v == "same_direction")
+      f.corridor = CorridorMode::kSameDirection;
+    else if (v == "whole_road")
+      f.corridor = CorridorMode::kWholeRoad;
+    else
+      r.fail("corridor", "expected own_lane, same_direction or whole_road, got '" + v + "'");
+  }
+  if (const YAML::Node t = node["traffic"]) {
+    r.keys(t, {"behind", "oncoming"}, "traffic");
+    r.traffic(t, "behind", "traffic.behind", &f.behind);
+    r.traffic(t, "oncoming", "traffic.oncoming", &f.oncoming);
+  }
+  r.range(node, "start_speed", "start_speed", 0.0, 40.0, &f.start_speed);
+  r.range(node, "target_speed", "target_speed", 0.5, 40.0, &f.target_speed);
+  if (const YAML::Node d = node["duration"]) {
+    r.keys(d, {"factor", "plus"}, "duration");
+    r.scalar(d, "factor", "duration.factor", 1.0, 100.0, &f.duration_factor);
+    r.scalar(d, "plus", "duration.plus", 0.0, 3600.0, &f.duration_plus_s);
+  }
+  r.scalar(node, "obstacle_margin", "obstacle_margin", 0.0, 2.0, &f.obstacle_margin);
+  if (const YAML::Node v = node["vehicle"]) r.vehicle(v, &f.vehicle);
+  r.scalar(node, "steer_max", "steer_max", 0.05, 1.2, &f.steer_max);
+  double attempts = f.max_attempts;
+  r.scalar(node, "max_attempts", "max_attempts", 1.0, 100000.0, &attempts);
+  if (attempts != std::floor(attempts)) r.fail("max_attempts", "expected an integer");
+  f.max_attempts = static_cast<int>(attempts);
+  return f;
+}
+
+RandomFamily load_random_family(const std::string& path) {
+  if (!fs::exists(path)) throw InputError(path, "", "cannot open the family file");
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path, "", std::string("malformed YAML: ") + e.what());
+  }
+  if (!root || !root.IsMap()) throw InputError(path, "", "expected a mapping at the top level");
+  return parse_random_family(root, path, "", fs::path(path).parent_path().string());
+}
+
+namespace {
+
+struct Placed {
+  std::vector<ParkedCar> cars;
+  double min_gap = std::numeric_limits<double>::infinity();
+  int dropped = 0;
+};
+
+// Cars at the right curb of the route's edges between `s_from` and `s_to`, each kept only if it
+// leaves the gap its family asks for (passable: >= pass; narrow: in [narrow, pass)).
+Placed park_cars(const RandomFamily& f, const RoadNetwork& net, const RoutePath& path, Draw& d,
+                 double s_from, double s_to) {
+  Placed out;
+  const double pass = passable_gap(f.vehicle, f.obstacle_margin);
+  const double narrow = narrow_gap(f.vehicle, f.obstacle_margin);
+  const double density = d.uniform(f.parked_density);
+  const int n = static_cast<int>(std::lround(density * std::max(0.0, s_to - s_from) / 100.0));
+  std::vector<OrientedBox> boxes;
+  for (int k = 0; k < n; ++k) {
+    // Everything a car needs is drawn up front, so that a dropped car consumes the same numbers.
+    const double s = s_from + (s_to - s_from) * unit_uniform(d.g);
+    ParkedCar c;
+    c.length = d.uniform(f.parked_length);
+    c.width = d.uniform(f.parked_width);
+    c.angle_deg = d.uniform(f.parked_angle_deg);
+    const double offset = d.uniform(f.parked_lateral_offset);
+    const double target_gap = quantised(narrow + (pass - narrow) * unit_uniform(d.g));
+    const PathPiece& piece = path.pieces()[path.piece_at(s)];
+    const Lane* curb = piece.lane->internal ? nullptr : curb_lane(net, piece.lane->edge);
+    const double pos = piece.lane->length / std::max(piece.length, 1e-9) * (s - piece.s0);
+    const double half = 0.5 * c.length + 2.0;  // clear of the junctions at the lane's ends
+    if (curb == nullptr || pos < half || pos > curb->length - half) {
+      ++out.dropped;
+      continue;
+    }
+    c.edge = curb->edge;
+    c.lane = curb->index;
+    c.pos = quantised(pos);
+    const double a = std::abs(c.angle_deg) * kPi / 180.0;
+    const double across = c.width * std::cos(a) + c.length * std::sin(a);
+    c.lat = quantised(-0.5 * curb->width + offset + 0.5 * across);
+    std::vector<OrientedBox> with = boxes;
+    with.push_back(parked_box(net, c));
+    const double span0 = s - 0.5 * c.length - 1.5, span1 = s + 0.5 * c.length + 1.5;
+    double gap = curb_gap(net, path, f.corridor, with, with.back(), span0, span1);
+    if (f.gap == GapClass::kNarrow && std::isfinite(gap)) {
+      // Move the car across so that the gap beside it is the drawn one.
+      c.lat = quantised(c.lat + gap - target_gap);
+      with.back() = parked_box(net, c);
+      gap = curb_gap(net, path, f.corridor, with, with.back(), span0, span1);
+    }
+    bool clear = std::abs(c.lat) <= 0.5 * curb->width && std::isfinite(gap);
+    for (const OrientedBox& b : boxes) clear = clear && distance(b, with.back()) >= 0.8;
+    const bool fits = f.gap == GapClass::kPassable ? gap >= pass : gap >= narrow && gap < pass;
+    if (!clear || !fits) {
+      ++out.dropped;
+      continue;
+    }
+    c.id = "parked_" + std::to_string(out.cars.size());
+    out.cars.push_back(c);
+    boxes.push_back(with.back());
+    out.min_gap = std::min(out.min_gap, gap);
+  }
+  // Scenario files list cars in any order; along the route reads best.
+  std::stable_sort(out.cars.begin(), out.cars.end(), [&](const ParkedCar& a, const ParkedCar& b) {
+    return path.s_of(a.edge, a.pos) < path.s_of(b.edge, b.pos);
+  });
+  return out;
+}
+
+// The narrowest corridor (the builder's lane extents) along the route up to `s_to` [m].
+double narrowest_corridor(const RoadNetwork& net, const RoutePath& path, CorridorMode mode,
+                          double s_to) {
+  double w = std::numeric_limits<double>::infinity();
+  for (const PathPiece& p : path.pieces()) {
+    if (p.s0 > s_to || p.lane->internal) continue;
+    const auto [left, right] = lane_extent(net, *p.lane, mode);
+    w = std::min(w, left - right);
+  }
+  return w;
+}
+
+}  // namespace
+
+DrawnScenario draw_scenario(const RandomFamily& f, const RoadNetwork& net, std::uint64_t seed,
+                            const std::string& map_ref, const std::string& name) {
+  Draw d{std::mt19937_64(seed)};
+  const double r_min = min_turning_radius(f.vehicle, f.steer_max);
+  const double front = f.vehicle.length - f.vehicle.rear_overhang;
+  // The builder's rule (closed_loop.cpp): a corridor narrower than this is blocked.
+  const double min_width = 2.0 * planner::default_circles(f.vehicle).radius + 0.2;
+  std::string last_reject;
+  for (int attempt = 1; attempt <= f.max_attempts; ++attempt) {
+    const double length = d.uniform(f.route_length);
+    RouteDraw rd = walk_route(net, d, length + 5.0);
+    if (!rd.reject.empty()) {
+      last_reject = rd.reject;
+      continue;
+    }
+    const RoutePath path = RoutePath::build(net, rd.edges, rd.start_lane, net.path());
+    const double s_start = path.s_of(rd.edges[0], rd.start_pos);
+    double s_goal = s_start + length;
+    // A goal inside a junction moves to the start of the next lane.
+    int gi = path.piece_at(s_goal);
+    while (gi + 1 < static_cast<int>(path.pieces().size()) && path.pieces()[gi].lane->internal)
+      ++gi;
+    const PathPiece& gp = path.pieces()[gi];
+    s_goal = std::max(s_goal, gp.s0 + 1.0);
+    const double goal_len = std::min(gp.lane->length, net.lane(gp.lane->edge, 0)->length);
+    const double goal_pos = quantised(
+        std::min(gp.lane->length / std::max(gp.length, 1e-9) * (s_goal - gp.s0), goal_len - 0.5));
+    if (goal_pos < 0.5) {
+      last_reject = "goal lane too short";
+      continue;
+    }
+    std::vector<std::string> route(rd.edges.begin(), rd.edges.begin() + gp.route_index + 1);
+    double sharpest = std::numeric_limits<double>::infinity();
+    for (const PathTurn& t : path.turns()) {
+      if (t.s0 < s_goal + front) sharpest = std::min(sharpest, t.radius);
+    }
+    if (sharpest < r_min) {
+      std::ostringstream os;
+      os << "a turn of radius " << num(sharpest) << " m < " << num(r_min) << " m";
+      last_reject = os.str();
+      continue;
+    }
+    const double narrowest = narrowest_corridor(net, path, f.corridor, s_goal + front);
+    if (narrowest < min_width) {
+      last_reject = "a lane narrower than " + num(min_width) + " m";
+      continue;
+    }
+    Placed parked = park_cars(f, net, path, d, s_start + 12.0, s_goal - 3.0);
+    if (f.gap == GapClass::kNarrow && parked.cars.empty()) {
+      last_reject = "no narrow gap could be placed";
+      continue;
+    }
+    const double start_speed = d.uniform(f.start_speed);
+    const double target_speed = d.uniform(f.target_speed);
+    TrafficDraw td[2] = {f.behind, f.oncoming};
+    double period[2], speed[2];
+    for (int k = 0; k < 2; ++k) {
+      period[k] = d.uniform(td[k].period);
+      speed[k] = d.uniform(td[k].speed);
+    }
+    const std::vector<std::string> onc = oncoming_route(net, route);
+    const double duration =
+        std::ceil(f.duration_plus_s + f.duration_factor * length / std::max(target_speed, 0.5));
+
+    std::ostringstream note;
+    note << "route " << num(s_goal - s_start) << " m over " << route.size() << " edges, "
+         << parked.cars.size() << " parked cars";
+    if (!parked.cars.empty()) note << " (narrowest gap " << num(parked.min_gap) << " m)";
+    note << ", sharpest turn "
+         << (std::isfinite(sharpest) ? num(sharpest) + " m" : std::string("none")) << " (car "
+         << num(r_min) << " m)";
+    std::ostringstream y;
+    y << "# Drawn by `testbed draw` from family " << f.name << ", seed " << seed << " (attempt "
+      << attempt << "): " << note.str() << ".\n";
+    y << "name: " << name << "\nmap: " << map_ref << "\nduration: " << num(duration)
+      << "\nseed: " << (seed % 1000000007ULL) << "\n";
+    y << "ego:\n  route: " << route_text(route) << "\n  start: {lane: " << rd.start_lane
+      << ", pos: " << num(rd.start_pos) << ", speed: " << num(start_speed) << "}\n"
+      << "  goal: {edge: " << quoted(gp.lane->edge) << ", pos: " << num(goal_pos) << "}\n"
+      << "  target_speed: " << num(target_speed) << "\n"
+      << "  vehicle: {length: " << num(f.vehicle.length) << ", width: " << num(f.vehicle.width)
+      << ", wheelbase: " << num(f.vehicle.wheelbase)
+      << ", rear_overhang: " << num(f.vehicle.rear_overhang) << "}\n";
+    y << "corridor: {lanes: " << to_string(f.corridor) << "}\n";
+    if (!parked.cars.empty()) {
+      y << "parked:\n";
+      for (const ParkedCar& c : parked.cars) {
+        y << "  - {edge: " << quoted(c.edge) << ", lane: " << c.lane << ", pos: " << num(c.pos)
+          << ", lat: " << num(c.lat) << ", length: " << num(c.length) << ", width: " << num(c.width)
+          << ", angle: " << num(c.angle_deg) << "}\n";
+      }
+    }
+    std::ostringstream flows;
+    if (f.behind.enabled) {
+      flows << "    - {route: " << route_text(route) << ", lane: " << rd.start_lane
+            << ", period: " << num(period[0]) << ", speed: " << num(speed[0]) << ", begin: 2.0}\n";
+    }
+    if (f.oncoming.enabled && !onc.empty()) {
+      flows << "    - {route: " << route_text(onc) << ", lane: " << curb_lane(net, onc[0])->index
+            << ", period: " << num(period[1]) << ", speed: " << num(speed[1]) << "}\n";
+    }
+    if (!flows.str().empty()) y << "traffic:\n  flows:\n" << flows.str();
+    if (f.steer_max != planner::Limits{}.steer_max)
+      y << "planner: {limits: {steer_max: " << num(f.steer_max) << "}}\n";
+    y << "loop: {obstacle_margin: " << num(f.obstacle_margin) << "}\n";
+    y << "expect: success\n";
+    return {y.str(), "success", note.str(), attempt};
+  }
+  throw std::runtime_error("family " + f.name + ": no acceptable draw in " +
+                           std::to_string(f.max_attempts) + " attempts (last: " + last_reject +
+                           ")");
+}
+
+}  // namespace sim
