@@ -2,7 +2,7 @@
 """Random scenarios on the real maps (issue 8): draw N seeds per family with `testbed draw`, run
 each with `testbed run --iteration-budget 60 --no-plans`, and classify what did not succeed by
 the issue's classes. Prints a Markdown table stamped with the git revision and writes it, with
-one line per run, into OUT/table.md and OUT/runs.csv.
+one line per run, into OUT/table.md and OUT/runs.csv. $TESTBED overrides the executable.
 
 usage: scripts/random_runs.py [--seeds N] [--first K] [--jobs J] [--out DIR] [FAMILY.yaml ...]
 """
@@ -15,7 +15,7 @@ import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-TESTBED = os.path.join(ROOT, "build", "sim", "testbed")
+TESTBED = os.environ.get("TESTBED", os.path.join(ROOT, "build", "sim", "testbed"))
 DEFAULT = ["scenarios/families/berlin_passable.yaml", "scenarios/families/hersfeld_passable.yaml"]
 
 CLASSES = [
