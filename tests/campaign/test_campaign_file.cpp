@@ -67,7 +67,6 @@ TEST(CampaignFile, IdsAreStableAndFollowTheContent) {
   const auto b = sc::expand_campaign(sc::load_campaign(kData + "/tiny.yaml"));
   for (size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].id, b[i].id);
   // Changing one swept value changes exactly the ids of that value.
-  std::string text = sc::scenario_text(a[0], kData + "/x/y.yaml");
   const std::string f = write_campaign("changed", R"(name: tiny
 scenarios:
   - files: short_pass.yaml
@@ -141,7 +140,7 @@ TEST(CampaignFile, BadEntriesNameTheFileAndEntry) {
   EXPECT_TRUE(has(e, ".test_bad.yaml: colour: unknown key")) << e;
   e = error_of(head + "    sweep: {ego.target_spede: [1, 2]}\n");
   EXPECT_TRUE(has(e, "scenarios[0]") && has(e, "target_spede")) << e;
-  e = error_of(head + "    sweep: {parked[3].lat: [0]}\n");
+  e = error_of(head + "    sweep:\n      parked[3].lat: [0]\n");
   EXPECT_TRUE(has(e, "scenarios[0].sweep.parked[3].lat: unknown parameter path")) << e;
   e = error_of(head + "    sweep: {ego.target_speed: []}\n");
   EXPECT_TRUE(has(e, "scenarios[0].sweep.ego.target_speed: expected a non-empty list")) << e;
@@ -151,7 +150,9 @@ TEST(CampaignFile, BadEntriesNameTheFileAndEntry) {
   EXPECT_TRUE(has(e, "configuration fast") && has(e, "warp_drive")) << e;
   e = error_of(head + "    sweep: {ego.target_speed: [fast]}\n");
   EXPECT_TRUE(has(e, "scenarios[0]") && has(e, "target_speed")) << e;
-  e = error_of(head + "    sweep: {ego.target_speed: [8, 9], parked[0].lat: [0]}\n    combine: zip\n");
+  e = error_of(head +
+               "    sweep:\n      ego.target_speed: [8, 9]\n      parked[0].lat: [0]\n"
+               "    combine: zip\n");
   EXPECT_TRUE(has(e, "zip needs lists of equal length")) << e;
   e = error_of(head + "    seeds: [1, 1]\n");
   EXPECT_TRUE(has(e, "scenarios[0].seeds: seed 1 twice")) << e;
