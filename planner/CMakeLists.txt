@@ -9,6 +9,7 @@ add_library(planner
   src/planner.cpp
   src/polyline.cpp
   src/sparse_ldl.cpp
+  src/validation.cpp
 )
 target_include_directories(planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(planner PUBLIC Eigen3::Eigen PRIVATE PkgConfig::IPOPT Boost::headers amd)
+target_link_libraries(planner PUBLIC Eigen3::Eigen PRIVATE PkgConfig::IPOPT Boost::headers amd ${CMAKE_DL_LIBS})

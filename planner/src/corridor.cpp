@@ -330,13 +330,14 @@ double corridor_width_at(const PreparedCorridor& c, double s, double reach) {
 }
 
 LateralTarget corridor_target(const PreparedCorridor& c, double s_from, double s_to,
-                              double clearance, double preview) {
+                              double clearance, double preview, const Deadline* deadline) {
   LateralTarget t;
   t.s0 = s_from;
   t.step = 1.0;
   const double reach = 30.0;
   std::vector<double> raw;
   for (double s = s_from; s <= s_to + 1e-9; s += t.step) {
+    if (deadline != nullptr && deadline->passed()) break;
     const Point2 p = c.reference.point_at(s);
     const double h = c.reference.heading_at(s);
     const Point2 n{-std::sin(h), std::cos(h)};
@@ -355,6 +356,7 @@ LateralTarget corridor_target(const PreparedCorridor& c, double s_from, double s
     raw.push_back(lo <= hi ? std::clamp(0.0, lo, hi) : 0.5 * (lo + hi));
   }
   // Anticipate: at each station, the largest shift needed within the preview ahead.
+  if (raw.empty()) raw.push_back(0.0);
   const int ahead = static_cast<int>(std::ceil(preview / t.step));
   t.offset.resize(raw.size());
   for (size_t k = 0; k < raw.size(); ++k) {

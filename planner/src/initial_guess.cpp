@@ -22,7 +22,8 @@ Trajectory p_controller_rollout(const State& start, const Polyline& reference,
                                 const VehicleParams& vehicle, const Limits& limits,
                                 double target_speed, int n, const StepModel& step,
                                 ProjectionMethod projection, const PControllerParams& params,
-                                double travel_limit_s, const LateralTarget* target) {
+                                double travel_limit_s, const LateralTarget* target,
+                                const Deadline* deadline) {
   Trajectory out;
   out.states.reserve(n);
   out.controls.reserve(n - 1);
@@ -32,6 +33,7 @@ Trajectory p_controller_rollout(const State& start, const Polyline& reference,
   const double lf = vehicle.wheelbase + vehicle.front_overhang();
   State s = start;
   for (int k = 1; k < n; ++k) {
+    if (deadline != nullptr && deadline->passed()) break;
     const Projection p = reference.project({s.x, s.y}, projection);
     // Longitudinal: proportional on the speed error, capped by a stop before the travel limit.
     double v_cmd = target_speed;

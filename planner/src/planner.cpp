@@ -25,46 +25,6 @@ double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-std::string check_finite(const char* field, double v) {
-  if (!std::isfinite(v)) return std::string(field) + ": must be finite";
-  return "";
-}
-
-std::string check_positive(const char* field, double v) {
-  if (!std::isfinite(v) || !(v > 0.0)) {
-    std::ostringstream os;
-    os << field << ": must be > 0 and finite, got " << v;
-    return os.str();
-  }
-  return "";
-}
-
-std::string check_nonneg(const char* field, double v) {
-  if (!std::isfinite(v) || v < 0.0) {
-    std::ostringstream os;
-    os << field << ": must be >= 0 and finite, got " << v;
-    return os.str();
-  }
-  return "";
-}
-
-std::string check_polyline(const char* field, const Polyline2& pts) {
-  for (size_t i = 0; i < pts.size(); ++i) {
-    if (!std::isfinite(pts[i].x) || !std::isfinite(pts[i].y)) {
-      return std::string(field) + ": point " + std::to_string(i) + " is not finite";
-    }
-  }
-  int distinct = pts.empty() ? 0 : 1;
-  for (size_t i = 1; i < pts.size(); ++i) {
-    if (std::hypot(pts[i].x - pts[i - 1].x, pts[i].y - pts[i - 1].y) >= 1e-9) ++distinct;
-  }
-  if (distinct < 2) {
-    return std::string(field) + ": needs at least two distinct points, has " +
-           std::to_string(distinct);
-  }
-  return "";
-}
-
 // Shortest distance to stop from (v, a) with the jerk and deceleration bounds [m].
 double min_stopping_distance(double v, double a, const Limits& l) {
   const double h = 0.005;
@@ -151,63 +111,6 @@ int num_states(const PlanningProblem& p) {
   return static_cast<int>(std::lround(p.horizon / p.dt)) + 1;
 }
 
-std::string validate_problem(const PlanningProblem& p) {
-  std::string e;
-  auto first = [&e](std::string m) {
-    if (e.empty() && !m.empty()) e = std::move(m);
-  };
-  first(check_positive("dt", p.dt));
-  first(check_positive("horizon", p.horizon));
-  if (e.empty()) {
-    const double n = std::round(p.horizon / p.dt) + 1;
-    if (n < 2) first("horizon: gives n = " + std::to_string(static_cast<int>(n)) + " < 2 states");
-    if (n > 2001) first("horizon: gives n > 2001 states");
-  }
-  first(check_finite("start.x", p.start.x));
-  first(check_finite("start.y", p.start.y));
-  first(check_finite("start.theta", p.start.theta));
-  first(check_finite("start.kappa", p.start.kappa));
-  first(check_nonneg("start.v", p.start.v));
-  first(check_finite("start.a", p.start.a));
-  first(check_nonneg("target_speed", p.target_speed));
-  first(check_positive("vehicle.length", p.vehicle.length));
-  first(check_positive("vehicle.width", p.vehicle.width));
-  first(check_positive("vehicle.wheelbase", p.vehicle.wheelbase));
-  first(check_nonneg("vehicle.rear_overhang", p.vehicle.rear_overhang));
-  if (e.empty() && p.vehicle.front_overhang() < 0.0) {
-    first("vehicle.length: shorter than wheelbase + rear_overhang");
-  }
-  const Limits& l = p.limits;
-  first(check_positive("limits.steer_max", l.steer_max));
-  if (e.empty() && l.steer_max >= 0.5 * kPi) first("limits.steer_max: must be < pi/2");
-  first(check_positive("limits.steer_rate_max", l.steer_rate_max));
-  first(check_finite("limits.a_min", l.a_min));
-  first(check_finite("limits.a_max", l.a_max));
-  if (e.empty() && !(l.a_min < 0.0 && l.a_max > 0.0))
-    first("limits.a_min/a_max: need a_min < 0 < a_max");
-  first(check_finite("limits.j_min", l.j_min));
-  first(check_finite("limits.j_max", l.j_max));
-  if (e.empty() && !(l.j_min < 0.0 && l.j_max > 0.0))
-    first("limits.j_min/j_max: need j_min < 0 < j_max");
-  first(check_positive("limits.centri_acc_max", l.centri_acc_max));
-  first(check_positive("limits.centri_jerk_max", l.centri_jerk_max));
-  first(check_positive("limits.theta_diff_max", l.theta_diff_max));
-  const Weights& w = p.weights;
-  first(check_nonneg("weights.centri_acc", w.centri_acc));
-  first(check_nonneg("weights.centri_jerk", w.centri_jerk));
-  first(check_nonneg("weights.dkappa", w.dkappa));
-  first(check_nonneg("weights.jerk", w.jerk));
-  first(check_nonneg("weights.lat", w.lat));
-  first(check_nonneg("weights.speed", w.speed));
-  first(check_positive("weights.huber_lat", w.huber_lat));
-  first(check_positive("weights.huber_speed", w.huber_speed));
-  if (std::isinf(p.max_travel)) first("max_travel: must be finite (negative for no limit)");
-  first(check_polyline("reference", p.reference));
-  first(check_polyline("left", p.left));
-  first(check_polyline("right", p.right));
-  return e;
-}
-
 struct Planner::Impl {
   SolverOptions opt;
   GaussLegendre gl = GaussLegendre::make(10);
@@ -256,7 +159,9 @@ struct Planner::Impl {
       return;
     }
     corridor.reset();
-    corridor = prepare_corridor(p.reference, p.left, p.right, c);
+    auto prepared = prepare_corridor(p.reference, p.left, p.right, c);
+    check_corridor_orientation(*prepared, p.left, p.right);
+    corridor = std::move(prepared);
     raw_ref = p.reference;
     raw_left = p.left;
     raw_right = p.right;
@@ -324,7 +229,11 @@ PlanResult Planner::plan(const PlanningProblem& p, const WarmStart* warm, double
   Impl& I = *impl_;
   const SolverOptions& opt = I.opt;
   const auto deadline =
-      t_start + std::chrono::microseconds(static_cast<long long>(opt.time_budget_ms * 1000.0));
+      t_start + std::chrono::microseconds(static_cast<long long>(
+                    (std::isfinite(opt.time_budget_ms)
+                         ? std::clamp(opt.time_budget_ms, 0.0, kMaxTimeBudgetMs)
+                         : 0.0) *
+                    1000.0));
   PlanResult r;
   auto finish = [&](PlanStatus s, std::string msg) {
     r.status = s;
@@ -332,22 +241,28 @@ PlanResult Planner::plan(const PlanningProblem& p, const WarmStart* warm, double
     r.timing.total_ms = ms_since(t_start);
     return r;
   };
+  Deadline budget;
+  // A cut-off before Ipopt starts: no trajectory, and the message says where.
+  auto cut_off = [&](const char* where) {
+    r.cut_off_by_time = true;
+    std::ostringstream os;
+    os << "time budget (" << opt.time_budget_ms << " ms) reached " << where << ", before Ipopt";
+    return finish(PlanStatus::kTimeout, os.str());
+  };
 
   if (std::string err = validate_problem(p); !err.empty()) {
     return finish(PlanStatus::kInvalidInput, err);
   }
-  if (opt.quadrature_order < 1 || opt.quadrature_order > 64) {
-    return finish(PlanStatus::kInvalidInput, "options.quadrature_order: must be in [1, 64]");
+  if (std::string err = validate_options(opt); !err.empty()) {
+    return finish(PlanStatus::kInvalidInput, "options." + err);
   }
-  if (!(opt.resample_step > 0.0) || !(opt.time_budget_ms > 0.0) || opt.max_iterations < 1) {
-    return finish(PlanStatus::kInvalidInput,
-                  "options: resample_step, time_budget_ms and max_iterations must be > 0");
-  }
+  budget.at = deadline;
   try {
     I.prepare(p);
   } catch (const std::invalid_argument& e) {
     return finish(PlanStatus::kInvalidInput, e.what());
   }
+  if (budget.passed()) return cut_off("in the corridor preparation");
   const PreparedCorridor& cor = *I.corridor;
   r.used_reference = cor.reference.points();
   r.used_left = cor.left.points();
@@ -448,6 +363,7 @@ PlanResult Planner::plan(const PlanningProblem& p, const WarmStart* warm, double
     const double s_hi = p0.s + lf * std::cos(d.start.theta - p0.heading) + progress;
     const double s_end = std::min(s_hi, d.travel_limited ? d.travel_limit_s : s_hi);
     for (double s = p0.s; s <= s_end; s += 0.5) {
+      if (budget.passed()) return cut_off("in the corridor width check");
       const double w = corridor_width_at(cor, s);
       if (w < 2.0 * R) {
         std::ostringstream os;
@@ -505,12 +421,15 @@ PlanResult Planner::plan(const PlanningProblem& p, const WarmStart* warm, double
     if (opt.guess_follows_corridor) {
       const double reach = std::max(p.start.v, p.target_speed) * p.horizon + 20.0;
       target = corridor_target(cor, p0.s - 5.0, p0.s + reach,
-                               R + std::max(cor.left_margin, cor.right_margin) + 0.3, 12.0);
+                               R + std::max(cor.left_margin, cor.right_margin) + 0.3, 12.0,
+                               &budget);
     }
     guess = p_controller_rollout(d.start, cor.reference, p.vehicle, p.limits, p.target_speed, n,
                                  step, opt.projection, pc, travel_s,
-                                 opt.guess_follows_corridor ? &target : nullptr);
+                                 opt.guess_follows_corridor ? &target : nullptr, &budget);
   }
+  if (budget.passed() || static_cast<int>(guess.states.size()) != n)
+    return cut_off("in the initial guess");
   r.guess_states = guess.states;
   r.guess_controls = guess.controls;
   pack(guess, I.x0);
@@ -565,6 +484,8 @@ PlanResult Planner::plan(const PlanningProblem& p, const WarmStart* warm, double
   // Solve.
   if (!opt.reuse_solver) I.app = nullptr;
   if (!Ipopt::IsValid(I.app)) {
+    if (std::string err = linear_solver_unavailable(opt.linear_solver); !err.empty())
+      return finish(PlanStatus::kSolverError, err);
     try {
       I.make_app();
     } catch (const std::exception& e) {

@@ -2,9 +2,12 @@
 // every bound, both circles inside the raw corridor, the car's rectangle clear of the obstacles.
 // Plus warm starts, bad input, a start outside the corridor, the travel limit, symmetry.
 
+#include <dlfcn.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <string>
 
 #include "../../planner/src/ipopt_clock.hpp"
@@ -304,6 +307,33 @@ TEST(Planner, ReportsInvalidInputNamingTheField) {
       {"limits.a_min", [](PlanningProblem& p) { p.limits.a_min = 1.0; }},
       {"weights.lat", [](PlanningProblem& p) { p.weights.lat = -1.0; }},
       {"left/right", [](PlanningProblem& p) { std::swap(p.left[0], p.right[0]); }},
+      // Ranges that keep the work bounded and the problem plausible (issue 9).
+      {"target_speed: must be in [0, 70] m/s, got 1e+06",
+       [](PlanningProblem& p) { p.target_speed = 1e6; }},
+      {"start.v: must be in [0, 70]", [](PlanningProblem& p) { p.start.v = 1e3; }},
+      {"dt: must be in [0.01, 1] s, got 1e-09", [](PlanningProblem& p) { p.dt = 1e-9; }},
+      {"horizon: must be in (0, 30] s, got 1e+06", [](PlanningProblem& p) { p.horizon = 1e6; }},
+      {"vehicle.length: must be in (0, 25] m, got 100",
+       [](PlanningProblem& p) { p.vehicle.length = 100.0; }},
+      {"limits.a_max: must be in (0, 20]", [](PlanningProblem& p) { p.limits.a_max = -2.0; }},
+      {"weights.terminal: must be in [0, 1e+06]",
+       [](PlanningProblem& p) { p.weights.terminal = -1.0; }},
+      {"reference: has 100001 points",
+       [](PlanningProblem& p) {
+         p.reference.clear();
+         for (int k = 0; k <= 100000; ++k) p.reference.push_back({1e-3 * k, 0.0});
+       }},
+      {"left: 1e+06 m long", [](PlanningProblem& p) { p.left.back().x = 1e6; }},
+      // A boundary given against the reference's direction, or both sides swapped.
+      {"left: runs against the reference line",
+       [](PlanningProblem& p) { std::reverse(p.left.begin(), p.left.end()); }},
+      {"right: runs against the reference line",
+       [](PlanningProblem& p) { std::reverse(p.right.begin(), p.right.end()); }},
+      {"left/right: the left boundary lies right of the right one",
+       [](PlanningProblem& p) { std::swap(p.left, p.right); }},
+      {"m outside the corridor at its closest sample", [](PlanningProblem& p) {
+         for (auto& q : p.reference) q.y += 500.0;
+       }},
   };
   Planner planner(unhurried());
   for (const Bad& c : cases) {
@@ -316,6 +346,65 @@ TEST(Planner, ReportsInvalidInputNamingTheField) {
   }
   // The planner still works afterwards.
   EXPECT_TRUE(has_trajectory(planner.plan(good).status));
+}
+
+// Options outside their ranges are invalid input too, before any work is done.
+TEST(Planner, ReportsInvalidOptionsNamingTheField) {
+  const PlanningProblem p = builtin_problem("cruise_6s").problem;
+  struct Bad {
+    const char* message;
+    std::function<void(SolverOptions&)> edit;
+  };
+  const std::vector<Bad> cases = {
+      {"options.resample_step: must be in [0.02, 1] m, got 1e-09",
+       [](SolverOptions& o) { o.resample_step = 1e-9; }},
+      {"options.quadrature_order: must be in [1, 64], got 1000",
+       [](SolverOptions& o) { o.quadrature_order = 1000; }},
+      {"options.time_budget_ms: must be in (0, 1e+09] ms, got -1",
+       [](SolverOptions& o) { o.time_budget_ms = -1.0; }},
+      {"options.tol: must be in (0, 1]", [](SolverOptions& o) { o.tol = 0.0; }},
+      {"options.linear_solver: expected ldl", [](SolverOptions& o) { o.linear_solver = "x"; }},
+  };
+  for (const Bad& c : cases) {
+    SolverOptions o = unhurried();
+    c.edit(o);
+    const PlanResult r = Planner(o).plan(p);
+    EXPECT_EQ(r.status, PlanStatus::kInvalidInput) << c.message;
+    EXPECT_NE(r.message.find(c.message), std::string::npos) << "message: " << r.message;
+    EXPECT_EQ(r.message, "options." + validate_options(o));
+  }
+}
+
+// The time budget bounds the whole call: a budget that ends before Ipopt starts gives a timeout
+// that says where, with no iterations.
+TEST(Planner, BudgetCutsOffBeforeIpoptAndSaysWhere) {
+  SolverOptions o;
+  o.time_budget_ms = 1e-3;
+  o.guess_follows_corridor = true;
+  const PlanResult r = Planner(o).plan(builtin_problem("fig5_obstacle").problem);
+  EXPECT_EQ(r.status, PlanStatus::kTimeout);
+  EXPECT_EQ(r.iterations, 0);
+  EXPECT_TRUE(r.cut_off_by_time);
+  EXPECT_NE(r.message.find("before Ipopt"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("reached in the"), std::string::npos) << r.message;
+}
+
+// An HSL solver without libhsl.so is reported, not an abort of the process.
+TEST(Planner, UnavailableLinearSolverIsReported) {
+  if (void* h = dlopen("libhsl.so", RTLD_LAZY)) {
+    dlclose(h);
+    GTEST_SKIP() << "libhsl.so is installed here";
+  }
+  for (const char* name : {"ma27", "ma57", "ma97"}) {
+    EXPECT_NE(linear_solver_unavailable(name).find("libhsl.so"), std::string::npos) << name;
+    SolverOptions o = unhurried();
+    o.linear_solver = name;
+    const PlanResult r = Planner(o).plan(builtin_problem("cruise_6s").problem);
+    EXPECT_EQ(r.status, PlanStatus::kSolverError) << name;
+    EXPECT_NE(r.message.find("choose linear_solver ldl or mumps"), std::string::npos) << r.message;
+  }
+  EXPECT_EQ(linear_solver_unavailable("ldl"), "");
+  EXPECT_EQ(linear_solver_unavailable("mumps"), "");
 }
 
 TEST(Planner, IsDeterministic) {
@@ -397,7 +486,7 @@ TEST(Planner, LimitedMemoryHessianStillSolves) {
 // so the planner's definition wins), and which clock they read changes nothing of the solution.
 TEST(Planner, IpoptTimersUseThePlannersClock) {
   const auto b = builtin_problem("s_curve");
-  SolverOptions fast, slow;
+  SolverOptions fast = unhurried(), slow = unhurried();
   slow.fast_ipopt_clock = false;
   const auto before = ipopt_clock::calls.load();
   const PlanResult a = Planner(fast).plan(b.problem);

@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "planner/deadline.hpp"
 #include "planner/polyline.hpp"
 #include "planner/types.hpp"
 
@@ -104,7 +105,14 @@ double corridor_width_at(const PreparedCorridor& c, double s, double reach = 30.
 /// (the band's middle where it is narrower), then stretched `preview` metres ahead so that a
 /// controller tracking it moves over before an obstacle, not at it.
 struct LateralTarget;
+/// Stops early (with the stations so far) once `deadline` has passed.
 LateralTarget corridor_target(const PreparedCorridor& c, double s_from, double s_to,
-                              double clearance, double preview);
+                              double clearance, double preview, const Deadline* deadline = nullptr);
+
+/// Throws std::invalid_argument naming the side if a raw boundary runs against the reference
+/// line, if the left boundary lies right of the right one, or if the reference stays more than
+/// kMaxReferenceOutside metres outside the corridor.
+void check_corridor_orientation(const PreparedCorridor& c, const Polyline2& left,
+                                const Polyline2& right);
 
 }  // namespace planner

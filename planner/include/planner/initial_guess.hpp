@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "planner/deadline.hpp"
 #include "planner/kinematics.hpp"
 #include "planner/polyline.hpp"
 #include "planner/types.hpp"
@@ -39,13 +40,15 @@ struct PControllerParams {
 /// acceleration and curvature bounds. With a travel limit (travel_limit_s on the reference's arc
 /// length for the front bumper), the commanded speed is also capped so that the car can stop
 /// before it. With a lateral target, the lateral distance is measured to the reference shifted by
-/// the target's offset (the paper's controller tracks the reference itself).
+/// the target's offset (the paper's controller tracks the reference itself). Once `deadline` has
+/// passed, it returns the states so far (fewer than n).
 Trajectory p_controller_rollout(const State& start, const Polyline& reference,
                                 const VehicleParams& vehicle, const Limits& limits,
                                 double target_speed, int n, const StepModel& step,
                                 ProjectionMethod projection, const PControllerParams& params,
                                 double travel_limit_s = INFINITY,
-                                const LateralTarget* target = nullptr);
+                                const LateralTarget* target = nullptr,
+                                const Deadline* deadline = nullptr);
 
 /// State of a previous trajectory (uniform step dt) at time t, integrating its controls from the
 /// state before t; beyond its end, the last state is continued with zero jerk and curvature rate
