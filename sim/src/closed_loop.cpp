@@ -1,8 +1,14 @@
 #include "sim/closed_loop.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <csignal>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -32,10 +38,15 @@ double ms_since(Clock::time_point t0) {
 
 std::ofstream open_csv(const std::string& path, const char* header) {
   std::ofstream out(path);
-  if (!out) throw std::runtime_error(path + ": cannot write");
+  if (!out) throw OutputError(path, std::string("cannot write (") + std::strerror(errno) + ")");
   out << std::setprecision(9) << header << '\n';
   return out;
 }
+
+// Set by SIGINT or SIGTERM; the loop finishes the cycle and ends the run as interrupted.
+volatile std::sig_atomic_t g_stop_signal = 0;
+
+extern "C" void on_stop_signal(int sig) { g_stop_signal = sig; }
 
 const char* kind_name(Actor::Kind k) { return k == Actor::Kind::kParked ? "parked" : "traffic"; }
 
@@ -44,6 +55,7 @@ struct Recorder {
   std::string dir;
   std::ofstream traj, actors, cycles, plans, corridors;
   bool write_plans;
+  int cycle_rows = 0;  ///< rows written to cycles.csv
 
   Recorder(const std::string& d, bool plans_too) : dir(d), write_plans(plans_too) {
     traj = open_csv(d + "/trajectory.csv", "t,x,y,theta,kappa,v,a");
@@ -85,10 +97,29 @@ struct Recorder {
     for (const auto& p : c.left) corridors << cycle << ",left," << p.x << ',' << p.y << '\n';
     for (const auto& p : c.right) corridors << cycle << ",right," << p.x << ',' << p.y << '\n';
   }
-  void flush() {
+  // Every stream's state, after each cycle: a full disk stops the run at the first failed write
+  // (within a buffer's worth of data), naming the file.
+  void check() const {
+    const std::pair<const std::ofstream*, const char*> files[] = {{&traj, "trajectory.csv"},
+                                                                  {&actors, "actors.csv"},
+                                                                  {&cycles, "cycles.csv"},
+                                                                  {&plans, "plans.csv"},
+                                                                  {&corridors, "corridors.csv"}};
+    for (const auto& [f, name] : files) {
+      if (f->is_open() && !*f)
+        throw OutputError(dir + "/" + name,
+                          std::string("write failed (") + std::strerror(errno) + ")");
+    }
+  }
+  void close() {
     for (std::ofstream* f : {&traj, &actors, &cycles, &plans, &corridors}) {
       if (f->is_open()) f->flush();
     }
+    check();
+    for (std::ofstream* f : {&traj, &actors, &cycles, &plans, &corridors}) {
+      if (f->is_open()) f->close();
+    }
+    check();
   }
 };
 
@@ -120,6 +151,8 @@ void write_road_csv(const std::string& file, const RoadNetwork& net, const Route
     for (const Point2& p : j.shape)
       out << "junction," << j.id << ",0," << p.x << ',' << p.y << '\n';
   }
+  out.close();
+  if (!out) throw OutputError(file, std::string("write failed (") + std::strerror(errno) + ")");
 }
 
 // The speed the road's curvature allows near a point of the reference: the largest three-point
@@ -177,8 +210,36 @@ void prepare_out_dir(const std::string& dir) {
       throw InputError(dir, "--out", "already holds files (another run?); choose a new folder");
     }
   }
-  make_dirs(dir);
+  try {
+    make_dirs(dir);
+  } catch (const OutputError& e) {
+    throw InputError(dir, "--out", e.what());
+  }
+  // The claim: of two runs that both found the folder empty, only one creates the lock file.
+  const std::string lock = dir + "/run.lock";
+  const int fd = ::open(lock.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0644);
+  if (fd < 0) {
+    if (errno == EEXIST)
+      throw InputError(dir, "--out", "another run is writing into this folder; choose a new one");
+    throw InputError(dir, "--out", std::string("cannot claim the folder: ") + std::strerror(errno));
+  }
+  const std::string pid = std::to_string(::getpid()) + "\n";
+  const bool ok = ::write(fd, pid.data(), pid.size()) == static_cast<ssize_t>(pid.size());
+  ::close(fd);
+  if (!ok) throw InputError(dir, "--out", "cannot write " + lock);
 }
+
+void install_stop_signals() {
+  struct sigaction sa {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  // A second signal ends the process at once (the default action).
+  sa.sa_flags = SA_RESTART | SA_RESETHAND;
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+int stop_signal() { return g_stop_signal; }
 
 int exit_code(const Scenario& s, const RunResult& r) {
   if (r.outcome == "error") return 2;
@@ -190,7 +251,12 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
   const auto wall0 = Clock::now();
   RunResult res;
   Recorder rec(opt.out_dir, opt.write_plans);
-  fs::copy_file(sc.file, opt.out_dir + "/scenario.yaml", fs::copy_options::overwrite_existing);
+  {
+    std::error_code ec;
+    fs::copy_file(sc.file, opt.out_dir + "/scenario.yaml", fs::copy_options::overwrite_existing,
+                  ec);
+    if (ec) throw OutputError(opt.out_dir + "/scenario.yaml", "cannot copy: " + ec.message());
+  }
 
   // Planner set-up from the scenario's overrides.
   planner::SolverOptions popt;
@@ -414,11 +480,13 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
                  << (fallback ? 1 : 0) << ',' << corridor_ms << ',' << cb.target_speed << ','
                  << cb.max_travel << ',' << cb.ego_s << ',' << cb.lead_id << ','
                  << (r.start_outside_corridor ? 1 : 0) << ',' << csv_text(r.message) << '\n';
+      ++rec.cycle_rows;
       rec.corridor_rows(cycles, cb);
       if (ok) {
         rec.plan_rows(cycles, "plan", r.states, r.controls, dt);
         rec.plan_rows(cycles, "guess", r.guess_states, r.guess_controls, dt);
       }
+      rec.check();
       if (failed_in_row >= sc.loop.max_failed_cycles) {
         outcome = "planner_failure";
         reason = std::to_string(failed_in_row) +
@@ -486,6 +554,7 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
       actors = world.actors();
       t_world += ms_since(tw);
       rec.actor_rows(t, actors);
+      rec.check();
 
       if (s_goal >= 0 && s_ego >= s_goal - sc.loop.goal_tolerance) {
         outcome = "success";
@@ -510,13 +579,21 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
           reason = os.str();
         }
       }
+      if (outcome.empty() && stop_signal() != 0) {
+        outcome = "error";
+        reason = "interrupted";
+      }
     }
+  } catch (const OutputError&) {
+    world.close();
+    throw;
   } catch (const std::exception& e) {
     outcome = "error";
-    reason = e.what();
+    // A signal also ends a separate sumo process (--traci), whose loss is then the error.
+    reason = stop_signal() != 0 ? "interrupted" : e.what();
   }
   world.close();
-  rec.flush();
+  rec.close();
 
   const double wall_s = ms_since(wall0) / 1000.0;
   const double sim_time = t;
@@ -526,7 +603,8 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
   sj["reason"] = reason;
   sj["expected"] = sc.expect;
   sj["sim_time_s"] = sim_time;
-  sj["cycles"] = cycles;
+  sj["cycles"] = rec.cycle_rows;  // = the rows of cycles.csv, whichever way the run ended
+  if (stop_signal() != 0) sj["signal"] = stop_signal() == SIGINT ? "SIGINT" : "SIGTERM";
   sj["planner_failed_cycles"] = failed;
   // Cycles that the wall clock cut off: with any, the run depends on the machine's speed.
   sj["time_cutoff_cycles"] = time_cutoffs;

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "git_revision.inc"  // generated at build time: TESTBED_GIT_REVISION
+#include "sim/errors.hpp"
 #ifndef TESTBED_BUILD_TYPE
 #define TESTBED_BUILD_TYPE "unknown"
 #endif
@@ -19,7 +20,7 @@ namespace sim {
 namespace {
 std::ofstream open_out(const std::string& path) {
   std::ofstream out(path);
-  if (!out) throw std::runtime_error(path + ": cannot write");
+  if (!out) throw OutputError(path, "cannot write");
   out << std::setprecision(10);
   return out;
 }
@@ -48,7 +49,8 @@ void write_trajectory_csv(const std::string& path, const std::vector<double>& t,
     out << (k < t.size() ? t[k] : 0.0) << ',' << s.x << ',' << s.y << ',' << s.theta << ','
         << s.kappa << ',' << s.v << ',' << s.a << ',' << u.j << ',' << u.dkappa << '\n';
   }
-  if (!out) throw std::runtime_error(path + ": write failed");
+  out.close();
+  if (!out) throw OutputError(path, "write failed");
 }
 
 void write_corridor_csv(const std::string& path, const planner::Polyline2& reference,
@@ -58,7 +60,8 @@ void write_corridor_csv(const std::string& path, const planner::Polyline2& refer
   for (const auto& p : reference) out << "reference," << p.x << ',' << p.y << '\n';
   for (const auto& p : left) out << "left," << p.x << ',' << p.y << '\n';
   for (const auto& p : right) out << "right," << p.x << ',' << p.y << '\n';
-  if (!out) throw std::runtime_error(path + ": write failed");
+  out.close();
+  if (!out) throw OutputError(path, "write failed");
 }
 
 nlohmann::json provenance() {
@@ -75,7 +78,7 @@ nlohmann::json provenance() {
 void make_dirs(const std::string& path) {
   std::error_code ec;
   std::filesystem::create_directories(path, ec);
-  if (ec) throw std::runtime_error(path + ": cannot create directory: " + ec.message());
+  if (ec) throw OutputError(path, "cannot create the folder: " + ec.message());
 }
 
 }  // namespace sim

@@ -1,7 +1,9 @@
 #include "sim/problem_io.hpp"
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <set>
 
@@ -258,15 +260,25 @@ json problem_to_json(const std::string& name, const planner::PlanningProblem& p)
 }
 
 void write_json_file(const std::string& path, const json& j) {
+  // Written whole to a temporary file and renamed into place: a reader never sees half a file,
+  // and a failed write leaves nothing behind.
   const std::string tmp = path + ".tmp";
+  auto fail = [&](const std::string& what) {
+    const std::string why = errno != 0 ? std::string(" (") + std::strerror(errno) + ")" : "";
+    std::remove(tmp.c_str());
+    throw OutputError(path, what + why);
+  };
+  errno = 0;
   {
     std::ofstream out(tmp);
-    if (!out) throw std::runtime_error(path + ": cannot write");
+    if (!out) fail("cannot write");
     out << j.dump(2) << "\n";
-    if (!out) throw std::runtime_error(path + ": write failed");
+    out.flush();
+    if (!out) fail("write failed");
+    out.close();
+    if (!out) fail("write failed");
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    throw std::runtime_error(path + ": rename failed");
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) fail("rename failed");
 }
 
 }  // namespace sim

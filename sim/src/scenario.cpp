@@ -8,12 +8,21 @@
 #include <set>
 #include <sstream>
 
+#include "planner/planner.hpp"
+#include "sim/corridor_builder.hpp"
 #include "sim/errors.hpp"
+#include "sim/geometry.hpp"
+#include "sim/road_surface.hpp"
 
 namespace sim {
 namespace {
 
 namespace fs = std::filesystem;
+
+constexpr size_t kMaxRouteEdges = 1000, kMaxParked = 1000, kMaxFlows = 100;
+constexpr double kMaxPos = 1e5;        // along a lane [m]
+constexpr double kMaxDuration = 3600;  // [s]
+constexpr int kMaxLane = 15;
 
 struct Reader {
   std::string file;
@@ -25,10 +34,32 @@ struct Reader {
   void keys(const YAML::Node& n, const std::set<std::string>& allowed,
             const std::string& field) const {
     if (!n.IsMap()) fail(field, "expected a mapping");
+    std::set<std::string> seen;
     for (auto it = n.begin(); it != n.end(); ++it) {
+      if (!it->first.IsScalar()) fail(field, "expected a mapping with plain keys");
       const std::string k = it->first.as<std::string>();
-      if (!allowed.count(k)) fail(field.empty() ? k : field + "." + k, "unknown key");
+      const std::string f = field.empty() ? k : field + "." + k;
+      if (!allowed.count(k)) fail(f, "unknown key");
+      // YAML keeps the first of two equal keys silently; a second one is almost always a typo.
+      if (!seen.insert(k).second) fail(f, "duplicate key");
     }
+  }
+
+  // A number in [lo, hi] (the range keeps the work of a run bounded), with the range in the
+  // message.
+  void in_range(double v, double lo, double hi, const std::string& field, const char* unit = "",
+                bool lo_open = false) const {
+    if ((lo_open ? v > lo : v >= lo) && v <= hi) return;
+    std::ostringstream os;
+    os << "expected a number in " << (lo_open ? "(" : "[") << lo << ", " << hi << "]" << unit
+       << ", got " << v;
+    fail(field, os.str());
+  }
+
+  void list_size(const YAML::Node& n, size_t most, const std::string& field) const {
+    if (n.size() > most)
+      fail(field, "has " + std::to_string(n.size()) + " entries, at most " + std::to_string(most) +
+                      " allowed");
   }
 
   double number(const YAML::Node& n, const std::string& field) const {
@@ -79,6 +110,7 @@ struct Reader {
       return {};
     }
     if (!n.IsSequence() || n.size() == 0) fail(field, "expected a non-empty list of edge ids");
+    list_size(n, kMaxRouteEdges, field);
     std::vector<std::string> out;
     for (size_t i = 0; i < n.size(); ++i) {
       if (!n[i].IsScalar()) fail(field + "[" + std::to_string(i) + "]", "expected an edge id");
@@ -149,7 +181,7 @@ Scenario load_scenario(const std::string& path) {
   if (!valid_name(s.name)) r.fail("name", "expected [a-z0-9_-]+, got '" + s.name + "'");
   s.map = resolve(path, r.text(root, "map", "map", "", true));
   s.duration = r.number(root, "duration", "duration", 40.0, true);
-  r.at_least(s.duration, 0.0, "duration", true);
+  r.in_range(s.duration, 1.0, kMaxDuration, "duration", " s");
   if (root["seed"]) {
     const double seed = r.number(root["seed"], "seed");
     if (seed < 0 || seed != std::floor(seed) || seed > 9e15)
@@ -165,19 +197,19 @@ Scenario load_scenario(const std::string& path) {
   if (!st) r.fail("ego.start", "missing (expected {lane, pos, speed})");
   r.keys(st, {"lane", "pos", "speed"}, "ego.start");
   s.ego.start_lane = r.integer(st, "lane", "ego.start.lane", 0, false);
-  r.at_least(s.ego.start_lane, 0, "ego.start.lane");
+  r.in_range(s.ego.start_lane, 0, kMaxLane, "ego.start.lane");
   s.ego.start_pos = r.number(st, "pos", "ego.start.pos", 0.0, true);
-  r.at_least(s.ego.start_pos, 0.0, "ego.start.pos");
+  r.in_range(s.ego.start_pos, 0.0, kMaxPos, "ego.start.pos", " m");
   s.ego.start_speed = r.number(st, "speed", "ego.start.speed", 0.0, false);
-  r.at_least(s.ego.start_speed, 0.0, "ego.start.speed");
+  r.in_range(s.ego.start_speed, 0.0, planner::kMaxSpeed, "ego.start.speed", " m/s");
   const YAML::Node goal = ego["goal"];
   if (!goal) r.fail("ego.goal", "missing (expected {edge, pos})");
   r.keys(goal, {"edge", "pos"}, "ego.goal");
   s.ego.goal_edge = r.text(goal, "edge", "ego.goal.edge", "", true);
   s.ego.goal_pos = r.number(goal, "pos", "ego.goal.pos", 0.0, true);
-  r.at_least(s.ego.goal_pos, 0.0, "ego.goal.pos");
+  r.in_range(s.ego.goal_pos, 0.0, kMaxPos, "ego.goal.pos", " m");
   s.ego.target_speed = r.number(ego, "target_speed", "ego.target_speed", 10.0, true);
-  r.at_least(s.ego.target_speed, 0.0, "ego.target_speed");
+  r.in_range(s.ego.target_speed, 0.0, planner::kMaxSpeed, "ego.target_speed", " m/s");
   if (const YAML::Node v = ego["vehicle"]) {
     r.keys(v, {"length", "width", "wheelbase", "rear_overhang"}, "ego.vehicle");
     planner::VehicleParams& vp = s.ego.vehicle;
@@ -186,10 +218,11 @@ Scenario load_scenario(const std::string& path) {
     vp.wheelbase = r.number(v, "wheelbase", "ego.vehicle.wheelbase", vp.wheelbase, false);
     vp.rear_overhang = r.number(v, "rear_overhang", "ego.vehicle.rear_overhang",
                                 0.45 * (vp.length - vp.wheelbase), false);
-    r.at_least(vp.length, 0.0, "ego.vehicle.length", true);
-    r.at_least(vp.width, 0.0, "ego.vehicle.width", true);
-    r.at_least(vp.wheelbase, 0.0, "ego.vehicle.wheelbase", true);
-    r.at_least(vp.rear_overhang, 0.0, "ego.vehicle.rear_overhang");
+    // A car, van or small truck: beyond these sizes nothing in the loop was made for it.
+    r.in_range(vp.length, 1.0, 20.0, "ego.vehicle.length", " m");
+    r.in_range(vp.width, 0.5, 4.0, "ego.vehicle.width", " m");
+    r.in_range(vp.wheelbase, 0.5, 15.0, "ego.vehicle.wheelbase", " m");
+    r.in_range(vp.rear_overhang, 0.0, 5.0, "ego.vehicle.rear_overhang", " m");
     if (vp.wheelbase + vp.rear_overhang > vp.length) {
       r.fail("ego.vehicle.wheelbase", "wheelbase + rear_overhang exceeds the length");
     }
@@ -197,9 +230,9 @@ Scenario load_scenario(const std::string& path) {
   if (const YAML::Node lc = ego["lane_change"]) {
     r.keys(lc, {"time", "lane"}, "ego.lane_change");
     s.ego.lane_change.time = r.number(lc, "time", "ego.lane_change.time", 0.0, true);
-    r.at_least(s.ego.lane_change.time, 0.0, "ego.lane_change.time");
+    r.in_range(s.ego.lane_change.time, 0.0, kMaxDuration, "ego.lane_change.time", " s");
     s.ego.lane_change.lane = r.integer(lc, "lane", "ego.lane_change.lane", 0, true);
-    r.at_least(s.ego.lane_change.lane, 0, "ego.lane_change.lane");
+    r.in_range(s.ego.lane_change.lane, 0, kMaxLane, "ego.lane_change.lane");
   }
 
   if (const YAML::Node c = root["corridor"]) {
@@ -217,6 +250,7 @@ Scenario load_scenario(const std::string& path) {
 
   if (const YAML::Node parked = root["parked"]) {
     if (!parked.IsSequence()) r.fail("parked", "expected a list");
+    r.list_size(parked, kMaxParked, "parked");
     for (size_t i = 0; i < parked.size(); ++i) {
       const std::string f = "parked[" + std::to_string(i) + "]";
       const YAML::Node p = parked[i];
@@ -225,15 +259,17 @@ Scenario load_scenario(const std::string& path) {
       c.id = "parked_" + std::to_string(i);
       c.edge = r.text(p, "edge", f + ".edge", "", true);
       c.lane = r.integer(p, "lane", f + ".lane", 0, false);
-      r.at_least(c.lane, 0, f + ".lane");
+      r.in_range(c.lane, 0, kMaxLane, f + ".lane");
       c.pos = r.number(p, "pos", f + ".pos", 0.0, true);
-      r.at_least(c.pos, 0.0, f + ".pos");
+      r.in_range(c.pos, 0.0, kMaxPos, f + ".pos", " m");
       c.lat = r.number(p, "lat", f + ".lat", 0.0, false);
+      r.in_range(c.lat, -10.0, 10.0, f + ".lat", " m");
       c.length = r.number(p, "length", f + ".length", c.length, false);
-      r.at_least(c.length, 0.0, f + ".length", true);
+      r.in_range(c.length, 0.5, 20.0, f + ".length", " m");
       c.width = r.number(p, "width", f + ".width", c.width, false);
-      r.at_least(c.width, 0.0, f + ".width", true);
+      r.in_range(c.width, 0.3, 4.0, f + ".width", " m");
       c.angle_deg = r.number(p, "angle", f + ".angle", 0.0, false);
+      r.in_range(c.angle_deg, -360.0, 360.0, f + ".angle", " deg");
       s.parked.push_back(c);
     }
   }
@@ -248,6 +284,7 @@ Scenario load_scenario(const std::string& path) {
     }
     if (const YAML::Node flows = t["flows"]) {
       if (!flows.IsSequence()) r.fail("traffic.flows", "expected a list");
+      r.list_size(flows, kMaxFlows, "traffic.flows");
       for (size_t i = 0; i < flows.size(); ++i) {
         const std::string f = "traffic.flows[" + std::to_string(i) + "]";
         const YAML::Node fl = flows[i];
@@ -255,18 +292,22 @@ Scenario load_scenario(const std::string& path) {
         Flow flow;
         flow.route = r.strings(fl, "route", f + ".route", true);
         flow.period = r.number(fl, "period", f + ".period", 5.0, true);
-        r.at_least(flow.period, 0.0, f + ".period", true);
+        // At most one vehicle every half second per flow: SUMO queues every insertion.
+        r.in_range(flow.period, 0.5, kMaxDuration, f + ".period", " s");
         flow.lane = r.integer(fl, "lane", f + ".lane", 0, false);
-        r.at_least(flow.lane, 0, f + ".lane");
+        r.in_range(flow.lane, 0, kMaxLane, f + ".lane");
         flow.speed = r.number(fl, "speed", f + ".speed", 10.0, false);
-        r.at_least(flow.speed, 0.0, f + ".speed");
+        r.in_range(flow.speed, 0.0, planner::kMaxSpeed, f + ".speed", " m/s");
         if (fl["pos"]) {
           flow.pos = r.number(fl["pos"], f + ".pos");
-          r.at_least(flow.pos, 0.0, f + ".pos");
+          r.in_range(flow.pos, 0.0, kMaxPos, f + ".pos", " m");
         }
         flow.begin = r.number(fl, "begin", f + ".begin", 0.0, false);
-        r.at_least(flow.begin, 0.0, f + ".begin");
-        if (fl["end"]) flow.end = r.number(fl["end"], f + ".end");
+        r.in_range(flow.begin, 0.0, kMaxDuration, f + ".begin", " s");
+        if (fl["end"]) {
+          flow.end = r.number(fl["end"], f + ".end");
+          r.in_range(flow.end, 0.0, kMaxDuration, f + ".end", " s");
+        }
         s.flows.push_back(flow);
       }
     }
@@ -277,7 +318,9 @@ Scenario load_scenario(const std::string& path) {
     std::function<void(const YAML::Node&, const std::string&)> flatten =
         [&](const YAML::Node& n, const std::string& prefix) {
           for (auto it = n.begin(); it != n.end(); ++it) {
+            if (!it->first.IsScalar()) r.fail("planner." + prefix, "expected plain keys");
             const std::string k = prefix + it->first.as<std::string>();
+            if (s.planner.count(k)) r.fail("planner." + k, "duplicate key");
             if (it->second.IsMap()) {
               flatten(it->second, k + ".");
             } else if (it->second.IsScalar()) {
@@ -288,12 +331,6 @@ Scenario load_scenario(const std::string& path) {
           }
         };
     flatten(p, "");
-    // Check the names and values now, so that a typo fails before anything runs.
-    planner::SolverOptions o;
-    planner::Limits l;
-    planner::Weights w;
-    double h = 6.0, dt = 0.1;
-    apply_planner_overrides(s, &o, &l, &w, &h, &dt);
   }
 
   if (root["expect"]) {
@@ -307,20 +344,65 @@ Scenario load_scenario(const std::string& path) {
   }
 
   if (const YAML::Node lp = root["loop"]) {
-    r.keys(lp, {"obstacle_margin", "stuck_time", "max_failed_cycles", "goal_tolerance"}, "loop");
-    s.loop.obstacle_margin =
-        r.number(lp, "obstacle_margin", "loop.obstacle_margin", s.loop.obstacle_margin, false);
-    r.at_least(s.loop.obstacle_margin, 0.0, "loop.obstacle_margin");
-    s.loop.stuck_time = r.number(lp, "stuck_time", "loop.stuck_time", s.loop.stuck_time, false);
-    r.at_least(s.loop.stuck_time, 0.0, "loop.stuck_time", true);
-    s.loop.max_failed_cycles = r.integer(lp, "max_failed_cycles", "loop.max_failed_cycles",
-                                         s.loop.max_failed_cycles, false);
-    r.at_least(s.loop.max_failed_cycles, 1, "loop.max_failed_cycles");
-    s.loop.goal_tolerance =
-        r.number(lp, "goal_tolerance", "loop.goal_tolerance", s.loop.goal_tolerance, false);
-    r.at_least(s.loop.goal_tolerance, 0.0, "loop.goal_tolerance");
+    r.keys(lp,
+           {"plan_period", "ego_step", "obstacle_margin", "stuck_time", "max_failed_cycles",
+            "goal_tolerance"},
+           "loop");
+    LoopSettings& L = s.loop;
+    L.plan_period = r.number(lp, "plan_period", "loop.plan_period", L.plan_period, false);
+    r.in_range(L.plan_period, 0.02, 1.0, "loop.plan_period", " s");
+    L.ego_step = r.number(lp, "ego_step", "loop.ego_step", L.ego_step, false);
+    r.in_range(L.ego_step, 0.001, std::min(0.1, L.plan_period), "loop.ego_step",
+               " s (at most loop.plan_period)");
+    L.obstacle_margin =
+        r.number(lp, "obstacle_margin", "loop.obstacle_margin", L.obstacle_margin, false);
+    r.in_range(L.obstacle_margin, 0.0, 2.0, "loop.obstacle_margin", " m");
+    L.stuck_time = r.number(lp, "stuck_time", "loop.stuck_time", L.stuck_time, false);
+    r.in_range(L.stuck_time, 0.0, kMaxDuration, "loop.stuck_time", " s", true);
+    L.max_failed_cycles =
+        r.integer(lp, "max_failed_cycles", "loop.max_failed_cycles", L.max_failed_cycles, false);
+    r.in_range(L.max_failed_cycles, 1, 100000, "loop.max_failed_cycles");
+    L.goal_tolerance =
+        r.number(lp, "goal_tolerance", "loop.goal_tolerance", L.goal_tolerance, false);
+    r.in_range(L.goal_tolerance, 0.0, 50.0, "loop.goal_tolerance", " m");
   }
+  // The planner's own checks on the settings it will run with, so that a bad override fails
+  // before anything runs.
+  check_planner_settings(s);
   return s;
+}
+
+// Scenarios that end before they start: a goal not ahead of the start, a parked car on the
+// ego's start footprint, a start footprint off the road.
+void check_start(const Scenario& s, const RoadNetwork& net, const Lane& start) {
+  Reader r{s.file};
+  if (s.ego.goal_edge == s.ego.route[0] &&
+      s.ego.goal_pos <= s.ego.start_pos + s.loop.goal_tolerance) {
+    std::ostringstream os;
+    os << "the goal (" << s.ego.goal_pos << " m) is not ahead of the start (" << s.ego.start_pos
+       << " m) on edge '" << s.ego.goal_edge << "' by more than loop.goal_tolerance ("
+       << s.loop.goal_tolerance << " m)";
+    r.fail("ego.goal.pos", os.str());
+  }
+  double h = 0.0;
+  const Point2 p = lane_point(start, s.ego.start_pos, 0.0, &h);
+  const OrientedBox fp = footprint({p.x, p.y, h, 0.0, 0.0, 0.0}, s.ego.vehicle);
+  for (size_t i = 0; i < s.parked.size(); ++i) {
+    const double d = distance(fp, parked_box(net, s.parked[i]));
+    if (d <= 0.0) {
+      r.fail("parked[" + std::to_string(i) + "]",
+             "overlaps the ego's footprint at its start (ego.start)");
+    }
+  }
+  const RoadSurface road(net);
+  for (const Point2& c : fp.corners()) {
+    if (!road.on_road(c, 0.1)) {
+      std::ostringstream os;
+      os << "the ego's footprint at the start leaves the road at (" << c.x << ", " << c.y
+         << "); move ego.start.pos or choose a smaller ego.vehicle";
+      r.fail("ego.start", os.str());
+    }
+  }
 }
 
 void validate_scenario(const Scenario& s, const RoadNetwork& net) {
@@ -383,6 +465,7 @@ void validate_scenario(const Scenario& s, const RoadNetwork& net) {
       r.fail(f + ".lat", os.str());
     }
   }
+  check_start(s, net, *start);
   for (size_t i = 0; i < s.flows.size(); ++i) {
     const std::string f = "traffic.flows[" + std::to_string(i) + "]";
     check_route(s.flows[i].route, f + ".route");
@@ -395,6 +478,35 @@ void validate_scenario(const Scenario& s, const RoadNetwork& net) {
       r.fail(f + ".pos",
              "beyond the end of lane '" + fl->id + "' (" + std::to_string(fl->length) + " m)");
     }
+  }
+}
+
+void check_planner_settings(const Scenario& s) {
+  Reader r{s.file};
+  planner::PlanningProblem p;
+  planner::SolverOptions o;
+  apply_planner_overrides(s, &o, &p.limits, &p.weights, &p.horizon, &p.dt);
+  if (std::string e = planner::validate_options(o); !e.empty()) {
+    const auto colon = e.find(':');
+    r.fail("planner." + e.substr(0, colon), e.substr(colon + 2));
+  }
+  if (std::string e = planner::linear_solver_unavailable(o.linear_solver); !e.empty())
+    r.fail("planner.linear_solver", e.substr(e.find(':') + 2));
+  // A straight corridor stands in for the ones the loop will build.
+  p.vehicle = s.ego.vehicle;
+  p.target_speed = s.ego.target_speed;
+  p.start.v = s.ego.start_speed;
+  p.reference = {{0.0, 0.0}, {10.0, 0.0}};
+  p.left = {{0.0, 2.0}, {10.0, 2.0}};
+  p.right = {{0.0, -2.0}, {10.0, -2.0}};
+  if (std::string e = planner::validate_problem(p); !e.empty()) {
+    const auto colon = e.find(':');
+    const std::string field = e.substr(0, colon);
+    const std::string where = field.rfind("vehicle.", 0) == 0 ? "ego." + field
+                              : field == "target_speed"       ? "ego.target_speed"
+                              : field == "start.v"            ? "ego.start.speed"
+                                                              : "planner." + field;
+    r.fail(where, e.substr(colon + 2));
   }
 }
 

@@ -103,7 +103,9 @@ class SumoWorldT final : public World {
       ego_front_ = s.ego.vehicle.wheelbase + s.ego.vehicle.front_overhang();
       set_ego(ego);
       pin_parked();
-      insert_flows();
+      // The ego is in the network before any flow departs (the first flows are added at the next
+      // step), so that SUMO's insertion respects it: a flow vehicle that would be inserted on top
+      // of the ego waits in SUMO's insertion queue until there is room.
       Simulation::step();
       pin_parked();
     } catch (const Exception& e) {

@@ -3,6 +3,10 @@
 // 2 bad input or an internal error.
 
 #include <CLI/CLI.hpp>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -26,17 +30,38 @@ std::string joined(int argc, char** argv) {
   return os.str();
 }
 
+// Why a folder is not a finished run ("" if it is one).
+std::string not_a_finished_run(const std::string& d) {
+  std::error_code ec;
+  if (!std::filesystem::exists(d, ec)) return "no such folder";
+  if (!std::filesystem::is_directory(d, ec)) return "not a folder";
+  if (!std::filesystem::exists(d + "/run.json", ec)) return "not a run (no run.json)";
+  if (!std::filesystem::exists(d + "/summary.json", ec))
+    return "unfinished run (no summary.json: still running, killed, or stopped by a failed write)";
+  return "";
+}
+
 // A table of finished runs: outcome, latency, iterations, speed of the loop, where the time went.
 int cmd_report(const std::vector<std::string>& dirs, const std::string& out,
                const std::string& hist) {
   std::ostringstream md;
-  md << "| scenario | outcome | expected | sim s | cycles | failed / cut off | latency p50 / p99 / max "
+  md << "| scenario | outcome | expected | sim s | cycles | failed / cut off | latency p50 / p99 / "
+        "max "
         "ms | iterations p50 / max | x real time | planner / corridor / SUMO share |\n"
      << "|---|---|---|---|---|---|---|---|---|---|\n";
   int bad = 0, n = 0;
+  std::vector<std::string> runs;
+  int not_runs = 0, unfinished = 0;
   for (const auto& d : dirs) {
+    // Every folder left out is named with the reason.
+    const std::string why = not_a_finished_run(d);
+    if (!why.empty()) {
+      std::cerr << "skipped " << d << ": " << why << "\n";
+      (why.rfind("unfinished", 0) == 0 ? unfinished : not_runs) += 1;
+      continue;
+    }
+    runs.push_back(d);
     std::ifstream in(d + "/summary.json");
-    if (!in) continue;
     nlohmann::json s;
     try {
       s = nlohmann::json::parse(in);
@@ -61,20 +86,22 @@ int cmd_report(const std::vector<std::string>& dirs, const std::string& out,
     md << "| " << s.value("scenario", d) << " | " << s.value("outcome", "?")
        << (ok ? "" : " **(unexpected)**") << " | " << s.value("expected", "?") << " | "
        << num(s["sim_time_s"], 1) << " | " << s.value("cycles", 0) << " | "
-       << s.value("planner_failed_cycles", 0) << " / " << s.value("time_cutoff_cycles", 0) << " | " << num(s["latency_ms"]["p50"], 2) << " / "
-       << num(s["latency_ms"]["p99"], 2) << " / " << num(s["latency_ms"]["max"], 1) << " | "
-       << num(s["iterations"]["p50"], 0) << " / " << num(s["iterations"]["max"], 0) << " | "
-       << num(s["realtime_factor"], 1) << " | " << share("planner") << " / " << share("corridor")
-       << " / " << share("world") << " |\n";
+       << s.value("planner_failed_cycles", 0) << " / " << s.value("time_cutoff_cycles", 0) << " | "
+       << num(s["latency_ms"]["p50"], 2) << " / " << num(s["latency_ms"]["p99"], 2) << " / "
+       << num(s["latency_ms"]["max"], 1) << " | " << num(s["iterations"]["p50"], 0) << " / "
+       << num(s["iterations"]["max"], 0) << " | " << num(s["realtime_factor"], 1) << " | "
+       << share("planner") << " / " << share("corridor") << " / " << share("world") << " |\n";
   }
-  md << "\n" << n << " runs, " << (n - bad) << " with their expected outcome.\n";
+  md << "\n" << n << " runs, " << (n - bad) << " with their expected outcome.";
+  if (not_runs + unfinished > 0)
+    md << " Skipped: " << unfinished << " unfinished, " << not_runs << " not runs.";
+  md << "\n";
   if (!hist.empty()) {
     // Computation time and iterations of every cycle of every run, in one figure (Fig. 6).
     std::vector<double> ms, it;
     double cutoff = 50.0;
     try {
-      for (const auto& d : dirs) {
-        if (!std::ifstream(d + "/summary.json")) continue;
+      for (const auto& d : runs) {
         const sim::RunData r = sim::load_run(d);
         if (r.run.contains("planner")) cutoff = r.run["planner"].value("time_budget_ms", cutoff);
         for (const auto& c : r.cycles) {
@@ -98,8 +125,41 @@ int cmd_report(const std::vector<std::string>& dirs, const std::string& out,
       return 2;
     }
     f << md.str();
+    f.close();
+    if (!f) {
+      std::cerr << "error: " << out << ": write failed\n";
+      std::remove(out.c_str());
+      return 2;
+    }
   }
-  return bad == 0 ? 0 : 1;
+  if (not_runs > 0) return 2;
+  return bad == 0 && unfinished == 0 ? 0 : 1;
+}
+
+// The view options, each within its range (the whole text of a number, no trailing junk).
+std::string check_view(const std::string& size, sim::RenderOptions* o) {
+  const auto x = size.find('x');
+  const bool digits = x != std::string::npos && x > 0 && x + 1 < size.size() &&
+                      size.find_first_not_of("0123456789x") == std::string::npos &&
+                      size.find('x', x + 1) == std::string::npos && x <= 5 && size.size() - x <= 6;
+  if (digits) {
+    o->width = std::stoi(size.substr(0, x));
+    o->height = std::stoi(size.substr(x + 1));
+  }
+  if (!digits || o->width < 100 || o->height < 100 || o->width > 8000 || o->height > 8000)
+    return "--size: expected WxH with W and H in [100, 8000], got '" + size + "'";
+  if (!std::isfinite(o->window_m) || o->window_m < 0.0 || o->window_m > 1e5) {
+    std::ostringstream os;
+    os << "--window: expected metres in [0, 100000] (0: the whole route), got " << o->window_m;
+    return os.str();
+  }
+  if (o->px_per_m != -1.0 && !(o->px_per_m > 0.0 && o->px_per_m <= 1000.0)) {
+    std::ostringstream os;
+    os << "--ppm: expected pixels per metre in (0, 1000], got " << o->px_per_m;
+    return os.str();
+  }
+  if (o->px_per_m == -1.0) o->px_per_m = 0.0;
+  return "";
 }
 
 int cmd_render(const std::string& dir, const sim::RenderOptions& o) {
@@ -119,6 +179,7 @@ int cmd_render(const std::string& dir, const sim::RenderOptions& o) {
 int cmd_run(const std::string& scenario_file, const std::string& out, bool traci, bool gui,
             bool no_plans, const std::vector<int>& dump, int iteration_budget,
             const std::string& cmdline, const sim::RenderOptions* render) {
+  sim::install_stop_signals();
   sim::Scenario sc;
   sim::RoadNetwork net;
   try {
@@ -129,6 +190,7 @@ int cmd_run(const std::string& scenario_file, const std::string& out, bool traci
       throw sim::InputError(scenario_file, "map", e.what());
     }
     sim::validate_scenario(sc, net);
+    if (sim::stop_signal() != 0) return 128 + sim::stop_signal();  // nothing written yet
     sim::prepare_out_dir(out);
   } catch (const sim::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
@@ -151,9 +213,19 @@ int cmd_run(const std::string& scenario_file, const std::string& out, bool traci
   sim::RunResult r;
   try {
     r = sim::run_scenario(sc, net, *world, ro);
+  } catch (const sim::OutputError& e) {
+    std::cerr << "error: " << e.what() << "; the run stopped there (no summary.json)\n";
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
+  }
+  if (sim::stop_signal() != 0) {
+    std::cerr << sc.name << ": interrupted by "
+              << (sim::stop_signal() == SIGINT ? "SIGINT" : "SIGTERM") << " after "
+              << r.summary["cycles"] << " cycles; summary.json says outcome error, reason "
+              << "interrupted\n";
+    return 128 + sim::stop_signal();
   }
   if (render != nullptr) {
     // Drawn from the run's files after the run, so that nothing timed includes drawing.
@@ -195,6 +267,7 @@ int main(int argc, char** argv) {
   run->add_flag("--render", render_after,
                 "draw images/ (and with --video video.avi) after the run");
   sim::RenderOptions ro;
+  ro.px_per_m = -1.0;  // not given
   std::string size = "1000x700";
   auto add_view = [&](CLI::App* a) {
     a->add_option("--window", ro.window_m,
@@ -225,20 +298,9 @@ int main(int argc, char** argv) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : 2;  // --help is not an error; every bad argument is
   }
-  {
-    const auto x = size.find('x');
-    try {
-      ro.width = std::stoi(size.substr(0, x));
-      ro.height = std::stoi(size.substr(x + 1));
-    } catch (...) {
-      std::cerr << "error: --size: expected WxH, got '" << size << "'\n";
-      return 2;
-    }
-    if (x == std::string::npos || ro.width < 100 || ro.height < 100 || ro.width > 8000 ||
-        ro.height > 8000) {
-      std::cerr << "error: --size: expected WxH between 100 and 8000, got '" << size << "'\n";
-      return 2;
-    }
+  if (std::string e = check_view(size, &ro); !e.empty()) {
+    std::cerr << "error: " << e << "\n";
+    return 2;
   }
   if (*run)
     return cmd_run(scenario, out, traci, gui, no_plans, dump, iteration_budget, joined(argc, argv),

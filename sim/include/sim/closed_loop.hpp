@@ -35,8 +35,8 @@ struct RunResult {
 
 /// Runs a validated scenario against a started-or-not world (run_scenario starts it) and writes
 /// the run's files into options.out_dir, summary.json last. Never throws for simulation or
-/// planner failures: those are outcomes; throws std::runtime_error only if the folder cannot be
-/// written.
+/// planner failures: those are outcomes; throws OutputError at the first write that fails (then
+/// no summary.json is written).
 RunResult run_scenario(const Scenario& scenario, const RoadNetwork& net, World& world,
                        const RunOptions& options);
 
@@ -44,7 +44,16 @@ RunResult run_scenario(const Scenario& scenario, const RoadNetwork& net, World& 
 /// another outcome, 2 for an error.
 int exit_code(const Scenario& s, const RunResult& r);
 
-/// Refuses to write into a folder that already holds files (another run's results).
+/// Claims the output folder: refuses one that already holds files (another run's results), then
+/// creates it and the lock file `run.lock` with O_EXCL, so that of two runs started into the same
+/// folder exactly one proceeds. Throws InputError naming the folder.
 void prepare_out_dir(const std::string& dir);
+
+/// From now on SIGINT and SIGTERM do not end the process: run_scenario finishes the current
+/// cycle and ends the run with outcome `error`, reason `interrupted` (summary.json written). A
+/// second signal ends the process at once.
+void install_stop_signals();
+/// The signal that asked the run to stop (SIGINT or SIGTERM), or 0.
+int stop_signal();
 
 }  // namespace sim

@@ -21,4 +21,16 @@ class InputError : public std::runtime_error {
   std::string file_, field_;
 };
 
+/// Thrown when an output file cannot be written (a full disk, a removed folder). what() reads
+/// "FILE: what failed". A run that meets one stops at once and writes no summary.json.
+class OutputError : public std::runtime_error {
+ public:
+  OutputError(const std::string& file, const std::string& what)
+      : std::runtime_error(file + ": " + what), file_(file) {}
+  const std::string& file() const { return file_; }
+
+ private:
+  std::string file_;
+};
+
 }  // namespace sim

@@ -95,6 +95,11 @@ void apply_planner_overrides(const Scenario& s, planner::SolverOptions* options,
                              planner::Limits* limits, planner::Weights* weights, double* horizon,
                              double* dt);
 
+/// Checks the planner settings a run of the scenario would use (defaults with its overrides,
+/// its vehicle and speeds) with the planner's own checks, and that the linear solver can be
+/// loaded. Throws InputError naming the scenario field. load_scenario calls it.
+void check_planner_settings(const Scenario& s);
+
 /// The outcomes a run can end with.
 bool is_outcome(const std::string& s);
 
