@@ -18,6 +18,7 @@ add_library(sim_io
   src/geometry.cpp
   src/plan_io.cpp
   src/problem_io.cpp
+  src/problem_log.cpp
 )
 target_include_directories(sim_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(sim_io PUBLIC planner nlohmann_json::nlohmann_json PRIVATE PkgConfig::IPOPT)

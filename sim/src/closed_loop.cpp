@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <memory>
 #include <sstream>
 
 #include "planner/planner.hpp"
@@ -13,6 +14,7 @@
 #include "sim/errors.hpp"
 #include "sim/plan_io.hpp"
 #include "sim/problem_io.hpp"
+#include "sim/problem_log.hpp"
 #include "sim/road_surface.hpp"
 #include "sim/route_path.hpp"
 #include "sim/stats.hpp"
@@ -50,7 +52,8 @@ struct Recorder {
     actors = open_csv(d + "/actors.csv", "t,id,kind,x,y,theta,length,width,speed");
     cycles = open_csv(d + "/cycles.csv",
                       "cycle,t,status,iterations,solve_ms,warm_start,fallback,corridor_ms,"
-                      "target_speed,max_travel,ego_s,lead,start_outside,message");
+                      "target_speed,max_travel,ego_s,lead,start_outside,retry_iterations,kept,"
+                      "cut_off,message");
     if (write_plans) {
       plans = open_csv(d + "/plans.csv", "cycle,kind,k,t,x,y,theta,kappa,v,a,j,dkappa");
       corridors = open_csv(d + "/corridors.csv", "cycle,kind,x,y");
@@ -254,10 +257,17 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
                     {"smoothing_max_bulge", popt.smoothing_max_bulge},
                     {"smoothing_min_radius", planner::corridor_min_radius(popt, veh)}};
   write_road_csv(opt.out_dir + "/road.csv", net, path);
+  std::unique_ptr<ProblemLogWriter> problem_log;
+  if (opt.record_problems) {
+    problem_log = std::make_unique<ProblemLogWriter>(
+        opt.out_dir + "/problems.bin",
+        nlohmann::json{{"scenario", sc.name}, {"options", options_to_json(popt)}});
+  }
 
   // Outcome state.
   std::string outcome, reason;
-  int cycles = 0, failed = 0, failed_in_row = 0, problem_files = 0, time_cutoffs = 0;
+  int cycles = 0, failed = 0, failed_in_row = 0, problem_files = 0, retried_cycles = 0;
+  int cutoff_feasible = 0, cutoff_none = 0;  // cycles the wall clock ended, with/without a plan
   std::vector<double> latency, iterations;
   double min_parked = INFINITY, min_traffic = INFINITY;
   nlohmann::json collisions = nlohmann::json::array();
@@ -354,8 +364,10 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
       const auto tp = Clock::now();
       // Warm start from the last successful plan, shifted by the time since it (one period
       // normally, more after failed cycles).
-      PlanResult r =
-          planner.plan(prob, have_prev ? &prev.warm_start : nullptr, have_prev ? t - prev_t : 0.0);
+      const double elapsed = have_prev ? t - prev_t : 0.0;
+      PlanResult r = planner.plan(prob, have_prev ? &prev.warm_start : nullptr, elapsed);
+      int retry_iterations = 0;
+      const char* kept = "";
       // A warm start can stay in the local optimum of stopping before an obstacle it could pass
       // (the previous plans approached it slowing down). When the plan stalls although nothing
       // asks it to stop, try a cold start too and keep the better plan.
@@ -367,14 +379,26 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
                                                 limits.centri_acc_max)) {
         PlanResult cold = planner.plan(prob, nullptr, 0.0);
         const double both_ms = r.timing.total_ms + cold.timing.total_ms;
+        const int both_it = r.iterations + cold.iterations;
         const bool any_cut = r.cut_off_by_time || cold.cut_off_by_time;
-        if (planner::has_trajectory(cold.status) && cold.objective < r.objective)
+        retry_iterations = cold.iterations;
+        kept = "warm";
+        if (planner::has_trajectory(cold.status) && cold.objective < r.objective) {
           r = std::move(cold);
-        r.timing.total_ms = both_ms;  // the cycle's latency includes both solves
+          kept = "cold";
+        }
+        // The cycle's latency and iterations include both solves.
+        r.timing.total_ms = both_ms;
+        r.iterations = both_it;
         r.cut_off_by_time = any_cut;
+        ++retried_cycles;
       }
-      time_cutoffs += r.cut_off_by_time ? 1 : 0;
       t_plan += ms_since(tp);
+      if (r.cut_off_by_time) ++(planner::has_trajectory(r.status) ? cutoff_feasible : cutoff_none);
+      if (problem_log) {
+        problem_log->write(cycles, t, elapsed, *kept != '\0', prob,
+                           have_prev ? &prev.warm_start : nullptr);
+      }
       const bool ok = planner::has_trajectory(r.status);
       latency.push_back(r.timing.total_ms);
       iterations.push_back(r.iterations);
@@ -413,7 +437,8 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
                  << ',' << r.timing.total_ms << ',' << (r.warm_started ? 1 : 0) << ','
                  << (fallback ? 1 : 0) << ',' << corridor_ms << ',' << cb.target_speed << ','
                  << cb.max_travel << ',' << cb.ego_s << ',' << cb.lead_id << ','
-                 << (r.start_outside_corridor ? 1 : 0) << ',' << csv_text(r.message) << '\n';
+                 << (r.start_outside_corridor ? 1 : 0) << ',' << retry_iterations << ',' << kept
+                 << ',' << (r.cut_off_by_time ? 1 : 0) << ',' << csv_text(r.message) << '\n';
       rec.corridor_rows(cycles, cb);
       if (ok) {
         rec.plan_rows(cycles, "plan", r.states, r.controls, dt);
@@ -517,6 +542,7 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
   }
   world.close();
   rec.flush();
+  if (problem_log) problem_log->flush();
 
   const double wall_s = ms_since(wall0) / 1000.0;
   const double sim_time = t;
@@ -528,9 +554,15 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
   sj["sim_time_s"] = sim_time;
   sj["cycles"] = cycles;
   sj["planner_failed_cycles"] = failed;
-  // Cycles that the wall clock cut off: with any, the run depends on the machine's speed.
-  sj["time_cutoff_cycles"] = time_cutoffs;
-  sj["reproducible"] = time_cutoffs == 0;
+  // Cycles that the wall clock cut off: with any, the run depends on the machine's speed. The
+  // car drives the best feasible iterate of a cut-off cycle if there is one, else the previous
+  // plan.
+  sj["time_cutoff_cycles"] = cutoff_feasible + cutoff_none;
+  sj["time_cutoff_with_feasible_iterate"] = cutoff_feasible;
+  sj["time_cutoff_without_feasible_iterate"] = cutoff_none;
+  sj["reproducible"] = cutoff_feasible + cutoff_none == 0;
+  // Cycles whose warm plan stalled and were solved cold too (both solves counted above).
+  sj["retried_cycles"] = retried_cycles;
   auto pct = [](const std::vector<double>& v, double p) {
     const double x = percentile(v, p);
     return std::isnan(x) ? nlohmann::json(nullptr) : nlohmann::json(x);

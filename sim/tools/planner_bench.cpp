@@ -1,6 +1,8 @@
-// planner_bench: solves the built-in problems (or one problem file) cold, replans each for 50
-// cycles along its own executed plan (warm), and repeats both for the ablations. Writes
-// summary.csv and per-problem trajectory.csv, corridor.csv, problem.json.
+// planner_bench: solves the built-in problems (or one problem file) cold, each time from a new
+// Planner (so preparation is included), replans each for 50 cycles along its own executed plan
+// (self-replay, warm), and repeats both for the ablations; or (--replay) re-solves the recorded
+// cycles of closed-loop runs in order. Writes summary.csv and per-problem trajectory.csv,
+// corridor.csv, problem.json.
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -19,6 +21,7 @@
 #include "sim/errors.hpp"
 #include "sim/plan_io.hpp"
 #include "sim/problem_io.hpp"
+#include "sim/problem_log.hpp"
 #include "sim/render.hpp"
 #include "sim/stats.hpp"
 
@@ -39,11 +42,15 @@ std::vector<Config> all_configs() {
       {"default", [](SolverOptions&) {}},
       {"linear_projection",
        [](SolverOptions& o) { o.projection = planner::ProjectionMethod::kLinear; }},
+      // The paper's two preprocessing steps, together and each alone.
       {"raw_corridor",
        [](SolverOptions& o) {
          o.smooth_corridor = false;
          o.resample_corridor = false;
        }},
+      {"no_smoothing", [](SolverOptions& o) { o.smooth_corridor = false; }},
+      {"no_resampling", [](SolverOptions& o) { o.resample_corridor = false; }},
+      {"exact_huber", [](SolverOptions& o) { o.smooth_huber = false; }},
       {"lbfgs", [](SolverOptions& o) { o.exact_hessian = false; }},
       {"no_warm_start", [](SolverOptions& o) { o.warm_start = false; }},
       {"mumps", [](SolverOptions& o) { o.linear_solver = "mumps"; }},
@@ -62,7 +69,8 @@ struct Case {
 
 struct Sample {
   bool success = false;
-  double iterations = 0, ms = 0, solve_ms = 0, eval_ms = 0, proj_ms = 0;
+  double iterations = 0, ms = 0, prepare_ms = 0, guess_ms = 0, solve_ms = 0, eval_ms = 0,
+         proj_ms = 0;
 };
 
 Sample sample_of(const PlanResult& r, bool feasible) {
@@ -70,6 +78,8 @@ Sample sample_of(const PlanResult& r, bool feasible) {
   s.success = feasible ? planner::has_trajectory(r.status) : r.status == PlanStatus::kInfeasible;
   s.iterations = r.iterations;
   s.ms = r.timing.total_ms;
+  s.prepare_ms = r.timing.prepare_ms;
+  s.guess_ms = r.timing.guess_ms;
   s.solve_ms = r.timing.solve_ms;
   s.eval_ms = r.timing.eval_ms;
   s.proj_ms = r.timing.projection_ms;
@@ -81,10 +91,14 @@ struct Row {
   std::vector<Sample> samples;
 };
 
+// Every run from a new Planner: corridor preparation, the Ipopt application and the NLP's
+// structure are built again, as for the first problem a planner ever sees.
 std::vector<Sample> run_cold(const Case& c, const SolverOptions& o, int runs) {
-  planner::Planner pl(o);
   std::vector<Sample> out;
-  for (int k = 0; k < runs; ++k) out.push_back(sample_of(pl.plan(c.problem), c.feasible));
+  for (int k = 0; k < runs; ++k) {
+    planner::Planner pl(o);
+    out.push_back(sample_of(pl.plan(c.problem), c.feasible));
+  }
   return out;
 }
 
@@ -190,6 +204,101 @@ std::string fmt(double v, int prec = 3) {
   return os.str();
 }
 
+// One row per (problem, config, mode): iterations, whole plan() times, and where the time went
+// (medians of preparation, guess, Ipopt, absolute projection time, Ipopt time per iteration).
+void write_summary(const std::string& file, const std::vector<Row>& rows) {
+  std::ofstream csv(file);
+  if (!csv) throw std::runtime_error(file + ": cannot write");
+  csv << "problem,config,mode,runs,success,iter_p50,iter_p90,iter_max,le3_share,ms_p50,ms_p90,"
+         "ms_p99,ms_max,prep_ms_p50,guess_ms_p50,solve_ms_p50,proj_ms_p50,ms_per_iter_p50,"
+         "eval_share,proj_share\n";
+  std::cout << std::left << std::setw(22) << "problem" << std::setw(18) << "config" << std::setw(12)
+            << "mode" << std::right << std::setw(6) << "runs" << std::setw(8) << "success"
+            << std::setw(7) << "it_p50" << std::setw(7) << "it_max" << std::setw(7) << "le3"
+            << std::setw(8) << "ms_p50" << std::setw(8) << "ms_p99" << std::setw(8) << "prep"
+            << std::setw(8) << "ms/it" << std::setw(7) << "eval" << std::setw(7) << "proj"
+            << "\n";
+  for (const Row& row : rows) {
+    std::vector<double> it, ms, prep, guess, solve, proj, per_it;
+    double ok = 0, le3 = 0, solve_sum = 0, eval = 0, proj_sum = 0;
+    for (const Sample& s : row.samples) {
+      it.push_back(s.iterations);
+      ms.push_back(s.ms);
+      prep.push_back(s.prepare_ms);
+      guess.push_back(s.guess_ms);
+      solve.push_back(s.solve_ms);
+      proj.push_back(s.proj_ms);
+      if (s.iterations > 0) per_it.push_back(s.solve_ms / s.iterations);
+      ok += s.success;
+      le3 += s.iterations <= 3;
+      solve_sum += s.solve_ms;
+      eval += s.eval_ms;
+      proj_sum += s.proj_ms;
+    }
+    const double n = static_cast<double>(row.samples.size());
+    const double success = n > 0 ? ok / n : NAN, le3s = n > 0 ? le3 / n : NAN;
+    const double es = solve_sum > 0 ? eval / solve_sum : NAN;
+    const double ps = solve_sum > 0 ? proj_sum / solve_sum : NAN;
+    auto p50 = [](const std::vector<double>& v) { return sim::percentile(v, 50); };
+    csv << row.problem << ',' << row.config << ',' << row.mode << ',' << row.samples.size() << ','
+        << fmt(success) << ',' << fmt(p50(it), 1) << ',' << fmt(sim::percentile(it, 90), 1) << ','
+        << fmt(sim::max_of(it), 0) << ',' << fmt(le3s) << ',' << fmt(p50(ms)) << ','
+        << fmt(sim::percentile(ms, 90)) << ',' << fmt(sim::percentile(ms, 99)) << ','
+        << fmt(sim::max_of(ms)) << ',' << fmt(p50(prep)) << ',' << fmt(p50(guess)) << ','
+        << fmt(p50(solve)) << ',' << fmt(p50(proj)) << ',' << fmt(p50(per_it), 4) << ',' << fmt(es)
+        << ',' << fmt(ps) << '\n';
+    std::cout << std::left << std::setw(22) << row.problem << std::setw(18) << row.config
+              << std::setw(12) << row.mode << std::right << std::setw(6) << row.samples.size()
+              << std::setw(8) << fmt(success, 2) << std::setw(7) << fmt(p50(it), 1) << std::setw(7)
+              << fmt(sim::max_of(it), 0) << std::setw(7) << fmt(le3s, 2) << std::setw(8)
+              << fmt(p50(ms), 2) << std::setw(8) << fmt(sim::percentile(ms, 99), 2) << std::setw(8)
+              << fmt(p50(prep), 2) << std::setw(8) << fmt(p50(per_it), 3) << std::setw(7)
+              << fmt(es, 2) << std::setw(7) << fmt(ps, 2) << "\n";
+  }
+}
+
+// A recorded cycle's warm-start data is usable by plan() (same reference line and size).
+bool warm_usable(const sim::LoggedCycle& c) {
+  return c.has_warm && c.warm.valid && c.warm.reference_id == c.problem.reference_id &&
+         c.warm.n == planner::num_states(c.problem) && std::abs(c.warm.dt - c.problem.dt) < 1e-12;
+}
+
+// Re-solves a closed-loop run's recorded cycles in order with one Planner, each from the
+// warm-start data the closed loop offered it (the stall retries' cold solves are not repeated).
+// Adds a replay_warm and a replay_cold row per config and writes each cycle's figures.
+void run_replay(const std::string& run_dir, const std::vector<Config>& configs,
+                const std::string& out_dir, std::vector<Row>* rows) {
+  const std::string file = run_dir + "/problems.bin";
+  const sim::ProblemLog log = sim::read_problem_log(file);
+  if (!log.header.contains("options")) throw sim::InputError(file, "header", "missing options");
+  const std::string name = log.header.value("scenario", std::string("run"));
+  const std::string dir = out_dir + "/replay/" + name;
+  sim::make_dirs(dir);
+  for (const Config& cfg : configs) {
+    SolverOptions o = sim::options_from_json(log.header["options"], file);
+    cfg.apply(o);
+    planner::Planner pl(o);
+    Row warm{name, cfg.name, "replay_warm", {}}, cold{name, cfg.name, "replay_cold", {}};
+    std::ofstream csv(dir + "/cycles_" + cfg.name + ".csv");
+    if (!csv) throw std::runtime_error(dir + ": cannot write");
+    csv << "cycle,warm_offered,warm_started,status,iterations,ms,prepare_ms,guess_ms,solve_ms,"
+           "eval_ms,proj_ms,cut_off,retried\n";
+    for (const sim::LoggedCycle& c : log.cycles) {
+      const PlanResult r = pl.plan(c.problem, c.has_warm ? &c.warm : nullptr, c.elapsed_s);
+      const Sample s = sample_of(r, true);
+      (warm_usable(c) ? warm : cold).samples.push_back(s);
+      csv << c.cycle << ',' << warm_usable(c) << ',' << r.warm_started << ','
+          << planner::to_string(r.status) << ',' << r.iterations << ',' << fmt(s.ms, 4) << ','
+          << fmt(s.prepare_ms, 4) << ',' << fmt(s.guess_ms, 4) << ',' << fmt(s.solve_ms, 4) << ','
+          << fmt(s.eval_ms, 4) << ',' << fmt(s.proj_ms, 4) << ',' << r.cut_off_by_time << ','
+          << c.retried << '\n';
+    }
+    rows->push_back(std::move(warm));
+    rows->push_back(std::move(cold));
+    std::cerr << "." << std::flush;
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -212,6 +321,10 @@ int main(int argc, char** argv) {
                  "with --problem: the wall-clock cutoff instead of 50 ms (0: none)")
       ->check(CLI::NonNegativeNumber);
   app.add_flag("--render", render, "draw each problem's cold solution (scene.png, profile.png)");
+  std::vector<std::string> replay_dirs;
+  app.add_option("--replay", replay_dirs,
+                 "re-solve the recorded cycles of these closed-loop runs (testbed run "
+                 "--record-problems) in order, warm, instead of the built-in problems");
   CLI11_PARSE(app, argc, argv);
   if (quick) {
     cold_runs = 5;
@@ -251,12 +364,6 @@ int main(int argc, char** argv) {
                 << (r.message.empty() ? "" : " (" + r.message + ")") << "\n";
       return planner::has_trajectory(r.status) ? 0 : 1;
     }
-    std::vector<Case> cases;
-    for (auto& b : planner::builtin_problems()) {
-      if (!only.empty() && ("," + only + ",").find("," + b.name + ",") == std::string::npos)
-        continue;
-      cases.push_back({b.name, b.problem, b.feasible, b.obstacles});
-    }
     std::vector<Config> configs;
     for (auto& c : all_configs()) {
       if (!configs_arg.empty() &&
@@ -264,7 +371,23 @@ int main(int argc, char** argv) {
         continue;
       configs.push_back(c);
     }
+    if (configs.empty()) throw std::runtime_error("--configs: no config named " + configs_arg);
     std::vector<Row> rows;
+    if (!replay_dirs.empty()) {
+      for (const std::string& d : replay_dirs) run_replay(d, configs, out_dir, &rows);
+      std::cerr << "\n";
+      write_summary(out_dir + "/summary.csv", rows);
+      nlohmann::json meta = sim::provenance();
+      meta["replay"] = replay_dirs;
+      sim::write_json_file(out_dir + "/meta.json", meta);
+      return 0;
+    }
+    std::vector<Case> cases;
+    for (auto& b : planner::builtin_problems()) {
+      if (!only.empty() && ("," + only + ",").find("," + b.name + ",") == std::string::npos)
+        continue;
+      cases.push_back({b.name, b.problem, b.feasible, b.obstacles});
+    }
     for (const Case& c : cases) {
       PlanResult r;
       write_problem_outputs(out_dir + "/" + c.name, c, SolverOptions{}, &r);
@@ -273,49 +396,12 @@ int main(int argc, char** argv) {
         SolverOptions o;
         cfg.apply(o);
         rows.push_back({c.name, cfg.name, "cold", run_cold(c, o, cold_runs)});
-        rows.push_back({c.name, cfg.name, "warm", run_warm(c, o, warm_cycles)});
+        rows.push_back({c.name, cfg.name, "self_replay", run_warm(c, o, warm_cycles)});
         std::cerr << "." << std::flush;
       }
     }
     std::cerr << "\n";
-    std::ofstream csv(out_dir + "/summary.csv");
-    csv << "problem,config,mode,runs,success,iter_p50,iter_p90,iter_max,le3_share,ms_p50,ms_p90,"
-           "ms_p99,ms_max,eval_share,proj_share\n";
-    std::cout << std::left << std::setw(18) << "problem" << std::setw(18) << "config"
-              << std::setw(6) << "mode" << std::right << std::setw(6) << "runs" << std::setw(8)
-              << "success" << std::setw(7) << "it_p50" << std::setw(7) << "it_max" << std::setw(7)
-              << "le3" << std::setw(8) << "ms_p50" << std::setw(8) << "ms_p99" << std::setw(7)
-              << "eval" << std::setw(7) << "proj"
-              << "\n";
-    for (const Row& row : rows) {
-      std::vector<double> it, ms;
-      double ok = 0, le3 = 0, solve = 0, eval = 0, proj = 0;
-      for (const Sample& s : row.samples) {
-        it.push_back(s.iterations);
-        ms.push_back(s.ms);
-        ok += s.success;
-        le3 += s.iterations <= 3;
-        solve += s.solve_ms;
-        eval += s.eval_ms;
-        proj += s.proj_ms;
-      }
-      const double n = static_cast<double>(row.samples.size());
-      const double success = n > 0 ? ok / n : NAN, le3s = n > 0 ? le3 / n : NAN;
-      const double es = solve > 0 ? eval / solve : NAN, ps = solve > 0 ? proj / solve : NAN;
-      csv << row.problem << ',' << row.config << ',' << row.mode << ',' << row.samples.size() << ','
-          << fmt(success) << ',' << fmt(sim::percentile(it, 50), 1) << ','
-          << fmt(sim::percentile(it, 90), 1) << ',' << fmt(sim::max_of(it), 0) << ',' << fmt(le3s)
-          << ',' << fmt(sim::percentile(ms, 50)) << ',' << fmt(sim::percentile(ms, 90)) << ','
-          << fmt(sim::percentile(ms, 99)) << ',' << fmt(sim::max_of(ms)) << ',' << fmt(es) << ','
-          << fmt(ps) << '\n';
-      std::cout << std::left << std::setw(18) << row.problem << std::setw(18) << row.config
-                << std::setw(6) << row.mode << std::right << std::setw(6) << row.samples.size()
-                << std::setw(8) << fmt(success, 2) << std::setw(7)
-                << fmt(sim::percentile(it, 50), 1) << std::setw(7) << fmt(sim::max_of(it), 0)
-                << std::setw(7) << fmt(le3s, 2) << std::setw(8) << fmt(sim::percentile(ms, 50), 2)
-                << std::setw(8) << fmt(sim::percentile(ms, 99), 2) << std::setw(7) << fmt(es, 2)
-                << std::setw(7) << fmt(ps, 2) << "\n";
-    }
+    write_summary(out_dir + "/summary.csv", rows);
     nlohmann::json meta = sim::provenance();
     meta["cold_runs"] = cold_runs;
     meta["warm_cycles"] = warm_cycles;

@@ -30,7 +30,8 @@ std::string joined(int argc, char** argv) {
 int cmd_report(const std::vector<std::string>& dirs, const std::string& out,
                const std::string& hist) {
   std::ostringstream md;
-  md << "| scenario | outcome | expected | sim s | cycles | failed / cut off | latency p50 / p99 / max "
+  md << "| scenario | outcome | expected | sim s | cycles | failed / cut off with + without plan | "
+        "latency p50 / p99 / max "
         "ms | iterations p50 / max | x real time | planner / corridor / SUMO share |\n"
      << "|---|---|---|---|---|---|---|---|---|---|\n";
   int bad = 0, n = 0;
@@ -61,11 +62,13 @@ int cmd_report(const std::vector<std::string>& dirs, const std::string& out,
     md << "| " << s.value("scenario", d) << " | " << s.value("outcome", "?")
        << (ok ? "" : " **(unexpected)**") << " | " << s.value("expected", "?") << " | "
        << num(s["sim_time_s"], 1) << " | " << s.value("cycles", 0) << " | "
-       << s.value("planner_failed_cycles", 0) << " / " << s.value("time_cutoff_cycles", 0) << " | " << num(s["latency_ms"]["p50"], 2) << " / "
-       << num(s["latency_ms"]["p99"], 2) << " / " << num(s["latency_ms"]["max"], 1) << " | "
-       << num(s["iterations"]["p50"], 0) << " / " << num(s["iterations"]["max"], 0) << " | "
-       << num(s["realtime_factor"], 1) << " | " << share("planner") << " / " << share("corridor")
-       << " / " << share("world") << " |\n";
+       << s.value("planner_failed_cycles", 0) << " / "
+       << s.value("time_cutoff_with_feasible_iterate", 0) << " + "
+       << s.value("time_cutoff_without_feasible_iterate", 0) << " | "
+       << num(s["latency_ms"]["p50"], 2) << " / " << num(s["latency_ms"]["p99"], 2) << " / "
+       << num(s["latency_ms"]["max"], 1) << " | " << num(s["iterations"]["p50"], 0) << " / "
+       << num(s["iterations"]["max"], 0) << " | " << num(s["realtime_factor"], 1) << " | "
+       << share("planner") << " / " << share("corridor") << " / " << share("world") << " |\n";
   }
   md << "\n" << n << " runs, " << (n - bad) << " with their expected outcome.\n";
   if (!hist.empty()) {
@@ -117,7 +120,7 @@ int cmd_render(const std::string& dir, const sim::RenderOptions& o) {
 }
 
 int cmd_run(const std::string& scenario_file, const std::string& out, bool traci, bool gui,
-            bool no_plans, const std::vector<int>& dump, int iteration_budget,
+            bool no_plans, const std::vector<int>& dump, int iteration_budget, bool record_problems,
             const std::string& cmdline, const sim::RenderOptions* render) {
   sim::Scenario sc;
   sim::RoadNetwork net;
@@ -148,6 +151,7 @@ int cmd_run(const std::string& scenario_file, const std::string& out, bool traci
   ro.write_plans = !no_plans;
   ro.dump_cycles = dump;
   ro.iteration_budget = iteration_budget;
+  ro.record_problems = record_problems;
   sim::RunResult r;
   try {
     r = sim::run_scenario(sc, net, *world, ro);
@@ -191,6 +195,10 @@ int main(int argc, char** argv) {
                   "stop each solve after N iterations instead of at the 50 ms wall clock, so "
                   "that the run is the same on any machine")
       ->check(CLI::PositiveNumber);
+  bool record_problems = false;
+  run->add_flag("--record-problems", record_problems,
+                "write every cycle's planning problem and warm-start data to problems.bin (for "
+                "planner_bench --replay)");
   bool render_after = false;
   run->add_flag("--render", render_after,
                 "draw images/ (and with --video video.avi) after the run");
@@ -241,8 +249,8 @@ int main(int argc, char** argv) {
     }
   }
   if (*run)
-    return cmd_run(scenario, out, traci, gui, no_plans, dump, iteration_budget, joined(argc, argv),
-                   render_after ? &ro : nullptr);
+    return cmd_run(scenario, out, traci, gui, no_plans, dump, iteration_budget, record_problems,
+                   joined(argc, argv), render_after ? &ro : nullptr);
   if (*render) return cmd_render(run_dir, ro);
   if (*report) return cmd_report(report_dirs, report_out, report_hist);
   return 2;

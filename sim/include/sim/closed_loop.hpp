@@ -22,6 +22,9 @@ struct RunOptions {
   bool write_plans = true;   ///< plans.csv and corridors.csv for every cycle
   int max_failed_problem_files = 50;
   std::vector<int> dump_cycles;  ///< also write these cycles' planning problems (problems/)
+  /// Every cycle's planning problem and warm-start data into problems.bin (problem_log.hpp),
+  /// for `planner_bench --replay`.
+  bool record_problems = false;
   /// > 0: the planner stops after this many iterations instead of at its wall-clock budget, so
   /// that the run depends on nothing but its inputs and seed (latency is still measured).
   int iteration_budget = 0;

@@ -1,0 +1,320 @@
+#include "sim/problem_log.hpp"
+
+#include <cstring>
+#include <set>
+#include <stdexcept>
+#include <type_traits>
+
+#include "sim/errors.hpp"
+
+namespace sim {
+namespace {
+
+using nlohmann::json;
+using planner::SolverOptions;
+
+constexpr char kMagic[8] = {'T', 'B', 'P', 'L', 'O', 'G', '1', '\n'};
+constexpr uint32_t kRecordTag = 0x4c435943;  // "CYCL"
+
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ != __ORDER_LITTLE_ENDIAN__
+#error "problems.bin is little-endian"
+#endif
+// The value types are written as their bytes: they must stay plain doubles.
+static_assert(std::is_trivially_copyable_v<planner::State> &&
+              sizeof(planner::State) == 6 * sizeof(double));
+static_assert(sizeof(planner::Control) == 2 * sizeof(double));
+static_assert(sizeof(planner::Point2) == 2 * sizeof(double));
+static_assert(std::is_trivially_copyable_v<planner::VehicleParams> &&
+              sizeof(planner::VehicleParams) == 4 * sizeof(double));
+static_assert(std::is_trivially_copyable_v<planner::Limits> &&
+              sizeof(planner::Limits) == 9 * sizeof(double));
+static_assert(std::is_trivially_copyable_v<planner::Weights> &&
+              sizeof(planner::Weights) == 9 * sizeof(double));
+
+// A growing byte buffer, written with one fwrite per record.
+struct Out {
+  std::vector<char> b;
+  template <class T>
+  void raw(const T& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    const char* p = reinterpret_cast<const char*>(&v);
+    b.insert(b.end(), p, p + sizeof(T));
+  }
+  template <class T>
+  void vec(const std::vector<T>& v) {
+    raw(static_cast<uint32_t>(v.size()));
+    const char* p = reinterpret_cast<const char*>(v.data());
+    b.insert(b.end(), p, p + v.size() * sizeof(T));
+  }
+  void str(const std::string& s) {
+    raw(static_cast<uint32_t>(s.size()));
+    b.insert(b.end(), s.begin(), s.end());
+  }
+};
+
+struct In {
+  const std::string& file;
+  const std::vector<char>& b;
+  size_t pos = 0;
+  std::string where;
+  void need(size_t n) {
+    if (pos + n > b.size()) throw InputError(file, where, "truncated record");
+  }
+  template <class T>
+  T raw() {
+    need(sizeof(T));
+    T v;
+    std::memcpy(&v, b.data() + pos, sizeof(T));
+    pos += sizeof(T);
+    return v;
+  }
+  template <class T>
+  std::vector<T> vec() {
+    const uint32_t n = raw<uint32_t>();
+    need(static_cast<size_t>(n) * sizeof(T));
+    std::vector<T> v(n);
+    std::memcpy(v.data(), b.data() + pos, n * sizeof(T));
+    pos += n * sizeof(T);
+    return v;
+  }
+  std::string str() {
+    const uint32_t n = raw<uint32_t>();
+    need(n);
+    std::string s(b.data() + pos, n);
+    pos += n;
+    return s;
+  }
+};
+
+void put_problem(Out& o, const planner::PlanningProblem& p) {
+  o.raw(p.start);
+  o.raw(p.vehicle);
+  o.raw(p.limits);
+  o.raw(p.weights);
+  o.vec(p.reference);
+  o.vec(p.left);
+  o.vec(p.right);
+  o.str(p.reference_id);
+  o.raw(p.target_speed);
+  o.raw(p.horizon);
+  o.raw(p.dt);
+  o.raw(p.max_travel);
+}
+
+planner::PlanningProblem get_problem(In& in) {
+  planner::PlanningProblem p;
+  p.start = in.raw<planner::State>();
+  p.vehicle = in.raw<planner::VehicleParams>();
+  p.limits = in.raw<planner::Limits>();
+  p.weights = in.raw<planner::Weights>();
+  p.reference = in.vec<planner::Point2>();
+  p.left = in.vec<planner::Point2>();
+  p.right = in.vec<planner::Point2>();
+  p.reference_id = in.str();
+  p.target_speed = in.raw<double>();
+  p.horizon = in.raw<double>();
+  p.dt = in.raw<double>();
+  p.max_travel = in.raw<double>();
+  return p;
+}
+
+void put_warm(Out& o, const planner::WarmStart& w) {
+  o.raw(static_cast<uint8_t>(w.valid));
+  o.str(w.reference_id);
+  o.raw(static_cast<int32_t>(w.n));
+  o.raw(w.dt);
+  o.vec(w.states);
+  o.vec(w.controls);
+  o.vec(w.z_lower);
+  o.vec(w.z_upper);
+  o.vec(w.lambda);
+}
+
+planner::WarmStart get_warm(In& in) {
+  planner::WarmStart w;
+  w.valid = in.raw<uint8_t>() != 0;
+  w.reference_id = in.str();
+  w.n = in.raw<int32_t>();
+  w.dt = in.raw<double>();
+  w.states = in.vec<planner::State>();
+  w.controls = in.vec<planner::Control>();
+  w.z_lower = in.vec<double>();
+  w.z_upper = in.vec<double>();
+  w.lambda = in.vec<double>();
+  return w;
+}
+
+const char* projection_name(planner::ProjectionMethod m) {
+  return m == planner::ProjectionMethod::kLinear ? "linear" : "index";
+}
+
+}  // namespace
+
+json options_to_json(const SolverOptions& o) {
+  json ipopt = json::array();
+  for (const auto& [k, v] : o.ipopt_options) ipopt.push_back({k, v});
+  return {{"quadrature_order", o.quadrature_order},
+          {"linear_solver", o.linear_solver},
+          {"exact_hessian", o.exact_hessian},
+          {"projection", projection_name(o.projection)},
+          {"smooth_corridor", o.smooth_corridor},
+          {"resample_corridor", o.resample_corridor},
+          {"resample_step", o.resample_step},
+          {"smoothing_max_cut", o.smoothing_max_cut},
+          {"smoothing_max_bulge", o.smoothing_max_bulge},
+          {"smoothing_min_radius", o.smoothing_min_radius},
+          {"smooth_huber", o.smooth_huber},
+          {"time_budget_ms", o.time_budget_ms},
+          {"max_iterations", o.max_iterations},
+          {"tol", o.tol},
+          {"constr_viol_tol", o.constr_viol_tol},
+          {"warm_start", o.warm_start},
+          {"reuse_solver", o.reuse_solver},
+          {"fast_ipopt_clock", o.fast_ipopt_clock},
+          {"mu_strategy", o.mu_strategy},
+          {"warm_mu_init", o.warm_mu_init},
+          {"cold_bound_push", o.cold_bound_push},
+          {"warm_bound_push", o.warm_bound_push},
+          {"warm_slack_push", o.warm_slack_push},
+          {"warm_mult_push", o.warm_mult_push},
+          {"mumps_mem_percent", o.mumps_mem_percent},
+          {"guess_follows_corridor", o.guess_follows_corridor},
+          {"p_gain_speed", o.p_gain_speed},
+          {"p_preview_min", o.p_preview_min},
+          {"p_preview_time", o.p_preview_time},
+          {"recovery_rate", o.recovery_rate},
+          {"print_level", o.print_level},
+          {"ipopt_options", ipopt}};
+}
+
+SolverOptions options_from_json(const json& j, const std::string& file) {
+  SolverOptions o;
+  if (!j.is_object()) throw InputError(file, "options", "expected an object");
+  const json ref = options_to_json(o);
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    if (!ref.contains(it.key())) throw InputError(file, "options." + it.key(), "unknown key");
+  }
+  auto get = [&](const char* key, auto* out) {
+    const std::string field = std::string("options.") + key;
+    if (!j.contains(key)) throw InputError(file, field, "missing");
+    const json& v = j.at(key);
+    using T = std::remove_pointer_t<decltype(out)>;
+    const bool ok = std::is_same_v<T, bool>          ? v.is_boolean()
+                    : std::is_same_v<T, std::string> ? v.is_string()
+                    : std::is_same_v<T, int>         ? v.is_number_integer()
+                                                     : v.is_number();
+    if (!ok) throw InputError(file, field, "wrong type: " + v.dump());
+    *out = v.get<T>();
+  };
+  get("quadrature_order", &o.quadrature_order);
+  get("linear_solver", &o.linear_solver);
+  get("exact_hessian", &o.exact_hessian);
+  std::string proj;
+  get("projection", &proj);
+  if (proj != "index" && proj != "linear")
+    throw InputError(file, "options.projection", "expected index or linear, got " + proj);
+  o.projection =
+      proj == "linear" ? planner::ProjectionMethod::kLinear : planner::ProjectionMethod::kIndex;
+  get("smooth_corridor", &o.smooth_corridor);
+  get("resample_corridor", &o.resample_corridor);
+  get("resample_step", &o.resample_step);
+  get("smoothing_max_cut", &o.smoothing_max_cut);
+  get("smoothing_max_bulge", &o.smoothing_max_bulge);
+  get("smoothing_min_radius", &o.smoothing_min_radius);
+  get("smooth_huber", &o.smooth_huber);
+  get("time_budget_ms", &o.time_budget_ms);
+  get("max_iterations", &o.max_iterations);
+  get("tol", &o.tol);
+  get("constr_viol_tol", &o.constr_viol_tol);
+  get("warm_start", &o.warm_start);
+  get("reuse_solver", &o.reuse_solver);
+  get("fast_ipopt_clock", &o.fast_ipopt_clock);
+  get("mu_strategy", &o.mu_strategy);
+  get("warm_mu_init", &o.warm_mu_init);
+  get("cold_bound_push", &o.cold_bound_push);
+  get("warm_bound_push", &o.warm_bound_push);
+  get("warm_slack_push", &o.warm_slack_push);
+  get("warm_mult_push", &o.warm_mult_push);
+  get("mumps_mem_percent", &o.mumps_mem_percent);
+  get("guess_follows_corridor", &o.guess_follows_corridor);
+  get("p_gain_speed", &o.p_gain_speed);
+  get("p_preview_min", &o.p_preview_min);
+  get("p_preview_time", &o.p_preview_time);
+  get("recovery_rate", &o.recovery_rate);
+  get("print_level", &o.print_level);
+  if (!j.contains("ipopt_options") || !j["ipopt_options"].is_array())
+    throw InputError(file, "options.ipopt_options", "expected a list of [name, value]");
+  for (const json& kv : j["ipopt_options"]) {
+    if (!kv.is_array() || kv.size() != 2 || !kv[0].is_string() || !kv[1].is_string())
+      throw InputError(file, "options.ipopt_options", "expected [name, value] strings");
+    o.ipopt_options.emplace_back(kv[0].get<std::string>(), kv[1].get<std::string>());
+  }
+  return o;
+}
+
+ProblemLogWriter::ProblemLogWriter(const std::string& path, const json& header) : path_(path) {
+  f_ = std::fopen(path.c_str(), "wb");
+  if (f_ == nullptr) throw std::runtime_error(path + ": cannot write");
+  Out o;
+  o.b.insert(o.b.end(), kMagic, kMagic + sizeof(kMagic));
+  o.str(header.dump());
+  if (std::fwrite(o.b.data(), 1, o.b.size(), f_) != o.b.size())
+    throw std::runtime_error(path + ": cannot write");
+}
+
+ProblemLogWriter::~ProblemLogWriter() {
+  if (f_ != nullptr) std::fclose(f_);
+}
+
+void ProblemLogWriter::write(int cycle, double t, double elapsed_s, bool retried,
+                             const planner::PlanningProblem& p, const planner::WarmStart* warm) {
+  Out o;
+  o.b.reserve(1 << 15);
+  o.raw(kRecordTag);
+  o.raw(static_cast<int32_t>(cycle));
+  o.raw(t);
+  o.raw(elapsed_s);
+  o.raw(static_cast<uint8_t>(warm != nullptr));
+  o.raw(static_cast<uint8_t>(retried));
+  put_problem(o, p);
+  if (warm != nullptr) put_warm(o, *warm);
+  if (std::fwrite(o.b.data(), 1, o.b.size(), f_) != o.b.size())
+    throw std::runtime_error(path_ + ": cannot write");
+}
+
+void ProblemLogWriter::flush() { std::fflush(f_); }
+
+ProblemLog read_problem_log(const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (f == nullptr) throw InputError(path, "", "cannot open");
+  std::vector<char> bytes;
+  char buf[1 << 16];
+  for (size_t got; (got = std::fread(buf, 1, sizeof(buf), f)) > 0;)
+    bytes.insert(bytes.end(), buf, buf + got);
+  std::fclose(f);
+  if (bytes.size() < sizeof(kMagic) || std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) != 0)
+    throw InputError(path, "", "not a problem log (magic TBPLOG1 missing)");
+  In in{path, bytes, sizeof(kMagic), "header"};
+  ProblemLog log;
+  try {
+    log.header = json::parse(in.str());
+  } catch (const json::parse_error& e) {
+    throw InputError(path, "header", std::string("malformed JSON: ") + e.what());
+  }
+  while (in.pos < bytes.size()) {
+    in.where = "record " + std::to_string(log.cycles.size());
+    if (in.raw<uint32_t>() != kRecordTag) throw InputError(path, in.where, "bad record tag");
+    LoggedCycle c;
+    c.cycle = in.raw<int32_t>();
+    c.t = in.raw<double>();
+    c.elapsed_s = in.raw<double>();
+    c.has_warm = in.raw<uint8_t>() != 0;
+    c.retried = in.raw<uint8_t>() != 0;
+    c.problem = get_problem(in);
+    if (c.has_warm) c.warm = get_warm(in);
+    log.cycles.push_back(std::move(c));
+  }
+  return log;
+}
+
+}  // namespace sim
