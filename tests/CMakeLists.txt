@@ -26,8 +26,9 @@ gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)
 add_executable(closed_loop_tests sim/test_closed_loop.cpp)
 target_link_libraries(closed_loop_tests PRIVATE sim_core GTest::gtest_main)
 target_compile_definitions(closed_loop_tests PRIVATE TESTBED_EXE="$<TARGET_FILE:testbed>"
+                                                     PLANNER_BENCH="$<TARGET_FILE:planner_bench>"
                                                      TESTBED_SCENARIOS="${CMAKE_SOURCE_DIR}/scenarios")
-add_dependencies(closed_loop_tests testbed)
+add_dependencies(closed_loop_tests testbed planner_bench)
 gtest_discover_tests(closed_loop_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # Rendering: known scenes pixel by pixel, and run folders drawn by the testbed executable.

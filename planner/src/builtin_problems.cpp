@@ -101,17 +101,32 @@ std::vector<BuiltinProblem> builtin_problems() {
   std::vector<BuiltinProblem> all;
   const double lane = 3.5, hl = 0.5 * lane;
 
-  {  // Paper's Fig. 5: straight road, a parked car cuts into the lane; 3 m/s start, 8 s horizon.
+  // The paper's Fig. 5: on a straight road the car starts at a moderate 3 m/s, a parked car ahead
+  // cuts into its lane, the P-controller's guess runs into it, and the optimum slows down while it
+  // moves sideways; 8 s horizon. The paper gives no target speed, road or obstacle: the target is
+  // the start speed (with a higher one the optimum accelerates, the opposite of the figure), the
+  // road two 3.5 m lanes, the car 5 m long from 20 m ahead, reaching 0.4 m past the lane centre
+  // (2.15 m into the lane), with the 0.2 m footprint margin.
+  const double obstacle_s0 = 20.0, obstacle_s1 = 25.0, obstacle_reach = 0.4;
+  for (const double v_target : {3.0, 8.0}) {
     BuiltinProblem b;
-    b.name = "fig5_obstacle";
-    b.description = "straight road, obstacle bump into the lane, start at 3 m/s, 8 s horizon";
+    if (v_target == 3.0) {
+      b.name = "fig5_obstacle";
+      b.description =
+          "the paper's Fig. 5: straight road, obstacle in the lane, 3 m/s start and "
+          "target, 8 s horizon";
+    } else {
+      b.name = "obstacle_accelerate";
+      b.description = "Fig. 5's road and obstacle, but accelerating from 3 to 8 m/s";
+    }
     const double L = 160.0;
     const Polyline2 ref = make_path({0, 0}, 0.0, {{L, 0.0}}, 0.5);
-    const Box car = box_on_straight(20.0, 25.0, -2.0, 0.4);
-    b.obstacles = {car};
+    b.obstacles = {box_on_straight(obstacle_s0, obstacle_s1, -2.0, obstacle_reach)};
     b.problem = base_problem(
         ref, notched(L, hl + lane, {}, true),
-        notched(L, -hl, {{20.0 - kMargin, 25.0 + kMargin, 0.4 + kMargin}}, false), 3.0, 8.0);
+        notched(L, -hl, {{obstacle_s0 - kMargin, obstacle_s1 + kMargin, obstacle_reach + kMargin}},
+                false),
+        3.0, v_target);
     b.problem.horizon = 8.0;
     all.push_back(b);
   }
@@ -159,6 +174,20 @@ std::vector<BuiltinProblem> builtin_problems() {
         make_path({0, 0}, 0.0, {{8.0, 0.0}, {kPi * R, 1.0 / R}, {60.0, 0.0}}, 0.5);
     const double L = polyline_length(ref);
     b.problem = base_problem(ref, notched(L, 2.2, {}, true), notched(L, -2.2, {}, false), 4.0, 5.0);
+    all.push_back(b);
+  }
+  {  // The paper's Fig. 4: a corridor given as a coarse polygon (here of a bend: vertices every
+    // 4 m on the lane's edges, 0.09 m chord sag outside), so that smoothing and resampling matter.
+    BuiltinProblem b;
+    b.name = "coarse_bend";
+    b.description = "90-degree bend of 20 m radius at 6 m/s, lane edges a polygon of 4 m chords";
+    const double R = 20.0;
+    const Polyline2 ref =
+        make_path({0, 0}, 0.0, {{10.0, 0.0}, {0.5 * kPi * R, 1.0 / R}, {60.0, 0.0}}, 0.5);
+    const double L = polyline_length(ref);
+    b.problem = base_problem(ref, notched(L, hl, {}, true), notched(L, -hl, {}, false), 6.0, 6.0);
+    b.problem.left = offset_polyline(ref, notched(L, hl, {}, true), 4.0);
+    b.problem.right = offset_polyline(ref, notched(L, -hl, {}, false), 4.0);
     all.push_back(b);
   }
   {  // Lane change by switching the reference line to the left lane.

@@ -60,6 +60,11 @@ std::vector<Config> all_configs() {
   };
 }
 
+// --budget-ms: < 0 keeps the options' cutoff, 0 lifts it.
+void apply_budget(double budget_ms, SolverOptions* o) {
+  if (budget_ms >= 0.0) o->time_budget_ms = budget_ms > 0.0 ? budget_ms : 1e9;
+}
+
 struct Case {
   std::string name;
   PlanningProblem problem;
@@ -267,7 +272,7 @@ bool warm_usable(const sim::LoggedCycle& c) {
 // warm-start data the closed loop offered it (the stall retries' cold solves are not repeated).
 // Adds a replay_warm and a replay_cold row per config and writes each cycle's figures.
 void run_replay(const std::string& run_dir, const std::vector<Config>& configs,
-                const std::string& out_dir, std::vector<Row>* rows) {
+                double budget_ms, const std::string& out_dir, std::vector<Row>* rows) {
   const std::string file = run_dir + "/problems.bin";
   const sim::ProblemLog log = sim::read_problem_log(file);
   if (!log.header.contains("options")) throw sim::InputError(file, "header", "missing options");
@@ -277,6 +282,7 @@ void run_replay(const std::string& run_dir, const std::vector<Config>& configs,
   for (const Config& cfg : configs) {
     SolverOptions o = sim::options_from_json(log.header["options"], file);
     cfg.apply(o);
+    apply_budget(budget_ms, &o);
     planner::Planner pl(o);
     Row warm{name, cfg.name, "replay_warm", {}}, cold{name, cfg.name, "replay_cold", {}};
     std::ofstream csv(dir + "/cycles_" + cfg.name + ".csv");
@@ -318,7 +324,8 @@ int main(int argc, char** argv) {
   app.add_flag("--quick", quick, "5 cold runs, 20 warm cycles");
   double budget_ms = -1.0;
   app.add_option("--budget-ms", budget_ms,
-                 "with --problem: the wall-clock cutoff instead of 50 ms (0: none)")
+                 "the wall-clock cutoff instead of 50 ms (0: none; with --replay instead of the "
+                 "run's)")
       ->check(CLI::NonNegativeNumber);
   app.add_flag("--render", render, "draw each problem's cold solution (scene.png, profile.png)");
   std::vector<std::string> replay_dirs;
@@ -348,7 +355,7 @@ int main(int argc, char** argv) {
         }
         if (!found) throw std::runtime_error("--configs: no config named " + configs_arg);
       }
-      if (budget_ms >= 0.0) o.time_budget_ms = budget_ms > 0.0 ? budget_ms : 1e9;
+      apply_budget(budget_ms, &o);
       write_problem_outputs(dir, c, o, &r);
       if (render) render_problem(dir, c, r, {});
       nlohmann::json res = {{"status", planner::to_string(r.status)},
@@ -374,7 +381,7 @@ int main(int argc, char** argv) {
     if (configs.empty()) throw std::runtime_error("--configs: no config named " + configs_arg);
     std::vector<Row> rows;
     if (!replay_dirs.empty()) {
-      for (const std::string& d : replay_dirs) run_replay(d, configs, out_dir, &rows);
+      for (const std::string& d : replay_dirs) run_replay(d, configs, budget_ms, out_dir, &rows);
       std::cerr << "\n";
       write_summary(out_dir + "/summary.csv", rows);
       nlohmann::json meta = sim::provenance();
@@ -390,11 +397,14 @@ int main(int argc, char** argv) {
     }
     for (const Case& c : cases) {
       PlanResult r;
-      write_problem_outputs(out_dir + "/" + c.name, c, SolverOptions{}, &r);
+      SolverOptions base;
+      apply_budget(budget_ms, &base);
+      write_problem_outputs(out_dir + "/" + c.name, c, base, &r);
       if (render) render_problem(out_dir + "/" + c.name, c, r, c.obstacles);
       for (const Config& cfg : configs) {
         SolverOptions o;
         cfg.apply(o);
+        apply_budget(budget_ms, &o);
         rows.push_back({c.name, cfg.name, "cold", run_cold(c, o, cold_runs)});
         rows.push_back({c.name, cfg.name, "self_replay", run_warm(c, o, warm_cycles)});
         std::cerr << "." << std::flush;
@@ -405,6 +415,7 @@ int main(int argc, char** argv) {
     nlohmann::json meta = sim::provenance();
     meta["cold_runs"] = cold_runs;
     meta["warm_cycles"] = warm_cycles;
+    meta["budget_ms"] = budget_ms < 0.0 ? 50.0 : budget_ms;
     sim::write_json_file(out_dir + "/meta.json", meta);
   } catch (const sim::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <random>
 #include <string>
 
@@ -197,6 +198,116 @@ INSTANTIATE_TEST_SUITE_P(Problems, Derivatives,
                          ::testing::Values(Case{"fig5_obstacle", false}, Case{"s_curve", true},
                                            Case{"u_turn", true}, Case{"narrow_passage", false}),
                          [](const auto& info) { return info.param.problem; });
+
+}  // namespace
+}  // namespace planner
+
+namespace planner {
+namespace {
+
+// The values themselves, against the paper's formulas written out here: on the Fig. 5 road (the
+// reference is the x axis, the left boundary the line y = 5.25, the right one y = -1.75 away from
+// the obstacle), the signed distance to the reference is y, its heading 0 and its arc length x.
+TEST(Values, ObjectiveAndConstraintsFollowThePapersFormulas) {
+  auto f = make_fixture(builtin_problem("fig5_obstacle").problem, false);
+  const NlpData& d = f.nlp->data();
+  const Weights& w = d.weights;
+  const int n = d.n;
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 3; ++trial) {
+    const std::vector<double> x = random_point(f.guess, rng);
+    auto st = [&](int i) {
+      if (i == 0) return d.start;
+      const double* b = x.data() + var_index(i, 0);
+      return State{b[kX], b[kY], b[kTheta], b[kKappa], b[kV], b[kA]};
+    };
+    auto ctl = [&](int i) { return Control{x[var_index(i, kJ)], x[var_index(i, kDkappa)]}; };
+    auto pseudo_huber = [](double r, double delta) {
+      return delta * delta * (std::sqrt(1.0 + (r / delta) * (r / delta)) - 1.0);
+    };
+    std::map<std::string, double> want;
+    for (int i = 1; i < n; ++i) {
+      const State s = st(i);
+      const Control u = ctl(i);
+      want["centri_acc"] += w.centri_acc * std::pow(s.v * s.v * s.kappa, 2);
+      want["centri_jerk"] +=
+          w.centri_jerk * std::pow(2 * s.v * s.a * s.kappa + s.v * s.v * u.dkappa, 2);
+      want["dkappa"] += w.dkappa * u.dkappa * u.dkappa;
+      want["jerk"] += w.jerk * u.j * u.j;
+      want["lat_distance"] += w.lat * pseudo_huber(s.y, w.huber_lat);
+      want["speed"] += w.speed * pseudo_huber(s.v - d.target_speed, w.huber_speed);
+    }
+    Evaluation e(d);
+    e.update(x.data());
+    int checked = 0;
+    for (const auto& term : f.nlp->cost_terms()) {
+      if (!want.count(term->name())) continue;
+      EXPECT_NEAR(term->value(e), want[term->name()], 1e-9 * std::max(1.0, want[term->name()]))
+          << term->name();
+      ++checked;
+    }
+    EXPECT_EQ(checked, 6);
+
+    f.nlp->set_x(x.data());
+    std::vector<double> g(f.nlp->num_constraints());
+    f.nlp->constraints(g.data());
+    const int dyn = f.nlp->constraint_offset("dynamics"),
+              cor = f.nlp->constraint_offset("corridor");
+    const int ca = f.nlp->constraint_offset("centri_acc"),
+              cj = f.nlp->constraint_offset("centri_jerk");
+    const int hd = f.nlp->constraint_offset("heading"), tr = f.nlp->constraint_offset("travel");
+    ASSERT_TRUE(dyn >= 0 && cor >= 0 && ca >= 0 && cj >= 0 && hd >= 0 && tr >= 0);
+    const double dt = d.dt, lf = d.vehicle.wheelbase + d.vehicle.front_overhang();
+    const int nc = d.num_circles();
+    for (int i = 1; i < n; ++i) {
+      const State s0 = st(i - 1), s1 = st(i);
+      const Control u = ctl(i);
+      // The paper's closed forms for a, v, kappa, theta; x and y by RK4 on theta(t), v(t).
+      const double k0 = s0.kappa, v0 = s0.v, a0 = s0.a, j = u.j, dk = u.dkappa;
+      const double da = j * dt, dv = a0 * dt + 0.5 * j * dt * dt, dkap = dk * dt;
+      const double dth = k0 * v0 * dt + 0.5 * (k0 * a0 + v0 * dk) * dt * dt +
+                         (0.5 * k0 * j + a0 * dk) * dt * dt * dt / 3.0 +
+                         dk * j * std::pow(dt, 4) / 8.0;
+      auto theta_at = [&](double t) {
+        return s0.theta + k0 * v0 * t + 0.5 * (k0 * a0 + v0 * dk) * t * t +
+               (0.5 * k0 * j + a0 * dk) * t * t * t / 3.0 + dk * j * std::pow(t, 4) / 8.0;
+      };
+      auto speed_at = [&](double t) { return v0 + a0 * t + 0.5 * j * t * t; };
+      double dx = 0, dy = 0;
+      const int steps = 200;
+      const double h = dt / steps;
+      for (int q = 0; q < steps; ++q) {
+        const double t = q * h;
+        auto fx = [&](double tt) { return speed_at(tt) * std::cos(theta_at(tt)); };
+        auto fy = [&](double tt) { return speed_at(tt) * std::sin(theta_at(tt)); };
+        dx += h / 6 * (fx(t) + 4 * fx(t + h / 2) + fx(t + h));
+        dy += h / 6 * (fy(t) + 4 * fy(t + h / 2) + fy(t + h));
+      }
+      const double* r = g.data() + dyn + 6 * (i - 1);
+      SCOPED_TRACE("state " + std::to_string(i));
+      EXPECT_NEAR(r[0], s1.x - s0.x - dx, 1e-9);
+      EXPECT_NEAR(r[1], s1.y - s0.y - dy, 1e-9);
+      EXPECT_NEAR(r[2], s1.theta - s0.theta - dth, 1e-12);
+      EXPECT_NEAR(r[3], s1.kappa - s0.kappa - dkap, 1e-12);
+      EXPECT_NEAR(r[4], s1.v - s0.v - dv, 1e-12);
+      EXPECT_NEAR(r[5], s1.a - s0.a - da, 1e-12);
+      EXPECT_NEAR(g[ca + i - 1], s1.v * s1.v * s1.kappa, 1e-12);
+      EXPECT_NEAR(g[cj + i - 1], 2 * s1.v * s1.a * s1.kappa + s1.v * s1.v * dk, 1e-12);
+      EXPECT_NEAR(g[hd + i - 1], s1.theta, 1e-9);
+      EXPECT_NEAR(g[tr + i - 1], s1.x + lf * std::cos(s1.theta), 1e-9);
+      for (int c = 0; c < nc; ++c) {
+        const double o = d.circles.offsets[c];
+        const double cx = s1.x + o * std::cos(s1.theta), cy = s1.y + o * std::sin(s1.theta);
+        // Clearance: distance from the boundary towards the corridor.
+        EXPECT_NEAR(g[cor + (i - 1) * 2 * nc + 2 * c], 5.25 - cy, 1e-9) << "left, circle " << c;
+        const bool clear_of_obstacle = cx < 15.0 || cx > 30.0;
+        if (clear_of_obstacle && cy > -1.75)
+          EXPECT_NEAR(g[cor + (i - 1) * 2 * nc + 2 * c + 1], cy + 1.75, 1e-9)
+              << "right, circle " << c;
+      }
+    }
+  }
+}
 
 }  // namespace
 }  // namespace planner

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
+#include <map>
 #include <string>
 
 #include "../../planner/src/ipopt_clock.hpp"
@@ -101,6 +103,32 @@ Box footprint(const State& s, const VehicleParams& v) {
   return {s.x + c * std::cos(s.theta), s.y + c * std::sin(s.theta), s.theta, v.length, v.width};
 }
 
+// Projection onto a raw polyline (own implementation): arc length, heading of the nearest
+// segment (extended before the first and after the last point).
+struct RawProjection {
+  double s = 0.0, heading = 0.0;
+};
+RawProjection project_raw(const Polyline2& pts, Point2 p) {
+  RawProjection out;
+  double best = INFINITY, s0 = 0.0;
+  for (size_t k = 0; k + 1 < pts.size(); ++k) {
+    const Point2 a = pts[k], b = pts[k + 1];
+    const double dx = b.x - a.x, dy = b.y - a.y, L = std::hypot(dx, dy);
+    if (L <= 0) continue;
+    double t = ((p.x - a.x) * dx + (p.y - a.y) * dy) / (L * L);
+    const bool first = k == 0, last = k + 2 == pts.size();
+    if (!(first && t < 0) && !(last && t > 1)) t = std::clamp(t, 0.0, 1.0);
+    const double d = std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy));
+    if (d < best) {
+      best = d;
+      out.s = s0 + t * L;
+      out.heading = std::atan2(dy, dx);
+    }
+    s0 += L;
+  }
+  return out;
+}
+
 // Checks a result against the problem, independently of the NLP.
 void check_trajectory(const BuiltinProblem& b, const PlanResult& r) {
   const PlanningProblem& p = b.problem;
@@ -143,6 +171,17 @@ void check_trajectory(const BuiltinProblem& b, const PlanResult& r) {
       EXPECT_GE(side_distance(p.right, c), R - tol) << "circle at " << off << " vs right";
     }
     for (const Box& o : b.obstacles) EXPECT_FALSE(rectangles_overlap(footprint(x, p.vehicle), o));
+    // Heading difference to the raw reference (its 0.5 m chords differ from the smoothed line's
+    // heading by at most a few hundredths of a radian on the built-in bends).
+    const RawProjection q = project_raw(p.reference, {x.x, x.y});
+    EXPECT_LE(std::abs(std::remainder(x.theta - q.heading, 2 * M_PI)), L.theta_diff_max + 0.03);
+    if (p.max_travel >= 0.0) {
+      // The planner's travel measure: the rear axle's arc length plus the front reach along the
+      // reference, from the start's projection.
+      const double s_start = project_raw(p.reference, {p.start.x, p.start.y}).s;
+      const double lf = p.vehicle.wheelbase + p.vehicle.front_overhang();
+      EXPECT_LE(q.s + lf * std::cos(x.theta - q.heading) - s_start, p.max_travel + 1e-3);
+    }
   }
 }
 
@@ -167,18 +206,30 @@ TEST_P(BuiltinSuite, SolvesAndPassesIndependentChecks) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Problems, BuiltinSuite,
-                         ::testing::Values("fig5_obstacle", "cruise_6s", "narrow_passage",
-                                           "s_curve", "u_turn", "lane_change", "standstill_start",
-                                           "high_speed_curve", "infeasible_narrow"));
+                         ::testing::Values("fig5_obstacle", "obstacle_accelerate", "cruise_6s",
+                                           "narrow_passage", "s_curve", "u_turn", "coarse_bend",
+                                           "lane_change", "standstill_start", "high_speed_curve",
+                                           "infeasible_narrow"));
 
-TEST(Planner, Fig5NeedsAtMostThePapersIterations) {
+TEST(Planner, Fig5AsThePaperDescribesIt) {
   Planner planner(unhurried());
-  SolverOptions o;
-  o.time_budget_ms = 2000.0;
-  planner.set_options(o);
-  const PlanResult r = planner.plan(builtin_problem("fig5_obstacle").problem);
+  const BuiltinProblem b = builtin_problem("fig5_obstacle");
+  const PlanResult r = planner.plan(b.problem);
   ASSERT_TRUE(has_trajectory(r.status));
-  EXPECT_LE(r.iterations, 46);  // the paper: 46
+  // Measured 35 (the paper: 46); iterations are deterministic, the margin is for other compilers.
+  EXPECT_LE(r.iterations, 38);
+  EXPECT_GE(r.iterations, 30);
+  // The optimum slows down from 3 m/s and moves sideways at the reduced speed.
+  double v_min = INFINITY, y_max = -INFINITY, v_max_moving = 0.0;
+  for (const State& s : r.states) {
+    v_min = std::min(v_min, s.v);
+    y_max = std::max(y_max, s.y);
+    if (s.y > 0.3 && s.y < 1.5) v_max_moving = std::max(v_max_moving, s.v);
+  }
+  EXPECT_LT(v_min, b.problem.start.v - 0.3);
+  EXPECT_GT(y_max, 0.6 + 1.0);  // past the obstacle's edge at y = 0.6 with margin
+  EXPECT_GT(v_max_moving, 0.0);
+  EXPECT_LT(v_max_moving, b.problem.start.v - 0.2);
   // The P-controller's guess drives through the obstacle (as in the paper); the plan does not.
   const Box car = builtin_problem("fig5_obstacle").obstacles[0];
   bool guess_hits = false, plan_hits = false;
@@ -190,7 +241,7 @@ TEST(Planner, Fig5NeedsAtMostThePapersIterations) {
   EXPECT_FALSE(plan_hits);
 }
 
-TEST(Planner, WarmStartOfTheCruiseTakesAtMostThreeIterations) {
+TEST(Planner, WarmStartOfTheCruiseTakesAtMostOneIteration) {
   const PlanningProblem p0 = builtin_problem("cruise_6s").problem;
   Planner planner(unhurried());
   PlanResult prev = planner.plan(p0);
@@ -201,7 +252,7 @@ TEST(Planner, WarmStartOfTheCruiseTakesAtMostThreeIterations) {
     const PlanResult r = planner.plan(p, &prev.warm_start, 0.1);
     ASSERT_TRUE(has_trajectory(r.status)) << r.message;
     EXPECT_TRUE(r.warm_started);
-    EXPECT_LE(r.iterations, 3) << "cycle " << cycle;
+    EXPECT_LE(r.iterations, 1) << "cycle " << cycle;  // measured: 0
     prev = r;
   }
   // A different reference line is a clean cold start.
@@ -210,22 +261,30 @@ TEST(Planner, WarmStartOfTheCruiseTakesAtMostThreeIterations) {
   EXPECT_FALSE(cold.warm_started);
 }
 
-TEST(Planner, WarmStartsAcrossTheSuiteStayWithinAFewIterations) {
+TEST(Planner, WarmStartsAcrossTheSuiteStayWithinTheirMeasuredIterations) {
+  // Most iterations of a warm cycle in the first 10 self-replay cycles, as measured (deterministic;
+  // + 1 for other compilers' rounding).
+  const std::map<std::string, int> measured = {{"fig5_obstacle", 11},   {"obstacle_accelerate", 3},
+                                               {"cruise_6s", 0},        {"narrow_passage", 1},
+                                               {"s_curve", 6},          {"u_turn", 4},
+                                               {"coarse_bend", 4},      {"lane_change", 3},
+                                               {"standstill_start", 3}, {"high_speed_curve", 3}};
   for (const auto& b : builtin_problems()) {
     if (!b.feasible) continue;
-    SolverOptions o;
-    o.time_budget_ms = 2000.0;
-    Planner planner(o);
+    ASSERT_TRUE(measured.count(b.name)) << b.name;
+    Planner planner(unhurried());
     PlanResult prev = planner.plan(b.problem);
     ASSERT_TRUE(has_trajectory(prev.status)) << b.name;
     PlanningProblem p = b.problem;
+    int most = 0;
     for (int cycle = 0; cycle < 10; ++cycle) {
       p.start = prev.states[1];
       const PlanResult r = planner.plan(p, &prev.warm_start, 0.1);
       ASSERT_TRUE(has_trajectory(r.status)) << b.name << " cycle " << cycle << ": " << r.message;
-      EXPECT_LE(r.iterations, 15) << b.name << " cycle " << cycle;
+      most = std::max(most, r.iterations);
       prev = r;
     }
+    EXPECT_LE(most, measured.at(b.name) + 1) << b.name;
   }
 }
 
@@ -271,9 +330,16 @@ TEST(Planner, RecoversFromAStartOutsideTheCorridor) {
   EXPECT_TRUE(r.start_outside_corridor);
   EXPECT_GT(r.start_violation_m, 0.5);
   EXPECT_NE(r.message.find("outside"), std::string::npos);
-  // By the end of the horizon both circles are back inside.
+  // By the end of the horizon both circles are back inside: their full radius from both edges.
   const State& last = r.states.back();
-  EXPECT_GT(last.y, -1.75 + 1.3);
+  const VehicleParams& veh = p.vehicle;
+  const double R = std::max(std::hypot(veh.rear_overhang, 0.5 * veh.width),
+                            std::hypot(veh.front_overhang(), 0.5 * veh.width));
+  for (double off : {0.0, veh.wheelbase}) {
+    const Point2 c{last.x + off * std::cos(last.theta), last.y + off * std::sin(last.theta)};
+    EXPECT_GE(side_distance(p.right, c), R - 1e-4) << "circle at " << off;
+    EXPECT_LE(side_distance(p.left, c), -(R - 1e-4)) << "circle at " << off;
+  }
   // Deep outside (already across the boundary): an answer, never a crash or a hang.
   p.start.y = -4.0;
   const PlanResult deep = planner.plan(p);
@@ -385,19 +451,27 @@ TEST(Planner, ATinyBudgetCutsTheSolveOff) {
   }
 }
 
-TEST(Planner, LimitedMemoryHessianStillSolves) {
-  SolverOptions o;
+// The README's claims about the limited-memory Hessian: it solves the cruise with more
+// iterations than the exact Hessian, and does not solve the S-curve within 300 iterations.
+TEST(Planner, LimitedMemoryHessianNeedsMoreIterations) {
+  SolverOptions o = unhurried();
+  o.time_budget_ms = 1e5;
   o.exact_hessian = false;
-  o.time_budget_ms = 5000.0;
-  const PlanResult r = Planner(o).plan(builtin_problem("cruise_6s").problem);
-  EXPECT_TRUE(has_trajectory(r.status)) << r.message;
+  const PlanResult cruise = Planner(o).plan(builtin_problem("cruise_6s").problem);
+  const PlanResult exact = Planner(unhurried()).plan(builtin_problem("cruise_6s").problem);
+  ASSERT_TRUE(has_trajectory(cruise.status)) << cruise.message;
+  ASSERT_TRUE(has_trajectory(exact.status)) << exact.message;
+  EXPECT_GE(2 * cruise.iterations, 3 * exact.iterations);  // measured 6 against 4
+  const PlanResult s = Planner(o).plan(builtin_problem("s_curve").problem);
+  EXPECT_FALSE(s.status == PlanStatus::kOptimal || s.status == PlanStatus::kAcceptable);
+  EXPECT_EQ(s.iterations, o.max_iterations);
 }
 
 // Ipopt's task timers are routed to the planner's clock (libipopt calls CpuTime through its PLT,
 // so the planner's definition wins), and which clock they read changes nothing of the solution.
 TEST(Planner, IpoptTimersUseThePlannersClock) {
   const auto b = builtin_problem("s_curve");
-  SolverOptions fast, slow;
+  SolverOptions fast = unhurried(), slow = unhurried();
   slow.fast_ipopt_clock = false;
   const auto before = ipopt_clock::calls.load();
   const PlanResult a = Planner(fast).plan(b.problem);

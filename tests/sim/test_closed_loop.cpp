@@ -168,8 +168,10 @@ TEST(ClosedLoop, ReproducesAnIdenticalRun) {
 // With an iteration budget instead of the wall clock, a run depends on nothing but its inputs:
 // the real-map run with the most planner work gives identical files twice, and says so.
 TEST(ClosedLoop, IterationBudgetMakesRunsMachineIndependent) {
-  const RunOut a = run(kScenarios + "/real_berlin_curbstops.yaml", "--no-plans --iteration-budget 60");
-  const RunOut b = run(kScenarios + "/real_berlin_curbstops.yaml", "--no-plans --iteration-budget 60");
+  const RunOut a =
+      run(kScenarios + "/real_berlin_curbstops.yaml", "--no-plans --iteration-budget 60");
+  const RunOut b =
+      run(kScenarios + "/real_berlin_curbstops.yaml", "--no-plans --iteration-budget 60");
   ASSERT_EQ(a.exit_code, 0) << a.summary.dump(2);
   auto slurp = [](const fs::path& p) {
     std::ifstream in(p);
@@ -178,13 +180,62 @@ TEST(ClosedLoop, IterationBudgetMakesRunsMachineIndependent) {
   EXPECT_EQ(slurp(a.dir / "trajectory.csv"), slurp(b.dir / "trajectory.csv"));
   EXPECT_EQ(a.summary["time_cutoff_cycles"], 0);
   EXPECT_EQ(a.summary["reproducible"], true);
-  EXPECT_LE(a.summary["iterations"]["max"].get<double>(), 60.0);
+  // Each solve within the budget (a cycle's iterations count a stall retry's cold solve too).
+  for (const auto& row : read_csv(a.dir / "cycles.csv")) {
+    const int all = std::stoi(row.at("iterations")), retry = std::stoi(row.at("retry_iterations"));
+    EXPECT_LE(all - retry, 60) << "cycle " << row.at("cycle");
+    EXPECT_LE(retry, 60) << "cycle " << row.at("cycle");
+  }
   std::ifstream in(a.dir / "run.json");
   const nlohmann::json rj = nlohmann::json::parse(in);
   EXPECT_EQ(rj["planner"]["iteration_budget"], 60);
   EXPECT_EQ(rj["planner"]["max_iterations"], 60);
   // A budget must be positive.
   EXPECT_EQ(run(kScenarios + "/lane_change.yaml", "--iteration-budget 0").exit_code, 2);
+}
+
+// Every cycle's problem recorded and re-solved by planner_bench --replay from the same warm-start
+// data gives the closed loop's iterations cycle by cycle (with an iteration budget, nothing
+// depends on the machine); the stall retry's cold solve is counted and says which plan was kept.
+TEST(ClosedLoop, RecordedProblemsReplayToTheSameIterations) {
+  const RunOut a = run(kScenarios + "/straight_parked_car.yaml",
+                       "--no-plans --record-problems --iteration-budget 60");
+  ASSERT_EQ(a.exit_code, 0) << a.summary.dump(2);
+  ASSERT_TRUE(fs::exists(a.dir / "problems.bin"));
+  const fs::path out = a.dir.string() + "_replay";
+  const std::string cmd = std::string(PLANNER_BENCH) + " --replay " + a.dir.string() +
+                          " --configs default --out " + out.string() + " > " + out.string() +
+                          ".log 2>&1";
+  ASSERT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 0) << cmd;
+  const auto loop = read_csv(a.dir / "cycles.csv");
+  const auto replay = read_csv(out / "replay" / "straight_parked_car" / "cycles_default.csv");
+  ASSERT_EQ(loop.size(), replay.size());
+  ASSERT_EQ(static_cast<int>(loop.size()), a.summary["cycles"].get<int>());
+  int retried = 0, warm = 0;
+  for (size_t k = 0; k < loop.size(); ++k) {
+    SCOPED_TRACE("cycle " + loop[k].at("cycle"));
+    ASSERT_EQ(loop[k].at("cycle"), replay[k].at("cycle"));
+    const int all = std::stoi(loop[k].at("iterations"));
+    const int retry = std::stoi(loop[k].at("retry_iterations"));
+    EXPECT_EQ(std::stoi(replay[k].at("iterations")), all - retry);
+    if (!loop[k].at("kept").empty()) {
+      ++retried;
+      EXPECT_TRUE(loop[k].at("kept") == "warm" || loop[k].at("kept") == "cold");
+      EXPECT_GT(retry, 0);
+      EXPECT_EQ(replay[k].at("retried"), "1");
+    } else {
+      EXPECT_EQ(retry, 0);
+      EXPECT_EQ(replay[k].at("status"), loop[k].at("status"));
+      EXPECT_EQ(replay[k].at("warm_started"), loop[k].at("warm_start"));
+    }
+    warm += replay[k].at("warm_started") == "1";
+  }
+  EXPECT_EQ(a.summary["retried_cycles"].get<int>(), retried);
+  EXPECT_GE(retried, 1);  // this run's warm plan stalls once before the parked car
+  EXPECT_GT(warm, static_cast<int>(loop.size()) - 5);
+  EXPECT_EQ(a.summary["time_cutoff_with_feasible_iterate"].get<int>() +
+                a.summary["time_cutoff_without_feasible_iterate"].get<int>(),
+            a.summary["time_cutoff_cycles"].get<int>());
 }
 
 TEST(Testbed, BadInputExitsTwoAndLeavesNoFinishedRun) {

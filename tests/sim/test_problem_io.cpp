@@ -10,6 +10,7 @@
 #include "planner/planner.hpp"
 #include "sim/errors.hpp"
 #include "sim/problem_io.hpp"
+#include "sim/problem_log.hpp"
 
 namespace sim {
 namespace {
@@ -122,6 +123,58 @@ TEST(PlannerBench, SolvesAProblemFile) {
   EXPECT_FALSE(fs::exists(dir / "out2" / "broken"));
 }
 
+// problems.bin gives back every value bit for bit (the replay's inputs are the closed loop's),
+// the options too; a truncated file is an error naming the file and the record.
+TEST(ProblemLog, RoundTripIsExactAndTruncationIsNamed) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(testing::TempDir()) / "problem_log";
+  fs::create_directories(dir);
+  const std::string file = (dir / "problems.bin").string();
+  planner::SolverOptions o;
+  o.quadrature_order = 7;
+  o.smooth_corridor = false;
+  o.ipopt_options = {{"max_soc", "2"}};
+  const planner::PlanningProblem p = planner::builtin_problem("u_turn").problem;
+  planner::Planner pl(o);
+  const planner::PlanResult r = pl.plan(p);
+  ASSERT_TRUE(r.warm_start.valid);
+  {
+    ProblemLogWriter w(file, {{"scenario", "u"}, {"options", options_to_json(o)}});
+    w.write(0, 0.0, 0.0, false, p, nullptr);
+    w.write(1, 0.1, 0.1, true, p, &r.warm_start);
+  }
+  const ProblemLog log = read_problem_log(file);
+  ASSERT_EQ(log.cycles.size(), 2u);
+  const planner::SolverOptions o2 = options_from_json(log.header["options"], file);
+  EXPECT_EQ(options_to_json(o2), options_to_json(o));
+  const LoggedCycle& c = log.cycles[1];
+  EXPECT_EQ(c.cycle, 1);
+  EXPECT_TRUE(c.has_warm && c.retried);
+  EXPECT_FALSE(log.cycles[0].has_warm);
+  EXPECT_EQ(problem_to_json("p", c.problem).dump(), problem_to_json("p", p).dump());
+  EXPECT_EQ(c.problem.reference_id, p.reference_id);
+  EXPECT_EQ(c.warm.lambda, r.warm_start.lambda);
+  EXPECT_EQ(c.warm.z_lower, r.warm_start.z_lower);
+  ASSERT_EQ(c.warm.states.size(), r.warm_start.states.size());
+  for (size_t k = 0; k < c.warm.states.size(); ++k) {
+    EXPECT_EQ(c.warm.states[k].theta, r.warm_start.states[k].theta);
+    EXPECT_EQ(c.warm.states[k].v, r.warm_start.states[k].v);
+  }
+  // The same plan from the logged inputs.
+  planner::Planner pl2(o2);
+  pl2.plan(c.problem);
+  EXPECT_EQ(pl2.plan(c.problem, &c.warm, 0.1).iterations,
+            pl.plan(p, &r.warm_start, 0.1).iterations);
+  fs::resize_file(file, fs::file_size(file) - 9);
+  try {
+    read_problem_log(file);
+    ADD_FAILURE() << "no error for a truncated file";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(file + ": record 1: truncated"), std::string::npos)
+        << e.what();
+  }
+}
+
 // A cycle of the Berlin run that used to fail: the end of the 6 s horizon lands behind a parked
 // van, where the front circle touches both the road edge and the van's rear face. With corners
 // rounded only to the cut limit, the clearance has a kink along the corner's bisector and Ipopt
@@ -136,7 +189,8 @@ TEST(ClosedLoopProblems, HorizonEndingBehindAParkedVanConverges) {
     o.guess_follows_corridor = corridor_guess;
     const planner::PlanResult r = planner::Planner(o).plan(np.problem);
     EXPECT_EQ(r.status, planner::PlanStatus::kOptimal) << r.message;
-    EXPECT_LE(r.iterations, 30) << "corridor guess " << corridor_guess;
+    // Measured 16 with the closed loop's corridor guess, 29 with the paper's; + 1 for rounding.
+    EXPECT_LE(r.iterations, corridor_guess ? 17 : 30) << "corridor guess " << corridor_guess;
     EXPECT_LE(r.max_violation, 1e-5);
   }
 }
@@ -154,7 +208,7 @@ TEST(ClosedLoopProblems, StartJustInsideTheBoundaryIsSolved) {
     o.time_budget_ms = 1e6;
     const planner::PlanResult r = planner::Planner(o).plan(np.problem);
     EXPECT_EQ(r.status, planner::PlanStatus::kOptimal) << f << ": " << r.message;
-    EXPECT_LE(r.iterations, 30) << f;
+    EXPECT_LE(r.iterations, 15) << f;  // measured 14 and 13
     EXPECT_FALSE(r.start_outside_corridor) << f;
   }
 }

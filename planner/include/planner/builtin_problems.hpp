@@ -35,8 +35,8 @@ Polyline2 offset_polyline(const Polyline2& reference, const OffsetProfile& profi
 Polyline2 make_path(Point2 start, double heading,
                     const std::vector<std::pair<double, double>>& pieces, double step);
 
-/// All built-in problems: fig5_obstacle, cruise_6s, narrow_passage, s_curve, u_turn,
-/// lane_change, standstill_start, high_speed_curve, infeasible_narrow.
+/// All built-in problems: fig5_obstacle, obstacle_accelerate, cruise_6s, narrow_passage, s_curve,
+/// u_turn, coarse_bend, lane_change, standstill_start, high_speed_curve, infeasible_narrow.
 std::vector<BuiltinProblem> builtin_problems();
 /// One of them by name; throws std::invalid_argument for an unknown name.
 BuiltinProblem builtin_problem(const std::string& name);
