@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -45,6 +46,7 @@ pid_t spawn(const std::vector<std::string>& args, const std::string& log) {
     const int null = ::open("/dev/null", O_RDONLY);
     if (null >= 0) ::dup2(null, 0);
     ::setpgid(0, 0);  // its own process group: a signal to the driver's terminal stays ours
+    ::prctl(PR_SET_PDEATHSIG, SIGTERM);  // a driver killed with -9 takes its runs along
     ::execv(argv[0], argv.data());
     ::_exit(127);
   }
@@ -60,8 +62,10 @@ struct Job {
   pid_t pid = -1;
   Clock::time_point started, phase_started;
   bool killed = false;
+  int attempt = 1;
   Clock::time_point kill_time;
   ProcessEnd run_end;
+  std::vector<std::string> run_args;
 };
 
 class Pool {
@@ -85,6 +89,7 @@ class Pool {
       args.insert(args.end(), {"--iteration-budget", std::to_string(spec_.iteration_budget)});
     if (!o_.fault_match.empty() && r.id.find(o_.fault_match) != std::string::npos)
       args.insert(args.end(), {"--fault", o_.fault_kind});
+    j.run_args = args;
     begin_phase(&j, Phase::kRun, args);
     ++stats_->started;
     jobs_.push_back(j);
@@ -117,7 +122,10 @@ class Pool {
   }
 
  private:
-  std::string tmp_dir(const RunSpec& r) const { return o_.out_dir + "/runs/" + r.id + ".tmp"; }
+  // Named after this driver: a run orphaned by a killed driver never writes into a new one's.
+  std::string tmp_dir(const RunSpec& r) const {
+    return o_.out_dir + "/runs/" + r.id + ".tmp-" + std::to_string(::getpid());
+  }
   std::string log_file(const RunSpec& r) const { return o_.out_dir + "/logs/" + r.id + ".log"; }
 
   void begin_phase(Job* j, Phase p, const std::vector<std::string>& args) {
@@ -147,6 +155,14 @@ class Pool {
     end.signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
     end.timed_out = j->killed;
     end.seconds = since(j->phase_started);
+    end.limit_s = spec_.run_timeout_s;
+    if (j->phase == Phase::kRun && end.signal == SIGKILL && !end.timed_out && j->attempt == 1) {
+      // Killed from outside (kill -9, or the OOM killer): once more; a second time is recorded.
+      ++j->attempt;
+      fs::remove_all(tmp_dir(*j->spec));
+      begin_phase(j, Phase::kRun, j->run_args);
+      return false;
+    }
     if (j->phase == Phase::kRun) {
       j->run_end = end;
       stats_->run_proc_s += end.seconds;
@@ -221,7 +237,8 @@ int claim(const std::string& dir) {
 // Folders of runs that were in flight when an earlier driver was killed.
 void remove_stale(const std::string& dir) {
   for (const auto& e : fs::directory_iterator(dir + "/runs"))
-    if (e.is_directory() && e.path().extension() == ".tmp") fs::remove_all(e.path());
+    if (e.is_directory() && e.path().filename().string().find(".tmp-") != std::string::npos)
+      fs::remove_all(e.path());
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "sim/campaign/files.hpp"
 
@@ -25,8 +26,10 @@ std::string last_line(const std::string& path) {
 void process_outcome(const ProcessEnd& end, const std::string& log, nlohmann::json* rec) {
   (*rec)["outcome"] = "error";
   if (end.timed_out) {
-    (*rec)["reason"] = "timeout: killed after " + std::to_string(static_cast<int>(end.seconds)) +
-                       " s (the campaign's run_timeout_s)";
+    std::ostringstream os;
+    os << "timeout: over the campaign's run_timeout_s of " << end.limit_s << " s (killed after "
+       << static_cast<int>(end.seconds) << " s)";
+    (*rec)["reason"] = os.str();
   } else if (end.signal != 0) {
     (*rec)["reason"] = "crashed: signal " + std::to_string(end.signal) + " (" +
                        ::strsignal(end.signal) + ")";

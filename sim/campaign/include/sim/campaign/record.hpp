@@ -18,6 +18,7 @@ struct ProcessEnd {
   int signal = 0;
   bool timed_out = false;  ///< killed by the driver at the run's wall-clock limit
   double seconds = 0;
+  double limit_s = 0;  ///< the wall-clock limit it had
 };
 
 /// The spec's fields as JSON (what plan.json lists for each run).
