@@ -7,6 +7,8 @@ packages=(
   coinor-libipopt-dev libeigen3-dev libboost-dev libsuitesparse-dev
   nlohmann-json3-dev libcli11-dev libyaml-cpp-dev libpugixml-dev libgtest-dev
   sumo sumo-tools libopencv-dev
+  python3 clang-format
+  slurm-wlm munge parallel chromium
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -62,3 +62,11 @@ target_compile_definitions(campaign_e2e_tests PRIVATE TESTBED_EXE="$<TARGET_FILE
 add_dependencies(campaign_e2e_tests testbed)
 add_test(NAME campaign_e2e COMMAND campaign_e2e_tests)
 set_tests_properties(campaign_e2e PROPERTIES TIMEOUT 900 LABELS campaign RUN_SERIAL TRUE)
+
+# Across machines: a real single-node Slurm cluster, and GNU parallel, each against a single run.
+add_test(NAME campaign_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign/slurm_test.sh
+         $<TARGET_FILE:testbed> ${CMAKE_SOURCE_DIR})
+add_test(NAME campaign_parallel COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign/parallel_test.sh
+         $<TARGET_FILE:testbed> ${CMAKE_SOURCE_DIR})
+set_tests_properties(campaign_slurm campaign_parallel PROPERTIES TIMEOUT 600 LABELS campaign
+                     RUN_SERIAL TRUE)
