@@ -445,8 +445,12 @@ PlanResult Planner::plan(const PlanningProblem& p, const WarmStart* warm, double
     // passed: report it without solving.
     const double progress =
         p.limits.theta_diff_max < 0.5 * kPi ? d_stop * std::cos(p.limits.theta_diff_max) : 0.0;
+    // Up to where the front circle's centre can get (the travel limit holds the front bumper,
+    // the front overhang ahead of it): the builder stops the bumper just before a narrowing,
+    // and the corner rounding there must not make the stop infeasible (issue 8, class 3).
     const double s_hi = p0.s + lf * std::cos(d.start.theta - p0.heading) + progress;
-    const double s_end = std::min(s_hi, d.travel_limited ? d.travel_limit_s : s_hi);
+    const double s_end = std::min(s_hi, d.travel_limited ? d.travel_limit_s : s_hi) -
+                         p.vehicle.front_overhang();
     for (double s = p0.s; s <= s_end; s += 0.5) {
       const double w = corridor_width_at(cor, s);
       if (w < 2.0 * R) {

@@ -326,6 +326,7 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
       req.horizon = horizon;
       req.obstacle_margin = sc.loop.obstacle_margin;
       req.min_width = 2.0 * R + 0.2;
+      req.min_turn_radius = 1.0 / limits.kappa_max(veh);
       req.actors = actors;
       const SignalAhead sig = world.signal_ahead();
       if (sig.present) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 #include "planner/builtin_problems.hpp"
 #include "planner/polyline.hpp"
@@ -114,6 +115,30 @@ Polyline2 remove_loops(Polyline2 p) {
     }
   }
   return p;
+}
+
+// Arc length along `ref` of the first point where the two sides cross; infinite if they do not.
+double first_crossing(const Polyline2& left, const Polyline2& right, const Polyline2& ref) {
+  double first = std::numeric_limits<double>::infinity();
+  const planner::Polyline r(ref, false);
+  for (size_t i = 0; i + 1 < left.size(); ++i) {
+    const Point2 a = left[i], b = left[i + 1];
+    for (size_t j = 0; j + 1 < right.size(); ++j) {
+      const Point2 c = right[j], d = right[j + 1];
+      if (std::max(c.x, d.x) < std::min(a.x, b.x) || std::min(c.x, d.x) > std::max(a.x, b.x) ||
+          std::max(c.y, d.y) < std::min(a.y, b.y) || std::min(c.y, d.y) > std::max(a.y, b.y))
+        continue;
+      const double rx = b.x - a.x, ry = b.y - a.y, sx = d.x - c.x, sy = d.y - c.y;
+      const double den = rx * sy - ry * sx;
+      if (std::abs(den) < 1e-12) continue;
+      const double t = ((c.x - a.x) * sy - (c.y - a.y) * sx) / den;
+      const double u = ((c.x - a.x) * ry - (c.y - a.y) * rx) / den;
+      if (t < 0.0 || t > 1.0 || u < 0.0 || u > 1.0) continue;
+      const Point2 x{a.x + t * rx, a.y + t * ry};
+      first = std::min(first, r.project(x, planner::ProjectionMethod::kLinear).s);
+    }
+  }
+  return first;
 }
 
 }  // namespace
@@ -238,13 +263,21 @@ CorridorBuild build_corridor(const CorridorRequest& r) {
     return 0.5 * p.lane->width;
   }();
   double lead_s = std::numeric_limits<double>::infinity(), lead_speed = 0.0;
+  // How far from the reference the corridor reaches anywhere in the window [m].
+  double reach_lat = 0.0;
+  for (const Interval& x : iv)
+    reach_lat = std::max({reach_lat, x.left, x.left_b, -x.right, -x.right_b});
   for (const Actor& a : r.actors) {
     OrientedBox box = a.box;
+    const planner::Projection pc =
+        ref.project({a.box.x, a.box.y}, planner::ProjectionMethod::kLinear);
+    // Traffic beyond the corridor's reach is no obstacle and no lead: on a curved reference its
+    // nearest point may be anywhere (issue 8, class 4: a car 77 m off matched the far end).
+    if (a.kind == Actor::Kind::kTraffic &&
+        std::abs(pc.dist) > reach_lat + 0.5 * std::hypot(a.box.length, a.box.width) + 1.0)
+      continue;
     const double rel = std::remainder(
-        a.box.heading - ref.heading_at(std::clamp(
-                            ref.project({a.box.x, a.box.y}, planner::ProjectionMethod::kLinear).s,
-                            0.0, ref.length())),
-        2.0 * kPi);
+        a.box.heading - ref.heading_at(std::clamp(pc.s, 0.0, ref.length())), 2.0 * kPi);
     const bool oncoming = std::abs(rel) > 0.75 * kPi;
     if (a.kind == Actor::Kind::kParked) {
       box = box.inflated(r.obstacle_margin);
@@ -278,6 +311,9 @@ CorridorBuild build_corridor(const CorridorRequest& r) {
       lmax = std::max(lmax, pc.dist);
     }
     if (smax < 0.0 || smin > s1 - s0) continue;
+    // Corners landing far apart along the reference (a box across a bend's two legs) are not
+    // one obstacle beside the reference; a cut-out spanning them would close the window.
+    if (smax - smin > box.length + box.width + 2.0) continue;
     // Does it reach into the corridor anywhere along its extent?
     bool touches = false;
     double room_if_right = INFINITY, room_if_left = INFINITY;
@@ -288,8 +324,15 @@ CorridorBuild build_corridor(const CorridorRequest& r) {
       room_if_left = std::min(room_if_left, std::min(x.min_left(), lmin) - x.max_right());
     }
     if (!touches) continue;
-    const bool right_side = room_if_right >= room_if_left;
-    apply_notch(iv, smin, smax, right_side, right_side ? lmax : lmin);
+    bool right_side = room_if_right >= room_if_left;
+    double level = right_side ? lmax : lmin;
+    if (a.kind == Actor::Kind::kTraffic) {
+      // Oncoming traffic keeps to its side: its swept box (straight, while the road may bend)
+      // narrows the corridor from the left down to the ego's own lane, never across it.
+      right_side = false;
+      level = std::max(lmin, lane_half);
+    }
+    apply_notch(iv, smin, smax, right_side, level);
     out.cut.push_back(a.id);
   }
 
@@ -304,6 +347,22 @@ CorridorBuild build_corridor(const CorridorRequest& r) {
       out.stop_reason = "corridor blocked " + std::to_string(block + s0 - out.ego_s) + " m ahead";
       // The corridor must still reach past the car's front.
       s1 = std::min(s1, s0 + std::max(block, ego_rel + front + 1.0));
+      break;
+    }
+  }
+  // A turn tighter than the car can drive: stop before it (issue 8, class 5).
+  if (r.min_turn_radius > 0.0) {
+    for (const PathTurn& t : path.turns()) {
+      if (t.s0 < out.ego_s + front || t.s0 > s1) continue;
+      if (t.radius >= r.min_turn_radius) continue;
+      const double stop = std::max(0.0, t.s0 - out.ego_s - 0.3);
+      if (stop < limit) {
+        limit = stop;
+        std::ostringstream os;
+        os << "turn of radius " << t.radius << " m " << (t.s0 - out.ego_s)
+           << " m ahead, tighter than the car's turning radius " << r.min_turn_radius << " m";
+        out.stop_reason = os.str();
+      }
       break;
     }
   }
@@ -344,14 +403,54 @@ CorridorBuild build_corridor(const CorridorRequest& r) {
   std::vector<Interval> trimmed;
   for (const Interval& x : iv) {
     if (x.a >= len) break;
-    const Interval y = x.cut(x.a, std::min(x.b, len));
+    Interval y = x.cut(x.a, std::min(x.b, len));
+    // Past a block the window still reaches beyond the car's front; where a cut-out closes the
+    // corridor there, its sides would coincide (invalid input): keep them 0.1 m apart.
+    auto open_up = [](double& l, double& r) {
+      if (l - r >= 0.1) return;
+      const double m = 0.5 * (l + r);
+      l = m + 0.05;
+      r = m - 0.05;
+    };
+    open_up(y.left, y.right);
+    open_up(y.left_b, y.right_b);
     if (y.b - y.a > 1e-6) trimmed.push_back(y);
   }
   out.window_s0 = s0;
   out.window_s1 = s0 + len;
   out.reference = path.slice(s0, s0 + len);
+  // At the route's end the corridor goes on straight, so that its sides do not end in the
+  // hook that offsetting the last (often kinked) segment makes; the travel limit stays.
+  if (s0 + len >= path.length() - 1e-6 && !trimmed.empty()) {
+    constexpr double kExtension = 10.0;  // [m]
+    const Point2 e = path.point_at(path.length()), b = path.point_at(path.length() - 2.0);
+    const double h = std::atan2(e.y - b.y, e.x - b.x);
+    out.reference.push_back({e.x + kExtension * std::cos(h), e.y + kExtension * std::sin(h)});
+    const Interval& last = trimmed.back();
+    trimmed.push_back(
+        {last.b, last.b + kExtension, last.left_b, last.right_b, last.left_b, last.right_b});
+  }
   out.left = remove_loops(planner::offset_polyline(out.reference, profile(trimmed, true), 1.0));
   out.right = remove_loops(planner::offset_polyline(out.reference, profile(trimmed, false), 1.0));
+  // Sides that still cross (a fold the clean-ups missed) end the corridor before the crossing:
+  // the planner gets a corridor it can use and a travel limit instead of invalid input.
+  const double fold = first_crossing(out.left, out.right, out.reference);
+  if (std::isfinite(fold)) {
+    const double keep = std::max(fold - 1.0, ego_rel + front + 1.0);
+    const double stop = std::max(0.0, fold - 1.0 - ego_rel);
+    if (out.max_travel < 0.0 || stop < out.max_travel) {
+      out.max_travel = stop;
+      out.stop_reason = "corridor folds " + std::to_string(fold - ego_rel) + " m ahead";
+    }
+    out.reference = path.slice(s0, s0 + keep);
+    std::vector<Interval> kept;
+    for (const Interval& x : trimmed) {
+      if (x.a < keep) kept.push_back(x.cut(x.a, std::min(x.b, keep)));
+    }
+    out.window_s1 = s0 + keep;
+    out.left = remove_loops(planner::offset_polyline(out.reference, profile(kept, true), 1.0));
+    out.right = remove_loops(planner::offset_polyline(out.reference, profile(kept, false), 1.0));
+  }
   return out;
 }
 

@@ -64,23 +64,47 @@ RoutePath RoutePath::build(const RoadNetwork& net, const std::vector<std::string
       current = next->to_lane;
     }
   }
-  // Join the shapes; consecutive lanes share their end points up to rounding.
-  double s = 0.0;
-  for (auto& piece : path.pieces_) {
-    piece.s0 = s;
-    for (const auto& p : piece.lane->shape) {
-      if (!path.line_.empty() &&
-          std::hypot(p.x - path.line_.back().x, p.y - path.line_.back().y) < 1e-3)
-        continue;
-      const double d = path.line_.empty()
-                           ? 0.0
-                           : std::hypot(p.x - path.line_.back().x, p.y - path.line_.back().y);
-      path.line_s_.push_back(path.line_s_.empty() ? 0.0 : path.line_s_.back() + d);
-      path.line_.push_back(p);
+  // Join the shapes, sanitised: real maps have internal lanes of a few cm that point backwards
+  // and end segments of a few dm at a sharp angle, which offsetting the line by metres turns
+  // into spikes across the corridor. Points closer than kMinSegment to the last kept one are
+  // skipped (the path's end point replaces the last kept one), and a kept point at which the line
+  // turns back by more than 90 degrees is dropped.
+  constexpr double kMinSegment = 0.2;  // [m]
+  auto add = [&path](Point2 p, bool last) {
+    auto& L = path.line_;
+    while (L.size() >= 2) {
+      const Point2 a = L[L.size() - 2], b = L.back();
+      if ((b.x - a.x) * (p.x - b.x) + (b.y - a.y) * (p.y - b.y) >= 0.0) break;
+      L.pop_back();
+      path.line_s_.pop_back();
     }
-    s = path.line_s_.back();
-    path.id_ += (path.id_.empty() ? "" : ">") + piece.lane->id;
+    if (!L.empty() && std::hypot(p.x - L.back().x, p.y - L.back().y) < kMinSegment) {
+      if (!last || L.size() < 2) return;
+      L.pop_back();  // the path's last point is its end: keep it instead
+      path.line_s_.pop_back();
+    }
+    const double d = L.empty() ? 0.0 : std::hypot(p.x - L.back().x, p.y - L.back().y);
+    path.line_s_.push_back(path.line_s_.empty() ? 0.0 : path.line_s_.back() + d);
+    L.push_back(p);
+  };
+  // A piece starts at the line's point that its first point became (or the kept point it was
+  // too close to).
+  std::vector<size_t> first(path.pieces_.size());
+  for (size_t k = 0; k < path.pieces_.size(); ++k) {
+    const Polyline2& shape = path.pieces_[k].lane->shape;
+    for (size_t q = 0; q < shape.size(); ++q) {
+      add(shape[q], k + 1 == path.pieces_.size() && q + 1 == shape.size());
+      if (q == 0) first[k] = path.line_.size() - 1;  // its point, or the one it was close to
+    }
+    first[k] = std::min(first[k], path.line_.size() - 1);
+    path.id_ += (path.id_.empty() ? "" : ">") + path.pieces_[k].lane->id;
   }
+  double s = 0.0;
+  for (size_t k = 0; k < path.pieces_.size(); ++k) {
+    s = std::max(s, path.line_s_[std::min(first[k], path.line_.size() - 1)]);
+    path.pieces_[k].s0 = s;
+  }
+  s = path.line_s_.back();
   path.length_ = s;
   if (path.line_.size() < 2)
     throw InputError(file, "ego.route", "the route's lanes have no length");

@@ -19,6 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 constexpr double kPi = 3.14159265358979323846;
+constexpr double kPastGoal = 20.0;  // route beyond the goal [m]
 
 // ---------------------------------------------------------------------------------------------
 // Parsing
@@ -447,7 +448,7 @@ DrawnScenario draw_scenario(const RandomFamily& f, const RoadNetwork& net, std::
   std::string last_reject;
   for (int attempt = 1; attempt <= f.max_attempts; ++attempt) {
     const double length = d.uniform(f.route_length);
-    RouteDraw rd = walk_route(net, d, length + 5.0);
+    RouteDraw rd = walk_route(net, d, length + kPastGoal + 5.0);
     if (!rd.reject.empty()) {
       last_reject = rd.reject;
       continue;
@@ -468,10 +469,21 @@ DrawnScenario draw_scenario(const RandomFamily& f, const RoadNetwork& net, std::
       last_reject = "goal lane too short";
       continue;
     }
-    std::vector<std::string> route(rd.edges.begin(), rd.edges.begin() + gp.route_index + 1);
+    // The route goes on past the goal (kPastGoal), so that reaching the goal does not mean
+    // stopping at the end of the route.
+    size_t last = gp.route_index;
+    for (const PathPiece& p : path.pieces()) {
+      if (p.route_index >= 0 && p.s0 + p.length < s_goal + kPastGoal) last = p.route_index;
+    }
+    last = std::min(rd.edges.size() - 1, last + 1);
+    if (path.pieces().back().s0 + path.pieces().back().length < s_goal + kPastGoal) {
+      last_reject = "the route ends at the goal";
+      continue;
+    }
+    std::vector<std::string> route(rd.edges.begin(), rd.edges.begin() + last + 1);
     double sharpest = std::numeric_limits<double>::infinity();
     for (const PathTurn& t : path.turns()) {
-      if (t.s0 < s_goal + front) sharpest = std::min(sharpest, t.radius);
+      if (t.s0 < s_goal + kPastGoal) sharpest = std::min(sharpest, t.radius);
     }
     if (sharpest < r_min) {
       std::ostringstream os;

@@ -51,6 +51,8 @@ struct CorridorRequest {
   double horizon = 6.0;          ///< [s]
   double obstacle_margin = 0.3;  ///< parked footprints inflated by this [m]
   double min_width = 3.0;        ///< a corridor narrower than this is blocked [m]
+  /// A junction passage tighter than this (RoutePath::turns) is blocked [m]; 0: no check.
+  double min_turn_radius = 0.0;
   std::vector<Actor> actors;
   IdmParams idm;
   /// Next traffic light: distance from the front bumper to its stop line [m] and its state;
