@@ -172,7 +172,7 @@ std::vector<Case> family_cases(const CampaignSpec& spec, const FamilyEntry& e, M
   std::vector<Case> out;
   for (auto seed : e.seeds) {
     Case c;
-    c.where = e.where;
+    c.where = e.where + " (seed " + std::to_string(seed) + ")";
     c.family = e.family.name;
     c.source = "family:" + e.family.name;
     c.seed = seed;

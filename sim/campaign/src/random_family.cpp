@@ -1,9 +1,12 @@
 #include "sim/campaign/random_family.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <set>
 #include <sstream>
@@ -438,6 +441,34 @@ double narrowest_corridor(const RoadNetwork& net, const RoutePath& path, Corrido
 
 }  // namespace
 
+namespace {
+
+// Why the scenario loader refuses a drawn text (empty if it accepts it): the text is loaded as
+// `testbed run` would, with its map given as the network's own path.
+std::string refusal(std::string text, const std::string& map_ref, const RoadNetwork& net) {
+  const std::string key = "\nmap: " + map_ref + "\n";
+  const auto at = text.find(key);
+  if (at != std::string::npos)
+    text.replace(at, key.size(), "\nmap: " + std::filesystem::absolute(net.path()).string() + "\n");
+  char tmpl[] = "/tmp/testbed_draw_XXXXXX";
+  const int fd = ::mkstemp(tmpl);
+  if (fd < 0) return "";
+  ::close(fd);
+  const std::string file = std::string(tmpl) + ".yaml";
+  std::rename(tmpl, file.c_str());
+  std::ofstream(file) << text;
+  std::string why;
+  try {
+    validate_scenario(load_scenario(file), net);
+  } catch (const InputError& e) {
+    why = e.field() + ": " + e.what();
+  }
+  std::remove(file.c_str());
+  return why;
+}
+
+}  // namespace
+
 DrawnScenario draw_scenario(const RandomFamily& f, const RoadNetwork& net, std::uint64_t seed,
                             const std::string& map_ref, const std::string& name) {
   Draw d{std::mt19937_64(seed)};
@@ -555,6 +586,12 @@ DrawnScenario draw_scenario(const RandomFamily& f, const RoadNetwork& net, std::
       y << "planner: {limits: {steer_max: " << num(f.steer_max) << "}}\n";
     y << "loop: {obstacle_margin: " << num(f.obstacle_margin) << "}\n";
     y << "expect: success\n";
+    // What testbed run will refuse (a start footprint off the road, say) is redrawn here.
+    const std::string refused = refusal(y.str(), map_ref, net);
+    if (!refused.empty()) {
+      last_reject = refused;
+      continue;
+    }
     return {y.str(), "success", note.str(), attempt};
   }
   throw std::runtime_error("family " + f.name + ": no acceptable draw in " +
