@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The README's benchmark tables from one main-job result folder (scripts/run.sh).
+"""The README's benchmark tables from one main-job result folder (scripts/bench.sh).
 
 Reads DIR/planner_bench/{summary.csv,meta.json}, DIR/replay/{summary.csv,meta.json} and
 DIR/runs/*/summary.json and writes DIR/tables.md, every table stamped with the git revision it
@@ -36,7 +36,7 @@ def stamp(meta, what):
     return (f"*{what}: revision {meta['git_revision']}, {meta['cpu']}, {meta['hardware_threads']} "
             f"threads, {meta['compiler']} {meta['build_type']}, Ipopt {meta['ipopt_version']}, "
             f"{cut}; medians of one run on a machine shared by 4 agents (times vary by up to "
-            f"2-3x between runs; iterations are deterministic). Made by `scripts/run.sh` and "
+            f"2-3x between runs; iterations are deterministic). Made by `scripts/bench.sh` and "
             f"`scripts/bench_tables.py`.*\n")
 
 
@@ -190,7 +190,7 @@ def main():
         with open(sc) as f:
             md += ["\n## Scenarios\n", f.read(),
                    f"\n*Scenarios: revision {scenario_stamp(root)}, one run each with recording "
-                   f"(plans, corridors, problems.bin). Made by `scripts/run.sh` (`testbed report`).*\n"]
+                   f"(plans, corridors, problems.bin). Made by `scripts/bench.sh` (`testbed report`).*\n"]
     with open(os.path.join(root, "tables.md"), "w") as f:
         f.write("\n".join(md))
     print(os.path.join(root, "tables.md"))

@@ -1,30 +1,25 @@
 #!/usr/bin/env bash
-# The main job: installs what is missing, builds, then
-#   1. the planner benchmark on the built-in problems (with its figures),
-#   2. every shipped scenario in closed loop (one after the other, with images, recording every
-#      cycle's planning problem),
-#   3. the closed-loop replay: every recorded cycle re-solved warm (planner_bench --replay),
-# prints the table of outcome, latency and iterations per scenario and writes the README's
-# tables (scripts/bench_tables.py -> tables.md).
-# Results go to results/main_<time>/ (results/latest points at the newest).
+# The main job: installs what is missing, builds, and runs the default campaign
+# (scenarios/campaigns/default.yaml: every shipped scenario, sweeps, random scenarios on both
+# real-world maps) two runs at a time, then prints where its report is.
+# Results go to results/campaign_<time>/ (results/latest points at the newest).
+#   bash scripts/run.sh [CAMPAIGN.yaml] [--jobs N]
 set -euo pipefail
 cd "$(dirname "$0")/.."
+campaign=scenarios/campaigns/default.yaml
+jobs=$(nproc)
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --jobs) jobs=${2:?}; shift 2 ;;
+    *) campaign=$1; shift ;;
+  esac
+done
 bash scripts/install_deps.sh
 bash scripts/build.sh
-out="results/main_$(date -u +%Y%m%d_%H%M%S)"
-mkdir -p "$out/runs"
-# Iterations without a wall-clock cutoff, so that they do not depend on the machine's load.
-./build/sim/planner_bench --out "$out/planner_bench" --render --budget-ms 0 "$@"
-for s in scenarios/*.yaml; do
-  name=$(basename "$s" .yaml)
-  # Exit code 1 (another outcome than expected) is a result, not a failure of the job.
-  ./build/sim/testbed run "$s" --out "$out/runs/$name" --render --record-problems > "$out/runs/$name.log" 2>&1 || true
-  tail -n 2 "$out/runs/$name.log"
-done
-echo
-./build/sim/testbed report "$out"/runs/*/ --out "$out/scenarios.md" --hist "$out/latency_hist_all.png" || true
-./build/sim/planner_bench --replay "$out"/runs/*/ --out "$out/replay" \
-  --configs default,no_smoothing,no_resampling,raw_corridor > "$out/replay.log"
-python3 scripts/bench_tables.py "$out"
+out="results/campaign_$(date -u +%Y%m%d_%H%M%S)"
+rc=0
+./build/sim/testbed campaign "$campaign" --out "$out" --jobs "$jobs" || rc=$?
+# Exit code 1 (some runs ended otherwise than expected) is a result, not a failure of the job.
+[ "$rc" -le 1 ] || exit "$rc"
 ln -sfn "$(basename "$out")" results/latest
-echo "results in $out/ (planner_bench/summary.csv, runs/<scenario>/, replay/summary.csv, scenarios.md, tables.md, latency_hist_all.png)"
+echo "report: $(pwd)/$out/report.html"

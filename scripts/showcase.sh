@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Refreshes the small image showcase in results/showcase/ from a main-job result folder
-# (default results/latest, made by scripts/run.sh). Renders from the runs' files alone.
+# (default results/latest_bench, made by scripts/bench.sh). Renders from the runs' files alone.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-src="${1:-results/latest}"
+src="${1:-results/latest_bench}"
 dst=results/showcase
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
