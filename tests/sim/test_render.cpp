@@ -175,25 +175,47 @@ TEST(RenderProfile, LimitsAreRedLinesAtTheirValues) {
   const cv::Mat img = render_profile({s}, "test", 600, 400);
   EXPECT_EQ(img.cols, 600);
   EXPECT_EQ(img.rows, 400);
-  // One panel in a 2-column grid: plot area x in [62, 282), y in [54, 372); the value range is
-  // the limits padded by 6 %: [-1.68, 1.68]. So +1.5 is at row 372 - 3.18 / 3.36 * 318 = 71.0
-  // and -1.5 at row 355.0.
-  auto red_run = [&](const cv::Mat& m, int row) {
+  // Where the limits are: rows with a long red run, and the columns they span (the plot area).
+  auto red_run = [&](const cv::Mat& m, int row, int* first = nullptr, int* last = nullptr) {
     int n = 0;
-    for (int c = 62; c < 282; ++c) n += same_color(m, c, row, cv::Scalar(0, 0, 220), 40) ? 1 : 0;
+    for (int c = 0; c < m.cols; ++c) {
+      if (!same_color(m, c, row, cv::Scalar(0, 0, 220), 40)) continue;
+      if (first && n == 0) *first = c;
+      if (last) *last = c;
+      ++n;
+    }
     return n;
   };
-  EXPECT_GT(red_run(img, 71), 200);
-  EXPECT_GT(red_run(img, 355), 200);
-  EXPECT_LT(red_run(img, 200), 10);
-  // The curve: sin(3.0) = 0.141 at t = 3.0 -> column 62 + 3 / 6 * 220 = 172, row 372 - 1.821 /
-  // 3.36 * 318 = 199.7.
-  EXPECT_TRUE(same_color(img, 172, 200, colors::kPlan, 60));
+  std::vector<int> red_rows;
+  for (int row = 0; row < img.rows; ++row) {
+    if (red_run(img, row) > img.cols / 4) red_rows.push_back(row);
+  }
+  ASSERT_GE(red_rows.size(), 2u);
+  const double r_hi = red_rows.front(), r_lo = red_rows.back();  // +1.5 and -1.5
+  int c0 = 0, c1 = 0;
+  red_run(img, red_rows.front(), &c0, &c1);
+  // Both limits span the same time axis, 0..6 s; the value scale follows from their rows.
+  int c0b = 0, c1b = 0;
+  red_run(img, red_rows.back(), &c0b, &c1b);
+  EXPECT_NEAR(c0b, c0, 1);
+  EXPECT_NEAR(c1b, c1, 1);
+  const double px_per_unit = (r_lo - r_hi) / 3.0;
+  EXPECT_GT(px_per_unit, 50.0);
+  // Nothing red half-way between the limits.
+  EXPECT_LT(red_run(img, static_cast<int>(0.5 * (r_hi + r_lo))), 10);
+  // The curve where the data put it in that frame: sin(t) at t = 1, 3 and 5 s.
+  for (double tt : {1.0, 3.0, 5.0}) {
+    const int col = static_cast<int>(std::lround(c0 + tt / 6.0 * (c1 - c0)));
+    const int row = static_cast<int>(std::lround(r_hi + (1.5 - std::sin(tt)) * px_per_unit));
+    bool hit = false;
+    for (int dr = -1; dr <= 1; ++dr) hit |= same_color(img, col, row + dr, colors::kPlan, 60);
+    EXPECT_TRUE(hit) << "t = " << tt << " at " << col << "," << row;
+  }
   // Without limits there is no red line.
   Series none = s;
   none.lo = none.hi = NAN;
   const cv::Mat img2 = render_profile({none}, "test", 600, 400);
-  for (int row = 54; row < 372; ++row) EXPECT_LT(red_run(img2, row), 10) << row;
+  for (int row = 0; row < img2.rows; ++row) EXPECT_LT(red_run(img2, row), 10) << row;
 }
 
 TEST(RenderHistograms, BarsAndCutoffWhereTheDataSay) {
@@ -206,33 +228,50 @@ TEST(RenderHistograms, BarsAndCutoffWhereTheDataSay) {
   const cv::Mat img = render_histograms(ms, it, 50.0, "t", 800, 400);
   EXPECT_EQ(img.cols, 800);
   EXPECT_EQ(img.rows, 400);
-  // Time panel: x in [60, 370), the axis to 55 ms (cutoff + 10 %), 1 ms bins; bar heights scale
-  // with the count, the tallest (50) is 286 px. The cutoff is a red line at 60 + 50/55 * 310.
-  auto bar_height = [&](int col) {
+  // Geometry from the image itself: a column's bar height (plan-coloured pixels), the bars'
+  // edges, and the red cutoff line; checked against the data: time bins of 1 ms starting at 0
+  // with 25, 50, 25 counts (then empty), iteration bins of 1 with 15, 15, 14, ... for 3..9.
+  auto height = [&](int col) {
     int n = 0;
-    for (int r = 60; r < 350; ++r) n += same_color(img, col, r, colors::kPlan) ? 1 : 0;
+    for (int r = 0; r < img.rows; ++r) n += same_color(img, col, r, colors::kPlan) ? 1 : 0;
     return n;
   };
-  const int bin_w = 310 / 55;                                       // about 5.6 px
-  EXPECT_NEAR(bar_height(60 + bin_w / 2 + 1), 143, 1);              // bin [0, 1): 25
-  EXPECT_NEAR(bar_height(60 + bin_w + bin_w / 2 + 1), 286, 1);      // bin [1, 2): 50
-  EXPECT_NEAR(bar_height(60 + 2 * bin_w + bin_w / 2 + 1), 143, 1);  // bin [2, 3): 25
-  EXPECT_EQ(bar_height(60 + 4 * bin_w + bin_w / 2), 0);
-  const int cut = 60 + static_cast<int>(std::lround(50.0 / 55.0 * 310));
+  std::vector<std::pair<int, int>> runs;  // [first, last] columns of consecutive bars
+  for (int c = 0; c < img.cols; ++c) {
+    if (height(c) == 0) continue;
+    if (!runs.empty() && runs.back().second >= c - 3)  // bins are 1 px apart
+      runs.back().second = c;
+    else
+      runs.push_back({c, c});
+  }
+  ASSERT_EQ(runs.size(), 2u) << "one group of bars per panel";
+  // Time panel: three 1 ms bins from 0 ms.
+  // A bar of the bin [x0, x1) covers the columns x0 + 1 .. x1 - 1.
+  const double x0 = runs[0].first - 1, w = (runs[0].second + 1 - x0) / 3.0;
+  const int mid0 = static_cast<int>(x0 + 0.5 * w), mid1 = static_cast<int>(x0 + 1.5 * w),
+            mid2 = static_cast<int>(x0 + 2.5 * w);
+  EXPECT_NEAR(height(mid0), 0.5 * height(mid1), 1.0);
+  EXPECT_NEAR(height(mid2), 0.5 * height(mid1), 1.0);
+  EXPECT_GT(height(mid1), 100);
+  // The cutoff: a red line at 50 ms on the same axis.
+  const int cut = static_cast<int>(std::lround(x0 + 50.0 * w));
   int red = 0;
-  for (int r = 60; r < 350; ++r) red += same_color(img, cut, r, cv::Scalar(0, 0, 220), 40) ? 1 : 0;
-  EXPECT_GT(red, 250);
-  // Iterations panel: x in [460, 770), axis to 10 (max 9 + 1), one-iteration bins of 31 px;
-  // 3..9 iterations: 15, 15, 14, 14, 14, 14, 14 of 100 -> heights 286, 286, 267, ...
-  auto it_height = [&](int b) {
+  for (int dc = -2; dc <= 2; ++dc) {
     int n = 0;
-    const int col = 460 + 31 * b + 15;
-    for (int r = 60; r < 350; ++r) n += same_color(img, col, r, colors::kPlan) ? 1 : 0;
-    return n;
+    for (int r = 0; r < img.rows; ++r)
+      n += same_color(img, cut + dc, r, cv::Scalar(0, 0, 220), 40) ? 1 : 0;
+    red = std::max(red, n);
+  }
+  EXPECT_GT(red, height(mid1) * 0.8);
+  // Iterations panel: bars for 3..9 iterations, seven bins of equal width.
+  const double wi = (runs[1].second + 1 - (runs[1].first - 1)) / 7.0;
+  auto it_height = [&](int b) {  // bin of b iterations
+    return height(static_cast<int>(runs[1].first - 1 + (b - 3 + 0.5) * wi));
   };
-  EXPECT_EQ(it_height(2), 0);
-  EXPECT_NEAR(it_height(3), 286, 1);
-  EXPECT_NEAR(it_height(5), 286.0 * 14 / 15, 1);
+  EXPECT_EQ(it_height(3), it_height(4));
+  EXPECT_EQ(it_height(3), height(mid1));  // both panels scale their tallest bar alike
+  EXPECT_NEAR(it_height(5), it_height(3) * 14.0 / 15.0, 1.0);
+  EXPECT_NEAR(it_height(9), it_height(3) * 14.0 / 15.0, 1.0);
 }
 
 // ---- run folders -------------------------------------------------------------------------
