@@ -33,9 +33,11 @@ def pct(r, key):
 def stamp(meta, what):
     budget = meta.get("budget_ms", 50.0)
     cut = "no wall-clock cutoff" if budget == 0 else f"{budget:g} ms cutoff"
+    runs = (f", {meta['cold_runs']} cold runs and {meta['warm_cycles']} self-replay cycles per "
+            f"problem" if "cold_runs" in meta else "")
     return (f"*{what}: revision {meta['git_revision']}, {meta['cpu']}, {meta['hardware_threads']} "
             f"threads, {meta['compiler']} {meta['build_type']}, Ipopt {meta['ipopt_version']}, "
-            f"{cut}; medians of one run on a machine shared by 4 agents (times vary by up to "
+            f"{cut}{runs}; medians of one run on a machine shared by 4 agents (times vary by up to "
             f"2-3x between runs; iterations are deterministic). Made by `scripts/run.sh` and "
             f"`scripts/bench_tables.py`.*\n")
 

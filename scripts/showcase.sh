@@ -21,4 +21,7 @@ cp "$src/runs/junction_turn_parked/images/profile_run.png" "$dst/profile_run_jun
 # The planner benchmark's Fig. 5 problem, cold solution.
 cp "$src/planner_bench/fig5_obstacle/scene.png" "$dst/bench_fig5_obstacle_scene.png"
 cp "$src/planner_bench/fig5_obstacle/profile.png" "$dst/bench_fig5_obstacle_profile.png"
+# The revision the images were made at (the runs' own record).
+python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['git_revision'])" \
+  "$src/runs/straight_parked_car/run.json" > "$dst/REVISION"
 ls -la "$dst"
