@@ -20,9 +20,9 @@ profile() {  # name, then the planner_bench arguments
     echo "# perf cpu-clock profile, $name, revision $rev, $(date -u +%F), made by scripts/profile.sh"
     echo "# $bench $*"
     echo "## by library"
-    perf report -i "$out/perf_$name.data" --sort dso -q 2> /dev/null | head -12
+    perf report -i "$out/perf_$name.data" --sort dso -q 2> /dev/null | head -12 || true
     echo "## by function (top 40)"
-    perf report -i "$out/perf_$name.data" --sort sym -q 2> /dev/null | cut -c1-140 | head -40
+    perf report -i "$out/perf_$name.data" --sort sym -q 2> /dev/null | cut -c1-140 | head -40 || true
   } > "$out/profile_$name.txt"
   echo "$out/profile_$name.txt"
 }
