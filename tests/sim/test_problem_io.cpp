@@ -134,6 +134,7 @@ TEST(ProblemLog, RoundTripIsExactAndTruncationIsNamed) {
   o.quadrature_order = 7;
   o.smooth_corridor = false;
   o.ipopt_options = {{"max_soc", "2"}};
+  o.time_budget_ms = 1e6;  // a warm start to record, whatever the machine's load
   const planner::PlanningProblem p = planner::builtin_problem("u_turn").problem;
   planner::Planner pl(o);
   const planner::PlanResult r = pl.plan(p);
