@@ -108,23 +108,35 @@ int cmd_campaign(const CampaignArgs& a) {
     summary = sc::write_campaign_outputs(a.out);
     st.aggregate_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   } catch (const std::exception& e) {
+    if (!st.fatal.empty()) std::cerr << "error: " << st.fatal << "\n";
     std::cerr << "error: " << e.what() << "\n";
     return 2;
   }
-  nlohmann::json plan;
-  std::cout << sc::report_markdown(summary, sc::collect_runs(a.out, &plan), true);
-  std::cout << st.started << " runs started, " << st.skipped << " already done, " << st.killed
-            << " killed at their time limit, " << st.crashed << " crashed; driver "
-            << st.wall_s << " s for " << st.run_proc_s << " s of run processes\n";
-  sc::write_atomic(a.out + "/driver.json",
-                   nlohmann::json{{"started", st.started}, {"skipped", st.skipped},
-                                  {"finished", st.finished}, {"killed", st.killed},
-                                  {"crashed", st.crashed}, {"jobs", o.jobs},
-                                  {"wall_s", st.wall_s}, {"run_process_s", st.run_proc_s},
-                                  {"aggregate_s", st.aggregate_s}}
-                           .dump(2) + "\n");
+  try {
+    nlohmann::json plan;
+    std::cout << sc::report_markdown(summary, sc::collect_runs(a.out, &plan), true);
+    std::cout << st.started << " runs started, " << st.skipped << " already done, " << st.killed
+              << " killed at their time limit, " << st.crashed << " crashed; driver " << st.wall_s
+              << " s for " << st.run_proc_s << " s of run processes\n";
+    sc::write_atomic(a.out + "/driver.json",
+                     nlohmann::json{{"started", st.started}, {"skipped", st.skipped},
+                                    {"finished", st.finished}, {"killed", st.killed},
+                                    {"crashed", st.crashed}, {"jobs", o.jobs},
+                                    {"wall_s", st.wall_s}, {"run_process_s", st.run_proc_s},
+                                    {"aggregate_s", st.aggregate_s}}
+                             .dump(2) +
+                         "\n");
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
   std::cout << "report: " << fs::absolute(a.out + "/report.html").lexically_normal().string()
             << "\n";
+  if (!st.fatal.empty()) {
+    std::cerr << "error: " << st.fatal << "\nThe runs finished so far are kept; run the same "
+              << "command again to resume.\n";
+    return 2;
+  }
   if (g_stop) return 128 + g_signal;
   return outcome_code(summary, static_cast<int>(runs.size()));
 }

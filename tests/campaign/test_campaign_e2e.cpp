@@ -276,6 +276,23 @@ TEST(CampaignE2E, ChangedCampaignRunsOnlyWhatChanged) {
   EXPECT_EQ(json_of(d + "/summary.json")["runs_finished"], 6);
 }
 
+// A full disk (a file-size limit with SIGXFSZ ignored: writes fail as with ENOSPC) stops the
+// campaign with exit 2 naming the failed write; the runs already finished stay, and a resume
+// with room again gives the straight-through result.
+TEST(CampaignE2E, FullDiskStopsTheCampaignAndResumeCompletesIt) {
+  const std::string d = root() + "/full";
+  fs::copy(baseline(), d, fs::copy_options::recursive);
+  const auto rows = csv(baseline() + "/runs.csv");
+  fs::remove_all(d + "/runs/" + rows[1][0]);
+  fs::remove_all(d + "/runs/" + rows[2][0]);
+  const int rc = sh("trap '' XFSZ; ulimit -f 200; " + campaign(kTiny, d));
+  EXPECT_EQ(rc, 2) << slurp(d + ".log");
+  EXPECT_NE(slurp(d + ".log").find("write failed"), std::string::npos) << slurp(d + ".log");
+  EXPECT_EQ(finished_runs(d), 4);
+  ASSERT_EQ(sh(campaign(kTiny, d)), 0) << slurp(d + ".log");
+  EXPECT_EQ(deterministic_rows(d + "/runs.csv"), deterministic_rows(baseline() + "/runs.csv"));
+}
+
 TEST(CampaignE2E, CrashedAndHungRunsAreRecordedAndTheRestFinish) {
   const std::string d = root() + "/crash";
   const int rc = sh("TESTBED_CAMPAIGN_FAULT=short_blocked.default:crash " + campaign(kTiny, d));

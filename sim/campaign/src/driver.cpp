@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <sstream>
@@ -27,6 +28,14 @@ using Clock = std::chrono::steady_clock;
 
 double since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+std::string last_log_line(const std::string& path) {
+  std::ifstream in(path);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  return last;
 }
 
 // Starts `args` with stdout and stderr appended to `log`; returns the child's pid.
@@ -163,6 +172,14 @@ class Pool {
       begin_phase(j, Phase::kRun, j->run_args);
       return false;
     }
+    if (j->phase == Phase::kRun && end.exited && end.exit_code == 2 &&
+        !fs::exists(tmp_dir(*j->spec) + "/summary.json")) {
+      // Not a result of the run but of where it runs (a full disk, an unwritable folder): stop
+      // starting runs, record none of this one, and let a later resume do it again.
+      stats_->fatal = "run " + j->spec->id + " could not run: " + last_log_line(log_file(*j->spec));
+      fs::remove_all(tmp_dir(*j->spec));
+      return true;
+    }
     if (j->phase == Phase::kRun) {
       j->run_end = end;
       stats_->run_proc_s += end.seconds;
@@ -296,10 +313,11 @@ DriverStats run_campaign(const CampaignSpec& spec, const std::vector<RunSpec>& a
       stopping = true;
       pool.stop_all();
     }
-    while (!stopping && next < todo.size() && static_cast<int>(pool.size()) < o.jobs)
+    while (!stopping && stats.fatal.empty() && next < todo.size() &&
+           static_cast<int>(pool.size()) < o.jobs)
       pool.start(*todo[next++]);
     if (!pool.poll()) ::usleep(5000);
-    if (stopping && !pool.busy()) break;
+    if ((stopping || !stats.fatal.empty()) && !pool.busy()) break;
   }
   progress.finish();
   stats.wall_s = since(t0);

@@ -34,6 +34,9 @@ struct DriverStats {
   double wall_s = 0;       ///< the whole driver call
   double run_proc_s = 0;   ///< sum over runs of their processes' lifetimes (start to reap)
   double aggregate_s = 0;  ///< writing runs.csv, summary.json and the reports
+  /// Why the driver stopped early: a run that could not write its folder or refused its input
+  /// (exit 2 without a summary: a full disk, say). Empty when it ran everything.
+  std::string fatal;
 };
 
 /// The runs of this shard (in campaign order).
