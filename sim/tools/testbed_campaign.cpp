@@ -118,14 +118,17 @@ int cmd_campaign(const CampaignArgs& a) {
     std::cout << st.started << " runs started, " << st.skipped << " already done, " << st.killed
               << " killed at their time limit, " << st.crashed << " crashed; driver " << st.wall_s
               << " s for " << st.run_proc_s << " s of run processes\n";
-    sc::write_atomic(a.out + "/driver.json",
-                     nlohmann::json{{"started", st.started}, {"skipped", st.skipped},
-                                    {"finished", st.finished}, {"killed", st.killed},
-                                    {"crashed", st.crashed}, {"jobs", o.jobs},
-                                    {"wall_s", st.wall_s}, {"run_process_s", st.run_proc_s},
-                                    {"aggregate_s", st.aggregate_s}}
-                             .dump(2) +
-                         "\n");
+    sc::write_atomic(a.out + "/driver.json", nlohmann::json{{"started", st.started},
+                                                            {"skipped", st.skipped},
+                                                            {"finished", st.finished},
+                                                            {"killed", st.killed},
+                                                            {"crashed", st.crashed},
+                                                            {"jobs", o.jobs},
+                                                            {"wall_s", st.wall_s},
+                                                            {"run_process_s", st.run_proc_s},
+                                                            {"aggregate_s", st.aggregate_s}}
+                                                     .dump(2) +
+                                                 "\n");
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
@@ -189,8 +192,9 @@ int cmd_merge(const CampaignArgs& a) {
     const nlohmann::json summary = sc::write_campaign_outputs(a.out);
     nlohmann::json p2;
     std::cout << "merged " << copied << " runs from " << a.merge_dirs.size() << " folders\n"
-              << sc::report_markdown(summary, sc::collect_runs(a.out, &p2), true) << "report: "
-              << fs::absolute(a.out + "/report.html").lexically_normal().string() << "\n";
+              << sc::report_markdown(summary, sc::collect_runs(a.out, &p2), true)
+              << "report: " << fs::absolute(a.out + "/report.html").lexically_normal().string()
+              << "\n";
     return outcome_code(summary, 0);
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";

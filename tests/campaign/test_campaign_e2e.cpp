@@ -34,7 +34,8 @@ struct Root {
 std::string root() {
   static Root keeper;
   static const std::string r = [] {
-    const std::string d = (fs::temp_directory_path() / ("campaign_e2e_" + std::to_string(::getpid()))).string();
+    const std::string d =
+        (fs::temp_directory_path() / ("campaign_e2e_" + std::to_string(::getpid()))).string();
     fs::remove_all(d);
     fs::create_directories(d);
     keeper.dir = d;
@@ -87,9 +88,8 @@ std::vector<std::vector<std::string>> deterministic_rows(const std::string& p) {
 }
 
 nlohmann::json without_wall_times(nlohmann::json j) {
-  static const std::set<std::string> wall = {"latency_ms", "deadline_misses",
-                                             "disk_bytes_per_run_mean",
-                                             "latency_ratio_b_over_a_p50"};
+  static const std::set<std::string> wall = {
+      "latency_ms", "deadline_misses", "disk_bytes_per_run_mean", "latency_ratio_b_over_a_p50"};
   if (j.is_object()) {
     nlohmann::json out = nlohmann::json::object();
     for (auto it = j.begin(); it != j.end(); ++it)
@@ -104,7 +104,8 @@ nlohmann::json without_wall_times(nlohmann::json j) {
   return j;
 }
 
-std::string campaign(const std::string& file, const std::string& out, const std::string& extra = "") {
+std::string campaign(const std::string& file, const std::string& out,
+                     const std::string& extra = "") {
   return kExe + " campaign " + file + " --out " + out + " --jobs 2 " + extra + " > " + out +
          ".log 2>&1";
 }
@@ -327,7 +328,9 @@ TEST(CampaignE2E, CrashedAndHungRunsAreRecordedAndTheRestFinish) {
     EXPECT_EQ(rec["outcome"], hung ? "error" : rec["expect"]) << e.path();
     if (hung) {
       ++timeouts;
-      EXPECT_NE(rec["reason"].get<std::string>().find("timeout: over the campaign's run_timeout_s of 8 s"), std::string::npos)
+      EXPECT_NE(rec["reason"].get<std::string>().find(
+                    "timeout: over the campaign's run_timeout_s of 8 s"),
+                std::string::npos)
           << rec["reason"];
     }
   }
@@ -372,12 +375,15 @@ TEST(CampaignE2E, ReportOpensInABrowserWithTheSummaryNumbers) {
   ASSERT_EQ(rc, 1) << slurp(d + ".log");  // short_blocked does not succeed
   const std::string dom = root() + "/dom.html";
   ASSERT_EQ(sh("chromium --headless --no-sandbox --disable-gpu --virtual-time-budget=5000 "
-               "--dump-dom file://" + d + "/report.html > " + dom + " 2>/dev/null"),
+               "--dump-dom file://" +
+               d + "/report.html > " + dom + " 2>/dev/null"),
             0);
   const std::string html = slurp(dom);
   std::smatch m;
-  ASSERT_TRUE(std::regex_search(html, m, std::regex(
-      "id=\"status\" data-images=\"(\\d+)\" data-loaded=\"(\\d+)\" data-errors=\"(\\d+)\"")))
+  ASSERT_TRUE(std::regex_search(
+      html, m,
+      std::regex(
+          "id=\"status\" data-images=\"(\\d+)\" data-loaded=\"(\\d+)\" data-errors=\"(\\d+)\"")))
       << html.substr(0, 2000);
   EXPECT_GE(std::stoi(m[1]), 2);  // a histogram and the failed run's overview at least
   EXPECT_EQ(m[1], m[2]) << "images that did not load";

@@ -43,7 +43,8 @@ void read_cycles(const std::string& file, RunRow* row) {
   while (std::getline(in, line)) {
     ++n;
     const auto c = split(line);
-    if (c.size() < header.size()) throw std::runtime_error(file + ": line " + std::to_string(n) + ": too few columns");
+    if (c.size() < header.size())
+      throw std::runtime_error(file + ": line " + std::to_string(n) + ": too few columns");
     try {
       row->latency_ms.push_back(std::stod(c[ms]));
       row->iterations.push_back(std::stod(c[it]));
@@ -83,7 +84,8 @@ struct Group {
         sub_sum[it.key()] += it.value().is_number() ? it.value().get<double>() : 0.0;
     if (rec.contains("sub_scores") && num(rec["sub_scores"], "comfort") >= 1.0) ++comfortable;
     if (rec.contains("score_metrics"))
-      for (const char* k : {"lat_acc_max", "jerk_max", "yaw_rate_max", "yaw_acc_max", "lon_acc_max"})
+      for (const char* k :
+           {"lat_acc_max", "jerk_max", "yaw_rate_max", "yaw_acc_max", "lon_acc_max"})
         comfort_max[k] = std::max(comfort_max[k], num(rec["score_metrics"], k));
     if (rec.contains("score_metrics"))
       comfort_max["lon_acc_min"] =
@@ -99,7 +101,8 @@ struct Group {
     return {{"runs", runs},
             {"finished", finished},
             {"successes", ok},
-            {"success_rate", finished ? nlohmann::json(double(ok) / finished) : nlohmann::json(nullptr)},
+            {"success_rate",
+             finished ? nlohmann::json(double(ok) / finished) : nlohmann::json(nullptr)},
             {"success_wilson95", {w.first, w.second}},
             {"score", finished ? nlohmann::json(score_sum / finished) : nlohmann::json(nullptr)}};
   }
@@ -129,8 +132,9 @@ struct Group {
                        {"le3_share", iterations.empty() ? 0.0 : double(le3) / iterations.size()},
                        {"histogram_bins", "0,1,...,29,>=30"},
                        {"histogram", histogram(iterations, 0, 31, 31)}};
-    nlohmann::json comfort = {{"runs_within_all_limits", comfortable},
-                              {"share_within_all_limits", finished ? double(comfortable) / finished : 0.0}};
+    nlohmann::json comfort = {
+        {"runs_within_all_limits", comfortable},
+        {"share_within_all_limits", finished ? double(comfortable) / finished : 0.0}};
     for (const auto& [k, v] : comfort_max) comfort["worst_" + k] = v;
     j["comfort"] = comfort;
     return j;
@@ -242,7 +246,8 @@ nlohmann::json summarize(const nlohmann::json& plan, const std::vector<RunRow>& 
     ++finished;
     bytes += static_cast<long long>(num(r.record, "disk_bytes"));
     cutoff += static_cast<int>(num(r.record, "time_cutoff_cycles"));
-    if (r.record.contains("git_revision")) revisions.insert(r.record["git_revision"].get<std::string>());
+    if (r.record.contains("git_revision"))
+      revisions.insert(r.record["git_revision"].get<std::string>());
   }
   s["runs_total"] = rows.size();
   s["runs_finished"] = finished;
@@ -291,18 +296,17 @@ std::string runs_csv(const std::vector<RunRow>& rows) {
     os << s.value("id", "") << ',' << s.value("case_id", "") << ',' << s.value("scenario", "")
        << ',' << s.value("map", "") << ',' << s.value("family", "") << ','
        << clean(params_text(s["params"])) << ',' << s.value("seed", 0) << ','
-       << s.value("config", "") << ',' << s.value("expect", "") << ','
-       << val(at("outcome")) << ',' << clean(val(at("reason"))) << ',' << val(at("sim_time_s"))
-       << ',' << val(at("cycles")) << ',' << val(at("planner_failed_cycles")) << ','
-       << val(at("time_cutoff_cycles")) << ',' << val(at("latency_ms", "p50")) << ','
-       << val(at("latency_ms", "p99")) << ',' << val(at("latency_ms", "max")) << ','
-       << val(at("iterations", "p50")) << ',' << val(at("iterations", "max")) << ','
-       << val(at("min_clearance_m", "parked")) << ',' << val(at("min_clearance_m", "traffic"))
-       << ',' << val(at("comfort", "max_abs_a")) << ',' << val(at("comfort", "max_abs_j")) << ','
-       << val(at("comfort", "max_lat_acc")) << ',' << val(at("score")) << ','
-       << val(at("sub_scores", "progress")) << ',' << val(at("sub_scores", "ttc_within_bound"))
-       << ',' << val(at("sub_scores", "speed_limit")) << ',' << val(at("sub_scores", "comfort"))
-       << ',' << r.folder << '\n';
+       << s.value("config", "") << ',' << s.value("expect", "") << ',' << val(at("outcome")) << ','
+       << clean(val(at("reason"))) << ',' << val(at("sim_time_s")) << ',' << val(at("cycles"))
+       << ',' << val(at("planner_failed_cycles")) << ',' << val(at("time_cutoff_cycles")) << ','
+       << val(at("latency_ms", "p50")) << ',' << val(at("latency_ms", "p99")) << ','
+       << val(at("latency_ms", "max")) << ',' << val(at("iterations", "p50")) << ','
+       << val(at("iterations", "max")) << ',' << val(at("min_clearance_m", "parked")) << ','
+       << val(at("min_clearance_m", "traffic")) << ',' << val(at("comfort", "max_abs_a")) << ','
+       << val(at("comfort", "max_abs_j")) << ',' << val(at("comfort", "max_lat_acc")) << ','
+       << val(at("score")) << ',' << val(at("sub_scores", "progress")) << ','
+       << val(at("sub_scores", "ttc_within_bound")) << ',' << val(at("sub_scores", "speed_limit"))
+       << ',' << val(at("sub_scores", "comfort")) << ',' << r.folder << '\n';
   }
   return os.str();
 }

@@ -128,7 +128,8 @@ std::vector<Sweep> read_sweeps(const Reader& r, const YAML::Node& n, const std::
       s.values = range_values(r, it->second, g);
     } else if (it->second.IsSequence() && it->second.size() > 0) {
       for (size_t i = 0; i < it->second.size(); ++i) {
-        if (!it->second[i].IsScalar()) r.fail(g + "[" + std::to_string(i) + "]", "expected a scalar");
+        if (!it->second[i].IsScalar())
+          r.fail(g + "[" + std::to_string(i) + "]", "expected a scalar");
         s.values.push_back(it->second[i]);
       }
     } else {
@@ -170,9 +171,12 @@ ScenarioEntry read_scenario_entry(const Reader& r, const YAML::Node& n, const st
   if (n["sweep"]) e.sweeps = read_sweeps(r, n["sweep"], f + ".sweep");
   if (n["combine"]) {
     const std::string c = r.text(n["combine"], f + ".combine");
-    if (c == "product") e.combine = Combine::kProduct;
-    else if (c == "zip") e.combine = Combine::kZip;
-    else r.fail(f + ".combine", "expected product or zip, got '" + c + "'");
+    if (c == "product")
+      e.combine = Combine::kProduct;
+    else if (c == "zip")
+      e.combine = Combine::kZip;
+    else
+      r.fail(f + ".combine", "expected product or zip, got '" + c + "'");
     if (e.combine == Combine::kZip)
       for (const auto& s : e.sweeps)
         if (s.values.size() != e.sweeps.front().values.size())
@@ -212,9 +216,12 @@ void read_settings(const Reader& r, const YAML::Node& root, CampaignSpec* s) {
   }
   if (root["timing"]) {
     const std::string t = r.text(root["timing"], "timing");
-    if (t == "iteration_budget") s->timing = Timing::kIterationBudget;
-    else if (t == "wall_clock") s->timing = Timing::kWallClock;
-    else r.fail("timing", "expected iteration_budget or wall_clock, got '" + t + "'");
+    if (t == "iteration_budget")
+      s->timing = Timing::kIterationBudget;
+    else if (t == "wall_clock")
+      s->timing = Timing::kWallClock;
+    else
+      r.fail("timing", "expected iteration_budget or wall_clock, got '" + t + "'");
   }
   if (root["iteration_budget"])
     s->iteration_budget =
@@ -223,10 +230,14 @@ void read_settings(const Reader& r, const YAML::Node& root, CampaignSpec* s) {
     s->run_timeout_s = r.number(root["run_timeout_s"], "run_timeout_s", 1, 86400);
   if (root["render"]) {
     const std::string t = r.text(root["render"], "render");
-    if (t == "failed") s->render = RenderPolicy::kFailed;
-    else if (t == "all") s->render = RenderPolicy::kAll;
-    else if (t == "none") s->render = RenderPolicy::kNone;
-    else r.fail("render", "expected failed, all or none, got '" + t + "'");
+    if (t == "failed")
+      s->render = RenderPolicy::kFailed;
+    else if (t == "all")
+      s->render = RenderPolicy::kAll;
+    else if (t == "none")
+      s->render = RenderPolicy::kNone;
+    else
+      r.fail("render", "expected failed, all or none, got '" + t + "'");
   }
 }
 
@@ -241,8 +252,9 @@ CampaignSpec load_campaign(const std::string& path) {
   } catch (const YAML::Exception& e) {
     r.fail("", std::string("malformed YAML: ") + e.what());
   }
-  r.keys(root, {"name", "timing", "iteration_budget", "run_timeout_s", "render", "scenarios",
-                "families", "configurations"},
+  r.keys(root,
+         {"name", "timing", "iteration_budget", "run_timeout_s", "render", "scenarios", "families",
+          "configurations"},
          "");
   CampaignSpec s;
   s.file = path;
@@ -258,8 +270,8 @@ CampaignSpec load_campaign(const std::string& path) {
   if (root["families"]) {
     if (!root["families"].IsSequence()) r.fail("families", "expected a list");
     for (size_t i = 0; i < root["families"].size(); ++i)
-      s.families.push_back(read_family_entry(r, root["families"][i],
-                                             "families[" + std::to_string(i) + "]", base));
+      s.families.push_back(
+          read_family_entry(r, root["families"][i], "families[" + std::to_string(i) + "]", base));
   }
   if (s.scenarios.empty() && s.families.empty())
     r.fail("scenarios", "the campaign has neither scenarios nor families");

@@ -2,8 +2,8 @@
 
 #include <fcntl.h>
 #include <signal.h>
-#include <sys/prctl.h>
 #include <sys/file.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -185,8 +185,8 @@ class Pool {
       stats_->run_proc_s += end.seconds;
       const std::string tmp = tmp_dir(*j->spec);
       const bool failed = run_failed(tmp, *j->spec, end);
-      const bool draw = spec_.render == RenderPolicy::kAll ||
-                        (spec_.render == RenderPolicy::kFailed && failed);
+      const bool draw =
+          spec_.render == RenderPolicy::kAll || (spec_.render == RenderPolicy::kFailed && failed);
       if (draw && fs::exists(tmp + "/summary.json")) {
         begin_phase(j, Phase::kRender, render_args(tmp));
         return false;
@@ -267,8 +267,8 @@ std::vector<RunSpec> shard_runs(const std::vector<RunSpec>& all, int index, int 
   return out;
 }
 
-void write_plan(const std::string& dir, const CampaignSpec& spec,
-                const std::vector<RunSpec>& all, int shard_index, int shard_count) {
+void write_plan(const std::string& dir, const CampaignSpec& spec, const std::vector<RunSpec>& all,
+                int shard_index, int shard_count) {
   nlohmann::json plan;
   plan["campaign"] = spec.name;
   plan["campaign_file"] = spec.file;
@@ -300,8 +300,10 @@ DriverStats run_campaign(const CampaignSpec& spec, const std::vector<RunSpec>& a
   const std::vector<RunSpec> mine = shard_runs(all, o.shard_index, o.shard_count);
   std::vector<const RunSpec*> todo;
   for (const auto& r : mine) {
-    if (fs::exists(o.out_dir + "/runs/" + r.id + "/record.json")) ++stats.skipped;
-    else todo.push_back(&r);
+    if (fs::exists(o.out_dir + "/runs/" + r.id + "/record.json"))
+      ++stats.skipped;
+    else
+      todo.push_back(&r);
   }
   Progress progress(static_cast<int>(mine.size()), o.progress_in_place, std::cout);
   progress.count_existing(o.out_dir, mine);

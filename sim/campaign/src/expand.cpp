@@ -138,7 +138,8 @@ std::vector<Case> entry_cases(const CampaignSpec& spec, const ScenarioEntry& e) 
       throw InputError(spec.file, e.where + ".files",
                        "'" + file + "': malformed YAML: " + ex.what());
     }
-    if (!original.IsMap()) throw InputError(spec.file, e.where + ".files", "'" + file + "' is not a scenario");
+    if (!original.IsMap())
+      throw InputError(spec.file, e.where + ".files", "'" + file + "' is not a scenario");
     for (const auto& pick : picks) {
       Case c;
       c.where = e.where;
@@ -150,8 +151,9 @@ std::vector<Case> entry_cases(const CampaignSpec& spec, const ScenarioEntry& e) 
         try {
           set_path(c.doc, sw.path, sw.values[pick[s]]);
         } catch (const std::invalid_argument& ex) {
-          throw InputError(spec.file, e.where + ".sweep." + sw.path,
-                           std::string("unknown parameter path for '") + c.source + "': " + ex.what());
+          throw InputError(
+              spec.file, e.where + ".sweep." + sw.path,
+              std::string("unknown parameter path for '") + c.source + "': " + ex.what());
         }
         c.params.emplace_back(sw.path, scalar_text(sw.values[pick[s]]));
       }

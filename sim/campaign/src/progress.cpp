@@ -31,8 +31,10 @@ void Progress::count_existing(const std::string& dir, const std::vector<RunSpec>
       const auto rec = read_json(f);
       ++done_;
       ++resumed_;
-      if (rec.value("outcome", "") == rec.value("expect", "success")) ++success_;
-      else ++failures_[rec.value("outcome", "error")];
+      if (rec.value("outcome", "") == rec.value("expect", "success"))
+        ++success_;
+      else
+        ++failures_[rec.value("outcome", "error")];
     } catch (const std::exception&) {
     }
   }
@@ -42,10 +44,14 @@ void Progress::add(const nlohmann::json& rec) {
   ++done_;
   last_id_ = rec.value("id", "");
   last_outcome_ = rec.value("outcome", "error");
-  if (last_outcome_ == rec.value("expect", "success")) ++success_;
-  else ++failures_[last_outcome_];
-  if (in_place_) out_ << "\r" << line() << "\x1b[K" << std::flush;
-  else out_ << line() << "  " << last_id_ << ": " << last_outcome_ << "\n" << std::flush;
+  if (last_outcome_ == rec.value("expect", "success"))
+    ++success_;
+  else
+    ++failures_[last_outcome_];
+  if (in_place_)
+    out_ << "\r" << line() << "\x1b[K" << std::flush;
+  else
+    out_ << line() << "  " << last_id_ << ": " << last_outcome_ << "\n" << std::flush;
 }
 
 void Progress::finish() {

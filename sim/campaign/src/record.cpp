@@ -31,8 +31,8 @@ void process_outcome(const ProcessEnd& end, const std::string& log, nlohmann::js
        << static_cast<int>(end.seconds) << " s)";
     (*rec)["reason"] = os.str();
   } else if (end.signal != 0) {
-    (*rec)["reason"] = "crashed: signal " + std::to_string(end.signal) + " (" +
-                       ::strsignal(end.signal) + ")";
+    (*rec)["reason"] =
+        "crashed: signal " + std::to_string(end.signal) + " (" + ::strsignal(end.signal) + ")";
   } else {
     (*rec)["reason"] = "exit code " + std::to_string(end.exit_code) + ": " + last_line(log);
   }
@@ -41,9 +41,9 @@ void process_outcome(const ProcessEnd& end, const std::string& log, nlohmann::js
 void copy_summary(const nlohmann::json& s, nlohmann::json* rec) {
   (*rec)["outcome"] = s.value("outcome", "error");
   (*rec)["reason"] = s.value("reason", "");
-  for (const char* k : {"sim_time_s", "cycles", "planner_failed_cycles", "time_cutoff_cycles",
-                        "realtime_factor", "latency_ms", "iterations", "min_clearance_m",
-                        "comfort", "reproducible", "time_split_ms"})
+  for (const char* k :
+       {"sim_time_s", "cycles", "planner_failed_cycles", "time_cutoff_cycles", "realtime_factor",
+        "latency_ms", "iterations", "min_clearance_m", "comfort", "reproducible", "time_split_ms"})
     if (s.contains(k)) (*rec)[k] = s[k];
 }
 
@@ -74,9 +74,10 @@ nlohmann::json make_record(const RunSpec& r, const std::string& dir, const Proce
     } catch (const std::exception&) {
     }
   }
-  const std::string log = fs::exists(dir + "/run.log") ? dir + "/run.log"
-                                                       : fs::path(dir).parent_path().parent_path().string() +
-                                                             "/logs/" + r.id + ".log";
+  const std::string log =
+      fs::exists(dir + "/run.log")
+          ? dir + "/run.log"
+          : fs::path(dir).parent_path().parent_path().string() + "/logs/" + r.id + ".log";
   if (!have_summary) process_outcome(end, log, &rec);
   if (fs::exists(dir + "/run.json")) {
     try {

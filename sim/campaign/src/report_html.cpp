@@ -15,19 +15,28 @@ std::string esc(const std::string& s) {
   std::string o;
   for (char c : s) {
     switch (c) {
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '&': o += "&amp;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
+      case '<':
+        o += "&lt;";
+        break;
+      case '>':
+        o += "&gt;";
+        break;
+      case '&':
+        o += "&amp;";
+        break;
+      case '"':
+        o += "&quot;";
+        break;
+      default:
+        o += c;
     }
   }
   return o;
 }
 
 // A number as shown and as sorted: the cell carries the exact value for the sort and for tests.
-std::string cell(const nlohmann::json& v, int prec, const std::string& key = "",
-                 double scale = 1.0, const std::string& unit = "") {
+std::string cell(const nlohmann::json& v, int prec, const std::string& key = "", double scale = 1.0,
+                 const std::string& unit = "") {
   std::ostringstream os;
   os << "<td";
   if (!key.empty()) os << " data-key=\"" << key << "\"";
@@ -85,7 +94,8 @@ std::string summary_table(const nlohmann::json& s) {
       << cell(c["latency_ms"]["p50"], 2, "latency_p50") << cell(c["latency_ms"]["p90"], 2)
       << cell(c["latency_ms"]["p99"], 2, "latency_p99") << cell(c["latency_ms"]["max"], 1)
       << cell(c["deadline_misses"]["over_50ms"], 0) << cell(c["deadline_misses"]["over_100ms"], 0)
-      << cell(c["iterations"]["p50"], 0) << cell(c["iterations"]["le3_share"], 1, "le3_share", 100, " %")
+      << cell(c["iterations"]["p50"], 0)
+      << cell(c["iterations"]["le3_share"], 1, "le3_share", 100, " %")
       << cell(c["planner_failure_rate_per_cycle"], 2, "failure_rate", 100, " %")
       << cell(c["comfort"]["share_within_all_limits"], 1, "comfort", 100, " %") << "</tr>\n";
   }
@@ -112,9 +122,8 @@ std::string bars_svg(const std::vector<std::pair<std::string, nlohmann::json>>& 
       << label_w << "\" y=\"" << y + 3 << "\" width=\"" << rate * plot_w << "\" height=\""
       << row - 6 << "\"/><line class=\"ci\" x1=\"" << label_w + lo * plot_w << "\" x2=\""
       << label_w + hi * plot_w << "\" y1=\"" << y + row / 2 << "\" y2=\"" << y + row / 2
-      << "\"/><text x=\"" << label_w + plot_w + 4 << "\" y=\"" << y + 13
-      << "\" font-size=\"11\">" << std::fixed << std::setprecision(0) << 100 * rate << " % of "
-      << g["finished"] << "</text>";
+      << "\"/><text x=\"" << label_w + plot_w + 4 << "\" y=\"" << y + 13 << "\" font-size=\"11\">"
+      << std::fixed << std::setprecision(0) << 100 * rate << " % of " << g["finished"] << "</text>";
   }
   h << "</svg>\n";
   return h.str();
@@ -132,8 +141,10 @@ std::string histograms(const std::string& dir, const nlohmann::json& s,
         iters.insert(iters.end(), r.iterations.begin(), r.iterations.end());
       }
     const std::string file = "report/hist_" + it.key() + ".png";
-    const cv::Mat img = render_histograms(ms, iters, 50.0, it.key() + ": planner per cycle", 900, 420);
-    if (!cv::imwrite(dir + "/" + file, img)) throw std::runtime_error(dir + "/" + file + ": cannot write");
+    const cv::Mat img =
+        render_histograms(ms, iters, 50.0, it.key() + ": planner per cycle", 900, 420);
+    if (!cv::imwrite(dir + "/" + file, img))
+      throw std::runtime_error(dir + "/" + file + ": cannot write");
     h << "<figure><img src=\"" << file << "\" alt=\"histograms " << esc(it.key())
       << "\"></figure>\n";
   }
@@ -192,7 +203,8 @@ std::string report_html(const std::string& dir, const nlohmann::json& s,
     for (auto f = it.value()["per_family"].begin(); f != it.value()["per_family"].end(); ++f)
       items.emplace_back("family " + f.key(), f.value());
     h << "<h3>" << esc(it.key()) << "</h3>\n" << bars_svg(items);
-    for (auto p = it.value()["per_parameter"].begin(); p != it.value()["per_parameter"].end(); ++p) {
+    for (auto p = it.value()["per_parameter"].begin(); p != it.value()["per_parameter"].end();
+         ++p) {
       std::vector<std::pair<std::string, nlohmann::json>> vals;
       for (auto v = p.value().begin(); v != p.value().end(); ++v)
         vals.emplace_back(p.key() + " = " + v.key(), v.value());

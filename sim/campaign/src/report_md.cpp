@@ -36,12 +36,12 @@ std::string report_markdown(const nlohmann::json& s, const std::vector<RunRow>& 
     const auto& c = it.value();
     md << "| " << it.key() << " | " << c["finished"] << " / " << c["runs"] << " | "
        << pct(c["success_rate"]) << " [" << pct(c["success_wilson95"][0]) << ", "
-       << pct(c["success_wilson95"][1]) << "] | " << failures_text(c) << " | "
-       << fmt(c["score"], 3) << " | " << fmt(c["latency_ms"]["p50"], 2) << " / "
-       << fmt(c["latency_ms"]["p90"], 2) << " / " << fmt(c["latency_ms"]["p99"], 2) << " / "
-       << fmt(c["latency_ms"]["max"], 1) << " | " << c["deadline_misses"]["over_50ms"] << " / "
-       << c["deadline_misses"]["over_100ms"] << " | " << fmt(c["iterations"]["p50"], 0) << " / "
-       << fmt(c["iterations"]["max"], 0) << " | " << pct(c["iterations"]["le3_share"]) << " | "
+       << pct(c["success_wilson95"][1]) << "] | " << failures_text(c) << " | " << fmt(c["score"], 3)
+       << " | " << fmt(c["latency_ms"]["p50"], 2) << " / " << fmt(c["latency_ms"]["p90"], 2)
+       << " / " << fmt(c["latency_ms"]["p99"], 2) << " / " << fmt(c["latency_ms"]["max"], 1)
+       << " | " << c["deadline_misses"]["over_50ms"] << " / " << c["deadline_misses"]["over_100ms"]
+       << " | " << fmt(c["iterations"]["p50"], 0) << " / " << fmt(c["iterations"]["max"], 0)
+       << " | " << pct(c["iterations"]["le3_share"]) << " | "
        << pct(c["planner_failure_rate_per_cycle"]) << " |\n";
   }
   md << "\n" << s["runs_finished"] << " of " << s["runs_total"] << " runs finished";
@@ -64,9 +64,8 @@ std::string report_markdown(const nlohmann::json& s, const std::vector<RunRow>& 
            << v.value()["finished"] << " | " << pct(v.value()["success_rate"]) << " | "
            << fmt(v.value()["score"], 3) << " |\n";
     for (auto f = it.value()["per_family"].begin(); f != it.value()["per_family"].end(); ++f)
-      md << "| " << it.key() << " | family | " << f.key() << " | " << f.value()["finished"]
-         << " | " << pct(f.value()["success_rate"]) << " | " << fmt(f.value()["score"], 3)
-         << " |\n";
+      md << "| " << it.key() << " | family | " << f.key() << " | " << f.value()["finished"] << " | "
+         << pct(f.value()["success_rate"]) << " | " << fmt(f.value()["score"], 3) << " |\n";
   }
   md << "\n## Paired comparison\n\n| a | b | pairs | only a succeeded | only b succeeded | "
         "McNemar p | latency b / a (p50) |\n|---|---|---|---|---|---|---|\n";

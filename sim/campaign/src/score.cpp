@@ -88,8 +88,7 @@ double min_time_to_collision(const RunData& run, const ScoreSettings& s) {
 namespace {
 
 // Share of the route covered and the mean overspeed against the limits of the lanes driven on.
-void measure_route(const RunData& run, const Scenario& sc, const RoadNetwork& net,
-                   RunMetrics* m) {
+void measure_route(const RunData& run, const Scenario& sc, const RoadNetwork& net, RunMetrics* m) {
   const RoutePath path = RoutePath::build(net, sc.ego.route, sc.ego.start_lane, sc.file);
   const double s0 = std::max(0.0, path.s_of(sc.ego.route.front(), sc.ego.start_pos));
   const double s_goal = path.s_of(sc.ego.goal_edge, sc.ego.goal_pos);
@@ -123,26 +122,27 @@ RunMetrics measure_run(const RunData& run, const Scenario& sc, const RoadNetwork
 
 nlohmann::json to_json(const RunMetrics& m, const RunScore& sc) {
   const auto& c = m.comfort;
-  return {{"score", sc.total},
-          {"multipliers",
-           {{"no_collision", sc.no_collision},
-            {"drivable_area", sc.drivable},
-            {"making_progress", sc.making_progress}}},
-          {"sub_scores",
-           {{"progress", sc.progress},
-            {"ttc_within_bound", sc.ttc},
-            {"speed_limit", sc.speed_limit},
-            {"comfort", sc.comfort}}},
-          {"metrics",
-           {{"progress", m.progress},
-            {"min_ttc_s", m.min_ttc_s >= 1e9 ? nlohmann::json(nullptr) : nlohmann::json(m.min_ttc_s)},
-            {"overspeed_mean", m.overspeed_mean},
-            {"lon_acc_min", c.lon_acc_min},
-            {"lon_acc_max", c.lon_acc_max},
-            {"lat_acc_max", c.lat_acc},
-            {"jerk_max", c.jerk},
-            {"yaw_rate_max", c.yaw_rate},
-            {"yaw_acc_max", c.yaw_acc}}}};
+  return {
+      {"score", sc.total},
+      {"multipliers",
+       {{"no_collision", sc.no_collision},
+        {"drivable_area", sc.drivable},
+        {"making_progress", sc.making_progress}}},
+      {"sub_scores",
+       {{"progress", sc.progress},
+        {"ttc_within_bound", sc.ttc},
+        {"speed_limit", sc.speed_limit},
+        {"comfort", sc.comfort}}},
+      {"metrics",
+       {{"progress", m.progress},
+        {"min_ttc_s", m.min_ttc_s >= 1e9 ? nlohmann::json(nullptr) : nlohmann::json(m.min_ttc_s)},
+        {"overspeed_mean", m.overspeed_mean},
+        {"lon_acc_min", c.lon_acc_min},
+        {"lon_acc_max", c.lon_acc_max},
+        {"lat_acc_max", c.lat_acc},
+        {"jerk_max", c.jerk},
+        {"yaw_rate_max", c.yaw_rate},
+        {"yaw_acc_max", c.yaw_acc}}}};
 }
 
 }  // namespace sim::campaign

@@ -32,8 +32,8 @@ double mcnemar_exact_p(int b, int c) {
   // P(X <= k) for X ~ Bin(n, 1/2), summed in log space so that large n do not overflow.
   double tail = 0.0;
   for (int i = 0; i <= k; ++i) {
-    const double log_term = std::lgamma(n + 1.0) - std::lgamma(i + 1.0) -
-                            std::lgamma(n - i + 1.0) - n * std::log(2.0);
+    const double log_term =
+        std::lgamma(n + 1.0) - std::lgamma(i + 1.0) - std::lgamma(n - i + 1.0) - n * std::log(2.0);
     tail += std::exp(log_term);
   }
   return std::min(1.0, 2.0 * tail);

@@ -14,8 +14,8 @@ namespace sim::campaign {
 
 /// One run of the plan, with what it produced (if it finished).
 struct RunRow {
-  nlohmann::json spec;    ///< the plan's entry
-  nlohmann::json record;  ///< record.json, null while the run is missing
+  nlohmann::json spec;                         ///< the plan's entry
+  nlohmann::json record;                       ///< record.json, null while the run is missing
   std::vector<double> latency_ms, iterations;  ///< per cycle
   int failed_cycles = 0;                       ///< cycles whose status is not a plan
   std::string folder;                          ///< relative to the campaign folder

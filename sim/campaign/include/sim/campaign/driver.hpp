@@ -22,7 +22,7 @@ struct DriverOptions {
   int jobs = 1;
   int shard_index = 0;  ///< 0-based: this process runs runs i with i % shard_count == index
   int shard_count = 1;
-  std::string testbed_exe;  ///< the `testbed` executable that runs one scenario
+  std::string testbed_exe;         ///< the `testbed` executable that runs one scenario
   bool progress_in_place = false;  ///< one line updated in place (a terminal)
   /// Test-only fault injection: runs whose id contains `fault_match` get `--fault fault_kind`.
   std::string fault_match, fault_kind;
@@ -49,7 +49,7 @@ DriverStats run_campaign(const CampaignSpec& spec, const std::vector<RunSpec>& a
                          const DriverOptions& options, const volatile bool* stop);
 
 /// Writes plan.json for a campaign (all runs) and the shard this folder holds.
-void write_plan(const std::string& dir, const CampaignSpec& spec,
-                const std::vector<RunSpec>& all, int shard_index, int shard_count);
+void write_plan(const std::string& dir, const CampaignSpec& spec, const std::vector<RunSpec>& all,
+                int shard_index, int shard_count);
 
 }  // namespace sim::campaign

@@ -13,12 +13,12 @@
 namespace sim::campaign {
 
 struct RunSpec {
-  std::string id;       ///< `<scenario>.<config>.<hash>`; the hash covers the resolved content
-  std::string case_id;  ///< the same without the configuration: pairs runs across configurations
-  std::string scenario; ///< the scenario's name
-  std::string source;   ///< scenario file (relative to the campaign file) or `family:<name>`
-  std::string family;   ///< family name, empty for scenario files
-  std::string map;      ///< the map's file name
+  std::string id;        ///< `<scenario>.<config>.<hash>`; the hash covers the resolved content
+  std::string case_id;   ///< the same without the configuration: pairs runs across configurations
+  std::string scenario;  ///< the scenario's name
+  std::string source;    ///< scenario file (relative to the campaign file) or `family:<name>`
+  std::string family;    ///< family name, empty for scenario files
+  std::string map;       ///< the map's file name
   std::vector<std::pair<std::string, std::string>> params;  ///< swept path, value
   std::uint64_t seed = 0;
   std::string config;

@@ -16,12 +16,12 @@ namespace sim::campaign {
 
 /// Comfort thresholds (nuPlan's, from its closed-loop metrics).
 struct ComfortLimits {
-  double lon_acc_min = -4.05;   ///< [m/s^2]
-  double lon_acc_max = 2.40;    ///< [m/s^2]
-  double lat_acc_max = 4.89;    ///< |v^2 kappa| [m/s^2]
-  double jerk_max = 4.13;       ///< |da/dt| [m/s^3]
-  double yaw_rate_max = 0.95;   ///< |v kappa| [rad/s]
-  double yaw_acc_max = 1.93;    ///< |d(v kappa)/dt| [rad/s^2]
+  double lon_acc_min = -4.05;  ///< [m/s^2]
+  double lon_acc_max = 2.40;   ///< [m/s^2]
+  double lat_acc_max = 4.89;   ///< |v^2 kappa| [m/s^2]
+  double jerk_max = 4.13;      ///< |da/dt| [m/s^3]
+  double yaw_rate_max = 0.95;  ///< |v kappa| [rad/s]
+  double yaw_acc_max = 1.93;   ///< |d(v kappa)/dt| [rad/s^2]
 };
 
 struct ComfortMaxima {
@@ -29,11 +29,11 @@ struct ComfortMaxima {
 };
 
 struct RunMetrics {
-  bool collision = false;      ///< the ego's rectangle touched another vehicle's
-  bool off_road = false;       ///< the ego left the drivable surface
-  double progress = 0.0;       ///< share of the route from start to goal covered, [0, 1]
-  double min_ttc_s = 1e9;      ///< least time to collision at constant velocities (1e9: none)
-  double overspeed_mean = 0.0; ///< mean over time of max(0, v - lane limit) [m/s]
+  bool collision = false;       ///< the ego's rectangle touched another vehicle's
+  bool off_road = false;        ///< the ego left the drivable surface
+  double progress = 0.0;        ///< share of the route from start to goal covered, [0, 1]
+  double min_ttc_s = 1e9;       ///< least time to collision at constant velocities (1e9: none)
+  double overspeed_mean = 0.0;  ///< mean over time of max(0, v - lane limit) [m/s]
   ComfortMaxima comfort;
 };
 
@@ -42,9 +42,9 @@ struct ScoreSettings {
   double ttc_bound_s = 0.95;
   double ttc_horizon_s = 1.0;
   double ttc_step_s = 0.1;
-  double min_progress = 0.2;       ///< below this share of the route: "no progress"
-  double max_overspeed = 2.23;     ///< [m/s] (5 mph)
-  double moving_speed = 0.1;       ///< TTC only while the ego moves [m/s]
+  double min_progress = 0.2;    ///< below this share of the route: "no progress"
+  double max_overspeed = 2.23;  ///< [m/s] (5 mph)
+  double moving_speed = 0.1;    ///< TTC only while the ego moves [m/s]
   ComfortLimits comfort;
 };
 
