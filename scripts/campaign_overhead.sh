@@ -5,7 +5,7 @@
 # i.e. everything the driver adds around the runs: spawning, waiting for a free slot, bookkeeping,
 # writing records, aggregation and the reports. Also the share of one run's lifetime that is the
 # process start-up (a testbed process that loads, parses and exits: `testbed run --help`).
-#   bash scripts/campaign_overhead.sh [--jobs N] [--campaign FILE]
+#   bash scripts/campaign_overhead.sh [--jobs N] [--campaign FILE]   (TESTBED: the executable)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=2 campaign=tests/data/campaign/overhead.yaml
@@ -16,15 +16,16 @@ while [ $# -gt 0 ]; do
     *) echo "usage: $0 [--jobs N] [--campaign FILE]" >&2; exit 2 ;;
   esac
 done
+testbed=${TESTBED:-./build/sim/testbed}
 out=$(mktemp -d /tmp/campaign_overhead_XXXXXX)
 trap 'rm -rf "$out"' EXIT
-./build/sim/testbed campaign "$campaign" --out "$out/c" --jobs "$jobs" > "$out/log" || [ $? -le 1 ]
-start=$(python3 - <<'PY'
-import subprocess, time
+"$testbed" campaign "$campaign" --out "$out/c" --jobs "$jobs" > "$out/log" || [ $? -le 1 ]
+start=$(python3 - "$testbed" <<'PY'
+import subprocess, sys, time
 t = []
 for _ in range(20):
     t0 = time.perf_counter()
-    subprocess.run(["./build/sim/testbed", "run", "--help"], stdout=subprocess.DEVNULL)
+    subprocess.run([sys.argv[1], "run", "--help"], stdout=subprocess.DEVNULL)
     t.append(time.perf_counter() - t0)
 t.sort()
 print(t[len(t) // 2])

@@ -58,7 +58,8 @@ gtest_discover_tests(campaign_tests DISCOVERY_TIMEOUT 60)
 add_executable(campaign_e2e_tests campaign/test_campaign_e2e.cpp)
 target_link_libraries(campaign_e2e_tests PRIVATE sim_io GTest::gtest_main)
 target_compile_definitions(campaign_e2e_tests PRIVATE TESTBED_EXE="$<TARGET_FILE:testbed>"
-                                                      TESTBED_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+                                                      TESTBED_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                                      TESTBED_SCENARIOS="${CMAKE_SOURCE_DIR}/scenarios")
 add_dependencies(campaign_e2e_tests testbed)
 add_test(NAME campaign_e2e COMMAND campaign_e2e_tests)
 set_tests_properties(campaign_e2e PROPERTIES TIMEOUT 900 LABELS campaign RUN_SERIAL TRUE)

@@ -22,6 +22,7 @@ namespace {
 const std::string kExe = TESTBED_EXE;
 const std::string kData = TESTBED_DATA "/campaign";
 const std::string kTiny = kData + "/tiny.yaml";
+const std::string kSmoke = TESTBED_SCENARIOS "/campaigns/smoke.yaml";
 
 // The tests' folder, removed at exit when every test passed (kept to look at otherwise).
 struct Root {
@@ -403,4 +404,17 @@ TEST(CampaignE2E, ReportOpensInABrowserWithTheSummaryNumbers) {
   EXPECT_DOUBLE_EQ(c["success_rate"].get<double>(), 0.5);
   EXPECT_NE(html.find("images/overview.png"), std::string::npos);
   EXPECT_NE(html.find("corridor blocked"), std::string::npos);  // the failed run's reason
+}
+
+// The shipped smoke campaign: shipped scenarios, a sweep and two configurations, every run as
+// its scenario expects, the configurations paired on every case.
+TEST(CampaignE2E, ShippedSmokeCampaignEndsAsExpected) {
+  const std::string d = root() + "/smoke";
+  ASSERT_EQ(sh(campaign(kSmoke, d)), 0) << slurp(d + ".log");
+  const auto s = json_of(d + "/summary.json");
+  EXPECT_EQ(s["runs_finished"], 8);
+  for (const char* c : {"default", "no_warm_start"})
+    EXPECT_EQ(s["configurations"][c]["successes"], 4) << c;
+  EXPECT_EQ(s["comparisons"][0]["pairs"], 4);
+  EXPECT_EQ(s["configurations"]["default"]["per_parameter"]["ego.target_speed"].size(), 2u);
 }
