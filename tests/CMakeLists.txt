@@ -38,3 +38,13 @@ target_compile_definitions(render_tests PRIVATE TESTBED_EXE="$<TARGET_FILE:testb
                                                 PLANNER_BENCH="$<TARGET_FILE:planner_bench>")
 add_dependencies(render_tests testbed planner_bench)
 gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# Bad input and faults (issue 9): each hostile input through the executables, checked on disk.
+add_executable(bad_input_tests sim/test_bad_input.cpp)
+target_link_libraries(bad_input_tests PRIVATE sim_io GTest::gtest_main
+                                              ${CMAKE_DL_LIBS})
+target_compile_definitions(bad_input_tests PRIVATE TESTBED_EXE="$<TARGET_FILE:testbed>"
+                                                   PLANNER_BENCH="$<TARGET_FILE:planner_bench>"
+                                                   TESTBED_SCENARIOS="${CMAKE_SOURCE_DIR}/scenarios")
+add_dependencies(bad_input_tests testbed planner_bench)
+gtest_discover_tests(bad_input_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -6,6 +6,8 @@
 #include <cstring>
 #include <fstream>
 #include <set>
+#include <utility>
+#include <vector>
 
 #include "planner/planner.hpp"
 #include "sim/errors.hpp"
@@ -195,9 +197,34 @@ NamedProblem load_problem_json(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path, "", "cannot open the file");
   json j;
+  // Two equal keys in one object: nlohmann keeps the last silently; a second one is almost
+  // always a mistake, so it is an error naming the key.
+  std::vector<std::pair<std::set<std::string>, std::string>> objects;
+  std::string pending;
+  auto path_of = [&](const std::string& key) {
+    std::string f;
+    for (size_t k = 1; k < objects.size(); ++k) f += objects[k - 1].second + ".";
+    return f + key;
+  };
+  const json::parser_callback_t check = [&](int, json::parse_event_t ev, json& parsed) {
+    if (ev == json::parse_event_t::object_start) {
+      if (!objects.empty()) objects.back().second = pending;
+      objects.push_back({{}, ""});
+    } else if (ev == json::parse_event_t::object_end) {
+      if (!objects.empty()) objects.pop_back();
+    } else if (ev == json::parse_event_t::key && !objects.empty()) {
+      pending = parsed.get<std::string>();
+      if (!objects.back().first.insert(pending).second)
+        throw InputError(path, path_of(pending), "duplicate key");
+    }
+    return true;
+  };
   try {
-    j = json::parse(in);
+    j = json::parse(in, check);
   } catch (const json::parse_error& e) {
+    throw InputError(path, "", std::string("malformed JSON: ") + e.what());
+  } catch (const json::exception& e) {
+    // e.g. a number out of the range of a double (1e999)
     throw InputError(path, "", std::string("malformed JSON: ") + e.what());
   }
   return problem_from_json(j, path);

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <limits>
 #include <pugixml.hpp>
 #include <sstream>
@@ -71,6 +72,12 @@ Point2 lane_point(const Lane& lane, double pos, double lat, double* heading) {
 }
 
 RoadNetwork RoadNetwork::load(const std::string& path) {
+  std::error_code ec;
+  if (path.empty()) throw InputError("(empty path)", "", "no network file given");
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(path, "", "is a folder, expected a SUMO network file (.net.xml)");
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw InputError(path, "", "is not a regular file, expected a SUMO network file (.net.xml)");
   pugi::xml_document doc;
   const pugi::xml_parse_result ok = doc.load_file(path.c_str());
   if (!ok) {

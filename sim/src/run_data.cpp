@@ -80,7 +80,7 @@ nlohmann::json read_json(const std::string& file) {
   if (!in) throw InputError(file, "", "missing (is this a run folder?)");
   try {
     return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
     throw InputError(file, "", std::string("malformed JSON: ") + e.what());
   }
 }
@@ -166,6 +166,18 @@ RunData load_run(const std::string& dir) {
       d.cycles.push_back({static_cast<int>(cy.num(r, c)), cy.num(r, t), cy.rows[r][st],
                           static_cast<int>(cy.num(r, it)), cy.num(r, ms), cy.num(r, w) != 0,
                           cy.num(r, f) != 0});
+      if (d.cycles.back().cycle != static_cast<int>(r)) {
+        throw InputError(cy.file, "line " + std::to_string(r + 2) + ", cycle",
+                         "expected cycle " + std::to_string(r) + ", got " +
+                             std::to_string(d.cycles.back().cycle));
+      }
+    }
+    // A file cut at a line boundary reads as a shorter run: the summary says how many there are.
+    if (d.summary.contains("cycles") && d.summary["cycles"].is_number_integer() &&
+        d.summary["cycles"].get<long long>() != static_cast<long long>(d.cycles.size())) {
+      throw InputError(cy.file, "",
+                       "has " + std::to_string(d.cycles.size()) + " cycles, summary.json says " +
+                           std::to_string(d.summary["cycles"].get<long long>()) + " (truncated?)");
     }
   }
   const Csv pl = read_csv(dir + "/plans.csv", false);

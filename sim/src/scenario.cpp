@@ -162,6 +162,7 @@ bool is_outcome(const std::string& s) {
 Scenario load_scenario(const std::string& path) {
   Reader r{path};
   if (!fs::exists(path)) r.fail("", "cannot open the scenario file");
+  if (fs::is_directory(path)) r.fail("", "is a folder, expected a scenario file (YAML)");
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
@@ -179,7 +180,9 @@ Scenario load_scenario(const std::string& path) {
   s.file = path;
   s.name = r.text(root, "name", "name", "", true);
   if (!valid_name(s.name)) r.fail("name", "expected [a-z0-9_-]+, got '" + s.name + "'");
-  s.map = resolve(path, r.text(root, "map", "map", "", true));
+  const std::string map = r.text(root, "map", "map", "", true);
+  if (map.empty()) r.fail("map", "expected the path of a SUMO network file, got ''");
+  s.map = resolve(path, map);
   s.duration = r.number(root, "duration", "duration", 40.0, true);
   r.in_range(s.duration, 1.0, kMaxDuration, "duration", " s");
   if (root["seed"]) {
@@ -281,6 +284,8 @@ Scenario load_scenario(const std::string& path) {
       s.route_file = resolve(path, rf);
       if (!fs::exists(s.route_file))
         r.fail("traffic.route_file", "file not found: " + s.route_file);
+      if (!fs::is_regular_file(s.route_file))
+        r.fail("traffic.route_file", "not a file: " + s.route_file);
     }
     if (const YAML::Node flows = t["flows"]) {
       if (!flows.IsSequence()) r.fail("traffic.flows", "expected a list");

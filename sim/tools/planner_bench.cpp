@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <iomanip>
@@ -183,6 +184,22 @@ void write_problem_outputs(const std::string& dir, const Case& c, const SolverOp
   sim::write_trajectory_csv(dir + "/guess.csv", tg, r.guess_states, r.guess_controls);
 }
 
+// The resolved options pass the planner's own checks, and the linear solver can be loaded.
+void check_options(const SolverOptions& o, const std::string& where) {
+  std::string e = planner::validate_options(o);
+  if (e.empty()) e = planner::linear_solver_unavailable(o.linear_solver);
+  if (!e.empty()) throw sim::InputError(where, "", e);
+}
+
+// The output folder must be new or empty: a benchmark never overwrites another one's results.
+void claim_out_dir(const std::string& dir) {
+  std::error_code ec;
+  if (std::filesystem::exists(dir, ec) &&
+      (!std::filesystem::is_directory(dir, ec) || !std::filesystem::is_empty(dir, ec)))
+    throw sim::InputError(dir, "--out", "exists and is not an empty folder; choose a new one");
+  sim::make_dirs(dir);
+}
+
 std::string fmt(double v, int prec = 3) {
   if (std::isnan(v)) return "";
   std::ostringstream os;
@@ -218,7 +235,6 @@ int main(int argc, char** argv) {
     warm_cycles = 20;
   }
   try {
-    sim::make_dirs(out_dir);
     if (!problem_file.empty()) {
       const sim::NamedProblem np = sim::load_problem_json(problem_file);
       Case c{np.name, np.problem, true, {}};
@@ -236,6 +252,8 @@ int main(int argc, char** argv) {
         if (!found) throw std::runtime_error("--configs: no config named " + configs_arg);
       }
       if (budget_ms >= 0.0) o.time_budget_ms = budget_ms > 0.0 ? budget_ms : 1e9;
+      check_options(o, "--configs/--budget-ms");
+      claim_out_dir(out_dir);
       write_problem_outputs(dir, c, o, &r);
       if (render) render_problem(dir, c, r, {});
       nlohmann::json res = {{"status", planner::to_string(r.status)},
@@ -251,6 +269,7 @@ int main(int argc, char** argv) {
                 << (r.message.empty() ? "" : " (" + r.message + ")") << "\n";
       return planner::has_trajectory(r.status) ? 0 : 1;
     }
+    claim_out_dir(out_dir);
     std::vector<Case> cases;
     for (auto& b : planner::builtin_problems()) {
       if (!only.empty() && ("," + only + ",").find("," + b.name + ",") == std::string::npos)
