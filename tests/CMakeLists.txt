@@ -19,7 +19,8 @@ gtest_discover_tests(sim_io_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(sim_tests sim/test_corridor_builder.cpp sim/test_sim_units.cpp)
 target_link_libraries(sim_tests PRIVATE sim_core GTest::gtest_main)
-target_compile_definitions(sim_tests PRIVATE TESTBED_MAPS="${CMAKE_SOURCE_DIR}/maps")
+target_compile_definitions(sim_tests PRIVATE TESTBED_MAPS="${CMAKE_SOURCE_DIR}/maps"
+                                            TESTBED_README="${CMAKE_SOURCE_DIR}/README.md")
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)
 
 # End-to-end: each test runs the testbed executable (SUMO in its own process).

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 
 #include "sim/ego.hpp"
@@ -165,7 +166,8 @@ TEST(Scenario, ErrorsNameTheFileAndField) {
       {base("", "speedd: 3\n"), "speedd: unknown key"},
       {base("  colour: red\n"), "ego.colour: unknown key"},
       {"name: t\nmap: x.net.xml\nduration: 10\n", "ego: missing"},
-      {sub(base(), "speed: 3.0", "speed: -1.0"), "ego.start.speed: expected a number >= 0"},
+      {sub(base(), "speed: 3.0", "speed: -1.0"),
+       "ego.start.speed: expected a number in [0, 70] m/s, got -1"},
       {sub(base(), "speed: 3.0", "speed: fast"), "ego.start.speed: expected a number, got 'fast'"},
       {sub(base(), "speed: 3.0", "speed: .nan"), "ego.start.speed: expected a finite number"},
       {sub(base(), "[E0, E1]", "[E0, E7]"), "ego.route[1]: edge 'E7' is not in the map"},
@@ -182,7 +184,7 @@ TEST(Scenario, ErrorsNameTheFileAndField) {
       {base("", "expect: win\n"), "expect: expected one of"},
       {sub(base(), "straight_2lane.net.xml", "missing.net.xml"), "cannot open the network file"},
       {base("", "traffic: {flows: [{route: [E0], period: 0}]}\n"),
-       "traffic.flows[0].period: expected a number > 0"},
+       "traffic.flows[0].period: expected a number in [0.5, 3600] s, got 0"},
       {base("", "traffic: {route_file: nope.rou.xml}\n"), "traffic.route_file: file not found"},
   };
   for (const Case& c : cases) {
@@ -208,6 +210,35 @@ TEST(Scenario, PlannerOverridesApply) {
   EXPECT_EQ(w.lat, 2.5);
   EXPECT_EQ(h, 5.0);
   EXPECT_EQ(o.linear_solver, "mumps");
+}
+
+// The README's example scenario is a valid scenario: it loads, checks against its map, and its
+// loop settings and flow arrive as written.
+TEST(Scenario, ReadmeExampleLoads) {
+  std::ifstream in(TESTBED_README);
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  const auto intro = text.find("**Scenario files**");
+  ASSERT_NE(intro, std::string::npos);
+  const auto begin = text.find("```yaml\n", intro);
+  ASSERT_NE(begin, std::string::npos);
+  const auto end = text.find("```", begin + 8);
+  const std::string block = text.substr(begin + 8, end - begin - 8);
+  // Laid out as in the repository: the map path is relative to the scenario's folder.
+  const std::filesystem::path root = std::filesystem::path(testing::TempDir()) / "readme_example";
+  std::filesystem::remove_all(root);
+  std::filesystem::create_directories(root / "scenarios");
+  std::filesystem::create_directory_symlink(kMaps, root / "maps");
+  std::ofstream(root / "scenarios/readme.yaml") << block;
+  Scenario s;
+  ASSERT_NO_THROW(s = load_scenario((root / "scenarios/readme.yaml").string()));
+  const RoadNetwork net = RoadNetwork::load(s.map);
+  EXPECT_NO_THROW(validate_scenario(s, net));
+  EXPECT_EQ(s.name, "junction_turn_parked");
+  EXPECT_EQ(s.loop.plan_period, 0.1);
+  EXPECT_EQ(s.loop.ego_step, 0.01);
+  ASSERT_EQ(s.flows.size(), 1u);
+  EXPECT_EQ(s.flows[0].period, 4.0);
+  EXPECT_EQ(s.planner.at("linear_solver"), "ldl");
 }
 
 }  // namespace
