@@ -7,6 +7,7 @@ packages=(
   coinor-libipopt-dev libeigen3-dev libboost-dev libsuitesparse-dev
   nlohmann-json3-dev libcli11-dev libyaml-cpp-dev libpugixml-dev libgtest-dev
   sumo sumo-tools libopencv-dev
+  python3 python3-yaml
 )
 missing=()
 for p in "${packages[@]}"; do

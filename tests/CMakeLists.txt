@@ -49,3 +49,18 @@ target_compile_definitions(bad_input_tests PRIVATE TESTBED_EXE="$<TARGET_FILE:te
                                                    TESTBED_SCENARIOS="${CMAKE_SOURCE_DIR}/scenarios")
 add_dependencies(bad_input_tests testbed planner_bench)
 gtest_discover_tests(bad_input_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# Fuzz test of the input files (label fuzz, about 2-3 minutes on 2 cores): mutants of the shipped
+# scenarios and of tests/data's problems, each under a time and a memory limit.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+set(TESTBED_FUZZ_VMEM_MB 2048)
+if(TESTBED_SANITIZE)
+  set(TESTBED_FUZZ_VMEM_MB 0)  # AddressSanitizer reserves terabytes of address space
+endif()
+add_test(NAME fuzz_inputs
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_inputs.py
+                 --testbed $<TARGET_FILE:testbed> --bench $<TARGET_FILE:planner_bench>
+                 --scenarios ${CMAKE_SOURCE_DIR}/scenarios --problems ${CMAKE_CURRENT_SOURCE_DIR}/data
+                 --work ${CMAKE_CURRENT_BINARY_DIR}/fuzz_work --seed 9 --scenario-mutants 100
+                 --problem-mutants 60 --limit-s 90 --vmem-mb ${TESTBED_FUZZ_VMEM_MB} --jobs 2)
+set_tests_properties(fuzz_inputs PROPERTIES LABELS fuzz TIMEOUT 600 RUN_SERIAL TRUE)

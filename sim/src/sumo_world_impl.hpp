@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "planner/planner.hpp"
 #include "sim/sumo_world.hpp"
 
 namespace sim {
@@ -76,6 +77,11 @@ class SumoWorldT final : public World {
       VehicleType::setLength("ego_type", s.ego.vehicle.length);
       VehicleType::setWidth("ego_type", s.ego.vehicle.width);
       VehicleType::setColor("ego_type", libsumo::TraCIColor(40, 90, 220, 255));
+      // Every speed a scenario may give (SUMO's default type stops at 55.6 m/s and refuses a
+      // faster departure as an error).
+      VehicleType::setMaxSpeed("ego_type", planner::kMaxSpeed);
+      VehicleType::copy("DEFAULT_VEHTYPE", "flow_type");
+      VehicleType::setMaxSpeed("flow_type", planner::kMaxSpeed);
       Route::add("ego_route", s.ego.route);
       Vehicle::add(kEgo, "ego_route", "ego_type", "now", std::to_string(s.ego.start_lane),
                    num(std::max(0.0, s.ego.start_pos)), num(s.ego.start_speed));
@@ -214,7 +220,7 @@ class SumoWorldT final : public World {
       FlowState& f = flows_[i];
       while (f.next <= t + 1e-9 && f.next <= f.flow.end && f.next <= duration_) {
         const std::string id = "flow" + std::to_string(i) + "." + std::to_string(f.count++);
-        Vehicle::add(id, "flow_route_" + std::to_string(i), "DEFAULT_VEHTYPE", "now",
+        Vehicle::add(id, "flow_route_" + std::to_string(i), "flow_type", "now",
                      std::to_string(f.flow.lane), f.flow.pos >= 0 ? num(f.flow.pos) : "base",
                      num(f.flow.speed));
         // The flow's speed is its vehicles' cruising speed, not only their departure speed.

@@ -232,6 +232,7 @@ int cmd_run(const std::string& scenario_file, const std::string& out, bool traci
     const int rc = cmd_render(out, *render);
     if (rc != 0) return rc;
   }
+  if (r.outcome == "error") std::cerr << "error: " << sc.name << ": " << r.reason << "\n";
   const auto& s = r.summary;
   std::cout << sc.name << ": " << r.outcome << " (expected " << sc.expect << ") - " << r.reason
             << "\n  " << s["cycles"] << " cycles, " << s["planner_failed_cycles"]
