@@ -92,7 +92,7 @@ std::vector<size_t> sample_indices(size_t n, size_t k) {
 void travel_along(const Polyline& ref, const Polyline2& side, double* rise, double* fall,
                   double* mean_offset) {
   *rise = *fall = *mean_offset = 0.0;
-  const std::vector<size_t> idx = sample_indices(side.size(), 64);
+  const std::vector<size_t> idx = sample_indices(side.size(), 16);
   double prev = 0.0;
   for (size_t q = 0; q < idx.size(); ++q) {
     const Projection pr = ref.project(side[idx[q]], ProjectionMethod::kIndex);
@@ -196,17 +196,17 @@ std::string linear_solver_unavailable(const std::string& name) {
   // Ipopt loads HSL's routines from libhsl.so at run time; without them it aborts the process.
   void* lib = dlopen("libhsl.so", RTLD_LAZY | RTLD_LOCAL);
   const std::string advice =
-      " (build HSL's libhsl.so from https://www.hsl.rl.ac.uk/ipopt/ and put it on "
-      "LD_LIBRARY_PATH, or choose linear_solver ldl or mumps)";
+      "; build HSL's libhsl.so (https://www.hsl.rl.ac.uk/ipopt/) and put it on LD_LIBRARY_PATH, "
+      "or choose linear_solver ldl or mumps";
   if (lib == nullptr) {
     const char* e = dlerror();
-    return "linear_solver " + name +
-           ": the HSL library libhsl.so cannot be loaded: " + (e ? e : "not found") + advice;
+    return "linear_solver: " + name + " needs the HSL library libhsl.so, which cannot be loaded (" +
+           (e ? e : "not found") + ")" + advice;
   }
   const bool found = dlsym(lib, symbol) != nullptr ||
-                     dlsym(lib, std::string(symbol).substr(0, std::strlen(symbol) - 1).c_str());
+                     dlsym(lib, std::string(symbol, std::strlen(symbol) - 1).c_str()) != nullptr;
   dlclose(lib);
-  if (!found) return "linear_solver " + name + ": libhsl.so has no " + symbol + advice;
+  if (!found) return "linear_solver: " + name + ": libhsl.so has no " + symbol + advice;
   return "";
 }
 
@@ -234,7 +234,7 @@ void check_corridor_orientation(const PreparedCorridor& c, const Polyline2& left
   }
   // The reference must run through the corridor somewhere.
   double nearest = INFINITY;
-  for (size_t i : sample_indices(c.reference.points().size(), 64)) {
+  for (size_t i : sample_indices(c.reference.points().size(), 16)) {
     const Point2 q = c.reference.points()[i];
     const double dl = c.left.project(q, ProjectionMethod::kIndex).dist;
     const double dr = c.right.project(q, ProjectionMethod::kIndex).dist;

@@ -277,7 +277,12 @@ def main():
     for r in results:
         key = f"{r['tool']} exit {r['exit']}"
         by_exit[key] = by_exit.get(key, 0) + 1
-    report = {"seed": a.seed, "mutants": len(results), "by_exit": dict(sorted(by_exit.items())),
+    try:
+        rev = subprocess.run(["git", "-C", a.scenarios, "rev-parse", "--short", "HEAD"],
+                             capture_output=True, text=True).stdout.strip() or "unknown"
+    except OSError:
+        rev = "unknown"
+    report = {"git_revision": rev, "seed": a.seed, "mutants": len(results), "by_exit": dict(sorted(by_exit.items())),
               "failures": failures, "wall_s": round(time.monotonic() - t0, 1),
               "slowest_s": max(r["seconds"] for r in results)}
     json.dump(report, open(os.path.join(a.work, "report.json"), "w"), indent=2)
