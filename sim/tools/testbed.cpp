@@ -263,7 +263,7 @@ int main(int argc, char** argv) {
   run->add_option("--iteration-budget", iteration_budget,
                   "stop each solve after N iterations instead of at the 50 ms wall clock, so "
                   "that the run is the same on any machine")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 100000));
   bool render_after = false;
   run->add_flag("--render", render_after,
                 "draw images/ (and with --video video.avi) after the run");
