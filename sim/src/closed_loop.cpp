@@ -368,6 +368,14 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
     t = world.time();
     rec.state(t, ego.state());
     std::vector<Actor> actors = world.actors();
+    // SUMO inserts a routes file's vehicles departing at 0 in the same step as the ego, without
+    // seeing it: one on the ego's start footprint is an impossible scenario, not a collision.
+    for (const Actor& a : actors) {
+      if (a.kind == Actor::Kind::kTraffic && distance(footprint(ego.state(), veh), a.box) <= 0.0)
+        throw InputError(sc.route_file.empty() ? sc.file : sc.route_file, "",
+                         "vehicle '" + a.id + "' is inserted at t = " + std::to_string(t) +
+                             " s on the ego's start footprint; let it depart later or elsewhere");
+    }
     rec.actor_rows(t, actors);
     best_s_time = t;
 
@@ -585,6 +593,9 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
       }
     }
   } catch (const OutputError&) {
+    world.close();
+    throw;
+  } catch (const InputError&) {
     world.close();
     throw;
   } catch (const std::exception& e) {

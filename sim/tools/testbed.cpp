@@ -216,6 +216,14 @@ int cmd_run(const std::string& scenario_file, const std::string& out, bool traci
   } catch (const sim::OutputError& e) {
     std::cerr << "error: " << e.what() << "; the run stopped there (no summary.json)\n";
     return 2;
+  } catch (const sim::InputError& e) {
+    // Found once SUMO had started (traffic from a routes file): the folder was new or empty and
+    // claimed by this run, so nothing of it is left.
+    std::error_code ec;
+    for (const auto& e : std::filesystem::directory_iterator(out, ec))
+      std::filesystem::remove_all(e.path(), ec);
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;

@@ -190,6 +190,27 @@ TEST(BadInput, FlowOnTheEgoWaitsForRoom) {
   EXPECT_GT(x_at - x0, 5.0) << "flow vehicle inserted at t = " << first;
 }
 
+// A routes file's vehicle departing at t = 0 where the ego starts: SUMO inserts it in the same
+// step as the ego without seeing it, so it is refused as an impossible scenario, and the output
+// folder is left empty.
+TEST(BadInput, RoutesFileVehicleOnTheEgoAtTheStartIsRefused) {
+  const fs::path dir = fresh("routes");
+  std::ofstream(dir / "r.rou.xml") << "<routes>\n  <vehicle id=\"v0\" depart=\"0\" "
+                                      "departLane=\"0\" departPos=\"5\"><route edges=\"E0 "
+                                      "E1\"/></vehicle>\n</routes>\n";
+  std::ofstream(dir / "s.yaml") << scenario("traffic: {route_file: r.rou.xml}\n");
+  fs::create_directories(dir / "out");
+  const Result r =
+      sh(kTestbed + " run " + (dir / "s.yaml").string() + " --out " + (dir / "out").string(),
+         dir / "log");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find((dir / "r.rou.xml").string() +
+                       ": vehicle 'v0' is inserted at t = 0.100000 s on the ego's start footprint"),
+            std::string::npos)
+      << r.err;
+  EXPECT_TRUE(fs::is_empty(dir / "out"));
+}
+
 // Two runs started into one folder at the same moment: exactly one runs, the other exits 2, and
 // the folder holds the one run's files only.
 TEST(BadInput, TwoRunsIntoOneFolderOneWins) {

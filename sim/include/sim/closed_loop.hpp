@@ -36,7 +36,8 @@ struct RunResult {
 /// Runs a validated scenario against a started-or-not world (run_scenario starts it) and writes
 /// the run's files into options.out_dir, summary.json last. Never throws for simulation or
 /// planner failures: those are outcomes; throws OutputError at the first write that fails (then
-/// no summary.json is written).
+/// no summary.json is written), and InputError if a routes file's vehicle is inserted on the
+/// ego's start footprint.
 RunResult run_scenario(const Scenario& scenario, const RoadNetwork& net, World& world,
                        const RunOptions& options);
 
