@@ -99,9 +99,11 @@ NamedProblem problem_from_json(const json& j, const std::string& file) {
   if (!j.contains("name") || !j["name"].is_string())
     throw InputError(file, "name", "expected a string");
   out.name = j["name"].get<std::string>();
-  if (out.name.empty() ||
+  if (out.name.empty() || out.name.size() > 100 ||
       out.name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_-") != std::string::npos) {
-    throw InputError(file, "name", "expected [a-z0-9_-]+, got '" + out.name + "'");
+    throw InputError(file, "name",
+                     "expected [a-z0-9_-]{1,100} (it names the output folder), got '" +
+                         out.name.substr(0, 120) + "'");
   }
   p.dt = number(j, "dt", file, "");
   p.horizon = number(j, "horizon", file, "");

@@ -135,7 +135,7 @@ std::string resolve(const std::string& scenario_file, const std::string& rel) {
 }
 
 bool valid_name(const std::string& s) {
-  return !s.empty() &&
+  return !s.empty() && s.size() <= 100 &&
          s.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_-") == std::string::npos;
 }
 
@@ -179,7 +179,8 @@ Scenario load_scenario(const std::string& path) {
   Scenario s;
   s.file = path;
   s.name = r.text(root, "name", "name", "", true);
-  if (!valid_name(s.name)) r.fail("name", "expected [a-z0-9_-]+, got '" + s.name + "'");
+  if (!valid_name(s.name))
+    r.fail("name", "expected [a-z0-9_-]{1,100}, got '" + s.name.substr(0, 120) + "'");
   const std::string map = r.text(root, "map", "map", "", true);
   if (map.empty()) r.fail("map", "expected the path of a SUMO network file, got ''");
   s.map = resolve(path, map);
@@ -326,6 +327,12 @@ Scenario load_scenario(const std::string& path) {
             if (!it->first.IsScalar()) r.fail("planner." + prefix, "expected plain keys");
             const std::string k = prefix + it->first.as<std::string>();
             if (s.planner.count(k)) r.fail("planner." + k, "duplicate key");
+            // Overrides nest one level (limits.a_max); deeper maps, or YAML aliases that
+            // multiply entries, would only make work.
+            if (s.planner.size() >= 200) r.fail("planner", "more than 200 overrides");
+            if (it->second.IsMap() && !prefix.empty())
+              r.fail("planner." + k,
+                     "expected a value (overrides nest one level, as limits.a_max)");
             if (it->second.IsMap()) {
               flatten(it->second, k + ".");
             } else if (it->second.IsScalar()) {

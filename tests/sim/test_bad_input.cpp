@@ -129,6 +129,9 @@ TEST(BadInput, ScenarioValuesAreRefusedBeforeAnythingIsWritten) {
        "parked[0].angle: expected a number in [-360, 360] deg, got 1e+30"},
       {scenario("", "", "{edge: E1, pos: 50.0}", 1e-9), "duration: expected a number in [1, 3600]"},
       {scenario("loop: {plan_period: 0}\n"), "loop.plan_period: expected a number in [0.02, 1]"},
+      // YAML aliases that multiply nested maps (found by hand after the fuzz test: it hung).
+      {scenario("planner:\n  l0: &a {x: 1, y: 1}\n  l1: &b {a: *a, b: *a}\n  l2: {a: *b, b: *b}\n"),
+       "planner.l1.a: expected a value (overrides nest one level"},
       {scenario("loop: {ego_step: 0.5}\n"), "loop.ego_step: expected a number in [0.001, 0.1]"},
   };
   if (!hsl_installed()) {

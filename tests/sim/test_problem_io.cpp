@@ -75,7 +75,7 @@ TEST(ProblemIo, ErrorsNameTheFileAndTheField) {
   EXPECT_NE(error_of(j).find("a_max: is derived"), std::string::npos) << error_of(j);
   j = sample();
   j["name"] = "Bad Name";
-  EXPECT_NE(error_of(j).find("name: expected [a-z0-9_-]+"), std::string::npos);
+  EXPECT_NE(error_of(j).find("name: expected [a-z0-9_-]{1,100}"), std::string::npos);
 }
 
 TEST(ProblemIo, MalformedAndMissingFiles) {
