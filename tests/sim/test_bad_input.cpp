@@ -397,6 +397,15 @@ TEST(BadInput, PlannerBenchProblemFiles) {
     EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(out)) << c.name;
   }
+  // Options resolved from the command line pass the planner's own checks before anything runs.
+  const Result budget = sh(kBench + " --problem " + (dir / "good.json").string() + " --out " +
+                               (dir / "out_budget").string() + " --budget-ms 1e12",
+                           dir / "budget.log");
+  EXPECT_EQ(budget.exit_code, 2);
+  EXPECT_NE(budget.err.find("time_budget_ms: must be in (0, 1e+09] ms, got 1e+12"),
+            std::string::npos)
+      << budget.err;
+  EXPECT_FALSE(fs::exists(dir / "out_budget"));
   // A left boundary given backwards: refused by the planner as invalid input, saying which.
   json rev = p;
   std::reverse(rev["left"].begin(), rev["left"].end());
