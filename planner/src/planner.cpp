@@ -228,12 +228,11 @@ PlanResult Planner::plan(const PlanningProblem& p, const WarmStart* warm, double
   const auto t_start = Clock::now();
   Impl& I = *impl_;
   const SolverOptions& opt = I.opt;
-  const auto deadline =
-      t_start + std::chrono::microseconds(static_cast<long long>(
-                    (std::isfinite(opt.time_budget_ms)
-                         ? std::clamp(opt.time_budget_ms, 0.0, kMaxTimeBudgetMs)
-                         : 0.0) *
-                    1000.0));
+  const auto deadline = t_start + std::chrono::microseconds(static_cast<long long>(
+                                      (std::isfinite(opt.time_budget_ms)
+                                           ? std::clamp(opt.time_budget_ms, 0.0, kMaxTimeBudgetMs)
+                                           : 0.0) *
+                                      1000.0));
   PlanResult r;
   auto finish = [&](PlanStatus s, std::string msg) {
     r.status = s;
@@ -420,9 +419,9 @@ PlanResult Planner::plan(const PlanningProblem& p, const WarmStart* warm, double
     LateralTarget target;
     if (opt.guess_follows_corridor) {
       const double reach = std::max(p.start.v, p.target_speed) * p.horizon + 20.0;
-      target = corridor_target(cor, p0.s - 5.0, p0.s + reach,
-                               R + std::max(cor.left_margin, cor.right_margin) + 0.3, 12.0,
-                               &budget);
+      target =
+          corridor_target(cor, p0.s - 5.0, p0.s + reach,
+                          R + std::max(cor.left_margin, cor.right_margin) + 0.3, 12.0, &budget);
     }
     guess = p_controller_rollout(d.start, cor.reference, p.vehicle, p.limits, p.target_speed, n,
                                  step, opt.projection, pc, travel_s,

@@ -331,7 +331,8 @@ TEST(Planner, ReportsInvalidInputNamingTheField) {
        [](PlanningProblem& p) { std::reverse(p.right.begin(), p.right.end()); }},
       {"left/right: the left boundary lies right of the right one",
        [](PlanningProblem& p) { std::swap(p.left, p.right); }},
-      {"m outside the corridor at its closest sample", [](PlanningProblem& p) {
+      {"m outside the corridor at its closest sample",
+       [](PlanningProblem& p) {
          for (auto& q : p.reference) q.y += 500.0;
        }},
   };

@@ -69,7 +69,8 @@ TEST(ProblemIo, ErrorsNameTheFileAndTheField) {
   EXPECT_NE(error_of(j).find("right[2]"), std::string::npos);
   j = sample();
   j["dt"] = -0.1;
-  EXPECT_NE(error_of(j).find("dt: must be in [0.01, 1] s, got -0.1"), std::string::npos) << error_of(j);
+  EXPECT_NE(error_of(j).find("dt: must be in [0.01, 1] s, got -0.1"), std::string::npos)
+      << error_of(j);
   j = sample();
   j["a_max"] = 9.0;  // a derived key edited instead of limits.a_max
   EXPECT_NE(error_of(j).find("a_max: is derived"), std::string::npos) << error_of(j);

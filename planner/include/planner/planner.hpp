@@ -16,7 +16,7 @@ namespace planner {
 /// Ranges of the inputs: they keep the work of one plan() call bounded (the corridor is resampled
 /// every resample_step metres, the guess samples up to max(v, target) * horizon metres) and the
 /// problem physically plausible.
-inline constexpr double kMinDt = 0.01, kMaxDt = 1.0;  ///< [s]
+inline constexpr double kMinDt = 0.01, kMaxDt = 1.0;   ///< [s]
 inline constexpr double kMaxHorizon = 30.0;            ///< [s]
 inline constexpr double kMaxSpeed = 70.0;              ///< start and target speed [m/s]
 inline constexpr double kMaxCoordinate = 1e7;          ///< |x|, |y| [m]
