@@ -19,7 +19,8 @@ gtest_discover_tests(sim_io_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(sim_tests sim/test_corridor_builder.cpp sim/test_corridor_sides.cpp sim/test_sim_units.cpp)
 target_link_libraries(sim_tests PRIVATE sim_core GTest::gtest_main)
-target_compile_definitions(sim_tests PRIVATE TESTBED_MAPS="${CMAKE_SOURCE_DIR}/maps")
+target_compile_definitions(sim_tests PRIVATE TESTBED_MAPS="${CMAKE_SOURCE_DIR}/maps"
+                                            TESTBED_README="${CMAKE_SOURCE_DIR}/README.md")
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)
 
 # End-to-end: each test runs the testbed executable (SUMO in its own process).
@@ -71,3 +72,28 @@ add_test(NAME campaign_parallel COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaig
          $<TARGET_FILE:testbed> ${CMAKE_SOURCE_DIR})
 set_tests_properties(campaign_slurm campaign_parallel PROPERTIES TIMEOUT 600 LABELS campaign
                      RUN_SERIAL TRUE)
+
+# Bad input and faults (issue 9): each hostile input through the executables, checked on disk.
+add_executable(bad_input_tests sim/test_bad_input.cpp)
+target_link_libraries(bad_input_tests PRIVATE sim_io GTest::gtest_main
+                                              ${CMAKE_DL_LIBS})
+target_compile_definitions(bad_input_tests PRIVATE TESTBED_EXE="$<TARGET_FILE:testbed>"
+                                                   PLANNER_BENCH="$<TARGET_FILE:planner_bench>"
+                                                   TESTBED_SCENARIOS="${CMAKE_SOURCE_DIR}/scenarios")
+add_dependencies(bad_input_tests testbed planner_bench)
+gtest_discover_tests(bad_input_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# Fuzz test of the input files (label fuzz, about 2-3 minutes on 2 cores): mutants of the shipped
+# scenarios and of tests/data's problems, each under a time and a memory limit.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+set(TESTBED_FUZZ_VMEM_MB 2048)
+if(TESTBED_SANITIZE)
+  set(TESTBED_FUZZ_VMEM_MB 0)  # AddressSanitizer reserves terabytes of address space
+endif()
+add_test(NAME fuzz_inputs
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_inputs.py
+                 --testbed $<TARGET_FILE:testbed> --bench $<TARGET_FILE:planner_bench>
+                 --scenarios ${CMAKE_SOURCE_DIR}/scenarios --problems ${CMAKE_CURRENT_SOURCE_DIR}/data
+                 --work ${CMAKE_CURRENT_BINARY_DIR}/fuzz_work --seed 9 --scenario-mutants 100
+                 --problem-mutants 60 --limit-s 90 --vmem-mb ${TESTBED_FUZZ_VMEM_MB} --jobs 2)
+set_tests_properties(fuzz_inputs PROPERTIES LABELS fuzz TIMEOUT 600 RUN_SERIAL TRUE)

@@ -226,6 +226,14 @@ int cmd_run(const std::string& scenario_file, const std::string& out, bool traci
   } catch (const sim::OutputError& e) {
     std::cerr << "error: " << e.what() << "; the run stopped there (no summary.json)\n";
     return 2;
+  } catch (const sim::InputError& e) {
+    // Found once SUMO had started (traffic from a routes file): the folder was new or empty and
+    // claimed by this run, so nothing of it is left.
+    std::error_code ec;
+    for (const auto& e : std::filesystem::directory_iterator(out, ec))
+      std::filesystem::remove_all(e.path(), ec);
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
@@ -243,6 +251,7 @@ int cmd_run(const std::string& scenario_file, const std::string& out, bool traci
     const int rc = cmd_render(out, *render);
     if (rc != 0) return rc;
   }
+  if (r.outcome == "error") std::cerr << "error: " << sc.name << ": " << r.reason << "\n";
   const auto& s = r.summary;
   std::cout << sc.name << ": " << r.outcome << " (expected " << sc.expect << ") - " << r.reason
             << "\n  " << s["cycles"] << " cycles, " << s["planner_failed_cycles"]
@@ -305,7 +314,7 @@ int main(int argc, char** argv) {
   run->add_option("--iteration-budget", iteration_budget,
                   "stop each solve after N iterations instead of at the 50 ms wall clock, so "
                   "that the run is the same on any machine")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 100000));
   bool record_problems = false;
   run->add_flag("--record-problems", record_problems,
                 "write every cycle's planning problem and warm-start data to problems.bin (for "
