@@ -22,6 +22,9 @@ namespace {
 namespace fs = std::filesystem;
 const std::string kScenarios = TESTBED_SCENARIOS;
 const std::string kTestbed = TESTBED_EXE;
+// Runs whose outcome a test asserts replace the 50 ms wall-clock cutoff by an iteration budget,
+// as campaigns do: then nothing depends on the machine's speed or load (see the README).
+const std::string kBudget = "--iteration-budget 60";
 
 struct RunOut {
   int exit_code = -1;
@@ -67,7 +70,7 @@ std::vector<std::map<std::string, std::string>> read_csv(const fs::path& p) {
 }
 
 TEST(ClosedLoop, PassesAParkedCarWithClearance) {
-  const RunOut r = run(kScenarios + "/straight_parked_car.yaml");
+  const RunOut r = run(kScenarios + "/straight_parked_car.yaml", kBudget);
   ASSERT_EQ(r.exit_code, 0) << r.summary.dump(2);
   EXPECT_EQ(r.summary["outcome"], "success");
   EXPECT_TRUE(r.summary["collisions"].empty());
@@ -103,7 +106,7 @@ TEST(ClosedLoop, PassesAParkedCarWithClearance) {
 }
 
 TEST(ClosedLoop, StopsBeforeABlockedLane) {
-  const RunOut r = run(kScenarios + "/blocked_lane.yaml");
+  const RunOut r = run(kScenarios + "/blocked_lane.yaml", kBudget);
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_EQ(r.summary["outcome"], "stuck");
   EXPECT_TRUE(r.summary["collisions"].empty());
@@ -117,7 +120,7 @@ TEST(ClosedLoop, StopsBeforeABlockedLane) {
 }
 
 TEST(ClosedLoop, TrafficAheadAndBehindWithoutCollision) {
-  const RunOut r = run(kScenarios + "/traffic_ahead_behind.yaml");
+  const RunOut r = run(kScenarios + "/traffic_ahead_behind.yaml", kBudget);
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_EQ(r.summary["outcome"], "success");
   EXPECT_TRUE(r.summary["collisions"].empty());
@@ -132,19 +135,19 @@ TEST(ClosedLoop, TrafficAheadAndBehindWithoutCollision) {
 }
 
 TEST(ClosedLoop, TurnsThroughAJunction) {
-  const RunOut r = run(kScenarios + "/grid_right_turn.yaml");
+  const RunOut r = run(kScenarios + "/grid_right_turn.yaml", kBudget);
   EXPECT_EQ(r.exit_code, 0) << r.summary.dump(2);
   EXPECT_EQ(r.summary["outcome"], "success");
   EXPECT_TRUE(r.summary["collisions"].empty());
 }
 
 TEST(ClosedLoop, RunsOverTraciToo) {
-  const RunOut r = run(kScenarios + "/lane_change.yaml", "--traci --no-plans");
+  const RunOut r = run(kScenarios + "/lane_change.yaml", "--traci --no-plans " + kBudget);
   EXPECT_EQ(r.exit_code, 0) << r.summary.dump(2);
   EXPECT_EQ(r.summary["outcome"], "success");
   EXPECT_FALSE(fs::exists(r.dir / "plans.csv"));
   // The same simulation as in-process libsumo: the same ego path and traffic, byte for byte.
-  const RunOut l = run(kScenarios + "/lane_change.yaml", "--no-plans");
+  const RunOut l = run(kScenarios + "/lane_change.yaml", "--no-plans " + kBudget);
   auto slurp = [](const fs::path& p) {
     std::ifstream in(p);
     return std::string(std::istreambuf_iterator<char>(in), {});
@@ -153,16 +156,49 @@ TEST(ClosedLoop, RunsOverTraciToo) {
   EXPECT_EQ(slurp(r.dir / "actors.csv"), slurp(l.dir / "actors.csv"));
 }
 
+// Two runs of the same scenario give the same files byte for byte (with the iteration budget, so
+// that no cycle's wall-clock cutoff can differ between them).
 TEST(ClosedLoop, ReproducesAnIdenticalRun) {
-  const RunOut a = run(kScenarios + "/standstill_start.yaml", "--no-plans");
-  const RunOut b = run(kScenarios + "/standstill_start.yaml", "--no-plans");
-  ASSERT_EQ(a.exit_code, 0);
+  const RunOut a = run(kScenarios + "/standstill_start.yaml", "--no-plans " + kBudget);
+  const RunOut b = run(kScenarios + "/standstill_start.yaml", "--no-plans " + kBudget);
+  ASSERT_EQ(a.exit_code, 0) << a.summary.dump(2);
   auto slurp = [](const fs::path& p) {
     std::ifstream in(p);
     return std::string(std::istreambuf_iterator<char>(in), {});
   };
   EXPECT_EQ(slurp(a.dir / "trajectory.csv"), slurp(b.dir / "trajectory.csv"));
   EXPECT_EQ(slurp(a.dir / "actors.csv"), slurp(b.dir / "actors.csv"));
+}
+
+// The one end-to-end run with the real 50 ms wall-clock cutoff, as a user runs it: whether the
+// clock cuts cycles off depends on the machine and its load, so this asserts only what does not:
+// the run finishes with an outcome, and its summary counts exactly the cut-off and failed cycles
+// that its cycles.csv records (a cut-off cycle drives its best feasible iterate if it has one,
+// else it is a failed cycle), and calls the run reproducible exactly when none was cut off.
+TEST(ClosedLoop, RealCutoffRunCountsWhatTheClockCutOff) {
+  const RunOut r = run(kScenarios + "/straight_parked_car.yaml", "--no-plans");
+  ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.exit_code << r.summary.dump(2);
+  ASSERT_TRUE(r.summary.contains("outcome")) << r.dir;
+  EXPECT_EQ(r.summary["expected"], "success");
+  std::ifstream in(r.dir / "run.json");
+  const nlohmann::json rj = nlohmann::json::parse(in);
+  EXPECT_EQ(rj["planner"]["time_budget_ms"], 50.0);
+  EXPECT_EQ(rj["planner"]["iteration_budget"], 0);
+  const auto rows = read_csv(r.dir / "cycles.csv");
+  ASSERT_EQ(static_cast<int>(rows.size()), r.summary["cycles"].get<int>());
+  ASSERT_GT(rows.size(), 10u);
+  int cut_with = 0, cut_without = 0, failed = 0;
+  for (const auto& row : rows) {
+    const bool cut = row.at("cut_off") == "1", fell_back = row.at("fallback") == "1";
+    failed += fell_back;
+    cut_with += cut && !fell_back;
+    cut_without += cut && fell_back;
+  }
+  EXPECT_EQ(r.summary["planner_failed_cycles"].get<int>(), failed);
+  EXPECT_EQ(r.summary["time_cutoff_with_feasible_iterate"].get<int>(), cut_with);
+  EXPECT_EQ(r.summary["time_cutoff_without_feasible_iterate"].get<int>(), cut_without);
+  EXPECT_EQ(r.summary["time_cutoff_cycles"].get<int>(), cut_with + cut_without);
+  EXPECT_EQ(r.summary["reproducible"].get<bool>(), cut_with + cut_without == 0);
 }
 
 // With an iteration budget instead of the wall clock, a run depends on nothing but its inputs:
@@ -305,7 +341,7 @@ TEST(Testbed, SumoErrorEndsTheRunAsError) {
   std::ofstream(dir / "s.yaml") << text;
   std::ofstream(dir / "bad.rou.xml") << "<routes>\n<vehicle id=\"v\" depart=\"3\"><route "
                                         "edges=\"E0 NOPE\"/></vehicle>\n</routes>\n";
-  const RunOut r = run((dir / "s.yaml").string());
+  const RunOut r = run((dir / "s.yaml").string(), kBudget);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.summary["outcome"], "error");
   EXPECT_NE(r.summary["reason"].get<std::string>().find("NOPE"), std::string::npos)
@@ -318,11 +354,12 @@ TEST(Testbed, SumoErrorEndsTheRunAsError) {
 namespace sim {
 namespace {
 
-// Every shipped scenario ends with the outcome it expects.
+// Every shipped scenario ends with the outcome it expects, run as campaigns run it (the iteration
+// budget instead of the wall clock, so that the outcome does not depend on the machine's load).
 class ShippedScenario : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ShippedScenario, EndsWithItsExpectedOutcome) {
-  const RunOut r = run(kScenarios + "/" + GetParam() + ".yaml", "--no-plans");
+  const RunOut r = run(kScenarios + "/" + GetParam() + ".yaml", "--no-plans " + kBudget);
   EXPECT_EQ(r.exit_code, 0) << r.summary.dump(2);
   EXPECT_TRUE(r.summary["collisions"].empty());
 }

@@ -247,14 +247,17 @@ int sh(const std::string& cmd) {
   return WEXITSTATUS(rc);
 }
 
-// One short closed-loop run rendered as it finishes, shared by the tests below.
+// One short closed-loop run rendered as it finishes, shared by the tests below. With the
+// iteration budget instead of the 50 ms wall clock, so that it plans the same on any machine
+// under any load (the tests compare it with another run and assert its outcome).
+const char* const kBudget = " --iteration-budget 60";
 const RunFolder& rendered_run() {
   static RunFolder r = [] {
     RunFolder f;
     f.dir = fs::path(testing::TempDir()) / ("render_run_" + std::to_string(::getpid()));
     fs::remove_all(f.dir);
     f.exit_code = sh(std::string(TESTBED_EXE) + " run " + TESTBED_SCENARIOS +
-                     "/straight_parked_car.yaml --out " + f.dir.string() +
+                     "/straight_parked_car.yaml --out " + f.dir.string() + kBudget +
                      " --render --size 500x350 --window 50 > " + f.dir.string() + ".log 2>&1");
     return f;
   }();
@@ -319,14 +322,16 @@ TEST(RenderRun, ImagesDrawnWithTheRunEqualImagesDrawnFromItsFiles) {
 
 TEST(RenderRun, RenderingChangesNothingThePlannerDid) {
   // Drawing happens after the run: the same scenario without --render plans the same cycles with
-  // the same statuses and iterations (solve times are wall clock and vary).
+  // the same statuses and iterations (solve times are wall clock and vary). Both runs use the
+  // iteration budget: with the wall-clock cutoff, a loaded machine could cut off a cycle in one
+  // run and not in the other.
   const RunFolder& r = rendered_run();
   ASSERT_EQ(r.exit_code, 0);
   const fs::path plain =
       fs::path(testing::TempDir()) / ("render_plain_" + std::to_string(::getpid()));
   fs::remove_all(plain);
   ASSERT_EQ(sh(std::string(TESTBED_EXE) + " run " + TESTBED_SCENARIOS +
-               "/straight_parked_car.yaml --out " + plain.string() + " > /dev/null 2>&1"),
+               "/straight_parked_car.yaml --out " + plain.string() + kBudget + " > /dev/null 2>&1"),
             0);
   EXPECT_FALSE(fs::exists(plain / "images"));
   const RunData a = load_run(r.dir.string()), b = load_run(plain.string());

@@ -1,0 +1,29 @@
+# A car parked in the ego's lane of a two-way street just as two oncoming cars arrive there: the
+# ego may use the opposite lane only once they are past, so it waits behind the parked car.
+name: oncoming_wait_behind_parked
+map: ../../maps/urban_grid.net.xml
+duration: 40.0
+seed: 34
+ego:
+  route: [J00toJ10, J10toJ20]
+  start: {lane: 0, pos: 5.0, speed: 6.0}
+  goal: {edge: J10toJ20, pos: 40.0}
+  target_speed: 9.0
+corridor: {lanes: whole_road}
+parked:
+  - {edge: J00toJ10, lane: 0, pos: 45.0, lat: -0.7, length: 5.0}
+traffic:
+  flows:
+    - {route: [J10toJ00], period: 3.0, speed: 9.0, pos: 5.0, begin: 0.0, end: 3.0}
+expect: success
+#
+# KNOWN FAILURE (measured with --iteration-budget 60): ends `stuck` at t = 19.5 s ("no progress for 10 s, 111.198 m before the goal").
+# The swept boxes of the two oncoming cars close the opposite lane beside the parked car, so the
+# corridor builder's travel limit stops the ego 0.3 m before the parked car's inflated box: its
+# front bumper comes to rest 0.7 m behind the car (rear axle at s = 37.80 m, cycle 79). From
+# there a car without reverse cannot pull out around a car that covers 1.1 m of its lane: from
+# cycle 79 (t = 7.9 s) on the road is clear (max_travel -1) but every cycle's warm plan stalls and
+# its cold retry too (70-73 iterations a cycle, both "optimal" plans at rest). A careful driver
+# stops a car length back and passes once the oncoming cars are by. Starting at rest 0.8 m behind
+# such a car fails too (planner_failure: 10 failed cycles from the first). Fix: stop before a blocked gap
+# far enough back to pull out (about the distance the turning radius needs), not 0.3 m.

@@ -1,0 +1,32 @@
+# Bad Hersfeld (OpenStreetMap, see maps/ATTRIBUTION.md): a residential street, two-way with a
+# 3.2 m lane each way, that turns 100 degrees to the right within 15 m (lane radius about 9 m);
+# cars parked at the kerb before, in the tightest part of and after the bend; no traffic.
+# A careful driver passes the car in the bend on the outer, opposite lane (3.8 m between the car
+# and the road's edge for a 1.9 m car). KNOWN FAILURE, see the comment at the end.
+name: real_hersfeld_parked_in_sharp_bend
+map: ../../maps/real_bad_hersfeld.net.xml
+duration: 60.0
+seed: 42
+ego:
+  route: ['-25945925#3', '25945929#0', '830000331#1']
+  start: {lane: 0, pos: 110.0, speed: 6.0}
+  goal: {edge: '830000331#1', pos: 30.0}
+  target_speed: 8.0
+corridor: {lanes: whole_road}
+parked:
+  - {edge: '25945929#0', lane: 0, pos: 60.0, lat: -0.6}
+  - {edge: '25945929#0', lane: 0, pos: 110.0, lat: -0.6}
+  - {edge: '25945929#0', lane: 0, pos: 160.0, lat: -0.6}
+expect: success
+#
+# KNOWN FAILURE (measured with --iteration-budget 60): ends `stuck` at t = 35.6 s ("no progress
+# for 10 s, 150.146 m before the goal"). The ego slows down beside the car parked in the bend
+# (parked_1, centre at s = 267.7 m) and comes to rest at s = 274.50 m (cycle 279, t = 27.9 s)
+# with no travel limit (max_travel -1), no lead vehicle and target speed 8 m/s: every cycle from
+# then on is `optimal` (16-20 iterations) with a plan at rest. The corridor beside the car is
+# wider than the builder's blocking width (no travel limit), but in a 9 m radius the front circle
+# sits on the chord, about 0.45 m further out than the rear one, so the two circles need more
+# than the straight-road gap: the optimizer ends in a stationary local optimum instead of either
+# passing or the loop reporting the gap as blocked. Without the car in the bend (the two others
+# only) the same route succeeds; with the oncoming traffic it fails differently (see
+# real_hersfeld_bend_oncoming.yaml).
