@@ -18,11 +18,13 @@ def fmt(v, prec=2):
 def main(d):
     with open(os.path.join(d, "revision")) as f:
         revision = f.read().strip()
-    runs = sorted(os.listdir(os.path.join(d, "runs")))
+    runs = sorted(f[:-4] for f in os.listdir(os.path.join(d, "runs")) if f.endswith(".log"))
     rows, ok, cycles = [], 0, 0
     for name in runs:
         path = os.path.join(d, "runs", name, "summary.json")
         if not os.path.isfile(path):
+            # A run that did not finish counts against the table, with its log named.
+            rows.append(f"| {name} | no summary.json (see runs/{name}.log) | | | | | | | | |")
             continue
         with open(path) as f:
             s = json.load(f)

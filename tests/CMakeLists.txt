@@ -29,6 +29,10 @@ target_compile_definitions(closed_loop_tests PRIVATE TESTBED_EXE="$<TARGET_FILE:
                                                      PLANNER_BENCH="$<TARGET_FILE:planner_bench>"
                                                      TESTBED_SCENARIOS="${CMAKE_SOURCE_DIR}/scenarios")
 add_dependencies(closed_loop_tests testbed planner_bench)
+# ShippedScenario has one test per scenarios/*.yaml, found when the tests are discovered (after
+# linking): a scenario added or removed re-globs at the next build and relinks, so ctest sees it.
+file(GLOB shipped_scenarios CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/scenarios/*.yaml")
+set_property(TARGET closed_loop_tests APPEND PROPERTY LINK_DEPENDS ${shipped_scenarios})
 gtest_discover_tests(closed_loop_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # Rendering: known scenes pixel by pixel, and run folders drawn by the testbed executable.
