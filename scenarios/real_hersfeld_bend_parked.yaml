@@ -1,5 +1,5 @@
 # Bad Hersfeld (OpenStreetMap, see maps/ATTRIBUTION.md): a residential street, two-way with a
-# 3.2 m lane each way, that turns 100 degrees to the right within 15 m (lane radius about 9 m);
+# 3.2 m lane each way, that turns 100 degrees to the right within 15 m (lane radius about 8 m);
 # cars parked at the kerb 40 m before and 40 m after the bend; the ego passes them on the
 # opposite lane. (With a third car in the tightest part of the bend, or with oncoming traffic,
 # the planner fails: scenarios/known_failures/.)

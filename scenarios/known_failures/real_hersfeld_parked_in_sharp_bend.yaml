@@ -1,5 +1,5 @@
 # Bad Hersfeld (OpenStreetMap, see maps/ATTRIBUTION.md): a residential street, two-way with a
-# 3.2 m lane each way, that turns 100 degrees to the right within 15 m (lane radius about 9 m);
+# 3.2 m lane each way, that turns 100 degrees to the right within 15 m (lane radius about 8 m);
 # cars parked at the kerb before, in the tightest part of and after the bend; no traffic.
 # A careful driver passes the car in the bend on the outer, opposite lane (3.8 m between the car
 # and the road's edge for a 1.9 m car). KNOWN FAILURE, see the comment at the end.
@@ -24,9 +24,10 @@ expect: success
 # (parked_1, centre at s = 267.7 m) and comes to rest at s = 274.50 m (cycle 279, t = 27.9 s)
 # with no travel limit (max_travel -1), no lead vehicle and target speed 8 m/s: every cycle from
 # then on is `optimal` (16-20 iterations) with a plan at rest. The corridor beside the car is
-# wider than the builder's blocking width (no travel limit), but in a 9 m radius the front circle
-# sits on the chord, about 0.45 m further out than the rear one, so the two circles need more
-# than the straight-road gap: the optimizer ends in a stationary local optimum instead of either
-# passing or the loop reporting the gap as blocked. Without the car in the bend (the two others
-# only) the same route succeeds; with the oncoming traffic it fails differently (see
-# real_hersfeld_bend_oncoming.yaml).
+# wider than the builder's blocking width (else there would be a travel limit). Likely cause (not
+# yet checked cycle by cycle): in an 8 m radius the front circle runs on a chord about 0.5 m
+# (wheelbase squared over twice the radius) outside the rear one's path, so the two circles need
+# more than the straight-road gap, and the optimizer ends in a stationary local optimum instead of
+# either passing or the loop reporting the gap as blocked. Without the car in the bend (the two
+# others only: real_hersfeld_bend_parked.yaml) the same route succeeds; with oncoming traffic it
+# fails differently (real_hersfeld_bend_oncoming.yaml).
