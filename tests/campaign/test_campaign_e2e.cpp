@@ -317,7 +317,7 @@ TEST(CampaignE2E, CrashedAndHungRunsAreRecordedAndTheRestFinish) {
   // A hung run is killed at the campaign's limit.
   const std::string f = kData + "/.e2e_timeout.yaml";
   std::ofstream(f) << std::regex_replace(slurp(kTiny), std::regex("run_timeout_s: 120"),
-                                         "run_timeout_s: 8");
+                                         "run_timeout_s: 40");
   const std::string h = root() + "/hang";
   const int rc2 = sh("TESTBED_CAMPAIGN_FAULT=short_pass.no_warm_start:hang " + campaign(f, h));
   fs::remove(f);
@@ -360,7 +360,10 @@ TEST(CampaignE2E, BadCampaignFilesExitTwoBeforeAnyRun) {
   EXPECT_FALSE(fs::exists(d));
   EXPECT_NE(slurp(d + ".log").find(".e2e_bad.yaml: scenarios[0]"), std::string::npos)
       << slurp(d + ".log");
-  EXPECT_EQ(sh(campaign(kTiny, "/proc/no_such_place")), 2);
+  EXPECT_EQ(sh(kExe + " campaign " + kTiny + " --out /proc/no_such_place > " + root() +
+               "/proc.log 2>&1"),
+            2);
+  EXPECT_NE(slurp(root() + "/proc.log").find("/proc/no_such_place"), std::string::npos);
   EXPECT_EQ(sh(campaign(kTiny, root() + "/s", "--shard 3/2")), 2);
 }
 

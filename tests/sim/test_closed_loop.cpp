@@ -2,6 +2,7 @@
 // simulation per process), asserting on outcomes and figures from the files it writes.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -35,7 +36,8 @@ struct RunOut {
 RunOut run(const std::string& scenario, const std::string& extra = "") {
   RunOut r;
   r.dir = fs::path(testing::TempDir()) /
-          ("run_" + fs::path(scenario).stem().string() + std::to_string(std::rand()));
+          ("run_" + fs::path(scenario).stem().string() + "_" + std::to_string(::getpid()) + "_" +
+           std::to_string(std::rand()));
   fs::remove_all(r.dir);
   const std::string cmd = kTestbed + " run " + scenario + " --out " + r.dir.string() + " " + extra +
                           " > " + (r.dir.string() + ".log") + " 2>&1";
@@ -239,6 +241,7 @@ TEST(ClosedLoop, RecordedProblemsReplayToTheSameIterations) {
   ASSERT_EQ(a.exit_code, 0) << a.summary.dump(2);
   ASSERT_TRUE(fs::exists(a.dir / "problems.bin"));
   const fs::path out = a.dir.string() + "_replay";
+  fs::remove_all(out);
   const std::string cmd = std::string(PLANNER_BENCH) + " --replay " + a.dir.string() +
                           " --configs default --out " + out.string() + " > " + out.string() +
                           ".log 2>&1";

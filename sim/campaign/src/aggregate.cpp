@@ -43,6 +43,8 @@ void read_cycles(const std::string& file, RunRow* row) {
   while (std::getline(in, line)) {
     ++n;
     const auto c = split(line);
+    // A run that crashed can leave its last line cut short: that cycle did not finish.
+    if (c.size() < header.size() && in.peek() == std::char_traits<char>::eof()) break;
     if (c.size() < header.size())
       throw std::runtime_error(file + ": line " + std::to_string(n) + ": too few columns");
     try {

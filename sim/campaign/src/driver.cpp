@@ -242,7 +242,9 @@ class Pool {
 int claim(const std::string& dir) {
   fs::create_directories(dir + "/runs");
   const std::string lock = dir + "/.lock";
-  const int fd = ::open(lock.c_str(), O_RDWR | O_CREAT, 0644);
+  // Close-on-exec: the runs must not inherit the lock (a run outliving a killed driver would
+  // keep the folder locked).
+  const int fd = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd < 0) throw std::runtime_error(lock + ": cannot create: " + std::strerror(errno));
   if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
     ::close(fd);
