@@ -29,6 +29,7 @@ add_dependencies(sim_io git_revision)
 # The closed loop against the World interface: maps, scenarios, corridor, ego, checks, recording.
 add_library(sim_core
   src/closed_loop.cpp
+  src/stall.cpp
   src/corridor_builder.cpp
   src/ego.cpp
   src/road_network.cpp

@@ -498,7 +498,9 @@ class HeadingConstraint final : public StateConstraint {
 };
 
 // Front bumper's arc length along the reference, approximated from the rear axle's projection:
-// s(p) + Lf cos(theta - heading(p)) <= limit.
+// s(p) + Lf cos(theta - heading(p)) <= limit; the last state adds its stopping distance at a
+// moderate deceleration, c v^2 (a horizon that ends at the limit at speed would leave the next
+// cycles a limit closer than the car can stop in).
 class TravelConstraint final : public StateConstraint {
  public:
   const char* name() const override { return "travel"; }
@@ -509,7 +511,8 @@ class TravelConstraint final : public StateConstraint {
     v[0] = kX;
     v[1] = kY;
     v[2] = kTheta;
-    return 3;
+    v[3] = kV;
+    return 4;
   }
   void row_bounds(const NlpData& d, int, int, double* lo, double* hi) const override {
     *lo = -kInf;
@@ -520,21 +523,26 @@ class TravelConstraint final : public StateConstraint {
     const double lf = e.data->vehicle.wheelbase + e.data->vehicle.front_overhang();
     const double phi = e.x[var_index(i, kTheta)] - p.heading;
     const double c = std::cos(phi), s = std::sin(phi);
+    const double cv = i == e.data->n - 1 ? e.data->travel_stop_coef : 0.0;
+    const double v = e.x[var_index(i, kV)];
     if (level >= 1) {
       g[0] = p.s_grad[0] + lf * s * p.heading_grad[0];
       g[1] = p.s_grad[1] + lf * s * p.heading_grad[1];
       g[2] = -lf * s;
+      g[3] = 2.0 * cv * v;
       if (level >= 2) {
+        // Row-major 4 x 4 over (x, y, theta, v).
         const double hx = p.heading_grad[0], hy = p.heading_grad[1];
         H[0] = p.s_hess[0] - lf * c * hx * hx + lf * s * p.heading_hess[0];
-        H[1] = H[3] = p.s_hess[1] - lf * c * hx * hy + lf * s * p.heading_hess[1];
-        H[4] = p.s_hess[2] - lf * c * hy * hy + lf * s * p.heading_hess[2];
-        H[2] = H[6] = lf * c * hx;
-        H[5] = H[7] = lf * c * hy;
-        H[8] = -lf * c;
+        H[1] = H[4] = p.s_hess[1] - lf * c * hx * hy + lf * s * p.heading_hess[1];
+        H[5] = p.s_hess[2] - lf * c * hy * hy + lf * s * p.heading_hess[2];
+        H[2] = H[8] = lf * c * hx;
+        H[6] = H[9] = lf * c * hy;
+        H[10] = -lf * c;
+        H[15] = 2.0 * cv;
       }
     }
-    return p.s + lf * c;
+    return p.s + lf * c + cv * v * v;
   }
 };
 

@@ -25,18 +25,32 @@ double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-// Shortest distance to stop from (v, a) with the jerk and deceleration bounds [m].
-double min_stopping_distance(double v, double a, const Limits& l) {
-  const double h = 0.005;
+}  // namespace
+
+// Shortest distance to come to rest from (v, a) within the jerk and deceleration bounds [m].
+// At rest the acceleration must be back at zero (v >= 0 at every state, and the jerk bound
+// keeps a braking car from dropping its deceleration at once), so the hardest stop ramps the
+// deceleration up at j_min to a_min and releases it at j_max to reach a = 0 when v = 0: braking
+// at a_min until v = 0 alone is 0.17 m shorter from 4 m/s^2 and not feasible (issue 8: a travel
+// limit moved to that distance left the NLP infeasible, and the solver ran out of iterations).
+double min_stopping_distance(double v, double a, const Limits& l, double* time) {
+  const double h = 0.001;
   double d = 0.0;
-  for (int k = 0; k < 20000 && v > 0.0; ++k) {
-    a = std::max(l.a_min, a + l.j_min * h);
-    const double vn = v + a * h;
-    d += vn > 0.0 ? 0.5 * (v + vn) * h : 0.5 * v * (v / std::max(-a, 1e-9));
+  int k = 0;
+  for (; k < 100000 && v > 1e-9; ++k) {
+    // Releasing from a < 0 at j_max sheds a^2 / (2 j_max) of speed.
+    const bool release = a < 0.0 && v <= a * a / (2.0 * l.j_max);
+    const double an = release ? std::min(0.0, a + l.j_max * h) : std::max(l.a_min, a + l.j_min * h);
+    const double vn = std::max(0.0, v + 0.5 * (a + an) * h);
+    d += 0.5 * (v + vn) * h;
     v = vn;
+    a = an;
   }
+  if (time != nullptr) *time = k * h;
   return d;
 }
+
+namespace {
 
 void pack(const Trajectory& t, std::vector<double>& x) {
   const int n = static_cast<int>(t.states.size());
@@ -228,12 +242,11 @@ PlanResult Planner::plan(const PlanningProblem& p, const WarmStart* warm, double
   const auto t_start = Clock::now();
   Impl& I = *impl_;
   const SolverOptions& opt = I.opt;
-  const auto deadline =
-      t_start + std::chrono::microseconds(static_cast<long long>(
-                    (std::isfinite(opt.time_budget_ms)
-                         ? std::clamp(opt.time_budget_ms, 0.0, kMaxTimeBudgetMs)
-                         : 0.0) *
-                    1000.0));
+  const auto deadline = t_start + std::chrono::microseconds(static_cast<long long>(
+                                      (std::isfinite(opt.time_budget_ms)
+                                           ? std::clamp(opt.time_budget_ms, 0.0, kMaxTimeBudgetMs)
+                                           : 0.0) *
+                                      1000.0));
   PlanResult r;
   auto finish = [&](PlanStatus s, std::string msg) {
     r.status = s;
@@ -294,16 +307,27 @@ PlanResult Planner::plan(const PlanningProblem& p, const WarmStart* warm, double
   // Travel limit on the front bumper's arc length. If the start is already past it, the car
   // can only stop as soon as it can: move the limit to where that is possible.
   const double lf = p.vehicle.wheelbase + p.vehicle.front_overhang();
-  const double d_stop = min_stopping_distance(p.start.v, p.start.a, p.limits);
+  double t_stop = 0.0;
+  const double d_stop = min_stopping_distance(p.start.v, p.start.a, p.limits, &t_stop);
   if (std::isfinite(p.max_travel) && p.max_travel >= 0.0) {
     d.travel_limited = true;
     d.travel_limit_s = p0.s + p.max_travel;
     const double front_now = p0.s + lf * std::cos(d.start.theta - p0.heading);
-    const double earliest = front_now + d_stop + 0.05;
+    // A limit the hardest stop only just reaches leaves the interior-point method an almost
+    // empty feasible set (and the step model's 0.1 s grid loses a few cm against the continuous
+    // stop): within kTravelBand of it, the limit is moved to the band's edge, like the start
+    // band of the corridor below.
+    constexpr double kTravelBand = 0.25;  // [m]
+    const double earliest = front_now + d_stop + kTravelBand;
     if (earliest > d.travel_limit_s) {
       r.message = "travel limit closer than the stopping distance; stopping as soon as possible";
       d.travel_limit_s = earliest;
     }
+    // The end of the horizon must be able to stop before the limit at a moderate deceleration.
+    // Where the hardest stop ends within the horizon, that stop (at rest at its end) satisfies
+    // this too, so the term never makes a feasible problem infeasible.
+    constexpr double kTerminalDecel = 2.0;  // [m/s^2]
+    if (t_stop < p.horizon - 0.5) d.travel_stop_coef = 0.5 / kTerminalDecel;
   }
 
   // Collision circles of the start: relax their bounds near the start when outside.
@@ -364,8 +388,8 @@ PlanResult Planner::plan(const PlanningProblem& p, const WarmStart* warm, double
     // the front overhang ahead of it): the builder stops the bumper just before a narrowing,
     // and the corner rounding there must not make the stop infeasible (issue 8, class 3).
     const double s_hi = p0.s + lf * std::cos(d.start.theta - p0.heading) + progress;
-    const double s_end = std::min(s_hi, d.travel_limited ? d.travel_limit_s : s_hi) -
-                         p.vehicle.front_overhang();
+    const double s_end =
+        std::min(s_hi, d.travel_limited ? d.travel_limit_s : s_hi) - p.vehicle.front_overhang();
     for (double s = p0.s; s <= s_end; s += 0.5) {
       if (budget.passed()) return cut_off("in the corridor width check");
       const double w = corridor_width_at(cor, s);
@@ -424,9 +448,9 @@ PlanResult Planner::plan(const PlanningProblem& p, const WarmStart* warm, double
     LateralTarget target;
     if (opt.guess_follows_corridor) {
       const double reach = std::max(p.start.v, p.target_speed) * p.horizon + 20.0;
-      target = corridor_target(cor, p0.s - 5.0, p0.s + reach,
-                               R + std::max(cor.left_margin, cor.right_margin) + 0.3, 12.0,
-                               &budget);
+      target =
+          corridor_target(cor, p0.s - 5.0, p0.s + reach,
+                          R + std::max(cor.left_margin, cor.right_margin) + 0.3, 12.0, &budget);
     }
     guess = p_controller_rollout(d.start, cor.reference, p.vehicle, p.limits, p.target_speed, n,
                                  step, opt.projection, pc, travel_s,

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstring>
+#include <deque>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -23,6 +24,7 @@
 #include "sim/problem_log.hpp"
 #include "sim/road_surface.hpp"
 #include "sim/route_path.hpp"
+#include "sim/stall.hpp"
 #include "sim/stats.hpp"
 
 namespace sim {
@@ -158,44 +160,6 @@ void write_road_csv(const std::string& file, const RoadNetwork& net, const Route
   if (!out) throw OutputError(file, std::string("write failed (") + std::strerror(errno) + ")");
 }
 
-// The speed the road's curvature allows near a point of the reference: the largest three-point
-// curvature (points 1.5 m apart) from `behind` metres before the point's nearest sample to
-// `ahead` metres after it, against the centripetal limit.
-double curve_speed(const Polyline2& ref, Point2 p, double behind, double ahead, double centri_max) {
-  if (ref.size() < 3) return INFINITY;
-  size_t near = 0;
-  double best = INFINITY;
-  for (size_t k = 0; k < ref.size(); ++k) {
-    const double d = std::hypot(ref[k].x - p.x, ref[k].y - p.y);
-    if (d < best) {
-      best = d;
-      near = k;
-    }
-  }
-  // Arc length of each sample.
-  std::vector<double> s(ref.size(), 0.0);
-  for (size_t k = 1; k < ref.size(); ++k)
-    s[k] = s[k - 1] + std::hypot(ref[k].x - ref[k - 1].x, ref[k].y - ref[k - 1].y);
-  auto at = [&](double q) {
-    q = std::clamp(q, 0.0, s.back());
-    const size_t i = static_cast<size_t>(std::upper_bound(s.begin(), s.end(), q) - s.begin());
-    const size_t b = std::min(std::max<size_t>(i, 1), ref.size() - 1), a = b - 1;
-    const double f = s[b] > s[a] ? (q - s[a]) / (s[b] - s[a]) : 0.0;
-    return Point2{ref[a].x + f * (ref[b].x - ref[a].x), ref[a].y + f * (ref[b].y - ref[a].y)};
-  };
-  double kmax = 0.0;
-  const double h = 1.5;
-  for (double q = s[near] - behind; q <= s[near] + ahead; q += 0.5) {
-    if (q - h < 0.0 || q + h > s.back()) continue;
-    const Point2 a = at(q - h), b = at(q), c = at(q + h);
-    const double cross = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
-    const double la = std::hypot(b.x - a.x, b.y - a.y), lb = std::hypot(c.x - b.x, c.y - b.y),
-                 lc = std::hypot(c.x - a.x, c.y - a.y);
-    if (la * lb * lc > 1e-9) kmax = std::max(kmax, std::abs(2.0 * cross) / (la * lb * lc));
-  }
-  return kmax > 1e-6 ? std::sqrt(centri_max / kmax) : INFINITY;
-}
-
 std::string csv_text(std::string s) {
   for (char& c : s) {
     if (c == ',' || c == '\n' || c == '"') c = ';';
@@ -275,6 +239,15 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
     popt.time_budget_ms = 1e9;  // no wall clock: the run is reproducible on any machine
   }
   planner::Planner planner(popt);
+  // The stall rescue's cold solve has its own budget (three times the cycle's): a cold start
+  // from the P-controller needs more iterations than a warm one, and cutting it short at the
+  // cycle's budget kept the stalled plan (issue 8, class 1).
+  planner::SolverOptions rescue_opt = popt;
+  rescue_opt.max_iterations = 3 * popt.max_iterations;
+  if (opt.iteration_budget <= 0) rescue_opt.time_budget_ms = 3.0 * popt.time_budget_ms;
+  planner::Planner rescue_planner(rescue_opt);
+  const StallCheck stall_check;
+  std::deque<std::pair<double, double>> progress;  // (t, s_ego) over the last stall window
   const planner::VehicleParams& veh = sc.ego.vehicle;
   const double R = planner::default_circles(veh).radius;
   const RoadSurface road(net);
@@ -436,15 +409,21 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
       int retry_iterations = 0;
       const char* kept = "";
       // A warm start can stay in the local optimum of stopping before an obstacle it could pass
-      // (the previous plans approached it slowing down). When the plan stalls although nothing
-      // asks it to stop, try a cold start too and keep the better plan.
-      // Slow for a bend (the road's curvature near the plan's end) is not a stall.
-      if (planner::has_trajectory(r.status) && r.warm_started && prob.max_travel < 0.0 &&
-          cb.lead_id.empty() && r.states.back().v < 0.3 * prob.target_speed &&
-          r.states.back().v < 0.3 * curve_speed(r.used_reference,
-                                                {r.states.back().x, r.states.back().y}, 5.0, 15.0,
-                                                limits.centri_acc_max)) {
-        PlanResult cold = planner.plan(prob, nullptr, 0.0);
+      // (the previous plans approached it slowing down). When the plan barely moves in its first
+      // seconds although the target speed and the travel limit allow it, and the ego has not
+      // been getting anywhere either, try a cold start too and keep the better plan.
+      const double lf = veh.wheelbase + veh.front_overhang();
+      const double room = prob.max_travel >= 0.0 ? std::max(0.0, prob.max_travel - lf) : -1.0;
+      while (!progress.empty() && progress.front().first < t - stall_check.window_s - 0.05)
+        progress.pop_front();
+      const bool full_window =
+          !progress.empty() && progress.front().first <= t - stall_check.window_s + 0.05;
+      const double ego_progress = full_window ? s_ego - progress.front().second : INFINITY;
+      if (planner::has_trajectory(r.status) && r.warm_started &&
+          is_stall(planned_distance(r.states, dt, stall_check),
+                   stall_allowance(prob.start.v, prob.target_speed, room, stall_check),
+                   ego_progress, stall_check)) {
+        PlanResult cold = rescue_planner.plan(prob, nullptr, 0.0);
         const double both_ms = r.timing.total_ms + cold.timing.total_ms;
         const int both_it = r.iterations + cold.iterations;
         const bool any_cut = r.cut_off_by_time || cold.cut_off_by_time;
@@ -460,6 +439,7 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
         r.cut_off_by_time = any_cut;
         ++retried_cycles;
       }
+      progress.emplace_back(t, s_ego);
       t_plan += ms_since(tp);
       if (r.cut_off_by_time) ++(planner::has_trajectory(r.status) ? cutoff_feasible : cutoff_none);
       if (problem_log) {

@@ -282,7 +282,17 @@ CorridorBuild build_corridor(const CorridorRequest& r) {
     if (a.kind == Actor::Kind::kParked) {
       box = box.inflated(r.obstacle_margin);
     } else if (oncoming && r.mode == CorridorMode::kWholeRoad) {
-      const double sweep = a.speed * r.horizon;
+      // Swept towards the ego only as far as where the two will have passed each other: the
+      // places it sweeps after that the ego has already left. Sweeping the whole horizon (at
+      // 10 m/s, 60 m) moved the corridor's side onto an ego in the middle of passing a parked
+      // car and left the planner no feasible plan (issue 8). The meeting is taken at half the
+      // ego's speed (the plan may slow down), and the ego's length is passed too.
+      const double gap = (pc.s + s0 - 0.5 * a.box.length) - (out.ego_s + front);
+      const double v_ego = 0.5 * std::max(0.0, r.ego.v);
+      const double meet =
+          a.speed > 0.0 ? a.speed * (std::max(0.0, gap) + r.vehicle.length) / (a.speed + v_ego)
+                        : 0.0;
+      const double sweep = std::min(a.speed * r.horizon, meet + 2.0);
       box.x += 0.5 * sweep * std::cos(box.heading);
       box.y += 0.5 * sweep * std::sin(box.heading);
       box.length += sweep;

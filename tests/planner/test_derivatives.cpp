@@ -294,7 +294,8 @@ TEST(Values, ObjectiveAndConstraintsFollowThePapersFormulas) {
       EXPECT_NEAR(g[ca + i - 1], s1.v * s1.v * s1.kappa, 1e-12);
       EXPECT_NEAR(g[cj + i - 1], 2 * s1.v * s1.a * s1.kappa + s1.v * s1.v * dk, 1e-12);
       EXPECT_NEAR(g[hd + i - 1], s1.theta, 1e-9);
-      EXPECT_NEAR(g[tr + i - 1], s1.x + lf * std::cos(s1.theta), 1e-9);
+      const double stop = i == n - 1 ? d.travel_stop_coef * s1.v * s1.v : 0.0;
+      EXPECT_NEAR(g[tr + i - 1], s1.x + lf * std::cos(s1.theta) + stop, 1e-9);
       for (int c = 0; c < nc; ++c) {
         const double o = d.circles.offsets[c];
         const double cx = s1.x + o * std::cos(s1.theta), cy = s1.y + o * std::sin(s1.theta);

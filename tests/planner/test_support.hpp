@@ -44,6 +44,7 @@ inline NlpFixture make_fixture(const PlanningProblem& p, bool travel_limit = fal
   }
   d.travel_limited = travel_limit;
   d.travel_limit_s = 30.0;
+  d.travel_stop_coef = travel_limit ? 0.25 : 0.0;  // the last state's stopping distance at 2 m/s^2
   const StepModel step(p.dt, 10);
   const Trajectory t =
       p_controller_rollout(p.start, f.corridor->reference, p.vehicle, p.limits, p.target_speed, d.n,

@@ -43,6 +43,9 @@ struct NlpData {
   /// Arc length on the reference the front bumper must not pass; +inf for none.
   double travel_limit_s = 0.0;
   bool travel_limited = false;
+  /// 1 / (2 b): the last state's travel row adds v^2 / (2 b), so that the end of the horizon can
+  /// still stop before the limit at deceleration b (0: off).
+  double travel_stop_coef = 0.0;
   int quadrature_order = 10;
   bool smooth_huber = true;
 

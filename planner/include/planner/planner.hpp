@@ -16,7 +16,7 @@ namespace planner {
 /// Ranges of the inputs: they keep the work of one plan() call bounded (the corridor is resampled
 /// every resample_step metres, the guess samples up to max(v, target) * horizon metres) and the
 /// problem physically plausible.
-inline constexpr double kMinDt = 0.01, kMaxDt = 1.0;  ///< [s]
+inline constexpr double kMinDt = 0.01, kMaxDt = 1.0;   ///< [s]
 inline constexpr double kMaxHorizon = 30.0;            ///< [s]
 inline constexpr double kMaxSpeed = 70.0;              ///< start and target speed [m/s]
 inline constexpr double kMaxCoordinate = 1e7;          ///< |x|, |y| [m]
@@ -41,6 +41,12 @@ std::string linear_solver_unavailable(const std::string& name);
 
 /// Number of states (including the start) of a problem: round(horizon / dt) + 1.
 int num_states(const PlanningProblem& p);
+
+/// Shortest distance [m] in which a car at speed v [m/s] and acceleration a [m/s^2] comes to
+/// rest (v = 0 and a = 0) within the limits' deceleration and jerk bounds: the deceleration
+/// ramps up at j_min to a_min and is released at j_max so that it reaches 0 when v does.
+/// `time`, if given, receives how long that stop takes [s].
+double min_stopping_distance(double v, double a, const Limits& limits, double* time = nullptr);
 
 class Planner {
  public:
