@@ -17,7 +17,8 @@ target_compile_definitions(sim_io_tests PRIVATE PLANNER_BENCH="$<TARGET_FILE:pla
 add_dependencies(sim_io_tests planner_bench)
 gtest_discover_tests(sim_io_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(sim_tests sim/test_corridor_builder.cpp sim/test_corridor_sides.cpp sim/test_sim_units.cpp)
+add_executable(sim_tests sim/test_corridor_builder.cpp sim/test_corridor_sides.cpp sim/test_sim_units.cpp
+                         sim/test_stall.cpp)
 target_link_libraries(sim_tests PRIVATE sim_core GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE TESTBED_MAPS="${CMAKE_SOURCE_DIR}/maps")
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)

@@ -160,6 +160,44 @@ void write_road_csv(const std::string& file, const RoadNetwork& net, const Route
   if (!out) throw OutputError(file, std::string("write failed (") + std::strerror(errno) + ")");
 }
 
+// The speed the road's curvature allows near a point of the reference: the largest three-point
+// curvature (points 1.5 m apart) from `behind` metres before the point's nearest sample to
+// `ahead` metres after it, against the centripetal limit.
+double curve_speed(const Polyline2& ref, Point2 p, double behind, double ahead, double centri_max) {
+  if (ref.size() < 3) return INFINITY;
+  size_t near = 0;
+  double best = INFINITY;
+  for (size_t k = 0; k < ref.size(); ++k) {
+    const double d = std::hypot(ref[k].x - p.x, ref[k].y - p.y);
+    if (d < best) {
+      best = d;
+      near = k;
+    }
+  }
+  // Arc length of each sample.
+  std::vector<double> s(ref.size(), 0.0);
+  for (size_t k = 1; k < ref.size(); ++k)
+    s[k] = s[k - 1] + std::hypot(ref[k].x - ref[k - 1].x, ref[k].y - ref[k - 1].y);
+  auto at = [&](double q) {
+    q = std::clamp(q, 0.0, s.back());
+    const size_t i = static_cast<size_t>(std::upper_bound(s.begin(), s.end(), q) - s.begin());
+    const size_t b = std::min(std::max<size_t>(i, 1), ref.size() - 1), a = b - 1;
+    const double f = s[b] > s[a] ? (q - s[a]) / (s[b] - s[a]) : 0.0;
+    return Point2{ref[a].x + f * (ref[b].x - ref[a].x), ref[a].y + f * (ref[b].y - ref[a].y)};
+  };
+  double kmax = 0.0;
+  const double h = 1.5;
+  for (double q = s[near] - behind; q <= s[near] + ahead; q += 0.5) {
+    if (q - h < 0.0 || q + h > s.back()) continue;
+    const Point2 a = at(q - h), b = at(q), c = at(q + h);
+    const double cross = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+    const double la = std::hypot(b.x - a.x, b.y - a.y), lb = std::hypot(c.x - b.x, c.y - b.y),
+                 lc = std::hypot(c.x - a.x, c.y - a.y);
+    if (la * lb * lc > 1e-9) kmax = std::max(kmax, std::abs(2.0 * cross) / (la * lb * lc));
+  }
+  return kmax > 1e-6 ? std::sqrt(centri_max / kmax) : INFINITY;
+}
+
 std::string csv_text(std::string s) {
   for (char& c : s) {
     if (c == ',' || c == '\n' || c == '"') c = ';';
@@ -419,10 +457,19 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
       const bool full_window =
           !progress.empty() && progress.front().first <= t - stall_check.window_s + 0.05;
       const double ego_progress = full_window ? s_ego - progress.front().second : INFINITY;
+      // The earlier rule too: a plan ending slow with no limit ahead, unless slow for a bend
+      // (it catches a stall while the car still rolls, where a cold solve still finds a way).
+      const bool ends_slow =
+          prob.max_travel < 0.0 && cb.lead_id.empty() && planner::has_trajectory(r.status) &&
+          r.states.back().v < 0.3 * prob.target_speed &&
+          r.states.back().v < 0.3 * curve_speed(r.used_reference,
+                                                {r.states.back().x, r.states.back().y}, 5.0, 15.0,
+                                                limits.centri_acc_max);
       if (planner::has_trajectory(r.status) && r.warm_started &&
-          is_stall(planned_distance(r.states, dt, stall_check),
-                   stall_allowance(prob.start.v, prob.target_speed, room, stall_check),
-                   ego_progress, stall_check)) {
+          (ends_slow ||
+           is_stall(planned_distance(r.states, dt, stall_check),
+                    stall_allowance(prob.start.v, prob.target_speed, room, stall_check),
+                    ego_progress, stall_check))) {
         PlanResult cold = rescue_planner.plan(prob, nullptr, 0.0);
         const double both_ms = r.timing.total_ms + cold.timing.total_ms;
         const int both_it = r.iterations + cold.iterations;
@@ -569,10 +616,14 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
         outcome = "timeout";
         reason = "the goal was not reached within " + std::to_string(sc.duration) + " s";
       } else {
-        // Waiting at a red light or behind a vehicle is not being stuck.
-        const bool waiting = cb.stop_reason.rfind("red", 0) == 0 ||
-                             cb.stop_reason.rfind("yellow", 0) == 0 ||
-                             cb.stop_reason.rfind("behind", 0) == 0;
+        // Waiting at a red light, behind a vehicle or for oncoming traffic to pass is not being
+        // stuck, while the car stands at that limit (within 1 m of it).
+        const bool at_limit = cb.max_travel >= 0.0 && ego.state().v < 0.1 &&
+                              cb.max_travel - (veh.wheelbase + veh.front_overhang()) < 1.0;
+        const bool waiting =
+            cb.stop_reason.rfind("red", 0) == 0 || cb.stop_reason.rfind("yellow", 0) == 0 ||
+            cb.stop_reason.rfind("behind", 0) == 0 ||
+            (at_limit && cb.stop_reason.find("by oncoming traffic") != std::string::npos);
         if (s_ego > best_s + 0.5 || waiting) {
           best_s = std::max(best_s, s_ego);
           best_s_time = t;

@@ -267,6 +267,7 @@ CorridorBuild build_corridor(const CorridorRequest& r) {
   double reach_lat = 0.0;
   for (const Interval& x : iv)
     reach_lat = std::max({reach_lat, x.left, x.left_b, -x.right, -x.right_b});
+  std::vector<std::pair<double, double>> oncoming_cuts;  // along the window [m]
   for (const Actor& a : r.actors) {
     OrientedBox box = a.box;
     const planner::Projection pc =
@@ -344,6 +345,7 @@ CorridorBuild build_corridor(const CorridorRequest& r) {
     }
     apply_notch(iv, smin, smax, right_side, level);
     out.cut.push_back(a.id);
+    if (a.kind == Actor::Kind::kTraffic) oncoming_cuts.push_back({smin, smax});
   }
 
   // Where the corridor is too narrow for the car, it ends; the front bumper stops before.
@@ -355,6 +357,13 @@ CorridorBuild build_corridor(const CorridorRequest& r) {
       const double block = std::max(x.a, ego_rel);  // where it narrows
       limit = std::max(0.0, block + s0 - out.ego_s - 0.3);
       out.stop_reason = "corridor blocked " + std::to_string(block + s0 - out.ego_s) + " m ahead";
+      // Narrowed there by oncoming traffic: the car waits for it to pass (not stuck).
+      for (const auto& [a, b] : oncoming_cuts) {
+        if (x.a < b && x.b > a) {
+          out.stop_reason += " by oncoming traffic";
+          break;
+        }
+      }
       // The corridor must still reach past the car's front.
       s1 = std::min(s1, s0 + std::max(block, ego_rel + front + 1.0));
       break;

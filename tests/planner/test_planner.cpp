@@ -322,6 +322,39 @@ TEST(Planner, StopsBeforeTheTravelLimit) {
   EXPECT_LT(r.states.back().v, 0.2);
 }
 
+// The hardest stop from 8 m/s at a = 0 with a_min = -4, j = +-4 (closed form): 1 s ramping the
+// deceleration up (7.333 m, v -> 6), 1 s at -4 m/s^2 (4 m, v -> 2), 1 s releasing it (0.667 m).
+TEST(Planner, HardestStopEndsAtRest) {
+  Limits l;
+  double t = 0.0;
+  EXPECT_NEAR(min_stopping_distance(8.0, 0.0, l, &t), 12.0, 0.01);
+  EXPECT_NEAR(t, 3.0, 0.01);
+  // From 2 m/s already braking at -4 m/s^2: only the release, 2 - 2 + 2/3 m.
+  EXPECT_NEAR(min_stopping_distance(2.0, -4.0, l), 2.0 / 3.0, 0.01);
+  EXPECT_EQ(min_stopping_distance(0.0, 0.0, l), 0.0);
+}
+
+// A travel limit 5 m ahead of the front bumper at 10 m/s, where the car needs 17.5 m: the plan
+// stops as hard as it can, at rest within the horizon, and the front bumper goes no farther than
+// that stop plus the band (checked against the closed-form stop, not the planner's own figure).
+TEST(Planner, TravelLimitInsideTheStoppingDistanceStopsHardest) {
+  PlanningProblem p = builtin_problem("cruise_6s").problem;
+  const VehicleParams& v = p.vehicle;
+  const double lf = v.wheelbase + v.front_overhang();
+  p.max_travel = lf + 5.0;
+  Planner planner(unhurried());
+  const PlanResult r = planner.plan(p);
+  ASSERT_EQ(r.status, PlanStatus::kOptimal) << r.message;
+  EXPECT_LE(r.iterations, 40);
+  EXPECT_NE(r.message.find("closer than the stopping distance"), std::string::npos);
+  // From 10 m/s, a = 0: 1 s ramp (9.333 m, v -> 8), 1.5 s at -4 (7.5 m, v -> 2), 1 s release.
+  const double hardest = 9.0 + 1.0 / 3.0 + 7.5 + 2.0 / 3.0;
+  for (const State& s : r.states) {
+    EXPECT_LE(s.x + lf * std::cos(s.theta) - (p.start.x + lf), hardest + 0.25 + 1e-3);
+  }
+  EXPECT_LT(r.states.back().v, 0.05);
+}
+
 TEST(Planner, RecoversFromAStartOutsideTheCorridor) {
   PlanningProblem p = builtin_problem("cruise_6s").problem;
   p.start.y = -1.2;  // right circle edge 1.2 + 1.38 beyond the lane edge at -1.75
@@ -397,7 +430,8 @@ TEST(Planner, ReportsInvalidInputNamingTheField) {
        [](PlanningProblem& p) { std::reverse(p.right.begin(), p.right.end()); }},
       {"left/right: the left boundary lies right of the right one",
        [](PlanningProblem& p) { std::swap(p.left, p.right); }},
-      {"m outside the corridor at its closest sample", [](PlanningProblem& p) {
+      {"m outside the corridor at its closest sample",
+       [](PlanningProblem& p) {
          for (auto& q : p.reference) q.y += 500.0;
        }},
   };

@@ -213,5 +213,27 @@ TEST(ClosedLoopProblems, StartJustInsideTheBoundaryIsSolved) {
   }
 }
 
+// Two Berlin cycles whose travel limit came closer than the car could stop in (the second at
+// 0 m, at 8.3 m/s). The limit used to be moved to a stop that braked at a_min until v = 0, which
+// the step model cannot do (it must release the brake at j_max before it stands), so the NLP was
+// infeasible by a few centimetres and ran out of iterations. Now: the hardest stop that ends at
+// rest plus a 0.25 m band.
+TEST(ClosedLoopProblems, TravelLimitInsideTheStoppingDistanceIsSolved) {
+  for (const char* f :
+       {"berlin_travel_limit_inside_stop.json", "berlin_travel_limit_inside_stop_2.json"}) {
+    const NamedProblem np = load_problem_json(std::string(TESTBED_DATA) + "/" + f);
+    planner::SolverOptions o;
+    o.guess_follows_corridor = true;
+    o.time_budget_ms = 1e6;
+    const planner::PlanResult r = planner::Planner(o).plan(np.problem);
+    EXPECT_EQ(r.status, planner::PlanStatus::kOptimal) << f << ": " << r.message;
+    EXPECT_LE(r.iterations, 30) << f;  // measured 22 and 27 (planner_bench --budget-ms 0)
+    EXPECT_NE(r.message.find("closer than the stopping distance"), std::string::npos) << f;
+    ASSERT_FALSE(r.states.empty()) << f;
+    EXPECT_LT(r.states.back().v, 0.05) << f;  // at rest within the horizon
+    EXPECT_LE(r.max_violation, 1e-5) << f;
+  }
+}
+
 }  // namespace
 }  // namespace sim
