@@ -9,6 +9,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstring>
+#include <deque>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -23,6 +24,7 @@
 #include "sim/problem_log.hpp"
 #include "sim/road_surface.hpp"
 #include "sim/route_path.hpp"
+#include "sim/stall.hpp"
 #include "sim/stats.hpp"
 
 namespace sim {
@@ -275,6 +277,15 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
     popt.time_budget_ms = 1e9;  // no wall clock: the run is reproducible on any machine
   }
   planner::Planner planner(popt);
+  // The stall rescue's cold solve has its own budget (three times the cycle's): a cold start
+  // from the P-controller needs more iterations than a warm one, and cutting it short at the
+  // cycle's budget kept the stalled plan (issue 8, class 1).
+  planner::SolverOptions rescue_opt = popt;
+  rescue_opt.max_iterations = 3 * popt.max_iterations;
+  if (opt.iteration_budget <= 0) rescue_opt.time_budget_ms = 3.0 * popt.time_budget_ms;
+  planner::Planner rescue_planner(rescue_opt);
+  const StallCheck stall_check;
+  std::deque<std::pair<double, double>> progress;  // (t, s_ego) over the last stall window
   const planner::VehicleParams& veh = sc.ego.vehicle;
   const double R = planner::default_circles(veh).radius;
   const RoadSurface road(net);
@@ -444,15 +455,30 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
       int retry_iterations = 0;
       const char* kept = "";
       // A warm start can stay in the local optimum of stopping before an obstacle it could pass
-      // (the previous plans approached it slowing down). When the plan stalls although nothing
-      // asks it to stop, try a cold start too and keep the better plan.
-      // Slow for a bend (the road's curvature near the plan's end) is not a stall.
-      if (planner::has_trajectory(r.status) && r.warm_started && prob.max_travel < 0.0 &&
-          cb.lead_id.empty() && r.states.back().v < 0.3 * prob.target_speed &&
+      // (the previous plans approached it slowing down). When the plan barely moves in its first
+      // seconds although the target speed and the travel limit allow it, and the ego has not
+      // been getting anywhere either, try a cold start too and keep the better plan.
+      const double lf = veh.wheelbase + veh.front_overhang();
+      const double room = prob.max_travel >= 0.0 ? std::max(0.0, prob.max_travel - lf) : -1.0;
+      while (!progress.empty() && progress.front().first < t - stall_check.window_s - 0.05)
+        progress.pop_front();
+      const bool full_window =
+          !progress.empty() && progress.front().first <= t - stall_check.window_s + 0.05;
+      const double ego_progress = full_window ? s_ego - progress.front().second : INFINITY;
+      // The earlier rule too: a plan ending slow with no limit ahead, unless slow for a bend
+      // (it catches a stall while the car still rolls, where a cold solve still finds a way).
+      const bool ends_slow =
+          prob.max_travel < 0.0 && cb.lead_id.empty() && planner::has_trajectory(r.status) &&
+          r.states.back().v < 0.3 * prob.target_speed &&
           r.states.back().v < 0.3 * curve_speed(r.used_reference,
                                                 {r.states.back().x, r.states.back().y}, 5.0, 15.0,
-                                                limits.centri_acc_max)) {
-        PlanResult cold = planner.plan(prob, nullptr, 0.0);
+                                                limits.centri_acc_max);
+      if (planner::has_trajectory(r.status) && r.warm_started &&
+          (ends_slow ||
+           is_stall(planned_distance(r.states, dt, stall_check),
+                    stall_allowance(prob.start.v, prob.target_speed, room, stall_check),
+                    ego_progress, stall_check))) {
+        PlanResult cold = rescue_planner.plan(prob, nullptr, 0.0);
         const double both_ms = r.timing.total_ms + cold.timing.total_ms;
         const int both_it = r.iterations + cold.iterations;
         const bool any_cut = r.cut_off_by_time || cold.cut_off_by_time;
@@ -468,6 +494,7 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
         r.cut_off_by_time = any_cut;
         ++retried_cycles;
       }
+      progress.emplace_back(t, s_ego);
       t_plan += ms_since(tp);
       if (r.cut_off_by_time) ++(planner::has_trajectory(r.status) ? cutoff_feasible : cutoff_none);
       if (problem_log) {
@@ -597,10 +624,14 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
         outcome = "timeout";
         reason = "the goal was not reached within " + std::to_string(sc.duration) + " s";
       } else {
-        // Waiting at a red light or behind a vehicle is not being stuck.
-        const bool waiting = cb.stop_reason.rfind("red", 0) == 0 ||
-                             cb.stop_reason.rfind("yellow", 0) == 0 ||
-                             cb.stop_reason.rfind("behind", 0) == 0;
+        // Waiting at a red light, behind a vehicle or for oncoming traffic to pass is not being
+        // stuck, while the car stands at that limit (within 1 m of it).
+        const bool at_limit = cb.max_travel >= 0.0 && ego.state().v < 0.1 &&
+                              cb.max_travel - (veh.wheelbase + veh.front_overhang()) < 1.0;
+        const bool waiting =
+            cb.stop_reason.rfind("red", 0) == 0 || cb.stop_reason.rfind("yellow", 0) == 0 ||
+            cb.stop_reason.rfind("behind", 0) == 0 ||
+            (at_limit && cb.stop_reason.find("by oncoming traffic") != std::string::npos);
         if (s_ego > best_s + 0.5 || waiting) {
           best_s = std::max(best_s, s_ego);
           best_s_time = t;
