@@ -42,6 +42,12 @@ std::string linear_solver_unavailable(const std::string& name);
 /// Number of states (including the start) of a problem: round(horizon / dt) + 1.
 int num_states(const PlanningProblem& p);
 
+/// Shortest distance [m] in which a car at speed v [m/s] and acceleration a [m/s^2] comes to
+/// rest (v = 0 and a = 0) within the limits' deceleration and jerk bounds: the deceleration
+/// ramps up at j_min to a_min and is released at j_max so that it reaches 0 when v does.
+/// `time`, if given, receives how long that stop takes [s].
+double min_stopping_distance(double v, double a, const Limits& limits, double* time = nullptr);
+
 class Planner {
  public:
   explicit Planner(SolverOptions options = {});
