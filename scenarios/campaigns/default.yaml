@@ -16,6 +16,7 @@ scenarios:
   - files: ../narrow_passage.yaml
     sweep:
       ego.target_speed: [4, 5, 7, 8]
+      duration: [70]    # 40 s is too short to reach the goal at 4-5 m/s
 families:
   - {file: ../families/berlin_passable.yaml, seeds: 80}
   - {file: ../families/hersfeld_passable.yaml, seeds: 80}
