@@ -330,7 +330,7 @@ TEST(CampaignE2E, CrashedAndHungRunsAreRecordedAndTheRestFinish) {
     if (hung) {
       ++timeouts;
       EXPECT_NE(rec["reason"].get<std::string>().find(
-                    "timeout: over the campaign's run_timeout_s of 8 s"),
+                    "timeout: over the campaign's run_timeout_s of 40 s"),
                 std::string::npos)
           << rec["reason"];
     }
