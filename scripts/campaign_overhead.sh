@@ -31,11 +31,12 @@ t.sort()
 print(t[len(t) // 2])
 PY
 )
-python3 - "$out/c" "$jobs" "$start" "$(git rev-parse --short HEAD)" <<'PY'
+python3 - "$out/c" "$jobs" "$start" <<'PY'
 import json, sys
-d, jobs, start, rev = sys.argv[1], int(sys.argv[2]), float(sys.argv[3]), sys.argv[4]
+d, jobs, start = sys.argv[1], int(sys.argv[2]), float(sys.argv[3])
 drv = json.load(open(f"{d}/driver.json"))
 s = json.load(open(f"{d}/summary.json"))
+rev = ",".join(s["git_revisions"])  # the executable's revision, as its runs recorded it
 runs = drv["finished"]
 wall = drv["wall_s"] + drv["aggregate_s"]
 over = 1 - drv["run_process_s"] / (jobs * wall)
