@@ -30,14 +30,6 @@ double since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-std::string last_log_line(const std::string& path) {
-  std::ifstream in(path);
-  std::string line, last;
-  while (std::getline(in, line))
-    if (!line.empty()) last = line;
-  return last;
-}
-
 // Starts `args` with stdout and stderr appended to `log`; returns the child's pid.
 pid_t spawn(const std::vector<std::string>& args, const std::string& log) {
   std::vector<char*> argv;
@@ -176,7 +168,7 @@ class Pool {
         !fs::exists(tmp_dir(*j->spec) + "/summary.json")) {
       // Not a result of the run but of where it runs (a full disk, an unwritable folder): stop
       // starting runs, record none of this one, and let a later resume do it again.
-      stats_->fatal = "run " + j->spec->id + " could not run: " + last_log_line(log_file(*j->spec));
+      stats_->fatal = "run " + j->spec->id + " could not run: " + last_line(log_file(*j->spec));
       fs::remove_all(tmp_dir(*j->spec));
       return true;
     }

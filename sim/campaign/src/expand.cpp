@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "sim/campaign/files.hpp"
 #include "sim/errors.hpp"
 #include "sim/road_network.hpp"
 #include "sim/scenario.hpp"
@@ -18,13 +19,6 @@ namespace sim::campaign {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
 
 std::string emit(const YAML::Node& n) {
   YAML::Emitter e;
@@ -42,7 +36,7 @@ class Maps {
   }
   const std::string& hash(const std::string& path) {
     auto it = hashes_.find(path);
-    if (it == hashes_.end()) it = hashes_.emplace(path, content_hash(read_file(path))).first;
+    if (it == hashes_.end()) it = hashes_.emplace(path, content_hash(read_text(path))).first;
     return it->second;
   }
 

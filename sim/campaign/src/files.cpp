@@ -49,6 +49,14 @@ std::string read_text(const std::string& path) {
   return os.str();
 }
 
+std::string last_line(const std::string& path) {
+  std::ifstream in(path);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  return last;
+}
+
 nlohmann::json read_json(const std::string& path) {
   const std::string text = read_text(path);
   try {

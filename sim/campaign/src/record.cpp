@@ -14,14 +14,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string last_line(const std::string& path) {
-  std::ifstream in(path);
-  std::string line, last;
-  while (std::getline(in, line))
-    if (!line.empty()) last = line;
-  return last;
-}
-
 // The outcome and reason when the run's own summary does not say (or must not be believed).
 void process_outcome(const ProcessEnd& end, const std::string& log, nlohmann::json* rec) {
   (*rec)["outcome"] = "error";

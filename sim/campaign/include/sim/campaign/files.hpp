@@ -14,6 +14,9 @@ void write_atomic(const std::string& path, const std::string& text);
 /// The whole file; throws std::runtime_error naming it if it cannot be read.
 std::string read_text(const std::string& path);
 
+/// The last non-empty line of a text file (empty if it cannot be read): a log's last word.
+std::string last_line(const std::string& path);
+
 /// Parses a JSON file; throws std::runtime_error naming the file.
 nlohmann::json read_json(const std::string& path);
 
