@@ -56,7 +56,7 @@ gtest_discover_tests(random_family_tests DISCOVERY_TIMEOUT 60)
 # Campaigns: statistics, score, campaign files (no SUMO), then the driver end to end through the
 # testbed executable (one process: the tests share one straight-through run as their baseline).
 add_executable(campaign_tests campaign/test_stats.cpp campaign/test_score.cpp
-                              campaign/test_campaign_file.cpp)
+                              campaign/test_campaign_file.cpp campaign/test_aggregate.cpp)
 target_link_libraries(campaign_tests PRIVATE sim_campaign GTest::gtest_main)
 target_compile_definitions(campaign_tests PRIVATE TESTBED_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(campaign_tests DISCOVERY_TIMEOUT 60)

@@ -116,8 +116,8 @@ int cmd_campaign(const CampaignArgs& a) {
     nlohmann::json plan;
     std::cout << sc::report_markdown(summary, sc::collect_runs(a.out, &plan), true);
     std::cout << st.started << " runs started, " << st.skipped << " already done, " << st.killed
-              << " killed at their time limit, " << st.crashed << " crashed; driver " << st.wall_s
-              << " s for " << st.run_proc_s << " s of run processes\n";
+              << " killed at their time limit, " << st.crashed << " crashed; " << st.wall_s
+              << " s of wall time for " << st.run_proc_s << " s of run processes\n";
     sc::write_atomic(a.out + "/driver.json", nlohmann::json{{"started", st.started},
                                                             {"skipped", st.skipped},
                                                             {"finished", st.finished},

@@ -164,6 +164,7 @@ nlohmann::json config_summary(const std::string& cfg, const std::vector<RunRow>&
       per_param[it.key()][it.value().get<std::string>()].add(r);
   }
   nlohmann::json j = all.full();
+  j["per_scenario"] = nlohmann::json::object();
   for (const auto& [k, g] : per_scenario) j["per_scenario"][k] = g.brief();
   j["per_family"] = nlohmann::json::object();
   for (const auto& [k, g] : per_family) j["per_family"][k] = g.full();
