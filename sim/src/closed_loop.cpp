@@ -484,9 +484,10 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
       const bool warm_failed = r.warm_started && !planner::has_trajectory(r.status);
       const bool stalled =
           planner::has_trajectory(r.status) && r.warm_started && t >= rescue_paused_until &&
-          (ends_slow || is_stall(planned_distance(r.states, dt, stall_check),
-                                 stall_allowance(prob.start.v, prob.target_speed, room, stall_check),
-                                 ego_progress, stall_check));
+          (ends_slow ||
+           is_stall(planned_distance(r.states, dt, stall_check),
+                    stall_allowance(prob.start.v, prob.target_speed, room, stall_check),
+                    ego_progress, stall_check));
       if (warm_failed || stalled) {
         PlanResult cold = rescue_planner.plan(prob, nullptr, 0.0);
         const double both_ms = r.timing.total_ms + cold.timing.total_ms;
