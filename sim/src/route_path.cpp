@@ -9,7 +9,67 @@
 namespace sim {
 namespace {
 
+constexpr double kPi = 3.14159265358979323846;
+
 double shape_length(const Polyline2& p) { return planner::polyline_length(p); }
+
+// Corners at which the line turns by more than kFilletAngle become circular arcs of radius up to
+// kFilletRadius: offsetting a sharp corner by the corridor's metres folds the inner side over
+// itself (issue 8, class 2). The arc's tangent points stay within kFilletShare of each adjacent
+// segment, so neighbouring arcs never overlap; where the segments are short, the radius shrinks
+// (and the turn may then be tighter than the car can drive, which turns() reports).
+constexpr double kFilletAngle = 0.5235987755982988;  // 30 deg
+constexpr double kFilletRadius = 8.0;                // [m]
+constexpr double kFilletShare = 0.45;
+constexpr double kFilletStep = 0.0872664625997165;  // 5 deg per arc segment
+
+struct Fillet {
+  size_t first = 0, last = 0;  ///< indices of the arc's end points in the new line
+  double angle = 0.0, radius = 0.0;
+};
+
+// Returns the rounded line; index[i] is the new index of old point i (for a rounded corner, its
+// arc's first point).
+Polyline2 fillet_corners(const Polyline2& in, std::vector<size_t>* index,
+                         std::vector<Fillet>* fillets) {
+  Polyline2 out;
+  index->assign(in.size(), 0);
+  for (size_t i = 0; i < in.size(); ++i) {
+    index->at(i) = out.size();
+    if (i == 0 || i + 1 == in.size()) {
+      out.push_back(in[i]);
+      continue;
+    }
+    const Point2 a = in[i - 1], b = in[i], c = in[i + 1];
+    const double l1 = std::hypot(b.x - a.x, b.y - a.y), l2 = std::hypot(c.x - b.x, c.y - b.y);
+    const double h1 = std::atan2(b.y - a.y, b.x - a.x), h2 = std::atan2(c.y - b.y, c.x - b.x);
+    const double phi = std::remainder(h2 - h1, 2.0 * kPi);
+    if (std::abs(phi) <= kFilletAngle || l1 <= 0.0 || l2 <= 0.0) {
+      out.push_back(b);
+      continue;
+    }
+    const double tan_half = std::tan(0.5 * std::abs(phi));
+    const double tangent = std::min(kFilletRadius * tan_half, kFilletShare * std::min(l1, l2));
+    const double radius = tangent / tan_half;
+    const Point2 start{b.x - tangent * std::cos(h1), b.y - tangent * std::sin(h1)};
+    const double side = phi > 0.0 ? 1.0 : -1.0;  // centre to the left for a left turn
+    const Point2 centre{start.x - side * radius * std::sin(h1),
+                        start.y + side * radius * std::cos(h1)};
+    const int steps = std::max(2, static_cast<int>(std::ceil(std::abs(phi) / kFilletStep)));
+    Fillet f;
+    f.first = out.size();
+    f.angle = phi;
+    f.radius = radius;
+    for (int k = 0; k <= steps; ++k) {
+      const double h = h1 + phi * k / steps;
+      out.push_back(
+          {centre.x + side * radius * std::sin(h), centre.y - side * radius * std::cos(h)});
+    }
+    f.last = out.size() - 1;
+    fillets->push_back(f);
+  }
+  return out;
+}
 
 }  // namespace
 
@@ -70,11 +130,16 @@ RoutePath RoutePath::build(const RoadNetwork& net, const std::vector<std::string
   // skipped (the path's end point replaces the last kept one), and a kept point at which the line
   // turns back by more than 90 degrees is dropped.
   constexpr double kMinSegment = 0.2;  // [m]
+  constexpr double kShortPiece = 1.0;  // [m] a backward turn next to a piece this short is a glitch
   auto add = [&path](Point2 p, bool last) {
     auto& L = path.line_;
     while (L.size() >= 2) {
       const Point2 a = L[L.size() - 2], b = L.back();
       if ((b.x - a.x) * (p.x - b.x) + (b.y - a.y) * (p.y - b.y) >= 0.0) break;
+      // A real corner between long segments stays (and is rounded below).
+      if (std::min(std::hypot(b.x - a.x, b.y - a.y), std::hypot(p.x - b.x, p.y - b.y)) >=
+          kShortPiece)
+        break;
       L.pop_back();
       path.line_s_.pop_back();
     }
@@ -98,6 +163,21 @@ RoutePath RoutePath::build(const RoadNetwork& net, const std::vector<std::string
     }
     first[k] = std::min(first[k], path.line_.size() - 1);
     path.id_ += (path.id_.empty() ? "" : ">") + path.pieces_[k].lane->id;
+  }
+  {
+    std::vector<size_t> index;
+    std::vector<Fillet> fillets;
+    path.line_ = fillet_corners(path.line_, &index, &fillets);
+    for (size_t& f : first) f = index[std::min(f, index.size() - 1)];
+    path.line_s_.assign(1, 0.0);
+    for (size_t k = 1; k < path.line_.size(); ++k) {
+      path.line_s_.push_back(
+          path.line_s_.back() +
+          std::hypot(path.line_[k].x - path.line_[k - 1].x, path.line_[k].y - path.line_[k - 1].y));
+    }
+    for (const Fillet& f : fillets) {
+      path.corners_.push_back({path.line_s_[f.first], path.line_s_[f.last], f.angle, f.radius});
+    }
   }
   double s = 0.0;
   for (size_t k = 0; k < path.pieces_.size(); ++k) {
@@ -161,12 +241,29 @@ std::vector<PathTurn> RoutePath::turns() const {
     t.s0 = pieces_[k].s0;
     t.s1 = pieces_[e].s0 + pieces_[e].length;
     const double in = chord(t.s0 - 1.0, t.s0), outh = chord(t.s1, t.s1 + 1.0);
-    t.angle = std::remainder(outh - in, 2.0 * 3.14159265358979323846);
+    t.angle = std::remainder(outh - in, 2.0 * kPi);
     t.radius = std::abs(t.angle) < kTurnKinkAngle ? std::numeric_limits<double>::infinity()
                                                   : (t.s1 - t.s0) / std::abs(t.angle);
     out.push_back(t);
     k = e;
   }
+  // Rounded corners inside lanes are turns too, unless a junction's turn already covers them.
+  // A corner at a junction's ends (where an internal lane meets a lane at an angle) makes that
+  // turn as tight as the corner's arc.
+  const size_t junction_turns = out.size();
+  for (const PathTurn& c : corners_) {
+    bool covered = false;
+    for (size_t k = 0; k < junction_turns; ++k) {
+      PathTurn& t = out[k];
+      if (c.s0 < t.s1 + 1.0 && c.s1 > t.s0 - 1.0) {
+        covered = true;
+        t.radius = std::min(t.radius, c.radius);
+      }
+    }
+    if (!covered && std::abs(c.angle) >= kTurnKinkAngle) out.push_back(c);
+  }
+  std::sort(out.begin(), out.end(),
+            [](const PathTurn& a, const PathTurn& b) { return a.s0 < b.s0; });
   return out;
 }
 

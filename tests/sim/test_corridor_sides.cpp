@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <set>
 #include <sstream>
 
@@ -85,7 +86,8 @@ struct Tally {
   int corridors = 0, crossed = 0, self = 0, back = 0, thin = 0, tight = 0;
   std::set<std::string> examples;
   void bad(const std::string& what, const std::string& where) {
-    if (examples.size() < 12) examples.insert(what + " " + where);
+    if (examples.size() < 12 || what == "cross" || what == "self")
+      examples.insert(what + " " + where);
   }
 };
 
@@ -159,10 +161,11 @@ void check_map(const std::string& map, CorridorMode mode, Tally* t) {
   }
 }
 
-// Counts measured with a step of 8 m (642 and 70) when the sanitising was added; at 16 m they
-// can only be fewer.
-constexpr int kKnownWholeRoad = 642;
-constexpr int kKnownOwnLane = 70;
+// Counts at a step of 16 m once sharp corners between long segments were kept and rounded into
+// arcs instead of dropped (before: 308 + 23 and 33 + 2 of 8648 corridors; after: 174 + 2 and 8 +
+// 0 of 6810, with 515 instead of 341 edge pairs recognised as turning tighter than the car).
+constexpr int kKnownWholeRoad = 176;
+constexpr int kKnownOwnLane = 8;
 
 TEST(CorridorSides, RealMapsNeverFoldCrossOrNarrowBelowTheCircles) {
   for (const CorridorMode mode : {CorridorMode::kWholeRoad, CorridorMode::kOwnLane}) {
@@ -177,6 +180,8 @@ TEST(CorridorSides, RealMapsNeverFoldCrossOrNarrowBelowTheCircles) {
     // whose own shape folds (e.g. Berlin -1066222296#0) and a few windows narrower than the
     // circles inside junctions. This bound only keeps it from getting worse.
     const int bound = mode == CorridorMode::kWholeRoad ? kKnownWholeRoad : kKnownOwnLane;
+    std::cout << to_string(mode) << ": " << t.corridors << " corridors, " << t.back << " reversed, "
+              << t.thin << " thin, " << t.tight << " edge pairs with a tight turn skipped\n";
     EXPECT_LE(t.back + t.thin, bound)
         << to_string(mode) << ": of " << t.corridors << " corridors, " << t.crossed
         << " with crossing sides, " << t.self << " self-crossing, " << t.back << " reversed, "

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -12,6 +13,7 @@
 #include "sim/campaign/random_family.hpp"
 #include "sim/corridor_builder.hpp"
 #include "sim/errors.hpp"
+#include "sim/road_surface.hpp"
 #include "sim/route_path.hpp"
 #include "sim/scenario.hpp"
 
@@ -156,12 +158,40 @@ TEST(RandomFamily, SameSeedSameTextOtherSeedsDiffer) {
   }
 }
 
+// Points every 10 cm around the car's outline at its start that are not on the road.
+int start_outline_off_road(const sim::Scenario& s, const sim::RoadNetwork& net,
+                           const sim::RoadSurface& road) {
+  const sim::RoutePath path = sim::RoutePath::build(net, s.ego.route, s.ego.start_lane, s.file);
+  const double st = path.s_of(s.ego.route[0], s.ego.start_pos);
+  const sim::Point2 c = path.point_at(st);
+  const double h = path.heading_at(st);
+  const auto& v = s.ego.vehicle;
+  std::cerr << "DBG st " << st << " c " << c.x << "," << c.y << " h " << h << "\n";
+  const double lo = -v.rear_overhang, hi = v.length - v.rear_overhang, w = 0.5 * v.width;
+  int off = 0;
+  auto check = [&](double u, double t) {
+    off += road.on_road({c.x + u * std::cos(h) - t * std::sin(h),
+                         c.y + u * std::sin(h) + t * std::cos(h)})
+               ? 0
+               : 1;
+  };
+  for (double u = lo; u <= hi; u += 0.1) check(u, -w), check(u, w);
+  for (double t = -w; t <= w; t += 0.1) check(lo, t), check(hi, t);
+  return off;
+}
+
 TEST(RandomFamily, EveryDrawLoadsAndValidatesAgainstItsMap) {
   for (const char* fam : kAll) {
     for (std::uint64_t seed = 1; seed <= 25; ++seed) {
       const Drawn d = draw_and_load(fam, seed);
       const sim::RoadNetwork& net = network(d.scenario.map);
       EXPECT_NO_THROW(sim::validate_scenario(d.scenario, net)) << fam << " seed " << seed;
+      static std::map<std::string, sim::RoadSurface> roads;
+      auto road = roads.find(d.scenario.map);
+      if (road == roads.end()) road = roads.try_emplace(d.scenario.map, net).first;
+      // The car stands on the road at its start (hersfeld_passable-18 stuck out over a junction).
+      EXPECT_EQ(start_outline_off_road(d.scenario, net, road->second), 0)
+          << fam << " seed " << seed;
       EXPECT_EQ(d.scenario.expect, "success");
       EXPECT_DOUBLE_EQ(d.scenario.loop.obstacle_margin, 0.3);
     }

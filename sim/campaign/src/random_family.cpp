@@ -15,6 +15,7 @@
 #include "curb_gap.hpp"
 #include "sim/corridor_builder.hpp"
 #include "sim/errors.hpp"
+#include "sim/road_surface.hpp"
 #include "sim/route_path.hpp"
 
 namespace sim {
@@ -467,6 +468,22 @@ std::string refusal(std::string text, const std::string& map_ref, const RoadNetw
   return why;
 }
 
+// True when the car's four corners at the start (rear axle at `pos` on the lane, heading along
+// it) lie on the road: a start at the very beginning of a lane can stick out over the junction.
+bool stands_on_road(const RoadSurface& road, const Lane& lane, double pos,
+                    const planner::VehicleParams& veh) {
+  double h = 0.0;
+  const Point2 p = lane_point(lane, pos, 0.0, &h);
+  const double c = std::cos(h), s = std::sin(h);
+  const double front = veh.length - veh.rear_overhang, half = 0.5 * veh.width;
+  for (const double lon : {-veh.rear_overhang, front}) {
+    for (const double lat : {-half, half}) {
+      if (!road.on_road({p.x + lon * c - lat * s, p.y + lon * s + lat * c})) return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 DrawnScenario draw_scenario(const RandomFamily& f, const RoadNetwork& net, std::uint64_t seed,
@@ -476,12 +493,17 @@ DrawnScenario draw_scenario(const RandomFamily& f, const RoadNetwork& net, std::
   const double front = f.vehicle.length - f.vehicle.rear_overhang;
   // The builder's rule (closed_loop.cpp): a corridor narrower than this is blocked.
   const double min_width = 2.0 * planner::default_circles(f.vehicle).radius + 0.2;
+  const RoadSurface road(net);
   std::string last_reject;
   for (int attempt = 1; attempt <= f.max_attempts; ++attempt) {
     const double length = d.uniform(f.route_length);
     RouteDraw rd = walk_route(net, d, length + kPastGoal + 5.0);
     if (!rd.reject.empty()) {
       last_reject = rd.reject;
+      continue;
+    }
+    if (!stands_on_road(road, *net.lane(rd.edges[0], rd.start_lane), rd.start_pos, f.vehicle)) {
+      last_reject = "the car would not stand on the road at the start";
       continue;
     }
     const RoutePath path = RoutePath::build(net, rd.edges, rd.start_lane, net.path());

@@ -56,7 +56,8 @@ class RoutePath {
   /// Point on the centre line at s (clamped).
   Point2 point_at(double s) const;
   double heading_at(double s) const;
-  /// The junction passages of the path with their radius, in order.
+  /// The junction passages and the rounded sharp corners inside lanes, with their radius, in
+  /// order.
   std::vector<PathTurn> turns() const;
   /// Projection of p onto the path near s_hint (searches [s_hint - back, s_hint + ahead]).
   planner::Projection project_near(Point2 p, double s_hint, double back = 30.0,
@@ -65,7 +66,8 @@ class RoutePath {
  private:
   std::vector<PathPiece> pieces_;
   Polyline2 line_;
-  std::vector<double> line_s_;  ///< cumulative arc length of line_ points
+  std::vector<double> line_s_;     ///< cumulative arc length of line_ points
+  std::vector<PathTurn> corners_;  ///< sharp corners inside lanes, rounded into arcs
   double length_ = 0.0;
   std::string id_;
 };
