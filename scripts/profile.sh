@@ -11,7 +11,7 @@ out=${1:?usage: scripts/profile.sh OUT [RUN_DIR]}
 run=${2:-}
 mkdir -p "$out"
 rev=$(git describe --always --dirty)
-bench=./build/sim/planner_bench
+bench=${PLANNER_BENCH:-./build/sim/planner_bench}  # another build: PLANNER_BENCH=path
 profile() {  # name, then the planner_bench arguments
   local name=$1
   shift

@@ -393,15 +393,15 @@ class CorridorConstraints final : public StateConstraint {
     const Projection& p = left ? e.left[(i - 1) * nc + c] : e.right[(i - 1) * nc + c];
     if (level >= 1) {
       const double o = d.circles.offsets[c];
-      const double th = e.x[var_index(i, kTheta)];
-      const double ex = -o * std::sin(th), ey = o * std::cos(th);  // d centre / d theta
+      const double cth = e.cos_theta[i - 1], sth = e.sin_theta[i - 1];
+      const double ex = -o * sth, ey = o * cth;  // d centre / d theta
       g[0] = sigma * p.grad[0];
       g[1] = sigma * p.grad[1];
       g[2] = sigma * (p.grad[0] * ex + p.grad[1] * ey);
       if (level >= 2) {
         const double hxx = p.hess[0], hxy = p.hess[1], hyy = p.hess[2];
         const double hx_e = hxx * ex + hxy * ey, hy_e = hxy * ex + hyy * ey;
-        const double dex = -o * std::cos(th), dey = -o * std::sin(th);  // d2 centre / d theta2
+        const double dex = -o * cth, dey = -o * sth;  // d2 centre / d theta2
         H[0] = sigma * hxx;
         H[1] = H[3] = sigma * hxy;
         H[4] = sigma * hyy;
@@ -724,6 +724,8 @@ std::vector<std::unique_ptr<ConstraintSet>> make_constraint_sets() {
 // ---------------------------------------------------------------------------------------------
 Evaluation::Evaluation(const NlpData& d) : data(&d) {
   ref.resize(std::max(0, d.n - 1));
+  cos_theta.resize(ref.size());
+  sin_theta.resize(ref.size());
   left.resize(std::max(0, d.n - 1) * d.num_circles());
   right.resize(left.size());
 }
@@ -733,15 +735,22 @@ void Evaluation::update(const double* x_new) {
   const auto t0 = std::chrono::steady_clock::now();
   const NlpData& d = *data;
   const int nc = d.num_circles();
+  // Each projection starts its search at the previous point's segment (Ipopt's iterates move
+  // little): the result is the same, the search shorter.
   for (int i = 1; i < d.n; ++i) {
     const double* b = x + var_index(i, 0);
-    ref[i - 1] = d.reference->project({b[kX], b[kY]}, d.projection);
+    Projection& pr = ref[i - 1];
+    pr = d.reference->project({b[kX], b[kY]}, d.projection, pr.segment);
     const double c = std::cos(b[kTheta]), s = std::sin(b[kTheta]);
+    cos_theta[i - 1] = c;
+    sin_theta[i - 1] = s;
     for (int k = 0; k < nc; ++k) {
       const double o = d.circles.offsets[k];
       const Point2 centre{b[kX] + o * c, b[kY] + o * s};
-      left[(i - 1) * nc + k] = d.left->project(centre, d.projection);
-      right[(i - 1) * nc + k] = d.right->project(centre, d.projection);
+      Projection& pl = left[(i - 1) * nc + k];
+      Projection& pq = right[(i - 1) * nc + k];
+      pl = d.left->project(centre, d.projection, pl.segment);
+      pq = d.right->project(centre, d.projection, pq.segment);
     }
   }
   projection_ms +=

@@ -1,8 +1,6 @@
 #include "planner/polyline.hpp"
 
 #include <algorithm>
-#include <boost/geometry.hpp>
-#include <boost/geometry/index/rtree.hpp>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -10,12 +8,6 @@
 
 namespace planner {
 namespace {
-
-namespace bg = boost::geometry;
-namespace bgi = boost::geometry::index;
-using BPoint = bg::model::point<double, 2, bg::cs::cartesian>;
-using BSegment = bg::model::segment<BPoint>;
-using IndexValue = std::pair<BSegment, int>;
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDuplicate = 1e-6;    // points closer than this are one point [m]
@@ -58,10 +50,57 @@ double arc_angle(const PathElement& e, Point2 p, Point2* u) {
 
 }  // namespace
 
-// Bulk-loaded (packed) R-tree. 16 entries per node rather than 8: building it every cycle costs
-// half (0.15 instead of 0.29 ms for a 100 m corridor), queries 8 % more (0.48 instead of 0.44 us).
+// A bounding-volume tree over runs of consecutive sample segments, in path order: leaves hold
+// the boxes of kLeaf segments, each inner node the union of its two children (an implicit
+// binary heap, node 1 the root). The samples are a path, so neighbours in the order are
+// neighbours in the plane and the boxes are tight without sorting: building it is one pass
+// over the samples (a bulk-loaded R-tree over every sample cost 0.15 ms for a 100 m corridor).
 struct Polyline::Index {
-  bgi::rtree<IndexValue, bgi::rstar<16>> tree;
+  static constexpr int kLeaf = 8;
+  struct Box {
+    double x0 = std::numeric_limits<double>::infinity(), y0 = x0;
+    double x1 = -std::numeric_limits<double>::infinity(), y1 = x1;
+    void add(Point2 p) {
+      x0 = std::min(x0, p.x);
+      y0 = std::min(y0, p.y);
+      x1 = std::max(x1, p.x);
+      y1 = std::max(y1, p.y);
+    }
+    void add(const Box& b) {
+      x0 = std::min(x0, b.x0);
+      y0 = std::min(y0, b.y0);
+      x1 = std::max(x1, b.x1);
+      y1 = std::max(y1, b.y1);
+    }
+    // Squared distance from p (infinite for an empty box).
+    double distance2(Point2 p) const {
+      if (x0 > x1) return std::numeric_limits<double>::infinity();
+      const double dx = std::max({x0 - p.x, 0.0, p.x - x1});
+      const double dy = std::max({y0 - p.y, 0.0, p.y - y1});
+      return dx * dx + dy * dy;
+    }
+    bool overlaps(const Box& b) const {
+      return x0 <= b.x1 && b.x0 <= x1 && y0 <= b.y1 && b.y0 <= y1;
+    }
+  };
+  int first_leaf = 1;  // heap index of leaf 0 (a power of two)
+  std::vector<Box> nodes;
+
+  explicit Index(const Polyline2& pts) {
+    const int ns = static_cast<int>(pts.size()) - 1;
+    const int leaves = std::max(1, (ns + kLeaf - 1) / kLeaf);
+    while (first_leaf < leaves) first_leaf *= 2;
+    nodes.assign(2 * first_leaf, Box{});
+    for (int k = 0; k < ns; ++k) {
+      Box& b = nodes[first_leaf + k / kLeaf];
+      b.add(pts[k]);
+      b.add(pts[k + 1]);
+    }
+    for (int q = first_leaf - 1; q >= 1; --q) {
+      nodes[q] = nodes[2 * q];
+      nodes[q].add(nodes[2 * q + 1]);
+    }
+  }
 };
 
 std::vector<PathElement> line_elements(const Polyline2& points) {
@@ -145,32 +184,63 @@ void Polyline::build(double step, bool build_index) {
     }
   }
   index_.reset();
-  if (build_index) {
-    std::vector<IndexValue> values;
-    values.reserve(seg_elem_.size());
-    for (size_t k = 0; k + 1 < pts_.size(); ++k) {
-      values.emplace_back(
-          BSegment(BPoint(pts_[k].x, pts_[k].y), BPoint(pts_[k + 1].x, pts_[k + 1].y)),
-          static_cast<int>(k));
-    }
-    index_ = std::make_unique<Index>();
-    index_->tree = bgi::rtree<IndexValue, bgi::rstar<16>>(values.begin(), values.end());
-  }
+  if (build_index) index_ = std::make_unique<Index>(pts_);
 }
 
-int Polyline::nearest_segment(Point2 p, ProjectionMethod method) const {
+int Polyline::nearest_segment(Point2 p, ProjectionMethod method, int hint) const {
+  const int ns = num_segments();
+  auto d2 = [&](int k) { return squared_distance_to_segment(p, pts_[k], pts_[k + 1]); };
   if (method == ProjectionMethod::kIndex && index_) {
-    IndexValue out;
-    index_->tree.query(bgi::nearest(BPoint(p.x, p.y), 1), &out);
-    return out.second;
+    constexpr int kLeaf = Index::kLeaf;
+    int best = -1;
+    double best_d2 = std::numeric_limits<double>::infinity();
+    if (hint >= 0 && hint < ns) {
+      // A nearby point's segment: walk downhill along the path; the tree search below then
+      // prunes everything farther than this and only confirms it.
+      best = hint;
+      best_d2 = d2(hint);
+      for (int dir : {1, -1}) {
+        for (int k = best + dir, steps = 0; k >= 0 && k < ns && steps < 2 * kLeaf; k += dir) {
+          const double d = d2(k);
+          if (!(d < best_d2)) break;
+          best = k;
+          best_d2 = d;
+          ++steps;
+        }
+      }
+    }
+    // Depth-first branch and bound, nearer child first; the depth is at most log2(leaves).
+    int stack[2 * 64];
+    int top = 0;
+    stack[top++] = 1;
+    const auto& nodes = index_->nodes;
+    const int first_leaf = index_->first_leaf;
+    while (top > 0) {
+      const int q = stack[--top];
+      if (!(nodes[q].distance2(p) < best_d2)) continue;
+      if (q >= first_leaf) {
+        const int k0 = (q - first_leaf) * kLeaf, k1 = std::min(ns, k0 + kLeaf);
+        for (int k = k0; k < k1; ++k) {
+          const double d = d2(k);
+          if (d < best_d2) {
+            best_d2 = d;
+            best = k;
+          }
+        }
+        continue;
+      }
+      const double da = nodes[2 * q].distance2(p), db = nodes[2 * q + 1].distance2(p);
+      stack[top++] = da <= db ? 2 * q + 1 : 2 * q;
+      stack[top++] = da <= db ? 2 * q : 2 * q + 1;
+    }
+    return best;
   }
   int best = 0;
   double best_d2 = std::numeric_limits<double>::infinity();
-  const int ns = num_segments();
   for (int k = 0; k < ns; ++k) {
-    const double d2 = squared_distance_to_segment(p, pts_[k], pts_[k + 1]);
-    if (d2 < best_d2) {
-      best_d2 = d2;
+    const double d = d2(k);
+    if (d < best_d2) {
+      best_d2 = d;
       best = k;
     }
   }
@@ -187,8 +257,8 @@ double Polyline::element_distance(Point2 p, int k) const {
   return std::min(std::hypot(p.x - e.a.x, p.y - e.a.y), std::hypot(p.x - e.b.x, p.y - e.b.y));
 }
 
-Projection Polyline::project(Point2 p, ProjectionMethod method) const {
-  const int seg = nearest_segment(p, method);
+Projection Polyline::project(Point2 p, ProjectionMethod method, int hint) const {
+  const int seg = nearest_segment(p, method, hint);
   const int e = seg_elem_[seg];
   const int ne = static_cast<int>(elems_.size());
   // The samples lie within a hair of the path, so the nearest element is the sample's own or a
@@ -323,10 +393,24 @@ Projection Polyline::project_on_element(Point2 p, int k) const {
 std::vector<double> Polyline::crossings(Point2 a, Point2 b) const {
   std::vector<int> candidates;
   if (index_) {
-    std::vector<IndexValue> hits;
-    index_->tree.query(bgi::intersects(BSegment(BPoint(a.x, a.y), BPoint(b.x, b.y))),
-                       std::back_inserter(hits));
-    for (const auto& h : hits) candidates.push_back(h.second);
+    Index::Box box;
+    box.add(a);
+    box.add(b);
+    const auto& nodes = index_->nodes;
+    const int first_leaf = index_->first_leaf, ns = num_segments();
+    std::vector<int> stack{1};
+    while (!stack.empty()) {
+      const int q = stack.back();
+      stack.pop_back();
+      if (!nodes[q].overlaps(box)) continue;
+      if (q < first_leaf) {
+        stack.push_back(2 * q);
+        stack.push_back(2 * q + 1);
+        continue;
+      }
+      const int k0 = (q - first_leaf) * Index::kLeaf;
+      for (int k = k0; k < std::min(ns, k0 + Index::kLeaf); ++k) candidates.push_back(k);
+    }
   } else {
     for (int k = 0; k < num_segments(); ++k) candidates.push_back(k);
   }

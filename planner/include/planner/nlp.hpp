@@ -53,14 +53,16 @@ struct NlpData {
   int num_circles() const { return static_cast<int>(circles.offsets.size()); }
 };
 
-/// Per-x derived quantities shared by the terms (the projections). update() is the only place
-/// that projects; the terms read from here.
+/// Per-x derived quantities shared by the terms (the projections, the headings' sines and
+/// cosines). update() is the only place that projects; the terms read from here. The previous
+/// x's nearest segments seed the next searches, which changes their cost, not their results.
 struct Evaluation {
   const NlpData* data = nullptr;
   const double* x = nullptr;
   std::vector<Projection> ref;          ///< rear axle of state i onto the reference (index i-1)
   std::vector<Projection> left, right;  ///< circle centres onto the boundaries, (i-1)*nc + c
-  double projection_ms = 0.0;           ///< accumulated time spent projecting
+  std::vector<double> cos_theta, sin_theta;  ///< of state i's heading (index i-1)
+  double projection_ms = 0.0;                ///< accumulated time spent projecting
 
   explicit Evaluation(const NlpData& d);
   /// Recomputes the projections at x (which must outlive the use of this object).

@@ -4,11 +4,12 @@
 /// the paper: nearest point, signed lateral distance, arc length and heading at the foot, each
 /// with exact first and second derivatives with respect to the query point.
 ///
-/// The path is sampled densely (the resampled polyline of the paper); an R-tree over the
-/// samples' segments (O(log n)), or the paper's naive linear scan, finds the nearest sample
-/// segment, and the projection is then computed exactly on the element it belongs to (or a
-/// neighbour). Arcs matter: the distance to a polyline that approximates a bend is faceted (its
-/// gradient turns in steps at every vertex), and Newton steps oscillate between the facets.
+/// The path is sampled densely (the resampled polyline of the paper); a tree of bounding boxes
+/// over runs of consecutive sample segments (an R-tree packed in path order, O(log n) per
+/// query), or the paper's naive linear scan, finds the nearest sample segment, and the projection
+/// is then computed exactly on the element it belongs to (or a neighbour). Arcs matter: the
+/// distance to a polyline that approximates a bend is faceted (its gradient turns in steps at every
+/// vertex), and Newton steps oscillate between the facets.
 
 #include <memory>
 
@@ -42,7 +43,7 @@ struct PathElement {
   double heading_a = 0.0;  ///< tangent direction at a [rad]
 };
 
-/// Immutable directed path with an optional R-tree over its samples.
+/// Immutable directed path with an optional spatial index over its samples.
 ///
 /// A first or last straight element is extended to infinity, so that points beyond the ends get
 /// a lateral distance rather than a distance to an end point. Headings are unwrapped along the
@@ -69,10 +70,12 @@ class Polyline {
   double length() const { return elem_s_.back(); }
   bool has_index() const { return static_cast<bool>(index_); }
 
-  /// Sample segment whose closed extent is nearest to p (ties: any of them).
-  int nearest_segment(Point2 p, ProjectionMethod method) const;
+  /// Sample segment whose closed extent is nearest to p (ties: any of them). With kIndex, a
+  /// `hint` (a segment index, e.g. the previous result for a point nearby) only speeds the
+  /// search up: the result is the nearest segment whatever the hint; -1 or out of range: none.
+  int nearest_segment(Point2 p, ProjectionMethod method, int hint = -1) const;
   /// Full projection with derivatives. kIndex falls back to the scan if no index was built.
-  Projection project(Point2 p, ProjectionMethod method) const;
+  Projection project(Point2 p, ProjectionMethod method, int hint = -1) const;
 
   /// Parameters u in [0, 1] at which the segment a + u (b - a) crosses the samples.
   std::vector<double> crossings(Point2 a, Point2 b) const;
