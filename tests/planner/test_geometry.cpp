@@ -1,5 +1,5 @@
-// Path geometry: the R-tree projection against the linear scan, arcs against the exact circle,
-// degenerate input, and the safety of the corridor smoothing.
+// Path geometry: the indexed projection (with and without hints) against the linear scan, arcs
+// against the exact circle, degenerate input, and the safety of the corridor smoothing.
 
 #include <gtest/gtest.h>
 
@@ -57,6 +57,33 @@ TEST(Projection, IndexAgreesWithLinearScanOnRandomPolylines) {
       // The unsigned distance equals the distance to the nearest segment (ends extended aside).
       const double ref = raw_distance(pts, p);
       ASSERT_LE(std::abs(a.dist), ref + 1e-9);
+    }
+  }
+}
+
+// A hint only shortens the search: from any starting segment (the true one's neighbour, a far
+// one, one out of range) the nearest segment is the linear scan's, on winding walks that come
+// back near themselves (where walking downhill from the hint ends in a local minimum).
+TEST(Projection, HintsNeverChangeTheNearestSegment) {
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> q(-30.0, 60.0);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Polyline2 pts = random_walk(rng, 300, 1.5);
+    const Polyline poly(pts, true);
+    std::uniform_int_distribution<int> any(-5, poly.num_segments() + 5);
+    for (int k = 0; k < 300; ++k) {
+      const Point2 p{q(rng), q(rng)};
+      const int truth = poly.nearest_segment(p, ProjectionMethod::kLinear);
+      const double d_truth = seg_dist(p, pts[truth], pts[truth + 1]);
+      for (int hint : {any(rng), any(rng), truth + 1, truth - 3, 0, poly.num_segments() - 1}) {
+        const int got = poly.nearest_segment(p, ProjectionMethod::kIndex, hint);
+        ASSERT_GE(got, 0);
+        ASSERT_LT(got, poly.num_segments());
+        ASSERT_NEAR(seg_dist(p, pts[got], pts[got + 1]), d_truth, 1e-12)
+            << "trial " << trial << " query " << k << " hint " << hint;
+        ASSERT_NEAR(poly.project(p, ProjectionMethod::kIndex, hint).dist,
+                    poly.project(p, ProjectionMethod::kLinear).dist, 1e-9);
+      }
     }
   }
 }
