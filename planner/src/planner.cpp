@@ -193,6 +193,11 @@ struct Planner::Impl {
       if (!ldl_install_as_ma27(&err)) throw std::runtime_error(err);
       o->SetStringValue("linear_solver", "ma27");
       o->SetStringValue("linear_system_scaling", "none");
+      // Our LDL^T refines its own solves against the unregularized matrix until Ipopt's
+      // residual test passes by far; Ipopt's obligatory extra step (a residual through its
+      // compound KKT matrix and another solve) then changes nothing. Ipopt still checks the
+      // residual of every solve and refines when it is too large.
+      o->SetIntegerValue("min_refinement_steps", 0);
     } else {
       if (opt.linear_solver == "ma27") ldl_uninstall_ma27();
       o->SetStringValue("linear_solver", opt.linear_solver);

@@ -172,6 +172,9 @@ bool SparseLdl::factorize(const std::vector<double>& values, const LdlOptions& o
     if (d < 0.0) ++neg_;
   }
   refinement_ = regularized ? opt.refinement_steps : 0;
+  refinement_tol_ = opt.refinement_tol;
+  k_max_ = 0.0;
+  for (double v : tval_) k_max_ = std::max(k_max_, std::abs(v));
   return true;
 }
 
@@ -203,6 +206,8 @@ void SparseLdl::solve(double* b) const {
   double* r = r_.data();
   double* dx = dx_.data();
   std::copy(b, b + n, rhs);
+  double rhs_max = 0.0;
+  for (int i = 0; i < n; ++i) rhs_max = std::max(rhs_max, std::abs(rhs[i]));
   solve_factor(b);
   for (int step = 0; step < refinement_; ++step) {
     std::copy(rhs, rhs + n, r);
@@ -211,6 +216,14 @@ void SparseLdl::solve(double* b) const {
       r[i] -= tval_[q] * b[j];
       if (i != j) r[j] -= tval_[q] * b[i];
     }
+    // Ipopt's own test of a solve, ||r|| / (||K|| ||x|| + ||b||) (infinity norms): once it is
+    // far below Ipopt's threshold (residual_ratio_max, 1e-10), another step changes nothing.
+    double r_max = 0.0, x_max = 0.0;
+    for (int i = 0; i < n; ++i) {
+      r_max = std::max(r_max, std::abs(r[i]));
+      x_max = std::max(x_max, std::abs(b[i]));
+    }
+    if (!(r_max > refinement_tol_ * (k_max_ * x_max + rhs_max))) break;
     std::copy(r, r + n, dx);
     solve_factor(dx);
     for (int i = 0; i < n; ++i) b[i] += dx[i];
@@ -349,7 +362,7 @@ void ldl_ma27ad(ipfint* N, ipfint* NZ, const ipfint* IRN, const ipfint* ICN, ipf
 }
 
 void ldl_ma27bd(ipfint* N, ipfint* NZ, const ipfint* IRN, const ipfint* ICN, double* A, ipfint*,
-                ipfint* IW, ipfint* LIW, ipfint*, ipfint*, ipfint* MAXFRT, ipfint*, ipfint*,
+                ipfint* IW, ipfint* LIW, ipfint* IKEEP, ipfint*, ipfint* MAXFRT, ipfint*, ipfint*,
                 double* CNTL, ipfint* INFO) {
   std::fill(INFO, INFO + 20, 0);
   if (*LIW < 2) {
@@ -357,7 +370,14 @@ void ldl_ma27bd(ipfint* N, ipfint* NZ, const ipfint* IRN, const ipfint* ICN, dou
     INFO[1] = 2;
     return;
   }
-  CacheEntry* e = analyse_entry(*N, *NZ, IRN, ICN);
+  // The analysis' handle (ma27ad wrote it into IKEEP); hashing the structure again on every
+  // factorization cost 1.5 % of a solve. A handle that is gone or does not fit: analyse.
+  CacheEntry* e = find_id(IKEEP[0]);
+  if (e == nullptr || e->n != *N || e->nz != *NZ) {
+    e = analyse_entry(*N, *NZ, IRN, ICN);
+  } else {
+    e->last_use = ++g_clock;
+  }
   thread_local std::vector<double> values;
   values.assign(A, A + *NZ);
   LdlOptions opt;

@@ -30,7 +30,9 @@ struct LdlOptions {
   double static_reg = 1e-9;   ///< eps added with the expected sign of each pivot
   double tiny_pivot = 1e-13;  ///< pivots below this are replaced ...
   double dynamic_reg = 1e-7;  ///< ... by this with their expected sign
-  int refinement_steps = 2;   ///< iterative refinement against the unregularized matrix
+  int refinement_steps = 2;   ///< at most this many refinement steps (unregularized matrix) ...
+  /// ... while ||r|| > refinement_tol (||K|| ||x|| + ||b||), infinity norms (0: always all)
+  double refinement_tol = 1e-14;
 };
 
 /// Symbolic analysis and numeric factorization of one sparsity structure.
@@ -70,6 +72,8 @@ class SparseLdl {
   mutable std::vector<int> flag_, pattern_;
   int neg_ = 0, dyn_ = 0;
   int refinement_ = 2;
+  double refinement_tol_ = 0.0;
+  double k_max_ = 0.0;  // largest |entry| of the unregularized matrix
 };
 
 /// Layout of the KKT matrix Ipopt is about to factorize: [x (n_x), slacks (m_ineq),
