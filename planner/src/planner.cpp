@@ -127,7 +127,7 @@ int num_states(const PlanningProblem& p) {
 
 struct Planner::Impl {
   SolverOptions opt;
-  GaussLegendre gl = GaussLegendre::make(10);
+  GaussLegendre gl = GaussLegendre::make(SolverOptions{}.quadrature_order);
   // Corridor cache: reused while the raw polylines and the preprocessing options are the same.
   Polyline2 raw_ref, raw_left, raw_right;
   CorridorOptions raw_copt;

@@ -285,8 +285,10 @@ TEST(Values, ObjectiveAndConstraintsFollowThePapersFormulas) {
       }
       const double* r = g.data() + dyn + 6 * (i - 1);
       SCOPED_TRACE("state " + std::to_string(i));
-      EXPECT_NEAR(r[0], s1.x - s0.x - dx, 1e-9);
-      EXPECT_NEAR(r[1], s1.y - s0.y - dy, 1e-9);
+      // 1e-8 (was 1e-9 with 10 nodes): the default 2-node quadrature's own error per step,
+      // 1.5e-9 m at these points (tests/planner/test_kinematics.cpp bounds it over a horizon).
+      EXPECT_NEAR(r[0], s1.x - s0.x - dx, 1e-8);
+      EXPECT_NEAR(r[1], s1.y - s0.y - dy, 1e-8);
       EXPECT_NEAR(r[2], s1.theta - s0.theta - dth, 1e-12);
       EXPECT_NEAR(r[3], s1.kappa - s0.kappa - dkap, 1e-12);
       EXPECT_NEAR(r[4], s1.v - s0.v - dv, 1e-12);

@@ -2,10 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
+#include <utility>
+#include <vector>
 
 #include "planner/kinematics.hpp"
+#include "planner/types.hpp"
 
 namespace planner {
 namespace {
@@ -81,6 +86,98 @@ TEST(StepModel, MatchesFineNumericalIntegrationUpTo30MetresPerSecond) {
     EXPECT_NEAR(q.a, r.a, 1e-12);
   }
   EXPECT_LT(worst, 1e-6);
+}
+
+// Control sequences over an 8 s horizon (the longest of the built-in problems) at the planner's
+// default limits, as hard on the quadrature as they allow: bang-bang curvature rate and jerk,
+// curvature up to min(kappa_max, centripetal limit / v^2), speeds 0-30 m/s, and the yaw-rate
+// extreme (kappa_max at the speed where the centripetal limit binds).
+std::vector<std::pair<State, std::vector<Control>>> hard_sequences() {
+  const VehicleParams veh;
+  const Limits lim;
+  const double h = 0.1, kmax = lim.kappa_max(veh), dkmax = lim.dkappa_max(veh);
+  const int steps = 80;
+  std::vector<std::pair<State, std::vector<Control>>> out;
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> v0(0.0, 30.0), unit(0.0, 1.0);
+  for (int trial = 0; trial < 60; ++trial) {
+    const bool yaw_extreme = trial < 6;
+    State s{
+        0.0, 0.0, 0.3 * trial, 0.0, yaw_extreme ? std::sqrt(lim.centri_acc_max / kmax) : v0(rng),
+        0.0};
+    const State start = s;
+    std::vector<Control> u;
+    const int period = 1 + trial % 12;  // steps between switches of the bang-bang controls
+    double dk_sign = 1.0, j_sign = trial % 2 ? 1.0 : -1.0;
+    for (int i = 0; i < steps; ++i) {
+      if (i % period == 0) {
+        dk_sign = unit(rng) < 0.5 ? -1.0 : 1.0;
+        j_sign = unit(rng) < 0.5 ? -1.0 : 1.0;
+      }
+      const double kcap = std::min(kmax, lim.centri_acc_max / std::max(s.v * s.v, 1e-9));
+      double dk = dk_sign * dkmax;
+      if (std::abs(s.kappa + dk * h) > kcap) dk = (std::copysign(kcap, s.kappa) - s.kappa) / h;
+      double j = yaw_extreme ? 0.0 : (j_sign > 0 ? lim.j_max : lim.j_min);
+      const double a1 = std::clamp(s.a + j * h, lim.a_min, lim.a_max);
+      j = (a1 - s.a) / h;
+      if (s.v + s.a * h + 0.5 * j * h * h < 0.0 || s.v > 30.0) j = (s.v > 30.0 ? -1.0 : 1.0) * 4.0;
+      u.push_back({j, dk});
+      s = rk4(s, u.back(), h, 10);
+    }
+    out.push_back({start, u});
+  }
+  return out;
+}
+
+// RK4 at 1000 substeps per step along each sequence: the positions after every step.
+std::vector<std::vector<Point2>> reference_positions(
+    const std::vector<std::pair<State, std::vector<Control>>>& seqs) {
+  std::vector<std::vector<Point2>> out;
+  for (const auto& [start, controls] : seqs) {
+    out.emplace_back();
+    State r = start;
+    for (const Control& u : controls) {
+      r = rk4(r, u, 0.1, 1000);
+      out.back().push_back({r.x, r.y});
+    }
+  }
+  return out;
+}
+
+// Largest position error over the horizon of N-point Gauss-Legendre steps against the
+// reference, over all the hard sequences [m].
+double horizon_error(int order, const std::vector<std::pair<State, std::vector<Control>>>& seqs,
+                     const std::vector<std::vector<Point2>>& ref) {
+  const StepModel model(0.1, order);
+  double worst = 0.0;
+  for (size_t k = 0; k < seqs.size(); ++k) {
+    State q = seqs[k].first;
+    for (size_t i = 0; i < seqs[k].second.size(); ++i) {
+      q = model.integrate(q, seqs[k].second[i]);
+      worst = std::max(worst, std::hypot(q.x - ref[k][i].x, q.y - ref[k][i].y));
+    }
+  }
+  return worst;
+}
+
+// The default quadrature order is the smallest whose error over the horizon stays below 1 mm.
+// Prints the table of the README (scripts/quadrature_error.sh).
+TEST(StepModel, DefaultQuadratureOrderIsTheSmallestWithinAMillimetre) {
+  const auto seqs = hard_sequences();
+  const auto ref = reference_positions(seqs);
+  std::vector<double> err(11, 0.0);
+  std::printf("quadrature_order,horizon_error_m\n");
+  for (int order = 1; order <= 10; ++order) {
+    err[order] = horizon_error(order, seqs, ref);
+    std::printf("%d,%.3e\n", order, err[order]);
+  }
+  const int chosen = SolverOptions{}.quadrature_order;
+  ASSERT_GE(chosen, 1);
+  ASSERT_LE(chosen, 10);
+  EXPECT_LT(err[chosen], 1e-3);
+  if (chosen > 1) EXPECT_GE(err[chosen - 1], 1e-3);
+  // The reference itself: the orders beyond are converged to it.
+  EXPECT_LT(err[10], 1e-7);
 }
 
 TEST(StepModel, GradientAndHessianMatchFiniteDifferences) {

@@ -46,7 +46,7 @@ struct NlpData {
   /// 1 / (2 b): the last state's travel row adds v^2 / (2 b), so that the end of the horizon can
   /// still stop before the limit at deceleration b (0: off).
   double travel_stop_coef = 0.0;
-  int quadrature_order = 10;
+  int quadrature_order = 2;
   bool smooth_huber = true;
 
   int num_vars() const { return kBlockSize * (n - 1); }

@@ -82,7 +82,7 @@ enum class ProjectionMethod { kIndex, kLinear };
 
 /// Solver options.
 struct SolverOptions {
-  int quadrature_order = 10;  ///< Gauss-Legendre nodes per step
+  int quadrature_order = 2;  ///< Gauss-Legendre nodes per step (2: < 1 mm over 8 s, see README)
   /// Linear solver: "ldl" (ours, see sparse_ldl.hpp), "mumps" (Debian's Ipopt default), or
   /// "ma27"/"ma57"/"ma97" with a user's HSL library (libhsl.so, loaded by Ipopt at run time).
   std::string linear_solver = "ldl";
