@@ -105,6 +105,29 @@ void SparseLdl::analyse(const SymmetricTriplets& t, const std::vector<int>& sign
   }
   lp_.assign(n + 1, 0);
   for (int k = 0; k < n; ++k) lp_[k + 1] = lp_[k] + lnz_[k];
+  // The nonzero pattern of each row of L, in the order the numeric factorization eliminates it
+  // (the reach of the row's entries along the elimination tree): it depends on the structure
+  // only, so it is found once here instead of in every factorization.
+  pattern_.assign(n, 0);
+  row_p_.assign(n + 1, 0);
+  row_i_.clear();
+  row_i_.reserve(lp_[n]);
+  std::fill(flag_.begin(), flag_.end(), -1);
+  for (int k = 0; k < n; ++k) {
+    int top = n;
+    flag_[k] = k;
+    for (int p = cp_[k]; p < cp_[k + 1]; ++p) {
+      int i = ci_[p];
+      int len = 0;
+      for (; flag_[i] != k; i = parent_[i]) {
+        pattern_[len++] = i;
+        flag_[i] = k;
+      }
+      while (len > 0) pattern_[--top] = pattern_[--len];
+    }
+    row_i_.insert(row_i_.end(), pattern_.begin() + top, pattern_.end());
+    row_p_[k + 1] = static_cast<int>(row_i_.size());
+  }
   li_.assign(lp_[n], 0);
   lx_.assign(lp_[n], 0.0);
   d_.assign(n, 0.0);
@@ -132,26 +155,15 @@ bool SparseLdl::factorize(const std::vector<double>& values, const LdlOptions& o
   }
   neg_ = 0;
   dyn_ = 0;
+  std::fill(lnz_.begin(), lnz_.end(), 0);
   for (int k = 0; k < n; ++k) {
     // Row k of L by a sparse triangular solve along the elimination tree (up-looking LDL^T).
     y_[k] = 0.0;
-    int top = n;
-    flag_[k] = k;
-    lnz_[k] = 0;
-    for (int p = cp_[k]; p < cp_[k + 1]; ++p) {
-      int i = ci_[p];
-      y_[i] += cx_[p];
-      int len = 0;
-      for (; flag_[i] != k; i = parent_[i]) {
-        pattern_[len++] = i;
-        flag_[i] = k;
-      }
-      while (len > 0) pattern_[--top] = pattern_[--len];
-    }
+    for (int p = cp_[k]; p < cp_[k + 1]; ++p) y_[ci_[p]] += cx_[p];
     double d = y_[k];
     y_[k] = 0.0;
-    for (; top < n; ++top) {
-      const int i = pattern_[top];
+    for (int q = row_p_[k]; q < row_p_[k + 1]; ++q) {
+      const int i = row_i_[q];
       const double yi = y_[i];
       y_[i] = 0.0;
       const int p2 = lp_[i] + lnz_[i];

@@ -64,6 +64,7 @@ class SparseLdl {
   std::vector<int> sign_;         // expected sign per permuted index
   std::vector<int> parent_, lp_, lnz_;
   std::vector<int> li_;
+  std::vector<int> row_p_, row_i_;  // pattern of each row of L in elimination order
   // numeric
   std::vector<double> tval_;  // unregularized values (triplet order)
   std::vector<double> cx_;
