@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <map>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -804,21 +803,25 @@ TrajectoryNlp::TrajectoryNlp(NlpData data)
     pats.emplace_back();
     c->hessian_pattern(data_, pats.back());
   }
-  std::map<std::pair<int, int>, int> slot;
+  // Slots in (row, col) order; a sorted vector rather than a map (a new NLP per cold start).
+  std::vector<std::pair<int, int>> slot;
   for (const auto& p : pats) {
-    for (const auto& e : p) slot.emplace(std::make_pair(e.row, e.col), 0);
+    for (const auto& e : p) slot.emplace_back(e.row, e.col);
   }
-  int k = 0;
-  for (auto& s : slot) {
-    s.second = k++;
-    hess_rows_.push_back(s.first.first);
-    hess_cols_.push_back(s.first.second);
+  std::sort(slot.begin(), slot.end());
+  slot.erase(std::unique(slot.begin(), slot.end()), slot.end());
+  for (const auto& [row, col] : slot) {
+    hess_rows_.push_back(row);
+    hess_cols_.push_back(col);
   }
   size_t max_block = 0;
   for (size_t b = 0; b < pats.size(); ++b) {
     std::vector<int> map;
     map.reserve(pats[b].size());
-    for (const auto& e : pats[b]) map.push_back(slot.at({e.row, e.col}));
+    for (const auto& e : pats[b]) {
+      const auto it = std::lower_bound(slot.begin(), slot.end(), std::make_pair(e.row, e.col));
+      map.push_back(static_cast<int>(it - slot.begin()));
+    }
     max_block = std::max(max_block, map.size());
     if (b < costs_.size())
       cost_hess_map_.push_back(std::move(map));
