@@ -2,8 +2,8 @@
 # Where a solve's time goes: perf (software cpu-clock sampling; this VM has no hardware
 # counters) over planner_bench, cold (60 solves of the Fig. 5 case, each from a new Planner) and
 # warm (the closed-loop replay of one recorded run if given, else 200 self-replay cycles).
-# Writes OUT/profile_{cold,warm}.txt: shares by library and by function, stamped with the
-# revision. Usage: scripts/profile.sh OUT [RUN_DIR_WITH_problems.bin]
+# Writes OUT/profile_{cold,warm}.txt: shares by part of a solve, by library and by function,
+# stamped with the revision. Usage: scripts/profile.sh OUT [RUN_DIR_WITH_problems.bin]
 # Needs perf (Debian: linux-perf).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -19,6 +19,8 @@ profile() {  # name, then the planner_bench arguments
   {
     echo "# perf cpu-clock profile, $name, revision $rev, $(date -u +%F), made by scripts/profile.sh"
     echo "# $bench $*"
+    echo "## by part (scripts/profile_parts.py)"
+    perf report -i "$out/perf_$name.data" --sort dso,sym -q 2> /dev/null | python3 scripts/profile_parts.py || true
     echo "## by library"
     perf report -i "$out/perf_$name.data" --sort dso -q 2> /dev/null | head -12 || true
     echo "## by function (top 40)"
