@@ -1,6 +1,7 @@
 include(GoogleTest)
 
 add_executable(planner_tests
+  planner/test_allocation.cpp
   planner/test_derivatives.cpp
   planner/test_geometry.cpp
   planner/test_kinematics.cpp
