@@ -105,6 +105,29 @@ void SparseLdl::analyse(const SymmetricTriplets& t, const std::vector<int>& sign
   }
   lp_.assign(n + 1, 0);
   for (int k = 0; k < n; ++k) lp_[k + 1] = lp_[k] + lnz_[k];
+  // The nonzero pattern of each row of L, in the order the numeric factorization eliminates it
+  // (the reach of the row's entries along the elimination tree): it depends on the structure
+  // only, so it is found once here instead of in every factorization.
+  pattern_.assign(n, 0);
+  row_p_.assign(n + 1, 0);
+  row_i_.clear();
+  row_i_.reserve(lp_[n]);
+  std::fill(flag_.begin(), flag_.end(), -1);
+  for (int k = 0; k < n; ++k) {
+    int top = n;
+    flag_[k] = k;
+    for (int p = cp_[k]; p < cp_[k + 1]; ++p) {
+      int i = ci_[p];
+      int len = 0;
+      for (; flag_[i] != k; i = parent_[i]) {
+        pattern_[len++] = i;
+        flag_[i] = k;
+      }
+      while (len > 0) pattern_[--top] = pattern_[--len];
+    }
+    row_i_.insert(row_i_.end(), pattern_.begin() + top, pattern_.end());
+    row_p_[k + 1] = static_cast<int>(row_i_.size());
+  }
   li_.assign(lp_[n], 0);
   lx_.assign(lp_[n], 0.0);
   d_.assign(n, 0.0);
@@ -132,26 +155,15 @@ bool SparseLdl::factorize(const std::vector<double>& values, const LdlOptions& o
   }
   neg_ = 0;
   dyn_ = 0;
+  std::fill(lnz_.begin(), lnz_.end(), 0);
   for (int k = 0; k < n; ++k) {
     // Row k of L by a sparse triangular solve along the elimination tree (up-looking LDL^T).
     y_[k] = 0.0;
-    int top = n;
-    flag_[k] = k;
-    lnz_[k] = 0;
-    for (int p = cp_[k]; p < cp_[k + 1]; ++p) {
-      int i = ci_[p];
-      y_[i] += cx_[p];
-      int len = 0;
-      for (; flag_[i] != k; i = parent_[i]) {
-        pattern_[len++] = i;
-        flag_[i] = k;
-      }
-      while (len > 0) pattern_[--top] = pattern_[--len];
-    }
+    for (int p = cp_[k]; p < cp_[k + 1]; ++p) y_[ci_[p]] += cx_[p];
     double d = y_[k];
     y_[k] = 0.0;
-    for (; top < n; ++top) {
-      const int i = pattern_[top];
+    for (int q = row_p_[k]; q < row_p_[k + 1]; ++q) {
+      const int i = row_i_[q];
       const double yi = y_[i];
       y_[i] = 0.0;
       const int p2 = lp_[i] + lnz_[i];
@@ -172,6 +184,9 @@ bool SparseLdl::factorize(const std::vector<double>& values, const LdlOptions& o
     if (d < 0.0) ++neg_;
   }
   refinement_ = regularized ? opt.refinement_steps : 0;
+  refinement_tol_ = opt.refinement_tol;
+  k_max_ = 0.0;
+  for (double v : tval_) k_max_ = std::max(k_max_, std::abs(v));
   return true;
 }
 
@@ -203,6 +218,8 @@ void SparseLdl::solve(double* b) const {
   double* r = r_.data();
   double* dx = dx_.data();
   std::copy(b, b + n, rhs);
+  double rhs_max = 0.0;
+  for (int i = 0; i < n; ++i) rhs_max = std::max(rhs_max, std::abs(rhs[i]));
   solve_factor(b);
   for (int step = 0; step < refinement_; ++step) {
     std::copy(rhs, rhs + n, r);
@@ -211,6 +228,14 @@ void SparseLdl::solve(double* b) const {
       r[i] -= tval_[q] * b[j];
       if (i != j) r[j] -= tval_[q] * b[i];
     }
+    // Ipopt's own test of a solve, ||r|| / (||K|| ||x|| + ||b||) (infinity norms): once it is
+    // far below Ipopt's threshold (residual_ratio_max, 1e-10), another step changes nothing.
+    double r_max = 0.0, x_max = 0.0;
+    for (int i = 0; i < n; ++i) {
+      r_max = std::max(r_max, std::abs(r[i]));
+      x_max = std::max(x_max, std::abs(b[i]));
+    }
+    if (!(r_max > refinement_tol_ * (k_max_ * x_max + rhs_max))) break;
     std::copy(r, r + n, dx);
     solve_factor(dx);
     for (int i = 0; i < n; ++i) b[i] += dx[i];
@@ -349,7 +374,7 @@ void ldl_ma27ad(ipfint* N, ipfint* NZ, const ipfint* IRN, const ipfint* ICN, ipf
 }
 
 void ldl_ma27bd(ipfint* N, ipfint* NZ, const ipfint* IRN, const ipfint* ICN, double* A, ipfint*,
-                ipfint* IW, ipfint* LIW, ipfint*, ipfint*, ipfint* MAXFRT, ipfint*, ipfint*,
+                ipfint* IW, ipfint* LIW, ipfint* IKEEP, ipfint*, ipfint* MAXFRT, ipfint*, ipfint*,
                 double* CNTL, ipfint* INFO) {
   std::fill(INFO, INFO + 20, 0);
   if (*LIW < 2) {
@@ -357,7 +382,14 @@ void ldl_ma27bd(ipfint* N, ipfint* NZ, const ipfint* IRN, const ipfint* ICN, dou
     INFO[1] = 2;
     return;
   }
-  CacheEntry* e = analyse_entry(*N, *NZ, IRN, ICN);
+  // The analysis' handle (ma27ad wrote it into IKEEP); hashing the structure again on every
+  // factorization cost 1.5 % of a solve. A handle that is gone or does not fit: analyse.
+  CacheEntry* e = find_id(IKEEP[0]);
+  if (e == nullptr || e->n != *N || e->nz != *NZ) {
+    e = analyse_entry(*N, *NZ, IRN, ICN);
+  } else {
+    e->last_use = ++g_clock;
+  }
   thread_local std::vector<double> values;
   values.assign(A, A + *NZ);
   LdlOptions opt;

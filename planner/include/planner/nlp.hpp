@@ -46,21 +46,23 @@ struct NlpData {
   /// 1 / (2 b): the last state's travel row adds v^2 / (2 b), so that the end of the horizon can
   /// still stop before the limit at deceleration b (0: off).
   double travel_stop_coef = 0.0;
-  int quadrature_order = 10;
+  int quadrature_order = 2;
   bool smooth_huber = true;
 
   int num_vars() const { return kBlockSize * (n - 1); }
   int num_circles() const { return static_cast<int>(circles.offsets.size()); }
 };
 
-/// Per-x derived quantities shared by the terms (the projections). update() is the only place
-/// that projects; the terms read from here.
+/// Per-x derived quantities shared by the terms (the projections, the headings' sines and
+/// cosines). update() is the only place that projects; the terms read from here. The previous
+/// x's nearest segments seed the next searches, which changes their cost, not their results.
 struct Evaluation {
   const NlpData* data = nullptr;
   const double* x = nullptr;
   std::vector<Projection> ref;          ///< rear axle of state i onto the reference (index i-1)
   std::vector<Projection> left, right;  ///< circle centres onto the boundaries, (i-1)*nc + c
-  double projection_ms = 0.0;           ///< accumulated time spent projecting
+  std::vector<double> cos_theta, sin_theta;  ///< of state i's heading (index i-1)
+  double projection_ms = 0.0;                ///< accumulated time spent projecting
 
   explicit Evaluation(const NlpData& d);
   /// Recomputes the projections at x (which must outlive the use of this object).
