@@ -344,12 +344,6 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
   // Outcome state.
   std::string outcome, reason;
   int cycles = 0, failed = 0, failed_in_row = 0, problem_files = 0, retried_cycles = 0;
-  // Stall rescues that kept the warm plan three times in a row pause for kRescuePause: a
-  // standing car whose cold solve finds nothing better would otherwise pay for it every cycle.
-  constexpr int kFruitlessRescues = 3;
-  constexpr double kRescuePause = 2.0;  // [s]
-  int fruitless_rescues = 0;
-  double rescue_paused_until = -INFINITY;
   int cutoff_feasible = 0, cutoff_none = 0;  // cycles the wall clock ended, with/without a plan
   std::vector<double> latency, iterations;
   double min_parked = INFINITY, min_traffic = INFINITY;
@@ -482,12 +476,11 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
       // A warm start that fails (it timed out or converged to an infeasible point) gets the
       // same cold retry: the shifted plan can sit in a basin the P-controller guess avoids.
       const bool warm_failed = r.warm_started && !planner::has_trajectory(r.status);
-      const bool stalled =
-          planner::has_trajectory(r.status) && r.warm_started && t >= rescue_paused_until &&
-          (ends_slow ||
-           is_stall(planned_distance(r.states, dt, stall_check),
-                    stall_allowance(prob.start.v, prob.target_speed, room, stall_check),
-                    ego_progress, stall_check));
+      const bool stalled = planner::has_trajectory(r.status) && r.warm_started &&
+                           (ends_slow || is_stall(planned_distance(r.states, dt, stall_check),
+                                                  stall_allowance(prob.start.v, prob.target_speed,
+                                                                  room, stall_check),
+                                                  ego_progress, stall_check));
       if (warm_failed || stalled) {
         PlanResult cold = rescue_planner.plan(prob, nullptr, 0.0);
         const double both_ms = r.timing.total_ms + cold.timing.total_ms;
@@ -498,10 +491,6 @@ RunResult run_scenario(const Scenario& sc, const RoadNetwork& net, World& world,
         if (planner::has_trajectory(cold.status) && (warm_failed || cold.objective < r.objective)) {
           r = std::move(cold);
           kept = "cold";
-          fruitless_rescues = 0;
-        } else if (stalled && ++fruitless_rescues >= kFruitlessRescues) {
-          rescue_paused_until = t + kRescuePause;
-          fruitless_rescues = 0;
         }
         // The cycle's latency and iterations include both solves.
         r.timing.total_ms = both_ms;
