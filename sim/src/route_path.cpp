@@ -13,13 +13,15 @@ constexpr double kPi = 3.14159265358979323846;
 
 double shape_length(const Polyline2& p) { return planner::polyline_length(p); }
 
-// Corners at which the line turns by more than kFilletAngle become circular arcs of radius up to
-// kFilletRadius: offsetting a sharp corner by the corridor's metres folds the inner side over
-// itself (issue 8, class 2). The arc's tangent points stay within kFilletShare of each adjacent
-// segment, so neighbouring arcs never overlap; where the segments are short, the radius shrinks
-// (and the turn may then be tighter than the car can drive, which turns() reports).
-constexpr double kFilletAngle = 0.5235987755982988;  // 30 deg
+// Corners at which the line turns back (by more than kFilletAngle) between segments long enough
+// for an arc of at least kFilletMinRadius become circular arcs of radius up to kFilletRadius
+// (real corners, e.g. a living street's 96 degrees, which dropping the vertex cut across); the
+// arc's tangent points stay within kFilletShare of each adjacent segment. Shorter ones are
+// dropped (SUMO's glitches) and corners under kFilletAngle stay sharp: an arc tighter than the
+// corridor's offsets folds the side just as the corner does (issue 8, class 2).
+constexpr double kFilletAngle = 1.5707963267948966;  // 90 deg: the corners that turn back
 constexpr double kFilletRadius = 8.0;                // [m]
+constexpr double kFilletMinRadius = 5.0;             // [m] about the corridor's widest offset
 constexpr double kFilletShare = 0.45;
 constexpr double kFilletStep = 0.0872664625997165;  // 5 deg per arc segment
 
@@ -51,6 +53,13 @@ Polyline2 fillet_corners(const Polyline2& in, std::vector<size_t>* index,
     const double tan_half = std::tan(0.5 * std::abs(phi));
     const double tangent = std::min(kFilletRadius * tan_half, kFilletShare * std::min(l1, l2));
     const double radius = tangent / tan_half;
+    if (radius < kFilletMinRadius) {
+      // An arc tighter than the corridor's offsets would fold its inner side just the same: a
+      // corner that turns back is dropped (the line cuts it, as SUMO's glitches are), any other
+      // stays sharp.
+      if (std::abs(phi) <= 0.5 * kPi) out.push_back(b);
+      continue;
+    }
     const Point2 start{b.x - tangent * std::cos(h1), b.y - tangent * std::sin(h1)};
     const double side = phi > 0.0 ? 1.0 : -1.0;  // centre to the left for a left turn
     const Point2 centre{start.x - side * radius * std::sin(h1),
@@ -227,12 +236,12 @@ double RoutePath::heading_at(double s) const {
 }
 
 std::vector<PathTurn> RoutePath::turns() const {
-  std::vector<PathTurn> out;
   // Headings from chords over 1 m, so that SUMO's tiny end segments do not count as turns.
   auto chord = [this](double a, double b) {
     const Point2 p = point_at(a), q = point_at(b);
     return std::atan2(q.y - p.y, q.x - p.x);
   };
+  std::vector<PathTurn> out;
   for (size_t k = 0; k < pieces_.size(); ++k) {
     if (!pieces_[k].lane->internal) continue;
     size_t e = k;
@@ -240,27 +249,34 @@ std::vector<PathTurn> RoutePath::turns() const {
     PathTurn t;
     t.s0 = pieces_[k].s0;
     t.s1 = pieces_[e].s0 + pieces_[e].length;
-    const double in = chord(t.s0 - 1.0, t.s0), outh = chord(t.s1, t.s1 + 1.0);
-    t.angle = std::remainder(outh - in, 2.0 * kPi);
-    t.radius = std::abs(t.angle) < kTurnKinkAngle ? std::numeric_limits<double>::infinity()
-                                                  : (t.s1 - t.s0) / std::abs(t.angle);
+    t.radius = std::numeric_limits<double>::infinity();
     out.push_back(t);
     k = e;
   }
-  // Rounded corners inside lanes are turns too, unless a junction's turn already covers them.
-  // A corner at a junction's ends (where an internal lane meets a lane at an angle) makes that
-  // turn as tight as the corner's arc.
+  // A rounded corner at a junction's ends (an internal lane meeting a lane at an angle) is part
+  // of that turn, which then spans it too; one that turns back by more than 90 degrees is a cusp
+  // no car cuts, and bounds the turn's radius by its own arc. Corners elsewhere are turns alone.
   const size_t junction_turns = out.size();
+  std::vector<double> cusp_radius(junction_turns, std::numeric_limits<double>::infinity());
   for (const PathTurn& c : corners_) {
     bool covered = false;
     for (size_t k = 0; k < junction_turns; ++k) {
       PathTurn& t = out[k];
-      if (c.s0 < t.s1 + 1.0 && c.s1 > t.s0 - 1.0) {
-        covered = true;
-        t.radius = std::min(t.radius, c.radius);
-      }
+      if (c.s0 >= t.s1 + 1.0 || c.s1 <= t.s0 - 1.0) continue;
+      covered = true;
+      t.s0 = std::min(t.s0, c.s0);
+      t.s1 = std::max(t.s1, c.s1);
+      if (std::abs(c.angle) > 0.5 * kPi) cusp_radius[k] = std::min(cusp_radius[k], c.radius);
     }
     if (!covered && std::abs(c.angle) >= kTurnKinkAngle) out.push_back(c);
+  }
+  for (size_t k = 0; k < junction_turns; ++k) {
+    PathTurn& t = out[k];
+    const double in = chord(t.s0 - 1.0, t.s0), outh = chord(t.s1, t.s1 + 1.0);
+    t.angle = std::remainder(outh - in, 2.0 * kPi);
+    t.radius = std::abs(t.angle) < kTurnKinkAngle ? std::numeric_limits<double>::infinity()
+                                                  : (t.s1 - t.s0) / std::abs(t.angle);
+    t.radius = std::min(t.radius, cusp_radius[k]);
   }
   std::sort(out.begin(), out.end(),
             [](const PathTurn& a, const PathTurn& b) { return a.s0 < b.s0; });
