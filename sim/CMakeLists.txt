@@ -28,7 +28,17 @@ add_dependencies(sim_io git_revision)
 
 # The closed loop against the World interface: maps, scenarios, corridor, ego, checks, recording.
 add_library(sim_core
+  src/actor.cpp
   src/closed_loop.cpp
+  src/loop/closed_loop.cpp
+  src/loop/fallback.cpp
+  src/loop/monitor.cpp
+  src/loop/outcome.cpp
+  src/loop/perceive.cpp
+  src/loop/recorder.cpp
+  src/loop/replanner.cpp
+  src/loop/run_summary.cpp
+  src/loop/stop_reason.cpp
   src/stall.cpp
   src/corridor_builder.cpp
   src/ego.cpp

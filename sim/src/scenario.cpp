@@ -10,6 +10,7 @@
 
 #include "planner/planner.hpp"
 #include "sim/corridor_builder.hpp"
+#include "sim/loop/outcome.hpp"
 #include "sim/errors.hpp"
 #include "sim/geometry.hpp"
 #include "sim/road_surface.hpp"
@@ -153,11 +154,7 @@ const char* to_string(CorridorMode m) {
   return "?";
 }
 
-bool is_outcome(const std::string& s) {
-  static const std::set<std::string> all = {"success", "collision",       "off_road", "timeout",
-                                            "stuck",   "planner_failure", "error"};
-  return all.count(s) > 0;
-}
+bool is_outcome(const std::string& s) { return outcome_from_string(s).has_value(); }
 
 Scenario load_scenario(const std::string& path) {
   Reader r{path};

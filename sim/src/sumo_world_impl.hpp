@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "planner/planner.hpp"
+#include "sim/corridor_builder.hpp"
 #include "sim/sumo_world.hpp"
 
 namespace sim {

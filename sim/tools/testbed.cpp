@@ -2,8 +2,9 @@
 // Exit codes: 0 the run ended with the scenario's expected outcome, 1 another outcome,
 // 2 bad input or an internal error.
 
-#include <CLI/CLI.hpp>
 #include <unistd.h>
+
+#include <CLI/CLI.hpp>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -251,10 +252,11 @@ int cmd_run(const std::string& scenario_file, const std::string& out, bool traci
     const int rc = cmd_render(out, *render);
     if (rc != 0) return rc;
   }
-  if (r.outcome == "error") std::cerr << "error: " << sc.name << ": " << r.reason << "\n";
+  if (r.outcome == sim::Outcome::kError)
+    std::cerr << "error: " << sc.name << ": " << r.reason << "\n";
   const auto& s = r.summary;
-  std::cout << sc.name << ": " << r.outcome << " (expected " << sc.expect << ") - " << r.reason
-            << "\n  " << s["cycles"] << " cycles, " << s["planner_failed_cycles"]
+  std::cout << sc.name << ": " << sim::to_string(r.outcome) << " (expected " << sc.expect << ") - "
+            << r.reason << "\n  " << s["cycles"] << " cycles, " << s["planner_failed_cycles"]
             << " failed; latency p50 " << s["latency_ms"]["p50"] << " ms, p99 "
             << s["latency_ms"]["p99"] << " ms; iterations p50 " << s["iterations"]["p50"] << "; "
             << s["realtime_factor"] << "x real time\n";
@@ -367,7 +369,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (*run) {
-    if (run_campaign_file.empty() == scenario.empty() || run_campaign_file.empty() != run_id.empty()) {
+    if (run_campaign_file.empty() == scenario.empty() ||
+        run_campaign_file.empty() != run_id.empty()) {
       std::cerr << "error: run: expected a scenario file, or --campaign FILE with --id ID\n";
       return 2;
     }

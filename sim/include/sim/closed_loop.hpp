@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/loop/outcome.hpp"
 #include "sim/road_network.hpp"
 #include "sim/scenario.hpp"
 #include "sim/world.hpp"
@@ -31,12 +32,13 @@ struct RunOptions {
 };
 
 struct RunResult {
-  std::string outcome;  ///< success, collision, off_road, timeout, stuck, planner_failure, error
+  Outcome outcome = Outcome::kError;
   std::string reason;
   nlohmann::json summary;  ///< what summary.json holds
 };
 
-/// Runs a validated scenario against a started-or-not world (run_scenario starts it) and writes
+/// Runs a validated scenario against a not yet started world (a ClosedLoop, loop/closed_loop.hpp,
+/// stepped to its end) and writes
 /// the run's files into options.out_dir, summary.json last. Never throws for simulation or
 /// planner failures: those are outcomes; throws OutputError at the first write that fails (then
 /// no summary.json is written), and InputError if a routes file's vehicle is inserted on the

@@ -9,21 +9,13 @@
 #include <string>
 #include <vector>
 
+#include "sim/actor.hpp"
 #include "sim/geometry.hpp"
 #include "sim/road_network.hpp"
 #include "sim/route_path.hpp"
 #include "sim/scenario.hpp"
 
 namespace sim {
-
-/// Another vehicle as the loop sees it: its footprint and speed.
-struct Actor {
-  enum class Kind { kParked, kTraffic };
-  std::string id;
-  Kind kind = Kind::kTraffic;
-  OrientedBox box;  ///< footprint (centre, heading, length, width)
-  double speed = 0.0;
-};
 
 /// The footprint where the scenario puts a parked car.
 OrientedBox parked_box(const RoadNetwork& net, const ParkedCar& car);

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/corridor_builder.hpp"
+#include "sim/actor.hpp"
 #include "sim/scenario.hpp"
 
 namespace sim {

@@ -1,0 +1,137 @@
+#include "sim/loop/replanner.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sim {
+
+using planner::PlanResult;
+
+const char* to_string(KeptPlan k) {
+  switch (k) {
+    case KeptPlan::kNotRetried:
+      return "";
+    case KeptPlan::kWarm:
+      return "warm";
+    case KeptPlan::kCold:
+      return "cold";
+  }
+  return "?";
+}
+
+double curve_speed(const planner::Polyline2& ref, planner::Point2 p, double behind, double ahead,
+                   double centri_max) {
+  if (ref.size() < 3) return INFINITY;
+  size_t near = 0;
+  double best = INFINITY;
+  for (size_t k = 0; k < ref.size(); ++k) {
+    const double d = std::hypot(ref[k].x - p.x, ref[k].y - p.y);
+    if (d < best) {
+      best = d;
+      near = k;
+    }
+  }
+  // Arc length of each sample.
+  std::vector<double> s(ref.size(), 0.0);
+  for (size_t k = 1; k < ref.size(); ++k)
+    s[k] = s[k - 1] + std::hypot(ref[k].x - ref[k - 1].x, ref[k].y - ref[k - 1].y);
+  auto at = [&](double q) {
+    q = std::clamp(q, 0.0, s.back());
+    const size_t i = static_cast<size_t>(std::upper_bound(s.begin(), s.end(), q) - s.begin());
+    const size_t b = std::min(std::max<size_t>(i, 1), ref.size() - 1), a = b - 1;
+    const double f = s[b] > s[a] ? (q - s[a]) / (s[b] - s[a]) : 0.0;
+    return planner::Point2{ref[a].x + f * (ref[b].x - ref[a].x),
+                           ref[a].y + f * (ref[b].y - ref[a].y)};
+  };
+  double kmax = 0.0;
+  const double h = 1.5;
+  for (double q = s[near] - behind; q <= s[near] + ahead; q += 0.5) {
+    if (q - h < 0.0 || q + h > s.back()) continue;
+    const planner::Point2 a = at(q - h), b = at(q), c = at(q + h);
+    const double cross = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+    const double la = std::hypot(b.x - a.x, b.y - a.y), lb = std::hypot(c.x - b.x, c.y - b.y),
+                 lc = std::hypot(c.x - a.x, c.y - a.y);
+    if (la * lb * lc > 1e-9) kmax = std::max(kmax, std::abs(2.0 * cross) / (la * lb * lc));
+  }
+  return kmax > 1e-6 ? std::sqrt(centri_max / kmax) : INFINITY;
+}
+
+bool plan_ends_slow(const PlanResult& r, const planner::PlanningProblem& p, bool has_lead,
+                    double centri_acc_max) {
+  if (p.max_travel >= 0.0 || has_lead || !planner::has_trajectory(r.status)) return false;
+  const planner::State& end = r.states.back();
+  return end.v < 0.3 * p.target_speed &&
+         end.v < 0.3 * curve_speed(r.used_reference, {end.x, end.y}, 5.0, 15.0, centri_acc_max);
+}
+
+RescueTrigger RescuePolicy::trigger(const PlanResult& r, const planner::PlanningProblem& p,
+                                    bool has_lead, double t, double s_ego) {
+  while (!progress_.empty() && progress_.front().first < t - check_.window_s - 0.05)
+    progress_.pop_front();
+  const bool has_plan = planner::has_trajectory(r.status);
+  // A warm start that fails (it timed out or converged to an infeasible point): the shifted plan
+  // can sit in a basin the P-controller guess avoids.
+  if (r.warm_started && !has_plan) return RescueTrigger::kWarmFailed;
+  if (!has_plan || !r.warm_started || t < paused_until_) return RescueTrigger::kNone;
+  // A warm start can stay in the local optimum of stopping before an obstacle it could pass
+  // (the previous plans approached it slowing down): the plan barely moves in its first seconds
+  // although the target speed and the travel limit allow it, and the ego has not been getting
+  // anywhere either.
+  const bool full_window =
+      !progress_.empty() && progress_.front().first <= t - check_.window_s + 0.05;
+  const double ego_progress = full_window ? s_ego - progress_.front().second : INFINITY;
+  const double room = p.max_travel >= 0.0 ? std::max(0.0, p.max_travel - front_m_) : -1.0;
+  const bool stalled =
+      plan_ends_slow(r, p, has_lead, centri_acc_max_) ||
+      is_stall(planned_distance(r.states, p.dt, check_),
+               stall_allowance(p.start.v, p.target_speed, room, check_), ego_progress, check_);
+  return stalled ? RescueTrigger::kStalled : RescueTrigger::kNone;
+}
+
+KeptPlan RescuePolicy::merge(PlanResult* r, PlanResult cold, RescueTrigger why, double t) {
+  constexpr int kFruitlessRescues = 3;
+  constexpr double kRescuePause = 2.0;  // [s]
+  const double both_ms = r->timing.total_ms + cold.timing.total_ms;
+  const int both_it = r->iterations + cold.iterations;
+  const bool any_cut = r->cut_off_by_time || cold.cut_off_by_time;
+  KeptPlan kept = KeptPlan::kWarm;
+  if (planner::has_trajectory(cold.status) &&
+      (why == RescueTrigger::kWarmFailed || cold.objective < r->objective)) {
+    *r = std::move(cold);
+    kept = KeptPlan::kCold;
+    fruitless_rescues_ = 0;
+  } else if (why == RescueTrigger::kStalled && ++fruitless_rescues_ >= kFruitlessRescues) {
+    paused_until_ = t + kRescuePause;
+    fruitless_rescues_ = 0;
+  }
+  r->timing.total_ms = both_ms;
+  r->iterations = both_it;
+  r->cut_off_by_time = any_cut;
+  return kept;
+}
+
+void WarmStartMemory::keep(const PlanResult& r, double t) {
+  warm_ = r.warm_start;
+  t_ = t;
+  have_ = true;
+}
+
+PlannedCycle Replanner::plan(const planner::PlanningProblem& p, bool has_lead, double t,
+                             double s_ego) {
+  PlannedCycle out;
+  // Shifted by the time since the last successful plan (one period normally, more after failed
+  // cycles).
+  out.elapsed_s = memory_.elapsed(t);
+  out.result = cycle_(p, memory_.offer(), out.elapsed_s);
+  const RescueTrigger why = policy_.trigger(out.result, p, has_lead, t, s_ego);
+  if (why != RescueTrigger::kNone) {
+    PlanResult cold = rescue_(p, nullptr, 0.0);
+    out.retry_iterations = cold.iterations;
+    out.kept = policy_.merge(&out.result, std::move(cold), why, t);
+    ++retried_cycles_;
+  }
+  policy_.record_progress(t, s_ego);
+  return out;
+}
+
+}  // namespace sim
