@@ -24,6 +24,15 @@ target_compile_definitions(sim_tests PRIVATE TESTBED_MAPS="${CMAKE_SOURCE_DIR}/m
                                             TESTBED_README="${CMAKE_SOURCE_DIR}/README.md")
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)
 
+# The closed loop's parts and the loop itself against a fake world (roads in memory, no SUMO).
+add_library(sim_fake STATIC sim/fake/fake_roads.cpp sim/fake/fake_world.cpp)
+target_link_libraries(sim_fake PUBLIC sim_core)
+add_executable(loop_tests sim/loop/test_monitor.cpp sim/loop/test_policies.cpp
+                          sim/loop/test_tables.cpp sim/loop/test_loop_reactions.cpp
+                          sim/fake/test_fake_world.cpp)
+target_link_libraries(loop_tests PRIVATE sim_fake GTest::gtest_main)
+gtest_discover_tests(loop_tests DISCOVERY_TIMEOUT 60)
+
 # End-to-end: each test runs the testbed executable (SUMO in its own process).
 add_executable(closed_loop_tests sim/test_closed_loop.cpp)
 target_link_libraries(closed_loop_tests PRIVATE sim_core GTest::gtest_main)

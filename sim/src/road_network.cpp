@@ -71,6 +71,10 @@ Point2 lane_point(const Lane& lane, double pos, double lat, double* heading) {
   return lane.shape.back();
 }
 
+struct RoadNetwork::Reader {
+  static RoadNetwork read(const pugi::xml_document& doc, const std::string& path);
+};
+
 RoadNetwork RoadNetwork::load(const std::string& path) {
   std::error_code ec;
   if (path.empty()) throw InputError("(empty path)", "", "no network file given");
@@ -88,6 +92,21 @@ RoadNetwork RoadNetwork::load(const std::string& path) {
                      std::string("malformed XML: ") + ok.description() + " at byte " +
                          std::to_string(ok.offset));
   }
+  return Reader::read(doc, path);
+}
+
+RoadNetwork RoadNetwork::parse(const std::string& xml, const std::string& name) {
+  pugi::xml_document doc;
+  const pugi::xml_parse_result ok = doc.load_string(xml.c_str());
+  if (!ok) {
+    throw InputError(name, "",
+                     std::string("malformed XML: ") + ok.description() + " at byte " +
+                         std::to_string(ok.offset));
+  }
+  return Reader::read(doc, name);
+}
+
+RoadNetwork RoadNetwork::Reader::read(const pugi::xml_document& doc, const std::string& path) {
   const pugi::xml_node net = doc.child("net");
   if (!net) throw InputError(path, "net", "not a SUMO network (no <net> element)");
   RoadNetwork n;

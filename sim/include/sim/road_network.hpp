@@ -53,6 +53,9 @@ class RoadNetwork {
  public:
   /// Reads a .net.xml file. Throws InputError naming the file for a missing or malformed file.
   static RoadNetwork load(const std::string& path);
+  /// The same from the text of a network file (`name` stands for the file in errors): networks
+  /// made in memory, for tests without files.
+  static RoadNetwork parse(const std::string& xml, const std::string& name);
 
   const std::string& path() const { return path_; }
   const std::vector<Lane>& lanes() const { return lanes_; }
@@ -77,6 +80,7 @@ class RoadNetwork {
   std::array<double, 4> bounds() const;
 
  private:
+  struct Reader;
   std::string path_;
   std::vector<Lane> lanes_;
   std::vector<Edge> edges_;

@@ -1,0 +1,182 @@
+// The plan phase's policies: when a cycle is re-solved cold and which plan is kept, the warm
+// start's memory, and what the ego drives when plans fail (scripted plan results, no solver).
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/ego.hpp"
+#include "sim/loop/fallback.hpp"
+#include "sim/loop/replanner.hpp"
+
+namespace sim {
+namespace {
+
+using planner::Control;
+using planner::PlanResult;
+using planner::PlanStatus;
+using planner::State;
+
+constexpr double kPi = 3.14159265358979323846;
+
+// A problem on a straight reference along +x, start at (x0, 0) with speed v.
+planner::PlanningProblem problem(double x0, double v, double target, double max_travel = -1.0) {
+  planner::PlanningProblem p;
+  p.start = {x0, 0.0, 0.0, 0.0, v, 0.0};
+  p.target_speed = target;
+  p.max_travel = max_travel;
+  p.dt = 0.1;
+  p.horizon = 6.0;
+  for (double x = x0 - 10.0; x <= x0 + 100.0; x += 1.0) p.reference.push_back({x, 0.0});
+  return p;
+}
+
+// A plan at constant speed v along +x from x0 (61 states), warm-started or not.
+PlanResult cruise(double x0, double v, bool warm, double objective = 1.0) {
+  PlanResult r;
+  r.status = PlanStatus::kOptimal;
+  r.warm_started = warm;
+  r.objective = objective;
+  r.iterations = 4;
+  r.timing.total_ms = 2.0;
+  for (int k = 0; k <= 60; ++k) {
+    r.states.push_back({x0 + v * 0.1 * k, 0.0, 0.0, 0.0, v, 0.0});
+    if (k < 60) r.controls.push_back({0.0, 0.0});
+  }
+  for (double x = x0 - 10.0; x <= x0 + 100.0; x += 1.0) r.used_reference.push_back({x, 0.0});
+  return r;
+}
+
+PlanResult failed(bool warm) {
+  PlanResult r;
+  r.status = PlanStatus::kInfeasible;
+  r.warm_started = warm;
+  r.iterations = 7;
+  r.timing.total_ms = 3.0;
+  return r;
+}
+
+const double kFront = 4.0;
+const double kCentri = 2.0;
+
+TEST(CurveSpeed, OfACircleAndOfAStraight) {
+  // On a circle of radius 20 m: v = sqrt(a R).
+  planner::Polyline2 arc;
+  for (int i = 0; i <= 200; ++i) {
+    const double phi = kPi * i / 200;
+    arc.push_back({20.0 * std::sin(phi), 20.0 - 20.0 * std::cos(phi)});
+  }
+  EXPECT_NEAR(curve_speed(arc, arc[100], 5.0, 15.0, 2.0), std::sqrt(2.0 * 20.0), 0.05);
+  EXPECT_TRUE(std::isinf(curve_speed(problem(0, 0, 0).reference, {5.0, 0.0}, 5.0, 15.0, 2.0)));
+}
+
+TEST(RescuePolicy, AWarmSolveThatFailsIsSolvedColdAndTheColdPlanKept) {
+  RescuePolicy policy(StallCheck{}, kFront, kCentri);
+  const auto p = problem(0.0, 5.0, 8.0);
+  PlanResult r = failed(true);
+  ASSERT_EQ(policy.trigger(r, p, false, 1.0, 0.0), RescueTrigger::kWarmFailed);
+  EXPECT_EQ(policy.merge(&r, cruise(0.0, 5.0, false), RescueTrigger::kWarmFailed, 1.0),
+            KeptPlan::kCold);
+  EXPECT_EQ(r.status, PlanStatus::kOptimal);
+  EXPECT_EQ(r.iterations, 7 + 4);  // both solves count
+  EXPECT_DOUBLE_EQ(r.timing.total_ms, 3.0 + 2.0);
+  // A cold solve that fails is not retried; neither is a good warm plan.
+  EXPECT_EQ(policy.trigger(failed(false), p, false, 1.1, 0.5), RescueTrigger::kNone);
+  EXPECT_EQ(policy.trigger(cruise(0.0, 5.0, true), p, false, 1.2, 1.0), RescueTrigger::kNone);
+}
+
+TEST(RescuePolicy, AStalledWarmPlanIsSolvedColdAndTheBetterKept) {
+  RescuePolicy policy(StallCheck{}, kFront, kCentri);
+  // The ego has stood at s = 0 for the whole 2 s window and the warm plan stands too, although
+  // the target is 8 m/s and nothing limits travel.
+  for (int k = 0; k <= 20; ++k) policy.record_progress(0.1 * k, 0.0);
+  const double t = 2.1;
+  const auto p = problem(0.0, 0.0, 8.0);
+  PlanResult r = cruise(0.0, 0.0, true, 5.0);
+  ASSERT_EQ(policy.trigger(r, p, false, t, 0.0), RescueTrigger::kStalled);
+  EXPECT_EQ(policy.merge(&r, cruise(0.0, 3.0, false, 2.0), RescueTrigger::kStalled, t),
+            KeptPlan::kCold);
+  EXPECT_EQ(r.states.back().v, 3.0);
+  // A worse cold plan leaves the warm one.
+  PlanResult r2 = cruise(0.0, 0.0, true, 1.0);
+  EXPECT_EQ(policy.merge(&r2, cruise(0.0, 3.0, false, 2.0), RescueTrigger::kStalled, t),
+            KeptPlan::kWarm);
+  EXPECT_EQ(r2.states.back().v, 0.0);
+  // Standing before a travel limit 0.5 m ahead of the front bumper is no stall.
+  EXPECT_EQ(policy.trigger(r2, problem(0.0, 0.0, 8.0, kFront + 0.5), false, t, 0.0),
+            RescueTrigger::kNone);
+}
+
+TEST(RescuePolicy, ThreeFruitlessRescuesPauseTheRuleForTwoSeconds) {
+  RescuePolicy policy(StallCheck{}, kFront, kCentri);
+  const auto p = problem(0.0, 0.0, 8.0);
+  double t = 0.0;
+  for (; t < 2.05; t += 0.1) policy.record_progress(t, 0.0);
+  double paused_from = 0.0;  // the third rescue
+  for (int k = 0; k < 3; ++k, t += 0.1) {
+    PlanResult r = cruise(0.0, 0.0, true, 1.0);
+    ASSERT_EQ(policy.trigger(r, p, false, t, 0.0), RescueTrigger::kStalled) << k;
+    EXPECT_EQ(policy.merge(&r, failed(false), RescueTrigger::kStalled, t), KeptPlan::kWarm);
+    policy.record_progress(t, 0.0);
+    paused_from = t;
+  }
+  for (; t < paused_from + 2.0 - 1e-6; t += 0.1) {
+    EXPECT_EQ(policy.trigger(cruise(0.0, 0.0, true), p, false, t, 0.0), RescueTrigger::kNone) << t;
+    policy.record_progress(t, 0.0);
+  }
+  EXPECT_EQ(policy.trigger(cruise(0.0, 0.0, true), p, false, paused_from + 2.0, 0.0),
+            RescueTrigger::kStalled);
+}
+
+TEST(RescuePolicy, APlanEndingSlowOnAStraightButNotBeforeALead) {
+  const auto p = problem(0.0, 5.0, 8.0);
+  PlanResult r = cruise(0.0, 5.0, true);
+  r.states.back().v = 2.0;  // below 30 % of 8 m/s
+  EXPECT_TRUE(plan_ends_slow(r, p, false, kCentri));
+  EXPECT_FALSE(plan_ends_slow(r, p, true, kCentri));
+  EXPECT_FALSE(plan_ends_slow(r, problem(0.0, 5.0, 8.0, 30.0), false, kCentri));
+  r.states.back().v = 2.5;
+  EXPECT_FALSE(plan_ends_slow(r, p, false, kCentri));
+}
+
+TEST(WarmStartMemory, OffersTheLastPlanUntilASecondOfFailures) {
+  WarmStartMemory m;
+  EXPECT_EQ(m.offer(), nullptr);
+  EXPECT_EQ(m.elapsed(3.0), 0.0);
+  PlanResult r = cruise(0.0, 5.0, false);
+  r.warm_start.reference_id = "ref#0";
+  m.keep(r, 1.0);
+  ASSERT_NE(m.offer(), nullptr);
+  EXPECT_EQ(m.offer()->reference_id, "ref#0");
+  EXPECT_NEAR(m.elapsed(1.3), 0.3, 1e-12);
+  m.plan_failed(2.0);  // 1 s after it: still offered
+  EXPECT_NE(m.offer(), nullptr);
+  m.plan_failed(2.1);
+  EXPECT_EQ(m.offer(), nullptr);
+}
+
+TEST(FallbackPolicy, DrivesTheRestOfThePlanThenBrakes) {
+  FallbackPolicy f(0.1);
+  const State moving{0, 0, 0, 0, 5.0, 0.0};
+  // No plan yet: brake (jerk towards -2 m/s^2, at most 2 m/s^3).
+  EXPECT_TRUE(f.exhausted(0.0));
+  EXPECT_DOUBLE_EQ(f.control(moving, 0.0, 0.01).j, -2.0);
+  std::vector<Control> plan;
+  for (int k = 0; k < 60; ++k) plan.push_back({0.1 * (k + 1), 0.0});
+  f.adopt(plan, 1.0);
+  f.plan_failed();
+  f.plan_failed();
+  EXPECT_EQ(f.failed_in_row(), 2);
+  EXPECT_DOUBLE_EQ(f.control(moving, 1.0, 0.01).j, 0.1);
+  EXPECT_DOUBLE_EQ(f.control(moving, 1.35, 0.01).j, 0.4);  // step 3 of the plan
+  EXPECT_DOUBLE_EQ(f.control(moving, 6.95, 0.01).j, 6.0);  // its last step
+  EXPECT_TRUE(f.exhausted(7.0));
+  EXPECT_DOUBLE_EQ(f.control(moving, 7.0, 0.01).j, -2.0);
+  // Standing, braking holds zero acceleration (jerk from -0.01 back to 0 within the step).
+  EXPECT_NEAR(f.control({0, 0, 0, 0, 0.0, -0.01}, 7.0, 0.01).j, 1.0, 1e-12);
+  f.adopt(plan, 7.0);
+  EXPECT_EQ(f.failed_in_row(), 0);
+}
+
+}  // namespace
+}  // namespace sim
