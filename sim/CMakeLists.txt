@@ -37,6 +37,7 @@ add_library(sim_core
   src/loop/perceive.cpp
   src/loop/recorder.cpp
   src/loop/replanner.cpp
+  src/loop/run_settings.cpp
   src/loop/run_summary.cpp
   src/loop/stop_reason.cpp
   src/stall.cpp

@@ -10,9 +10,9 @@
 
 #include "planner/planner.hpp"
 #include "sim/corridor_builder.hpp"
-#include "sim/loop/outcome.hpp"
 #include "sim/errors.hpp"
 #include "sim/geometry.hpp"
+#include "sim/loop/outcome.hpp"
 #include "sim/road_surface.hpp"
 
 namespace sim {

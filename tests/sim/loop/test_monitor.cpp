@@ -11,8 +11,6 @@
 namespace sim {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 Actor actor(const std::string& id, ActorKind kind, double x, double y, double heading = 0.0,
             double speed = 0.0) {
   Actor a;
@@ -58,7 +56,7 @@ TEST(CollisionRule, KeepsTheSmallestClearanceOfEachKind) {
 TEST(CollisionRule, PredictsActorsAlongTheirHeading) {
   // Oncoming at 10 m/s from 20 m: after 1 s its centre is 10 m away (a 6 m gap), after 1.7 s
   // 3 m away (overlapping by 1 m).
-  const Actor oncoming = actor("o", ActorKind::kTraffic, 20.0, 0.0, kPi, 10.0);
+  const Actor oncoming = actor("o", ActorKind::kTraffic, 20.0, 0.0, M_PI, 10.0);
   const OrientedBox b = predicted_box(oncoming, 1.0);
   EXPECT_NEAR(b.x, 10.0, 1e-9);
   EXPECT_NEAR(b.y, 0.0, 1e-9);
@@ -88,7 +86,7 @@ TEST(RoadDepartureRule, OnAStraightLane) {
 TEST(RoadDepartureRule, OnABend) {
   // A 30 m radius bend: a box along the arc at radius r (centre line r = 30).
   const double R = 30.0;
-  const RoadNetwork net = fake::curved_road(R, kPi / 2);
+  const RoadNetwork net = fake::curved_road(R, M_PI / 2);
   const RoadSurface road(net);
   const auto at = [&](double r, double phi) {
     return check_road_departure({r * std::sin(phi), R - r * std::cos(phi), phi, 4.0, 1.9}, road,

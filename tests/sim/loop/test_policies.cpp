@@ -17,8 +17,6 @@ using planner::PlanResult;
 using planner::PlanStatus;
 using planner::State;
 
-constexpr double kPi = 3.14159265358979323846;
-
 // A problem on a straight reference along +x, start at (x0, 0) with speed v.
 planner::PlanningProblem problem(double x0, double v, double target, double max_travel = -1.0) {
   planner::PlanningProblem p;
@@ -63,7 +61,7 @@ TEST(CurveSpeed, OfACircleAndOfAStraight) {
   // On a circle of radius 20 m: v = sqrt(a R).
   planner::Polyline2 arc;
   for (int i = 0; i <= 200; ++i) {
-    const double phi = kPi * i / 200;
+    const double phi = M_PI * i / 200;
     arc.push_back({20.0 * std::sin(phi), 20.0 - 20.0 * std::cos(phi)});
   }
   EXPECT_NEAR(curve_speed(arc, arc[100], 5.0, 15.0, 2.0), std::sqrt(2.0 * 20.0), 0.05);

@@ -18,6 +18,7 @@
 #include "sim/loop/monitor.hpp"
 #include "sim/loop/recorder.hpp"
 #include "sim/loop/replanner.hpp"
+#include "sim/loop/run_settings.hpp"
 #include "sim/loop/run_summary.hpp"
 #include "sim/problem_log.hpp"
 #include "sim/road_surface.hpp"

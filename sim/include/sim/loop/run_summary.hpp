@@ -1,7 +1,7 @@
 #pragma once
 /// @file run_summary.hpp
-/// What a run counts while it runs, and the two JSON records of a run: run.json (the settings a
-/// renderer needs to redraw it) and summary.json (outcome, counts, latency, clearance, comfort).
+/// What a run counts while it runs, and summary.json (outcome, counts, latency, clearance,
+/// comfort).
 
 #include <nlohmann/json.hpp>
 #include <string>
@@ -13,22 +13,6 @@
 #include "sim/scenario.hpp"
 
 namespace sim {
-
-struct RunOptions;
-
-/// The planner settings of a run: the defaults, the scenario's overrides, and the iteration
-/// budget that replaces the wall clock.
-struct PlannerSetup {
-  planner::SolverOptions options;
-  planner::SolverOptions rescue_options;  ///< the stall rescue's cold solve
-  planner::Limits limits;
-  planner::Weights weights;
-  double horizon = 6.0;  ///< [s]
-  double dt = 0.1;       ///< [s]
-};
-
-/// Throws InputError for a bad override (load_scenario has checked them already).
-PlannerSetup planner_setup(const Scenario& s, int iteration_budget);
 
 /// Counts and extremes of a run.
 struct RunStats {
@@ -44,9 +28,6 @@ struct RunStats {
   /// The comfort extremes of one fine step from `before` to `s` under control u.
   void comfort(const planner::State& before, const planner::State& s, const planner::Control& u);
 };
-
-/// run.json without the simulator's version.
-nlohmann::json run_json(const Scenario& s, const RunOptions& o, const PlannerSetup& p);
 
 /// summary.json. `cycles`: the rows of cycles.csv; `signal`: SIGINT, SIGTERM or 0.
 nlohmann::json summary_json(const Scenario& s, const Verdict& v, double sim_time_s, int cycles,
