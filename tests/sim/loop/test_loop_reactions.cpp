@@ -140,6 +140,39 @@ RunResult run(ClosedLoop& loop) {
   return loop.finish();
 }
 
+TEST(LoopReactions, EachStepPlansOnceMovesTheEgoAndStepsTheWorld) {
+  FakeRun s = setup("steps", 5.0, 30.0, 20.0);
+  const RoadNetwork net = fake::straight_road(300.0);
+  fake::FakeWorld world;
+  ScriptedPlanner planner;  // cruise at 5 m/s
+  ClosedLoop loop(s.sc, net, world, s.opt, planner.planners());
+  loop.start();
+  ASSERT_EQ(world.ego_log().size(), 1u);
+  EXPECT_DOUBLE_EQ(world.ego_log()[0].state.x, 5.0);  // start_pos on a lane starting at x = 0
+  int steps = 0;
+  while (!loop.step()) {
+    ++steps;
+    EXPECT_EQ(planner.problems.size(), static_cast<size_t>(steps));
+    EXPECT_EQ(world.steps(), steps);
+    EXPECT_NEAR(loop.time(), 0.1 * steps, 1e-12);
+    // The world has the ego where the loop moved it: 0.5 m per period.
+    EXPECT_EQ(world.ego_log().back().state.x, loop.ego().x);
+    EXPECT_NEAR(loop.ego().x, 5.0 + 0.5 * steps, 1e-9);
+    EXPECT_EQ(world.ego_log().back().edge, "E0");
+    EXPECT_FALSE(loop.verdict().has_value());
+  }
+  // The goal at 30 m, reached within its 1 m tolerance: rear axle at 29 m after 48 periods.
+  ASSERT_TRUE(loop.verdict().has_value());
+  EXPECT_EQ(loop.verdict()->outcome, Outcome::kSuccess);
+  EXPECT_EQ(steps + 1, 48);
+  EXPECT_FALSE(world.closed());
+  const RunResult r = loop.finish();
+  EXPECT_TRUE(world.closed());
+  EXPECT_EQ(r.outcome, Outcome::kSuccess);
+  EXPECT_EQ(r.summary["cycles"], 48);
+  EXPECT_EQ(loop.stats().latency_ms.size(), 48u);
+}
+
 TEST(LoopReactions, DrivesTheRestOfThePreviousPlanAfterAFailedPlan) {
   FakeRun s = setup("fallback", 5.0, 250.0, 1.5);
   const RoadNetwork net = fake::straight_road(300.0);
