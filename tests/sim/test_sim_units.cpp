@@ -21,7 +21,7 @@ const std::string kMaps = TESTBED_MAPS;
 constexpr double kPi = 3.14159265358979323846;
 
 TEST(Ego, StraightLineWithConstantJerk) {
-  EgoVehicle ego({0, 0, 0, 0, 5.0, 1.0}, planner::VehicleParams{});
+  EgoVehicle ego({0, 0, 0, 0, 5.0, 1.0});
   const double j = 0.5;
   for (int k = 0; k < 200; ++k) ego.step({j, 0.0}, 0.01);
   const double t = 2.0;
@@ -33,7 +33,7 @@ TEST(Ego, StraightLineWithConstantJerk) {
 
 TEST(Ego, CircleAtConstantCurvatureAndSpeed) {
   const double kappa = 0.1, v = 4.0;
-  EgoVehicle ego({0, 0, 0, kappa, v, 0.0}, planner::VehicleParams{});
+  EgoVehicle ego({0, 0, 0, kappa, v, 0.0});
   for (int k = 0; k < 300; ++k) ego.step({0.0, 0.0}, 0.01);
   const double ang = kappa * v * 3.0;
   EXPECT_NEAR(ego.state().x, std::sin(ang) / kappa, 1e-7);
@@ -42,7 +42,7 @@ TEST(Ego, CircleAtConstantCurvatureAndSpeed) {
 }
 
 TEST(Ego, StopsWithoutRollingBack) {
-  EgoVehicle ego({0, 0, 0, 0, 1.0, -2.0}, planner::VehicleParams{});
+  EgoVehicle ego({0, 0, 0, 0, 1.0, -2.0});
   double last_x = 0.0;
   for (int k = 0; k < 300; ++k) {
     ego.step({0.0, 0.0}, 0.01);

@@ -10,18 +10,15 @@ namespace sim {
 
 class EgoVehicle {
  public:
-  EgoVehicle(const planner::State& s, const planner::VehicleParams& v) : s_(s), vehicle_(v) {}
+  /// The rear-axle model needs no dimensions: the state's curvature is the path's.
+  explicit EgoVehicle(const planner::State& s) : s_(s) {}
   const planner::State& state() const { return s_; }
-  const planner::VehicleParams& vehicle() const { return vehicle_; }
   /// Advances by h [s] with constant jerk and curvature rate. The speed never goes below zero:
   /// at standstill a braking acceleration is held at zero (the car stands).
   void step(const planner::Control& u, double h);
-  /// Overrides the state (tests).
-  void set_state(const planner::State& s) { s_ = s; }
 
  private:
   planner::State s_;
-  planner::VehicleParams vehicle_;
 };
 
 /// The control a plan commands `tau` seconds after its start (constant per step of `dt`);
