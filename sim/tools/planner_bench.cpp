@@ -288,8 +288,8 @@ bool warm_usable(const sim::LoggedCycle& c) {
 // Re-solves a closed-loop run's recorded cycles in order with one Planner, each from the
 // warm-start data the closed loop offered it (the stall retries' cold solves are not repeated).
 // Adds a replay_warm and a replay_cold row per config and writes each cycle's figures.
-void run_replay(const std::string& run_dir, const std::vector<Config>& configs,
-                double budget_ms, const std::string& out_dir, std::vector<Row>* rows) {
+void run_replay(const std::string& run_dir, const std::vector<Config>& configs, double budget_ms,
+                const std::string& out_dir, std::vector<Row>* rows) {
   const std::string file = run_dir + "/problems.bin";
   const sim::ProblemLog log = sim::read_problem_log(file);
   if (!log.header.contains("options")) throw sim::InputError(file, "header", "missing options");

@@ -360,9 +360,9 @@ TEST(CampaignE2E, BadCampaignFilesExitTwoBeforeAnyRun) {
   EXPECT_FALSE(fs::exists(d));
   EXPECT_NE(slurp(d + ".log").find(".e2e_bad.yaml: scenarios[0]"), std::string::npos)
       << slurp(d + ".log");
-  EXPECT_EQ(sh(kExe + " campaign " + kTiny + " --out /proc/no_such_place > " + root() +
-               "/proc.log 2>&1"),
-            2);
+  EXPECT_EQ(
+      sh(kExe + " campaign " + kTiny + " --out /proc/no_such_place > " + root() + "/proc.log 2>&1"),
+      2);
   EXPECT_NE(slurp(root() + "/proc.log").find("/proc/no_such_place"), std::string::npos);
   EXPECT_EQ(sh(campaign(kTiny, root() + "/s", "--shard 3/2")), 2);
 }

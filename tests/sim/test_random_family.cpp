@@ -4,9 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <iostream>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <set>
 
@@ -170,8 +170,8 @@ int start_outline_off_road(const sim::Scenario& s, const sim::RoadNetwork& net,
   const double lo = -v.rear_overhang, hi = v.length - v.rear_overhang, w = 0.5 * v.width;
   int off = 0;
   auto check = [&](double u, double t) {
-    off += road.on_road({c.x + u * std::cos(h) - t * std::sin(h),
-                         c.y + u * std::sin(h) + t * std::cos(h)})
+    off += road.on_road(
+               {c.x + u * std::cos(h) - t * std::sin(h), c.y + u * std::sin(h) + t * std::cos(h)})
                ? 0
                : 1;
   };

@@ -158,8 +158,10 @@ nlohmann::json config_summary(const std::string& cfg, const std::vector<RunRow>&
     if (r.spec.value("config", "") != cfg) continue;
     all.add(r);
     // A family's draws are each their own scenario: they count in their family's row only.
-    if (r.spec.value("family", "").empty()) per_scenario[r.spec.value("scenario", "")].add(r);
-    else per_family[r.spec.value("family", "")].add(r);
+    if (r.spec.value("family", "").empty())
+      per_scenario[r.spec.value("scenario", "")].add(r);
+    else
+      per_family[r.spec.value("family", "")].add(r);
     for (auto it = r.spec["params"].begin(); it != r.spec["params"].end(); ++it)
       per_param[it.key()][it.value().get<std::string>()].add(r);
   }
