@@ -85,7 +85,13 @@ RescueTrigger RescuePolicy::trigger(const PlanResult& r, const planner::Planning
       plan_ends_slow(r, p, has_lead, centri_acc_max_) ||
       is_stall(planned_distance(r.states, p.dt, check_),
                stall_allowance(p.start.v, p.target_speed, room, check_), ego_progress, check_);
-  return stalled ? RescueTrigger::kStalled : RescueTrigger::kNone;
+  if (!stalled) return RescueTrigger::kNone;
+  // Past kFreeRescues fruitless rescues in a row, only every kRescueEvery-th stalled cycle.
+  if (skip_ > 0) {
+    --skip_;
+    return RescueTrigger::kNone;
+  }
+  return RescueTrigger::kStalled;
 }
 
 KeptPlan RescuePolicy::merge(PlanResult* r, PlanResult cold, RescueTrigger why) {
@@ -97,6 +103,9 @@ KeptPlan RescuePolicy::merge(PlanResult* r, PlanResult cold, RescueTrigger why) 
       (why == RescueTrigger::kWarmFailed || cold.objective < r->objective)) {
     *r = std::move(cold);
     kept = KeptPlan::kCold;
+    fruitless_ = 0;
+  } else if (why == RescueTrigger::kStalled && ++fruitless_ >= kFreeRescues) {
+    skip_ = kRescueEvery - 1;
   }
   r->timing.total_ms = both_ms;
   r->iterations = both_it;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 
 #include "sim/ego.hpp"
 #include "sim/loop/fallback.hpp"
@@ -104,22 +105,35 @@ TEST(RescuePolicy, AStalledWarmPlanIsSolvedColdAndTheBetterKept) {
             RescueTrigger::kNone);
 }
 
-TEST(RescuePolicy, EveryStalledCycleIsRescuedHoweverManyRescuesFoundNothing) {
+TEST(RescuePolicy, TenFruitlessRescuesInARowThenEveryFifthStalledCycle) {
   RescuePolicy policy(StallCheck{}, kFront, kCentri);
   const auto p = problem(0.0, 0.0, 8.0);
   double t = 0.0;
   for (; t < 2.05; t += 0.1) policy.record_progress(t, 0.0);
-  // Ten fruitless rescues in a row (the cold solve fails), then the eleventh drives on.
-  for (int k = 0; k < 10; ++k, t += 0.1) {
+  auto cycle = [&](bool cold_drives_on) {
     PlanResult r = cruise(0.0, 0.0, true, 1.0);
-    ASSERT_EQ(policy.trigger(r, p, false, t, 0.0), RescueTrigger::kStalled) << k;
-    EXPECT_EQ(policy.merge(&r, failed(false), RescueTrigger::kStalled), KeptPlan::kWarm);
+    const RescueTrigger why = policy.trigger(r, p, false, t, 0.0);
+    std::optional<KeptPlan> kept;
+    if (why != RescueTrigger::kNone)
+      kept = policy.merge(&r, cold_drives_on ? cruise(0.0, 3.0, false, 0.5) : failed(false), why);
     policy.record_progress(t, 0.0);
+    t += 0.1;
+    return kept;
+  };
+  // The first ten stalled cycles in a row are all rescued (none finds anything).
+  for (int k = 0; k < RescuePolicy::kFreeRescues; ++k)
+    EXPECT_EQ(cycle(false), KeptPlan::kWarm) << k;
+  // Then every fifth: four passed over, the fifth rescued, and so on.
+  for (int round = 0; round < 2; ++round) {
+    for (int k = 1; k < RescuePolicy::kRescueEvery; ++k) EXPECT_FALSE(cycle(false)) << round << k;
+    EXPECT_EQ(cycle(false), KeptPlan::kWarm) << round;
   }
-  PlanResult r = cruise(0.0, 0.0, true, 1.0);
-  ASSERT_EQ(policy.trigger(r, p, false, t, 0.0), RescueTrigger::kStalled);
-  EXPECT_EQ(policy.merge(&r, cruise(0.0, 3.0, false, 0.5), RescueTrigger::kStalled),
-            KeptPlan::kCold);
+  // A rescue that drives on starts the count again: the next stalled cycles are rescued.
+  for (int k = 1; k < RescuePolicy::kRescueEvery; ++k) EXPECT_FALSE(cycle(false));
+  EXPECT_EQ(cycle(true), KeptPlan::kCold);
+  for (int k = 0; k < RescuePolicy::kFreeRescues; ++k)
+    EXPECT_EQ(cycle(false), KeptPlan::kWarm) << k;
+  EXPECT_FALSE(cycle(false));
 }
 
 TEST(RescuePolicy, APlanEndingSlowOnAStraightButNotBeforeALead) {

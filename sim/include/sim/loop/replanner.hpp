@@ -35,11 +35,15 @@ double curve_speed(const planner::Polyline2& ref, planner::Point2 p, double behi
 bool plan_ends_slow(const planner::PlanResult& r, const planner::PlanningProblem& p, bool has_lead,
                     double centri_acc_max);
 
-/// When to re-solve a cycle cold, and which plan to keep. Every stalled cycle is rescued, however
-/// many rescues before found nothing better: a pause after three fruitless ones skipped the cycle
-/// whose cold solve drives on in `oncoming_while_passing` (the fourth).
+/// When to re-solve a cycle cold, and which plan to keep. The first kFreeRescues stalled cycles in
+/// a row are all rescued (in `oncoming_while_passing` the fourth rescue is the one that drives
+/// on; a pause after three skipped it); after that many fruitless ones, every kRescueEvery-th
+/// stalled cycle is (a standing car whose cold solve finds nothing better paid for a 180-iteration
+/// solve every cycle: 90 % of the wall time of the default campaign's stuck runs).
 class RescuePolicy {
  public:
+  static constexpr int kFreeRescues = 10;
+  static constexpr int kRescueEvery = 5;
   /// `front_m`: rear axle to front bumper [m] (the travel limit is the front bumper's).
   RescuePolicy(const StallCheck& check, double front_m, double centri_acc_max)
       : check_(check), front_m_(front_m), centri_acc_max_(centri_acc_max) {}
@@ -57,6 +61,8 @@ class RescuePolicy {
   StallCheck check_;
   double front_m_, centri_acc_max_;
   std::deque<std::pair<double, double>> progress_;  ///< (t, s_ego) over the last window
+  int fruitless_ = 0;  ///< stalled-cycle rescues in a row that kept the warm plan
+  int skip_ = 0;       ///< stalled cycles still to pass over before the next rescue
 };
 
 /// The last successful plan's warm-start data; too old to help after a second of failures.
