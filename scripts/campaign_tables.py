@@ -9,6 +9,14 @@ at (summary.json's git_revisions) and the campaign's timing.
   scripts/campaign_tables.py DIR --families       per family (the random draws' own rows)
   scripts/campaign_tables.py DIR --failures       every run that did not end as expected, with
                                                   what was measured at its last failure streak
+  scripts/campaign_tables.py DIR --classes        the family draws that did not end as expected,
+                                                  counted per family by what was measured (below)
+
+Classes (--classes), from measured facts only: the outcome; for `planner_failure`, whether an
+oncoming vehicle was within 100 m ahead in the first cycle of the final streak of failed cycles
+(issue 8 class 6, oncoming traffic while passing, is the suspect then; without one, the corridor
+geometry is); for `stuck`, the stop reason the run ended with (a corridor block in a passable
+draw, a turn tighter than the car, the route's end, or none: a stall, class 1).
 
 The facts listed per failed run are measured, not inferred: the simulated time, the planner's
 status and message in the first cycle of the final streak of failed cycles (or the last cycle),
@@ -115,13 +123,57 @@ def failures(d):
         if os.path.isfile(cyc_file):
             c = last_streak(list(csv.DictReader(open(cyc_file))))
             if c is not None:
+                # A crashed run's last line can be cut short: its missing cells are empty.
+                c = {k: (v or "") for k, v in c.items()}
                 t = c["t"]
                 status = c["status"] + (": " + c["message"][:90] if c["message"] else "")
                 mt, outside = c["max_travel"][:6], c["start_outside"]
-                onc = oncoming(folder, float(c["t"]))
+                onc = oncoming(folder, float(c["t"])) if c["t"] else []
         reason = r["reason"].replace("|", "/")[:80]
         out.append(f"| `{r['id']}` | {r['outcome']} ({r['expect']}): {reason} | {t} s | "
                    f"{status.replace('|', '/')} | {mt} | {outside} | {onc} |")
+    return "\n".join(out)
+
+
+def failure_class(d, r):
+    out = r["outcome"]
+    if out == "planner_failure":
+        c = None
+        cyc_file = os.path.join(d, r["folder"], "cycles.csv")
+        if os.path.isfile(cyc_file):
+            c = last_streak(list(csv.DictReader(open(cyc_file))))
+        near = c is not None and c.get("t") and oncoming(os.path.join(d, r["folder"]),
+                                                         float(c["t"]))
+        return "planner_failure, oncoming vehicle ahead" if near else \
+            "planner_failure, no oncoming vehicle ahead"
+    if out == "stuck":
+        why = r["reason"]
+        if "corridor blocked" in why:
+            return "stuck at a corridor block"
+        if "turn of radius" in why:
+            return "stuck before a turn tighter than the car"
+        if "end of the route" in why:
+            return "stuck before the route's end"
+        return "stuck, no stop reason (stall)"
+    return out
+
+
+def classes(d):
+    counts, fams = {}, set()
+    draws = {}
+    for r in csv.DictReader(open(os.path.join(d, "runs.csv"))):
+        if not r["family"] or not r["outcome"]:
+            continue
+        fams.add(r["family"])
+        draws[r["family"]] = draws.get(r["family"], 0) + 1
+        key = "expected outcome" if r["outcome"] == r["expect"] else failure_class(d, r)
+        counts.setdefault(key, {}).setdefault(r["family"], []).append(r["scenario"])
+    fams = sorted(fams)
+    out = ["| class | " + " | ".join(fams) + " |", "|---|" + "---|" * len(fams)]
+    order = sorted(counts, key=lambda k: (k != "expected outcome", k))
+    for k in order:
+        out.append(f"| {k} | " + " | ".join(
+            f"{len(counts[k].get(f, []))} / {draws[f]}" for f in fams) + " |")
     return "\n".join(out)
 
 
@@ -131,6 +183,8 @@ def main(argv):
     print(stamp(s) + "\n")
     if "--failures" in argv:
         print(failures(d))
+    elif "--classes" in argv:
+        print(classes(d))
     elif "--families" in argv:
         print(family_table(s))
     else:
