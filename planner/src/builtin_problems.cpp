@@ -9,7 +9,6 @@
 namespace planner {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kRawStep = 1.0;  // corridors come at the paper's 1 m resolution
 constexpr double kMargin = 0.2;   // obstacle footprint margin [m]
 

@@ -12,8 +12,6 @@
 namespace planner {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 namespace bg = boost::geometry;
 using BPoint = bg::model::d2::point_xy<double>;
 using BLine = bg::model::linestring<BPoint>;

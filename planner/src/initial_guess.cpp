@@ -4,9 +4,7 @@
 #include <cmath>
 
 namespace planner {
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}
+namespace {}
 
 double LateralTarget::at(double s) const {
   if (offset.empty()) return 0.0;

@@ -6,7 +6,6 @@
 
 namespace planner {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 // d theta / d (theta0, kappa0, v0, a0, j, dkappa) at time t.
 std::array<double, kStepVars> heading_gradient(const State& s0, const Control& u, double t) {

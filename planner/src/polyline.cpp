@@ -9,7 +9,6 @@
 namespace planner {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kDuplicate = 1e-6;    // points closer than this are one point [m]
 constexpr double kSmoothJoint = 1e-6;  // heading jump below which a joint is tangent-continuous
 

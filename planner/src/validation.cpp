@@ -16,8 +16,6 @@
 namespace planner {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 // Collects the first failed check; each check says the range it wanted.
 struct Checks {
   std::string first;

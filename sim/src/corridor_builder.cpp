@@ -11,7 +11,7 @@
 namespace sim {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using planner::kPi;
 
 // Piecewise-linear lateral extents along the window, in window arc length: left/right at a,
 // left_b/right_b at b (equal on lanes; varying inside junctions).

@@ -18,7 +18,7 @@
 namespace sim {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using planner::kPi;
 const int kFont = cv::FONT_HERSHEY_SIMPLEX;
 
 std::vector<cv::Point> to_px(const planner::Polyline2& pts, const View& v) {

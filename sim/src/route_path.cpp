@@ -9,7 +9,7 @@
 namespace sim {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using planner::kPi;
 
 double shape_length(const Polyline2& p) { return planner::polyline_length(p); }
 

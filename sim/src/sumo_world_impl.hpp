@@ -15,7 +15,7 @@
 namespace sim {
 namespace sumo_detail {
 
-inline constexpr double kPi = 3.14159265358979323846;
+using planner::kPi;
 inline const char* const kEgo = "ego";
 
 // SUMO: position is the front bumper's middle, angle in degrees clockwise from north.

@@ -304,9 +304,10 @@ TEST(Values, ObjectiveAndConstraintsFollowThePapersFormulas) {
         // Clearance: distance from the boundary towards the corridor.
         EXPECT_NEAR(g[cor + (i - 1) * 2 * nc + 2 * c], 5.25 - cy, 1e-9) << "left, circle " << c;
         const bool clear_of_obstacle = cx < 15.0 || cx > 30.0;
-        if (clear_of_obstacle && cy > -1.75)
+        if (clear_of_obstacle && cy > -1.75) {
           EXPECT_NEAR(g[cor + (i - 1) * 2 * nc + 2 * c + 1], cy + 1.75, 1e-9)
               << "right, circle " << c;
+        }
       }
     }
   }

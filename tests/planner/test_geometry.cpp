@@ -13,7 +13,7 @@
 namespace planner {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using planner::kPi;
 
 // Independent reference: distance from p to segment ab.
 double seg_dist(Point2 p, Point2 a, Point2 b) {

@@ -175,7 +175,9 @@ TEST(StepModel, DefaultQuadratureOrderIsTheSmallestWithinAMillimetre) {
   ASSERT_GE(chosen, 1);
   ASSERT_LE(chosen, 10);
   EXPECT_LT(err[chosen], 1e-3);
-  if (chosen > 1) EXPECT_GE(err[chosen - 1], 1e-3);
+  if (chosen > 1) {
+    EXPECT_GE(err[chosen - 1], 1e-3);
+  }
   // The reference itself: the orders beyond are converged to it.
   EXPECT_LT(err[10], 1e-7);
 }

@@ -83,7 +83,7 @@ bool rectangles_overlap(const Box& a, const Box& b) {
   const Box* boxes[2] = {&a, &b};
   for (const Box* axis_box : boxes) {
     for (int k = 0; k < 2; ++k) {
-      const double ang = axis_box->heading + k * 0.5 * 3.14159265358979323846;
+      const double ang = axis_box->heading + k * 0.5 * planner::kPi;
       const double ax = std::cos(ang), ay = std::sin(ang);
       double lo[2], hi[2];
       for (int q = 0; q < 2; ++q) {

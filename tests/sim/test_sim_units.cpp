@@ -18,7 +18,7 @@ namespace sim {
 namespace {
 
 const std::string kMaps = TESTBED_MAPS;
-constexpr double kPi = 3.14159265358979323846;
+using planner::kPi;
 
 TEST(Ego, StraightLineWithConstantJerk) {
   EgoVehicle ego({0, 0, 0, 0, 5.0, 1.0});

@@ -11,6 +11,9 @@
 
 namespace planner {
 
+/// pi, the one definition of the code base.
+inline constexpr double kPi = 3.14159265358979323846;
+
 /// A point in the map frame [m].
 struct Point2 {
   double x = 0.0;

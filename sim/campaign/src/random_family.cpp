@@ -22,7 +22,7 @@ namespace sim {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double kPi = 3.14159265358979323846;
+using planner::kPi;
 constexpr double kPastGoal = 20.0;  // route beyond the goal [m]
 
 // ---------------------------------------------------------------------------------------------
