@@ -27,20 +27,18 @@ run_all() {  # exe dir
     "$1" "$2"
 }
 
-if [ -d "$base" ]; then
-  base_runs="$base"
-else
-  [ -x "$base" ] || { echo "refactor_check: $base: not an executable or folder" >&2; exit 2; }
-  base_runs="$out/baseline"
-  run_all "$base" "$base_runs"
-fi
-if [ -d "$new" ]; then
-  new_runs="$new"
-else
-  [ -x "$new" ] || { echo "refactor_check: $new: not an executable or folder" >&2; exit 2; }
-  new_runs="$out/new"
-  run_all "$new" "$new_runs"
-fi
+# A folder of runs is used as it is; an executable runs every scenario into $out/$2.
+runs_of() {
+  if [ -d "$1" ]; then
+    echo "$1"
+  else
+    [ -x "$1" ] || { echo "refactor_check: $1: not an executable or folder" >&2; exit 2; }
+    run_all "$1" "$out/$2"
+    echo "$out/$2"
+  fi
+}
+base_runs=$(runs_of "$base" baseline)
+new_runs=$(runs_of "$new" new)
 
 # cycles.csv without solve_ms (5) and corridor_ms (8); summary.json without timings.
 strip_cycles() { cut -d, -f1-4,6-7,9- "$1"; }

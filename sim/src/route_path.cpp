@@ -253,9 +253,8 @@ std::vector<PathTurn> RoutePath::turns() const {
     out.push_back(t);
     k = e;
   }
-  // A rounded corner at a junction's ends (an internal lane meeting a lane at an angle) is part
-  // of that turn, which then spans it too; one that turns back by more than 90 degrees is a cusp
-  // no car cuts, and bounds the turn's radius by its own arc. Corners elsewhere are turns alone.
+  // A rounded corner (it turned back) at a junction's ends is part of that turn, which then spans
+  // it and is at most as wide as its arc; corners elsewhere are turns alone.
   const size_t junction_turns = out.size();
   std::vector<double> cusp_radius(junction_turns, std::numeric_limits<double>::infinity());
   for (const PathTurn& c : corners_) {
@@ -266,9 +265,9 @@ std::vector<PathTurn> RoutePath::turns() const {
       covered = true;
       t.s0 = std::min(t.s0, c.s0);
       t.s1 = std::max(t.s1, c.s1);
-      if (std::abs(c.angle) > 0.5 * kPi) cusp_radius[k] = std::min(cusp_radius[k], c.radius);
+      cusp_radius[k] = std::min(cusp_radius[k], c.radius);
     }
-    if (!covered && std::abs(c.angle) >= kTurnKinkAngle) out.push_back(c);
+    if (!covered) out.push_back(c);
   }
   for (size_t k = 0; k < junction_turns; ++k) {
     PathTurn& t = out[k];
