@@ -270,7 +270,10 @@ TEST(BadInput, FailedWriteStopsTheRunNamingTheFile) {
 // interrupted, and the exit code is 128 + the signal.
 void interrupt_run(int sig, int expect_rc) {
   const fs::path dir = fresh("signal" + std::to_string(sig));
-  std::ofstream(dir / "s.yaml") << scenario("", "", "{edge: E1, pos: 50.0}", 60.0);
+  // Slow (1 m/s over 120 s): a run faster than the signal would end before it (it did once the
+  // planner got faster).
+  std::ofstream(dir / "s.yaml") << sub(scenario("", "", "{edge: E1, pos: 50.0}", 120.0),
+                                       "target_speed: 10.0", "target_speed: 1.0");
   const fs::path out = dir / "out";
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);
@@ -284,7 +287,7 @@ void interrupt_run(int sig, int expect_rc) {
   // Once the loop has started (run.json is written after SUMO started), let it run a while.
   for (int k = 0; k < 600 && !fs::exists(out / "run.json"); ++k)
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
   kill(pid, sig);
   int status = 0;
   waitpid(pid, &status, 0);
@@ -295,7 +298,7 @@ void interrupt_run(int sig, int expect_rc) {
   EXPECT_EQ(sum["reason"], "interrupted");
   EXPECT_EQ(sum["signal"], sig == SIGINT ? "SIGINT" : "SIGTERM");
   EXPECT_GT(sum["cycles"].get<int>(), 0);
-  EXPECT_LT(sum["sim_time_s"].get<double>(), 60.0);
+  EXPECT_LT(sum["sim_time_s"].get<double>(), 120.0);
   // The files are complete up to the last cycle: the cycles.csv rows are the summary's cycles.
   const std::string cyc = slurp(out / "cycles.csv");
   EXPECT_EQ(std::count(cyc.begin(), cyc.end(), '\n') - 1, sum["cycles"].get<int>());
