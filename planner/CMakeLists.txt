@@ -1,10 +1,13 @@
 add_library(planner
+  src/box_distance.cpp
   src/builtin_problems.cpp
   src/corridor.cpp
   src/initial_guess.cpp
   src/ipopt_adapter.cpp
   src/ipopt_clock.cpp
   src/kinematics.cpp
+  src/moving_obstacles.cpp
+  src/multiplier_shift.cpp
   src/nlp.cpp
   src/planner.cpp
   src/polyline.cpp

@@ -42,6 +42,7 @@ add_library(sim_core
   src/loop/stop_reason.cpp
   src/stall.cpp
   src/corridor_builder.cpp
+  src/prediction.cpp
   src/ego.cpp
   src/road_network.cpp
   src/road_surface.cpp

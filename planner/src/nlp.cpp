@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "moving_obstacles.hpp"
+
 namespace planner {
 namespace {
 
@@ -717,6 +719,7 @@ std::vector<std::unique_ptr<ConstraintSet>> make_constraint_sets() {
   c.push_back(std::make_unique<CentriJerkConstraint>());
   c.push_back(std::make_unique<HeadingConstraint>());
   c.push_back(std::make_unique<TravelConstraint>());
+  c.push_back(make_moving_obstacle_constraints());
   return c;
 }
 
@@ -840,7 +843,8 @@ TrajectoryNlp::TrajectoryNlp(NlpData data)
 
 void TrajectoryNlp::reset_data(NlpData data) {
   if (data.n != data_.n || data.num_circles() != data_.num_circles() ||
-      data.corridor_lower.size() != data_.corridor_lower.size()) {
+      data.corridor_lower.size() != data_.corridor_lower.size() ||
+      data.num_obstacles() != data_.num_obstacles()) {
     throw std::invalid_argument("reset_data: structure differs");
   }
   data_ = std::move(data);
@@ -979,6 +983,11 @@ std::vector<TrajectoryNlp::Violation> TrajectoryNlp::worst_violations(int top) {
       if (name == "corridor") {
         os << "state " << local / (2 * nc) + 1 << " circle " << (local % (2 * nc)) / 2 << " "
            << (local % 2 == 0 ? "left" : "right") << " boundary";
+      } else if (name == kMovingObstacleSet && data_.num_obstacles() > 0) {
+        const int per_state = data_.num_obstacles() * nc;
+        const int q = local % per_state;
+        os << "state " << local / per_state + 1 << " circle " << q % nc << " against "
+           << data_.obstacles[q / nc].id;
       } else {
         os << "row " << local;
       }

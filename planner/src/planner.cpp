@@ -10,6 +10,8 @@
 
 #include "ipopt_adapter.hpp"
 #include "ipopt_clock.hpp"
+#include "moving_obstacles.hpp"
+#include "multiplier_shift.hpp"
 #include "planner/corridor.hpp"
 #include "planner/initial_guess.hpp"
 #include "planner/nlp.hpp"
@@ -383,6 +385,7 @@ PlanResult Planner::plan(const PlanningProblem& p, const WarmStart* warm, double
       }
     }
   }
+  set_obstacle_bounds(p, opt.quadrature_order, opt.recovery_rate, &d);
   if (worst <= 1e-9) {
     // A corridor narrower than the circles within the shortest stopping distance cannot be
     // passed: report it without solving.
@@ -434,10 +437,10 @@ PlanResult Planner::plan(const PlanningProblem& p, const WarmStart* warm, double
   if (I.gl.nodes.size() != static_cast<size_t>(opt.quadrature_order)) {
     I.gl = GaussLegendre::make(opt.quadrature_order);
   }
-  const bool use_warm =
-      opt.warm_start && warm != nullptr && warm->valid && warm->reference_id == p.reference_id &&
-      warm->n == n && std::abs(warm->dt - dt) < 1e-12 && std::isfinite(elapsed_s) &&
-      elapsed_s >= 0.0 && warm->z_lower.size() == static_cast<size_t>(kBlockSize * (n - 1));
+  bool use_warm = opt.warm_start && warm != nullptr && warm->valid &&
+                  warm->reference_id == p.reference_id && warm->n == n &&
+                  std::abs(warm->dt - dt) < 1e-12 && std::isfinite(elapsed_s) && elapsed_s >= 0.0 &&
+                  warm->z_lower.size() == static_cast<size_t>(kBlockSize * (n - 1));
   Trajectory guess;
   const StepModel step(dt, opt.quadrature_order);
   PControllerParams pc;
@@ -448,7 +451,12 @@ PlanResult Planner::plan(const PlanningProblem& p, const WarmStart* warm, double
   if (use_warm) {
     Trajectory prev{warm->states, warm->controls};
     guess = shift_trajectory(prev, dt, elapsed_s, d.start, n, I.gl);
-  } else {
+    // A previous plan that runs into a vehicle it did not know of (or not there) is no start:
+    // the cold guess below yields to it.
+    constexpr double kWarmConflict = 0.5;  // [m]
+    if (first_obstacle_conflict(d, guess.states, kWarmConflict) >= 0) use_warm = false;
+  }
+  if (!use_warm) {
     LateralTarget target;
     if (opt.guess_follows_corridor) {
       const double reach = std::max(p.start.v, p.target_speed) * p.horizon + 20.0;
@@ -456,9 +464,11 @@ PlanResult Planner::plan(const PlanningProblem& p, const WarmStart* warm, double
           corridor_target(cor, p0.s - 5.0, p0.s + reach,
                           R + std::max(cor.left_margin, cor.right_margin) + 0.3, 12.0, &budget);
     }
-    guess = p_controller_rollout(d.start, cor.reference, p.vehicle, p.limits, p.target_speed, n,
-                                 step, opt.projection, pc, travel_s,
-                                 opt.guess_follows_corridor ? &target : nullptr, &budget);
+    guess = yielding_guess(d, travel_s, [&](double travel) {
+      return p_controller_rollout(d.start, cor.reference, p.vehicle, p.limits, p.target_speed, n,
+                                  step, opt.projection, pc, travel,
+                                  opt.guess_follows_corridor ? &target : nullptr, &budget);
+    });
   }
   if (budget.passed() || static_cast<int>(guess.states.size()) != n)
     return cut_off("in the initial guess");
@@ -467,7 +477,9 @@ PlanResult Planner::plan(const PlanningProblem& p, const WarmStart* warm, double
   pack(guess, I.x0);
 
   // The NLP keeps its sparsity between cycles of the same size.
-  const bool same_structure = I.nlp && I.nlp->data().n == n && I.nlp->data().num_circles() == nc;
+  const bool same_structure =
+      I.nlp && I.nlp->data().n == n && I.nlp->data().num_circles() == nc &&
+      I.nlp->data().num_obstacles() == static_cast<int>(p.moving_obstacles.size());
   if (same_structure) {
     I.nlp->reset_data(std::move(d));
   } else {
@@ -477,39 +489,8 @@ PlanResult Planner::plan(const PlanningProblem& p, const WarmStart* warm, double
   TrajectoryNlp& nlp = *I.nlp;
   const int nv = nlp.num_vars(), m = nlp.num_constraints();
 
-  bool dual_warm = false;
-  if (use_warm && static_cast<int>(warm->lambda.size()) == m) {
-    // Multipliers move with the states: block i takes the old block i + shift.
-    const int shift = static_cast<int>(std::lround(elapsed_s / dt));
-    I.zl0.resize(nv);
-    I.zu0.resize(nv);
-    I.lam0.resize(m);
-    for (int i = 1; i < n; ++i) {
-      const int src = std::min(i + shift, n - 1);
-      for (int c = 0; c < kBlockSize; ++c) {
-        I.zl0[var_index(i, c)] = warm->z_lower[var_index(src, c)];
-        I.zu0[var_index(i, c)] = warm->z_upper[var_index(src, c)];
-      }
-    }
-    // A step beyond the previous horizon gets zero dynamics multipliers: the previous last
-    // step's costates balanced its end state alone, and copying them would count them twice.
-    int off = 0;
-    for (const auto& set : nlp.constraint_sets()) {
-      const int rows = set->rows(nlp.data());
-      const int k = rows / (n - 1);
-      const bool dynamics = off == 0;
-      for (int i = 1; i < n; ++i) {
-        const int src = std::min(i + shift, n - 1);
-        const bool beyond = i + shift > n - 1;
-        for (int q = 0; q < k; ++q) {
-          I.lam0[off + (i - 1) * k + q] =
-              dynamics && beyond ? 0.0 : warm->lambda[off + (src - 1) * k + q];
-        }
-      }
-      off += rows;
-    }
-    dual_warm = true;
-  }
+  const bool dual_warm =
+      use_warm && shift_multipliers(nlp, *warm, elapsed_s, &I.zl0, &I.zu0, &I.lam0);
   r.warm_started = dual_warm;
   r.timing.guess_ms = ms_since(t_guess);
 
@@ -646,6 +627,7 @@ PlanResult Planner::plan(const PlanningProblem& p, const WarmStart* warm, double
       w.z_lower = A.z_l;
       w.z_upper = A.z_u;
       w.lambda = A.lambda;
+      for (const MovingObstacle& o : p.moving_obstacles) w.obstacle_ids.push_back(o.id);
     }
   }
   std::string msg = r.message;

@@ -100,6 +100,32 @@ void travel_along(const Polyline& ref, const Polyline2& side, double* rise, doub
   }
 }
 
+// Each predicted obstacle: a plausible box and one finite pose per state.
+void check_moving_obstacles(const PlanningProblem& p, Checks& c) {
+  if (p.moving_obstacles.size() > kMaxMovingObstacles) {
+    c.fail("moving_obstacles: " + std::to_string(p.moving_obstacles.size()) + " given, at most " +
+           std::to_string(kMaxMovingObstacles) + " allowed");
+    return;
+  }
+  const size_t n = static_cast<size_t>(num_states(p));
+  for (size_t k = 0; k < p.moving_obstacles.size() && c.first.empty(); ++k) {
+    const MovingObstacle& o = p.moving_obstacles[k];
+    const std::string field = "moving_obstacles[" + std::to_string(k) + "]";
+    if (o.boxes.size() != n) {
+      c.fail(field + ".boxes: " + std::to_string(o.boxes.size()) + " given, one per state (" +
+             std::to_string(n) + ") expected");
+    }
+    for (size_t i = 0; i < o.boxes.size() && c.first.empty(); ++i) {
+      const std::string bf = field + ".boxes[" + std::to_string(i) + "]";
+      c.finite((bf + ".x").c_str(), o.boxes[i].x, kMaxCoordinate, " m");
+      c.finite((bf + ".y").c_str(), o.boxes[i].y, kMaxCoordinate, " m");
+      c.finite((bf + ".heading").c_str(), o.boxes[i].heading, 1e3, " rad");
+      c.range((bf + ".length").c_str(), o.boxes[i].length, 0.0, 100.0, true, false, " m");
+      c.range((bf + ".width").c_str(), o.boxes[i].width, 0.0, 20.0, true, false, " m");
+    }
+  }
+}
+
 }  // namespace
 
 std::string validate_problem(const PlanningProblem& p) {
@@ -152,6 +178,7 @@ std::string validate_problem(const PlanningProblem& p) {
   c.polyline("reference", p.reference);
   c.polyline("left", p.left);
   c.polyline("right", p.right);
+  if (c.first.empty()) check_moving_obstacles(p, c);
   return c.first;
 }
 

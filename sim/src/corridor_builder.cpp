@@ -7,11 +7,16 @@
 
 #include "planner/builtin_problems.hpp"
 #include "planner/polyline.hpp"
+#include "sim/prediction.hpp"
 
 namespace sim {
 namespace {
 
 using planner::kPi;
+
+// Oncoming vehicles predicted for the planner: the nearest few (each adds a row per state and
+// circle to the NLP).
+constexpr size_t kMaxPredicted = 4;
 
 // Piecewise-linear lateral extents along the window, in window arc length: left/right at a,
 // left_b/right_b at b (equal on lanes; varying inside junctions).
@@ -268,6 +273,12 @@ CorridorBuild build_corridor(const CorridorRequest& r) {
   for (const Interval& x : iv)
     reach_lat = std::max({reach_lat, x.left, x.left_b, -x.right, -x.right_b});
   std::vector<std::pair<double, double>> oncoming_cuts;  // along the window [m]
+  struct Oncoming {
+    double s;  // on the path [m]
+    const Actor* actor;
+    double lateral;  // [m], left positive
+  };
+  std::vector<Oncoming> moving;
   for (const Actor& a : r.actors) {
     OrientedBox box = a.box;
     const planner::Projection pc =
@@ -282,6 +293,11 @@ CorridorBuild build_corridor(const CorridorRequest& r) {
     const bool oncoming = std::abs(rel) > 0.75 * kPi;
     if (a.kind == Actor::Kind::kParked) {
       box = box.inflated(r.obstacle_margin);
+    } else if (oncoming && r.mode == CorridorMode::kWholeRoad && r.predict_oncoming) {
+      // Behind the ego's rear bumper it has passed; else the planner avoids it in time.
+      if (pc.s + s0 + 0.5 * a.box.length > out.ego_s - r.vehicle.rear_overhang - 1.0)
+        moving.push_back({pc.s + s0, &a, pc.dist});
+      continue;
     } else if (oncoming && r.mode == CorridorMode::kWholeRoad) {
       // Swept towards the ego only as far as where the two will have passed each other: the
       // places it sweeps after that the ego has already left. Sweeping the whole horizon (at
@@ -346,6 +362,17 @@ CorridorBuild build_corridor(const CorridorRequest& r) {
     apply_notch(iv, smin, smax, right_side, level);
     out.cut.push_back(a.id);
     if (a.kind == Actor::Kind::kTraffic) oncoming_cuts.push_back({smin, smax});
+  }
+
+  // The nearest oncoming vehicles, predicted over the horizon.
+  std::sort(moving.begin(), moving.end(),
+            [](const Oncoming& a, const Oncoming& b) { return a.s < b.s; });
+  const int n_states = static_cast<int>(std::lround(r.horizon / r.dt)) + 1;
+  PredictionMargins margins;
+  margins.side = r.obstacle_margin;
+  for (size_t k = 0; k < moving.size() && k < kMaxPredicted; ++k) {
+    out.moving.push_back(predict_oncoming(path, *moving[k].actor, moving[k].s, moving[k].lateral,
+                                          n_states, r.dt, margins));
   }
 
   // Where the corridor is too narrow for the car, it ends; the front bumper stops before.

@@ -86,12 +86,43 @@ const std::set<std::string> kDerived = {"n",
                                         "centri_jerk_max",
                                         "theta_diff_max"};
 
+// "moving_obstacles": [{"id": ..., "boxes": [[x, y, heading, length, width], ...]}, ...]
+std::vector<planner::MovingObstacle> moving_obstacles(const json& j, const std::string& file) {
+  const json& v = j["moving_obstacles"];
+  if (!v.is_array()) throw InputError(file, "moving_obstacles", "expected a list");
+  std::vector<planner::MovingObstacle> out;
+  for (size_t k = 0; k < v.size(); ++k) {
+    const std::string f = "moving_obstacles[" + std::to_string(k) + "]";
+    check_keys(v[k], {"id", "boxes"}, file, f + ".");
+    planner::MovingObstacle o;
+    if (!v[k].contains("id") || !v[k]["id"].is_string())
+      throw InputError(file, f + ".id", "expected a string");
+    o.id = v[k]["id"].get<std::string>();
+    const json& b = v[k].contains("boxes") ? v[k]["boxes"] : json();
+    if (!b.is_array()) throw InputError(file, f + ".boxes", "expected a list");
+    for (size_t i = 0; i < b.size(); ++i) {
+      const std::string bf = f + ".boxes[" + std::to_string(i) + "]";
+      if (!b[i].is_array() || b[i].size() != 5)
+        throw InputError(file, bf, "expected [x, y, heading, length, width]");
+      double q[5];
+      for (int c = 0; c < 5; ++c) {
+        if (!b[i][c].is_number() || !std::isfinite(b[i][c].get<double>()))
+          throw InputError(file, bf, "expected five finite numbers");
+        q[c] = b[i][c].get<double>();
+      }
+      o.boxes.push_back({q[0], q[1], q[2], q[3], q[4]});
+    }
+    out.push_back(std::move(o));
+  }
+  return out;
+}
+
 }  // namespace
 
 NamedProblem problem_from_json(const json& j, const std::string& file) {
-  std::set<std::string> top = {"name",       "dt",        "horizon", "start", "target_speed",
-                               "vehicle",    "reference", "left",    "right", "reference_id",
-                               "max_travel", "limits",    "weights"};
+  std::set<std::string> top = {
+      "name", "dt",    "horizon",      "start",      "target_speed", "vehicle", "reference",
+      "left", "right", "reference_id", "max_travel", "limits",       "weights", "moving_obstacles"};
   top.insert(kDerived.begin(), kDerived.end());
   check_keys(j, top, file, "");
   NamedProblem out;
@@ -133,6 +164,7 @@ NamedProblem problem_from_json(const json& j, const std::string& file) {
     p.reference_id = j["reference_id"].get<std::string>();
   }
   optional_number(j, "max_travel", &p.max_travel, file, "");
+  if (j.contains("moving_obstacles")) p.moving_obstacles = moving_obstacles(j, file);
   if (j.contains("limits")) {
     const json& l = j["limits"];
     check_keys(l,
@@ -269,6 +301,15 @@ json problem_to_json(const std::string& name, const planner::PlanningProblem& p)
                   {"speed", w.speed},
                   {"huber_lat", w.huber_lat},
                   {"huber_speed", w.huber_speed}};
+  if (!p.moving_obstacles.empty()) {
+    json& mo = j["moving_obstacles"] = json::array();
+    for (const planner::MovingObstacle& o : p.moving_obstacles) {
+      json boxes = json::array();
+      for (const planner::PredictedBox& b : o.boxes)
+        boxes.push_back({b.x, b.y, b.heading, b.length, b.width});
+      mo.push_back({{"id", o.id}, {"boxes", boxes}});
+    }
+  }
   // Derived, for readers (renderers, scripts).
   j["n"] = planner::num_states(p);
   j["length"] = p.vehicle.length;

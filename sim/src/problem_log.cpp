@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "planner/planner.hpp"
 #include "sim/errors.hpp"
 
 namespace sim {
@@ -13,7 +14,8 @@ namespace {
 using nlohmann::json;
 using planner::SolverOptions;
 
-constexpr char kMagic[8] = {'T', 'B', 'P', 'L', 'O', 'G', '1', '\n'};
+// Version 2: the moving obstacles and their ids in the warm start.
+constexpr char kMagic[8] = {'T', 'B', 'P', 'L', 'O', 'G', '2', '\n'};
 constexpr uint32_t kRecordTag = 0x4c435943;  // "CYCL"
 
 #if defined(__BYTE_ORDER__) && __BYTE_ORDER__ != __ORDER_LITTLE_ENDIAN__
@@ -24,6 +26,8 @@ static_assert(std::is_trivially_copyable_v<planner::State> &&
               sizeof(planner::State) == 6 * sizeof(double));
 static_assert(sizeof(planner::Control) == 2 * sizeof(double));
 static_assert(sizeof(planner::Point2) == 2 * sizeof(double));
+static_assert(std::is_trivially_copyable_v<planner::PredictedBox> &&
+              sizeof(planner::PredictedBox) == 5 * sizeof(double));
 static_assert(std::is_trivially_copyable_v<planner::VehicleParams> &&
               sizeof(planner::VehicleParams) == 4 * sizeof(double));
 static_assert(std::is_trivially_copyable_v<planner::Limits> &&
@@ -99,6 +103,11 @@ void put_problem(Out& o, const planner::PlanningProblem& p) {
   o.raw(p.horizon);
   o.raw(p.dt);
   o.raw(p.max_travel);
+  o.raw(static_cast<uint32_t>(p.moving_obstacles.size()));
+  for (const planner::MovingObstacle& m : p.moving_obstacles) {
+    o.str(m.id);
+    o.vec(m.boxes);
+  }
 }
 
 planner::PlanningProblem get_problem(In& in) {
@@ -115,6 +124,15 @@ planner::PlanningProblem get_problem(In& in) {
   p.horizon = in.raw<double>();
   p.dt = in.raw<double>();
   p.max_travel = in.raw<double>();
+  const uint32_t obstacles = in.raw<uint32_t>();
+  if (obstacles > planner::kMaxMovingObstacles)
+    throw InputError(in.file, in.where, "more moving obstacles than the planner takes");
+  for (uint32_t k = 0; k < obstacles; ++k) {
+    planner::MovingObstacle m;
+    m.id = in.str();
+    m.boxes = in.vec<planner::PredictedBox>();
+    p.moving_obstacles.push_back(std::move(m));
+  }
   return p;
 }
 
@@ -128,6 +146,8 @@ void put_warm(Out& o, const planner::WarmStart& w) {
   o.vec(w.z_lower);
   o.vec(w.z_upper);
   o.vec(w.lambda);
+  o.raw(static_cast<uint32_t>(w.obstacle_ids.size()));
+  for (const std::string& id : w.obstacle_ids) o.str(id);
 }
 
 planner::WarmStart get_warm(In& in) {
@@ -141,6 +161,10 @@ planner::WarmStart get_warm(In& in) {
   w.z_lower = in.vec<double>();
   w.z_upper = in.vec<double>();
   w.lambda = in.vec<double>();
+  const uint32_t ids = in.raw<uint32_t>();
+  if (ids > planner::kMaxMovingObstacles)
+    throw InputError(in.file, in.where, "more obstacle ids than the planner takes");
+  for (uint32_t k = 0; k < ids; ++k) w.obstacle_ids.push_back(in.str());
   return w;
 }
 

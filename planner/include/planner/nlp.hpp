@@ -48,9 +48,14 @@ struct NlpData {
   double travel_stop_coef = 0.0;
   int quadrature_order = 2;
   bool smooth_huber = true;
+  /// Predicted road users (one box per state each); rows state-major: (state, obstacle, circle).
+  std::vector<MovingObstacle> obstacles;
+  /// Lower bound of each obstacle row, normally the radius (relaxed near an unavoidable start).
+  std::vector<double> obstacle_lower;
 
   int num_vars() const { return kBlockSize * (n - 1); }
   int num_circles() const { return static_cast<int>(circles.offsets.size()); }
+  int num_obstacles() const { return static_cast<int>(obstacles.size()); }
 };
 
 /// Per-x derived quantities shared by the terms (the projections, the headings' sines and
@@ -109,10 +114,13 @@ class ConstraintSet {
   virtual void fill_hessian(const Evaluation& e, const double* lambda, double* values) const = 0;
 };
 
+/// Name of the moving obstacles' constraint family.
+inline constexpr const char* kMovingObstacleSet = "moving_obstacles";
+
 /// The objective's terms in the paper's order.
 std::vector<std::unique_ptr<CostTerm>> make_cost_terms();
 /// The constraint families: dynamics, corridor, centripetal acceleration and jerk, heading
-/// difference, travel limit.
+/// difference, travel limit, moving obstacles (last: its row count varies between cycles).
 std::vector<std::unique_ptr<ConstraintSet>> make_constraint_sets();
 
 /// Huber loss L(r) = r^2/2 for |r| <= delta, delta (|r| - delta/2) beyond, and its derivatives.

@@ -24,6 +24,8 @@ inline constexpr double kMaxPolylineLength = 10000.0;  ///< each polyline [m]
 inline constexpr size_t kMaxPolylinePoints = 100000;
 inline constexpr double kMaxWeight = 1e6;
 inline constexpr double kMaxTimeBudgetMs = 1e9;
+/// Each moving obstacle adds (n - 1) x circles rows to the NLP.
+inline constexpr size_t kMaxMovingObstacles = 16;
 /// The reference line must come this close to the corridor somewhere [m].
 inline constexpr double kMaxReferenceOutside = 20.0;
 

@@ -128,6 +128,24 @@ struct SolverOptions {
   std::vector<std::pair<std::string, std::string>> ipopt_options;
 };
 
+/// An oriented box at one time: its centre [m], heading [rad] and extents [m].
+struct PredictedBox {
+  double x = 0.0;
+  double y = 0.0;
+  double heading = 0.0;
+  double length = 0.0;  ///< along the heading
+  double width = 0.0;
+};
+
+/// Another road user whose motion over the horizon is predicted (the paper's outlook: moving
+/// obstacles as time-indexed constraints). `boxes[i]` is its footprint, margins included, at the
+/// time of state i (t = i dt, i = 0..n-1). Every collision circle of every state i >= 1 keeps at
+/// least its radius from the box of that time.
+struct MovingObstacle {
+  std::string id;
+  std::vector<PredictedBox> boxes;
+};
+
 /// The trajectory planning problem (the paper's "Trajectory Planning Problem Input").
 struct PlanningProblem {
   State start;  ///< s0, fixed
@@ -144,6 +162,8 @@ struct PlanningProblem {
   /// Optional limit on travel: the front circle's arc length along the reference line, measured
   /// from the projection of the start, must stay <= this [m]. Negative or NaN: no limit.
   double max_travel = -1.0;
+  /// Predicted road users, each checked against the collision circles state by state.
+  std::vector<MovingObstacle> moving_obstacles;
 };
 
 /// Offsets along the heading from the rear axle [m] and radius [m] of the collision circles.
@@ -189,6 +209,8 @@ struct WarmStart {
   std::vector<double> z_lower;    ///< bound multipliers, NLP layout
   std::vector<double> z_upper;
   std::vector<double> lambda;  ///< constraint multipliers, NLP layout
+  /// The moving obstacles' ids in the order of their rows (the last constraint family).
+  std::vector<std::string> obstacle_ids;
 };
 
 /// Where the time of one plan() went [ms, wall clock].

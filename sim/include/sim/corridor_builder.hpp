@@ -40,7 +40,11 @@ struct CorridorRequest {
   double s_hint = 0.0;  ///< the ego's arc length on the path last cycle
   CorridorMode mode = CorridorMode::kSameDirection;
   double target_speed = 10.0;
-  double horizon = 6.0;          ///< [s]
+  double horizon = 6.0;  ///< [s]
+  double dt = 0.1;       ///< the planner's step, for the predicted obstacles [s]
+  /// Oncoming traffic as predicted boxes per state (the planner avoids them in time) instead of
+  /// a box swept over the horizon and cut out of the corridor.
+  bool predict_oncoming = true;
   double obstacle_margin = 0.3;  ///< parked footprints inflated by this [m]
   double min_width = 3.0;        ///< a corridor narrower than this is blocked [m]
   /// A junction passage tighter than this (RoutePath::turns) is blocked [m]; 0: no check.
@@ -64,6 +68,8 @@ struct CorridorBuild {
   std::string lead_id;           ///< the vehicle ahead in the ego's lane, if any
   double lead_gap = -1.0;        ///< [m]
   std::vector<std::string> cut;  ///< actors cut into the corridor
+  /// Oncoming vehicles the planner checks state by state (predict_oncoming), nearest first.
+  std::vector<planner::MovingObstacle> moving;
 };
 
 /// Lateral extent of the corridor around a lane's centre line: (left, right) offsets [m].

@@ -147,6 +147,7 @@ CorridorBuild ClosedLoop::build_corridor_now(double* ms) {
   req.mode = sc_.corridor;
   req.target_speed = sc_.ego.target_speed;
   req.horizon = setup_.horizon;
+  req.dt = setup_.dt;
   req.obstacle_margin = sc_.loop.obstacle_margin;
   req.min_width = 2.0 * planner::default_circles(veh_).radius + 0.2;
   req.min_turn_radius = 1.0 / setup_.limits.kappa_max(veh_);
@@ -178,6 +179,7 @@ planner::PlanningProblem ClosedLoop::problem_for(const CorridorBuild& cb) const 
   prob.horizon = setup_.horizon;
   prob.dt = setup_.dt;
   prob.max_travel = cb.max_travel;
+  prob.moving_obstacles = cb.moving;
   return prob;
 }
 

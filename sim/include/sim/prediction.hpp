@@ -1,0 +1,30 @@
+#pragma once
+/// @file prediction.hpp
+/// Where oncoming traffic will be over the planning horizon: each vehicle keeps its speed and its
+/// lateral offset from the ego's route and drives against the route's direction. The planner
+/// checks the predicted boxes state by state (a vehicle passed need not be avoided before it
+/// comes), instead of one box swept over the whole horizon.
+
+#include <vector>
+
+#include "planner/types.hpp"
+#include "sim/actor.hpp"
+#include "sim/route_path.hpp"
+
+namespace sim {
+
+/// How the predicted footprints are enlarged around the actor's own box.
+struct PredictionMargins {
+  double side = 0.3;  ///< on every side [m]
+  /// Added before and behind the box per second of prediction (its speed is uncertain) [m/s].
+  double growth = 0.5;
+};
+
+/// The actor at the time of each of n states (t = i dt), driving against the path's direction
+/// from arc length s at lateral offset `lateral` (left positive) at its current speed. Before the
+/// path's start it goes on straight along the path's first heading.
+planner::MovingObstacle predict_oncoming(const RoutePath& path, const Actor& a, double s,
+                                         double lateral, int n, double dt,
+                                         const PredictionMargins& m);
+
+}  // namespace sim

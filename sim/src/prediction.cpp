@@ -1,0 +1,32 @@
+// Constant-speed prediction of oncoming vehicles along the ego's route.
+
+#include "sim/prediction.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sim {
+
+planner::MovingObstacle predict_oncoming(const RoutePath& path, const Actor& a, double s,
+                                         double lateral, int n, double dt,
+                                         const PredictionMargins& m) {
+  planner::MovingObstacle o;
+  o.id = a.id;
+  o.boxes.reserve(n);
+  const double speed = std::max(0.0, a.speed);
+  for (int i = 0; i < n; ++i) {
+    const double t = i * dt;
+    const double si = s - speed * t;
+    const double on = std::clamp(si, 0.0, path.length());
+    const Point2 c = path.point_at(on);
+    const double h = path.heading_at(on);
+    const double along = si - on;  // beyond either end: straight on
+    const double nx = -std::sin(h), ny = std::cos(h);
+    o.boxes.push_back({c.x + along * std::cos(h) + lateral * nx,
+                       c.y + along * std::sin(h) + lateral * ny, h + planner::kPi,
+                       a.box.length + 2.0 * (m.side + m.growth * t), a.box.width + 2.0 * m.side});
+  }
+  return o;
+}
+
+}  // namespace sim
