@@ -6,6 +6,9 @@ add_library(planner
   src/ipopt_clock.cpp
   src/kinematics.cpp
   src/nlp.cpp
+  src/nlp_constraints.cpp
+  src/nlp_costs.cpp
+  src/nlp_dynamics.cpp
   src/planner.cpp
   src/polyline.cpp
   src/sparse_ldl.cpp
