@@ -9,6 +9,9 @@ add_library(planner
   src/moving_obstacles.cpp
   src/multiplier_shift.cpp
   src/nlp.cpp
+  src/nlp_constraints.cpp
+  src/nlp_costs.cpp
+  src/nlp_dynamics.cpp
   src/planner.cpp
   src/polyline.cpp
   src/sparse_ldl.cpp

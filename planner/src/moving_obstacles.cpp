@@ -6,78 +6,38 @@
 #include <algorithm>
 #include <cmath>
 
+#include "nlp_blocks.hpp"
 #include "planner/box_distance.hpp"
 #include "planner/kinematics.hpp"
 
 namespace planner {
 namespace {
 
-constexpr double kInf = 2e19;  // Ipopt's infinity
-
-// Variables of a row: (x, y, theta) of its state.
-constexpr int kLocal = 3;
-constexpr int kLocalVars[kLocal] = {kX, kY, kTheta};
-
-class MovingObstacleConstraints final : public ConstraintSet {
+class MovingObstacleConstraints final : public nlp_detail::StateConstraint {
  public:
   const char* name() const override { return kMovingObstacleSet; }
-  int rows(const NlpData& d) const override { return (d.n - 1) * per_state(d); }
-  void bounds(const NlpData& d, double* lo, double* hi) const override {
-    for (int r = 0; r < rows(d); ++r) {
-      lo[r] = d.obstacle_lower[r];
-      hi[r] = kInf;
-    }
-  }
-  void jacobian_pattern(const NlpData& d, std::vector<JacEntry>& out) const override {
-    const int k = per_state(d);
-    for (int i = 1; i < d.n; ++i) {
-      for (int r = 0; r < k; ++r) {
-        for (int v : kLocalVars) out.push_back({(i - 1) * k + r, var_index(i, v)});
-      }
-    }
-  }
+  // Without obstacles, no Hessian entries either (the KKT matrix stays as without this family).
   void hessian_pattern(const NlpData& d, std::vector<HessEntry>& out) const override {
-    if (per_state(d) == 0) return;
-    for (int i = 1; i < d.n; ++i) {
-      for (int a = 0; a < kLocal; ++a) {
-        for (int b = 0; b <= a; ++b) {
-          out.push_back({var_index(i, kLocalVars[a]), var_index(i, kLocalVars[b])});
-        }
-      }
-    }
-  }
-  void values(const Evaluation& e, double* g) const override {
-    const int k = per_state(*e.data);
-    for (int i = 1; i < e.data->n; ++i) {
-      for (int r = 0; r < k; ++r) g[(i - 1) * k + r] = local(e, i, r, 0, nullptr, nullptr);
-    }
-  }
-  void fill_jacobian(const Evaluation& e, double* values) const override {
-    const int k = per_state(*e.data);
-    double H[kLocal * kLocal];
-    for (int i = 1; i < e.data->n; ++i) {
-      for (int r = 0; r < k; ++r) {
-        local(e, i, r, 1, values, H);
-        values += kLocal;
-      }
-    }
+    if (per_state(d) > 0) StateConstraint::hessian_pattern(d, out);
   }
   void fill_hessian(const Evaluation& e, const double* lambda, double* values) const override {
-    const int k = per_state(*e.data);
-    if (k == 0) return;
-    double g[kLocal], H[kLocal * kLocal], Hs[kLocal * kLocal];
-    for (int i = 1; i < e.data->n; ++i) {
-      std::fill(Hs, Hs + kLocal * kLocal, 0.0);
-      for (int r = 0; r < k; ++r) {
-        const double l = lambda[(i - 1) * k + r];
-        if (l == 0.0) continue;
-        local(e, i, r, 2, g, H);
-        for (int q = 0; q < kLocal * kLocal; ++q) Hs[q] += l * H[q];
-      }
-      for (int a = 0; a < kLocal; ++a) {
-        for (int b = 0; b <= a; ++b) *values++ = Hs[a * kLocal + b];
-      }
-    }
+    if (per_state(*e.data) > 0) StateConstraint::fill_hessian(e, lambda, values);
+  }
+
+ protected:
+  int rows_per_state(const NlpData& d) const override { return per_state(d); }
+  int local_vars(int* v) const override {
+    v[0] = kX;
+    v[1] = kY;
+    v[2] = kTheta;
+    return 3;
+  }
+  void row_bounds(const NlpData& d, int i, int r, double* lo, double* hi) const override {
+    *lo = d.obstacle_lower[(i - 1) * per_state(d) + r];
+    *hi = nlp_detail::kInf;
+  }
+  double local(const Evaluation& e, int i, int r, int level, double* g, double* H) const override {
+    return clearance_row(e, i, r, level, g, H);
   }
 
  private:
@@ -85,7 +45,7 @@ class MovingObstacleConstraints final : public ConstraintSet {
 
   // Row r of state i: circle r % nc against obstacle r / nc. level 1 fills g (d/d(x, y, theta)),
   // level 2 also H (row-major 3 x 3).
-  static double local(const Evaluation& e, int i, int r, int level, double* g, double* H) {
+  static double clearance_row(const Evaluation& e, int i, int r, int level, double* g, double* H) {
     const NlpData& d = *e.data;
     const int nc = d.num_circles();
     const double o = d.circles.offsets[r % nc];
