@@ -230,7 +230,58 @@ std::vector<BuiltinProblem> builtin_problems() {
     b.feasible = false;
     all.push_back(b);
   }
+  {  // Oncoming traffic beside a parked car: wait for it, then pass (issue 8, class 6).
+    BuiltinProblem b;
+    b.name = "yield_oncoming";
+    b.description =
+        "a car parked in the lane 35 m ahead while an oncoming car passes it at 9 m/s: slow "
+        "down, let it pass, then use its lane";
+    const double L = 160.0;
+    const Polyline2 ref = make_path({0, 0}, 0.0, {{L, 0.0}}, 0.5);
+    b.obstacles = {box_on_straight(35.0, 40.0, -2.0, 0.2)};
+    b.problem = base_problem(
+        ref, notched(L, hl + lane, {}, true),
+        notched(L, -hl, {{35.0 - kMargin, 40.0 + kMargin, 0.2 + kMargin}}, false), 6.0, 9.0);
+    b.problem.moving_obstacles = {
+        constant_velocity("oncoming", {75.0, lane, kPi, 4.6, 1.8}, 9.0, b.problem)};
+    all.push_back(b);
+  }
   return all;
+}
+
+MovingObstacle constant_velocity(const std::string& id, const Box& box, double speed,
+                                 const PlanningProblem& p, double margin) {
+  MovingObstacle o;
+  o.id = id;
+  const int n = static_cast<int>(std::lround(p.horizon / p.dt)) + 1;
+  for (int i = 0; i < n; ++i) {
+    const double d = speed * i * p.dt;
+    o.boxes.push_back({box.x + d * std::cos(box.heading), box.y + d * std::sin(box.heading),
+                       box.heading, box.length + 2.0 * margin, box.width + 2.0 * margin});
+  }
+  return o;
+}
+
+void advance_obstacles(PlanningProblem& p, int steps) {
+  for (MovingObstacle& o : p.moving_obstacles) {
+    const int n = static_cast<int>(o.boxes.size());
+    if (n < 2 || steps <= 0) continue;
+    std::vector<PredictedBox> next(n);
+    const PredictedBox& a = o.boxes[n - 2];
+    const PredictedBox& z = o.boxes[n - 1];
+    for (int i = 0; i < n; ++i) {
+      const int src = i + steps;
+      if (src < n) {
+        next[i] = o.boxes[src];
+      } else {  // beyond the old horizon: on at the last step's velocity
+        const double k = src - (n - 1);
+        next[i] = z;
+        next[i].x += k * (z.x - a.x);
+        next[i].y += k * (z.y - a.y);
+      }
+    }
+    o.boxes = std::move(next);
+  }
 }
 
 BuiltinProblem builtin_problem(const std::string& name) {

@@ -121,6 +121,7 @@ std::vector<Sample> run_warm(const Case& c, const SolverOptions& o, int cycles) 
   PlanningProblem p = c.problem;
   for (int k = 0; k < cycles; ++k) {
     p.start = prev.states[std::min<size_t>(shift, prev.states.size() - 1)];
+    planner::advance_obstacles(p, shift);  // the predicted vehicles move on too
     PlanResult r = pl.plan(p, &prev.warm_start, step);
     out.push_back(sample_of(r, true));
     if (planner::has_trajectory(r.status)) {

@@ -196,7 +196,8 @@ TEST_P(Derivatives, AssembledProblemMatchesFiniteDifferences) {
 
 INSTANTIATE_TEST_SUITE_P(Problems, Derivatives,
                          ::testing::Values(Case{"fig5_obstacle", false}, Case{"s_curve", true},
-                                           Case{"u_turn", true}, Case{"narrow_passage", false}),
+                                           Case{"u_turn", true}, Case{"narrow_passage", false},
+                                           Case{"yield_oncoming", false}),
                          [](const auto& info) { return info.param.problem; });
 
 }  // namespace

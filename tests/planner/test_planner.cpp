@@ -174,6 +174,12 @@ void check_trajectory(const BuiltinProblem& b, const PlanResult& r) {
       EXPECT_GE(side_distance(p.right, c), R - tol) << "circle at " << off << " vs right";
     }
     for (const Box& o : b.obstacles) EXPECT_FALSE(rectangles_overlap(footprint(x, p.vehicle), o));
+    for (const MovingObstacle& m : p.moving_obstacles) {
+      const PredictedBox& q = m.boxes[k];
+      EXPECT_FALSE(
+          rectangles_overlap(footprint(x, p.vehicle), Box{q.x, q.y, q.heading, q.length, q.width}))
+          << m.id << " at t = " << k * p.dt;
+    }
     // Heading difference to the raw reference (its 0.5 m chords differ from the smoothed line's
     // heading by at most a few hundredths of a radian on the built-in bends).
     const RawProjection q = project_raw(p.reference, {x.x, x.y});
@@ -212,7 +218,7 @@ INSTANTIATE_TEST_SUITE_P(Problems, BuiltinSuite,
                          ::testing::Values("fig5_obstacle", "obstacle_accelerate", "cruise_6s",
                                            "narrow_passage", "s_curve", "u_turn", "coarse_bend",
                                            "lane_change", "standstill_start", "high_speed_curve",
-                                           "infeasible_narrow"));
+                                           "infeasible_narrow", "yield_oncoming"));
 
 TEST(Planner, Fig5AsThePaperDescribesIt) {
   Planner planner(unhurried());
@@ -271,7 +277,8 @@ TEST(Planner, WarmStartsAcrossTheSuiteStayWithinTheirMeasuredIterations) {
                                                {"cruise_6s", 0},        {"narrow_passage", 1},
                                                {"s_curve", 6},          {"u_turn", 4},
                                                {"coarse_bend", 4},      {"lane_change", 3},
-                                               {"standstill_start", 3}, {"high_speed_curve", 3}};
+                                               {"standstill_start", 3}, {"high_speed_curve", 3},
+                                               {"yield_oncoming", 8}};
   for (const auto& b : builtin_problems()) {
     if (!b.feasible) continue;
     ASSERT_TRUE(measured.count(b.name)) << b.name;
@@ -282,6 +289,7 @@ TEST(Planner, WarmStartsAcrossTheSuiteStayWithinTheirMeasuredIterations) {
     int most = 0;
     for (int cycle = 0; cycle < 10; ++cycle) {
       p.start = prev.states[1];
+      advance_obstacles(p, 1);
       const PlanResult r = planner.plan(p, &prev.warm_start, 0.1);
       ASSERT_TRUE(has_trajectory(r.status)) << b.name << " cycle " << cycle << ": " << r.message;
       most = std::max(most, r.iterations);

@@ -42,6 +42,8 @@ inline NlpFixture make_fixture(const PlanningProblem& p, bool travel_limit = fal
     d.corridor_lower[q] =
         d.circles.radius + (q % 2 == 0 ? f.corridor->left_margin : f.corridor->right_margin);
   }
+  d.obstacles = p.moving_obstacles;
+  d.obstacle_lower.assign((d.n - 1) * d.num_circles() * d.num_obstacles(), d.circles.radius);
   d.travel_limited = travel_limit;
   d.travel_limit_s = 30.0;
   d.travel_stop_coef = travel_limit ? 0.25 : 0.0;  // the last state's stopping distance at 2 m/s^2

@@ -35,8 +35,18 @@ Polyline2 offset_polyline(const Polyline2& reference, const OffsetProfile& profi
 Polyline2 make_path(Point2 start, double heading,
                     const std::vector<std::pair<double, double>>& pieces, double step);
 
+/// A vehicle driving on from `box` along its heading at `speed` [m/s]: its box, enlarged by
+/// `margin` on every side, at the time of each of p's states.
+MovingObstacle constant_velocity(const std::string& id, const Box& box, double speed,
+                                 const PlanningProblem& p, double margin = 0.2);
+
+/// Moves p's predicted obstacles `steps` states on in time (for replanning the same problem a
+/// few cycles later): box i becomes box i + steps, continued at the last step's velocity.
+void advance_obstacles(PlanningProblem& p, int steps);
+
 /// All built-in problems: fig5_obstacle, obstacle_accelerate, cruise_6s, narrow_passage, s_curve,
-/// u_turn, coarse_bend, lane_change, standstill_start, high_speed_curve, infeasible_narrow.
+/// u_turn, coarse_bend, lane_change, standstill_start, high_speed_curve, infeasible_narrow,
+/// yield_oncoming.
 std::vector<BuiltinProblem> builtin_problems();
 /// One of them by name; throws std::invalid_argument for an unknown name.
 BuiltinProblem builtin_problem(const std::string& name);
