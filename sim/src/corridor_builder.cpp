@@ -17,6 +17,9 @@ using planner::kPi;
 // Oncoming vehicles predicted for the planner: the nearest few (each adds a row per state and
 // circle to the NLP).
 constexpr size_t kMaxPredicted = 4;
+// An oncoming vehicle within this of the route's reverse heading is predicted along the route;
+// one more askew (turning at a junction) straight on [rad].
+constexpr double kAlongPath = 0.35;
 
 // Piecewise-linear lateral extents along the window, in window arc length: left/right at a,
 // left_b/right_b at b (equal on lanes; varying inside junctions).
@@ -276,7 +279,8 @@ CorridorBuild build_corridor(const CorridorRequest& r) {
   struct Oncoming {
     double s;  // on the path [m]
     const Actor* actor;
-    double lateral;  // [m], left positive
+    double lateral;   // [m], left positive
+    bool along_path;  // oncoming (predicted along the path), else crossing (straight on)
   };
   std::vector<Oncoming> moving;
   for (const Actor& a : r.actors) {
@@ -296,7 +300,11 @@ CorridorBuild build_corridor(const CorridorRequest& r) {
     } else if (oncoming && r.mode == CorridorMode::kWholeRoad && r.predict_oncoming) {
       // Behind the ego's rear bumper it has passed; else the planner avoids it in time.
       if (pc.s + s0 + 0.5 * a.box.length > out.ego_s - r.vehicle.rear_overhang - 1.0)
-        moving.push_back({pc.s + s0, &a, pc.dist});
+        moving.push_back({pc.s + s0, &a, pc.dist, std::abs(rel) > kPi - kAlongPath});
+      continue;
+    } else if (r.predict_oncoming && std::abs(rel) > 0.25 * kPi && std::abs(rel) < 0.75 * kPi) {
+      // Crossing the route (at a junction): avoided in time, going straight on.
+      moving.push_back({pc.s + s0, &a, pc.dist, false});
       continue;
     } else if (oncoming && r.mode == CorridorMode::kWholeRoad) {
       // Swept towards the ego only as far as where the two will have passed each other: the
@@ -364,15 +372,21 @@ CorridorBuild build_corridor(const CorridorRequest& r) {
     if (a.kind == Actor::Kind::kTraffic) oncoming_cuts.push_back({smin, smax});
   }
 
-  // The nearest oncoming vehicles, predicted over the horizon.
-  std::sort(moving.begin(), moving.end(),
-            [](const Oncoming& a, const Oncoming& b) { return a.s < b.s; });
+  // The nearest oncoming and crossing vehicles, predicted over the horizon.
+  const auto ego_distance = [&](const Oncoming& o) {
+    return std::hypot(o.actor->box.x - r.ego.x, o.actor->box.y - r.ego.y);
+  };
+  std::sort(moving.begin(), moving.end(), [&](const Oncoming& a, const Oncoming& b) {
+    return ego_distance(a) < ego_distance(b);
+  });
   const int n_states = static_cast<int>(std::lround(r.horizon / r.dt)) + 1;
   PredictionMargins margins;
   margins.side = r.obstacle_margin;
   for (size_t k = 0; k < moving.size() && k < kMaxPredicted; ++k) {
-    out.moving.push_back(predict_oncoming(path, *moving[k].actor, moving[k].s, moving[k].lateral,
-                                          n_states, r.dt, margins));
+    const Oncoming& o = moving[k];
+    out.moving.push_back(
+        o.along_path ? predict_oncoming(path, *o.actor, o.s, o.lateral, n_states, r.dt, margins)
+                     : predict_straight(*o.actor, n_states, r.dt, margins));
   }
 
   // Where the corridor is too narrow for the car, it ends; the front bumper stops before.

@@ -29,4 +29,19 @@ planner::MovingObstacle predict_oncoming(const RoutePath& path, const Actor& a, 
   return o;
 }
 
+planner::MovingObstacle predict_straight(const Actor& a, int n, double dt,
+                                         const PredictionMargins& m) {
+  planner::MovingObstacle o;
+  o.id = a.id;
+  o.boxes.reserve(n);
+  const double speed = std::max(0.0, a.speed);
+  const double c = std::cos(a.box.heading), s = std::sin(a.box.heading);
+  for (int i = 0; i < n; ++i) {
+    const double t = i * dt;
+    o.boxes.push_back({a.box.x + speed * t * c, a.box.y + speed * t * s, a.box.heading,
+                       a.box.length + 2.0 * (m.side + m.growth * t), a.box.width + 2.0 * m.side});
+  }
+  return o;
+}
+
 }  // namespace sim

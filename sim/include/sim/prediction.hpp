@@ -27,4 +27,9 @@ planner::MovingObstacle predict_oncoming(const RoutePath& path, const Actor& a, 
                                          double lateral, int n, double dt,
                                          const PredictionMargins& m);
 
+/// The actor at the time of each of n states, going straight on along its heading at its
+/// current speed (crossing traffic at a junction).
+planner::MovingObstacle predict_straight(const Actor& a, int n, double dt,
+                                         const PredictionMargins& m);
+
 }  // namespace sim
