@@ -1,6 +1,7 @@
 // The corridor builder on the project's maps (read from their .net.xml, no SUMO): straight
 // lanes, a curve, a junction's internal lane, one parked car, cars on both sides leaving a gap,
-// a blocked lane, the car-following cap and red lights.
+// a blocked lane, the car-following cap and red lights; oncoming and crossing traffic predicted
+// over the horizon.
 
 #include <gtest/gtest.h>
 
@@ -9,6 +10,7 @@
 #include "planner/corridor.hpp"
 #include "planner/polyline.hpp"
 #include "sim/corridor_builder.hpp"
+#include "sim/prediction.hpp"
 
 #ifndef TESTBED_MAPS
 #error "TESTBED_MAPS must point to maps/"
@@ -203,6 +205,85 @@ TEST(Idm, FreeRoadAndStandstill) {
   EXPECT_NEAR(idm_acceleration(0.0, 10.0, 1e6, 0.0, p), p.accel, 1e-9);
   EXPECT_LT(idm_acceleration(10.0, 10.0, 5.0, 0.0, p), -p.decel);
   EXPECT_NEAR(idm_acceleration(10.0, 10.0, 1e6, 10.0, p), 0.0, 1e-6);
+}
+
+}  // namespace
+}  // namespace sim
+
+namespace sim {
+namespace {
+
+using planner::kPi;
+
+Actor traffic(const std::string& id, OrientedBox box, double speed) {
+  Actor a;
+  a.id = id;
+  a.kind = Actor::Kind::kTraffic;
+  a.box = box;
+  a.speed = speed;
+  return a;
+}
+
+// The ego at 5 m on J00toJ10 (x = 8.5, y = -1.75, heading +x; the lane starts at x = 3.5); the
+// opposite lane at y = +1.75 (heading -x).
+TEST(CorridorBuilder, PredictsOncomingTrafficAlongTheRouteInsteadOfCuttingItOut) {
+  Fixture f =
+      make("urban_grid.net.xml", {"J00toJ10", "J10toJ20"}, 0, 5.0, CorridorMode::kWholeRoad);
+  f.req.obstacle_margin = 0.3;
+  f.req.horizon = 6.0;
+  f.req.dt = 0.1;
+  f.req.actors = {traffic("oncoming", {60.0, 1.75, kPi, 5.0, 1.8}, 9.0)};
+  const CorridorBuild c = build_corridor(f.req);
+  EXPECT_TRUE(c.cut.empty());
+  ASSERT_EQ(c.moving.size(), 1u);
+  const planner::MovingObstacle& o = c.moving[0];
+  EXPECT_EQ(o.id, "oncoming");
+  ASSERT_EQ(o.boxes.size(), 61u);
+  for (int i = 0; i < 61; i += 10) {
+    const double t = 0.1 * i;
+    SCOPED_TRACE("t = " + std::to_string(t));
+    EXPECT_NEAR(o.boxes[i].x, 60.0 - 9.0 * t, 1e-6);  // straight road: 9 m/s towards the ego
+    EXPECT_NEAR(o.boxes[i].y, 1.75, 1e-6);
+    EXPECT_NEAR(std::remainder(o.boxes[i].heading - kPi, 2 * kPi), 0.0, 1e-9);
+    EXPECT_NEAR(o.boxes[i].length, 5.0 + 2 * (0.3 + 0.5 * t), 1e-9);
+    EXPECT_NEAR(o.boxes[i].width, 1.8 + 2 * 0.3, 1e-9);
+  }
+  // The swept model cuts it out of the corridor instead and predicts nothing.
+  f.req.predict_oncoming = false;
+  const CorridorBuild swept = build_corridor(f.req);
+  EXPECT_EQ(swept.cut, std::vector<std::string>{"oncoming"});
+  EXPECT_TRUE(swept.moving.empty());
+  // Once it has passed the ego's rear, it is no longer predicted.
+  f.req.predict_oncoming = true;
+  f.req.actors[0].box.x = 4.0;  // path s 0.5: its front 3.0 m, behind the rear bumper - 1 m (3.1)
+  EXPECT_TRUE(build_corridor(f.req).moving.empty());
+}
+
+TEST(CorridorBuilder, PredictsCrossingTrafficStraightOn) {
+  Fixture f =
+      make("urban_grid.net.xml", {"J00toJ10", "J10toJ20"}, 0, 5.0, CorridorMode::kWholeRoad);
+  f.req.obstacle_margin = 0.3;
+  // Across the road 30 m ahead, heading north at 5 m/s.
+  f.req.actors = {traffic("crossing", {35.0, -5.0, 0.5 * kPi, 4.0, 1.8}, 5.0)};
+  const CorridorBuild c = build_corridor(f.req);
+  ASSERT_EQ(c.moving.size(), 1u);
+  const planner::MovingObstacle& o = c.moving[0];
+  EXPECT_NEAR(o.boxes[20].x, 35.0, 1e-9);
+  EXPECT_NEAR(o.boxes[20].y, -5.0 + 5.0 * 2.0, 1e-9);
+  EXPECT_NEAR(o.boxes[20].heading, 0.5 * kPi, 1e-12);
+}
+
+TEST(Prediction, GoesOnStraightBeforeTheRoutesStart) {
+  Fixture f =
+      make("urban_grid.net.xml", {"J00toJ10", "J10toJ20"}, 0, 5.0, CorridorMode::kWholeRoad);
+  // 5 m along the route, 1 m left of it, at 10 m/s: after 1 s, 5 m before the route's start.
+  const Actor a = traffic("a", {8.5, -0.75, kPi, 4.0, 1.8}, 10.0);
+  const planner::MovingObstacle o = predict_oncoming(f.path, a, 5.0, 1.0, 11, 0.1, {});
+  const Point2 start = f.path.point_at(0.0);
+  const double h = f.path.heading_at(0.0);
+  EXPECT_NEAR(o.boxes[10].x, start.x - 5.0 * std::cos(h) - std::sin(h), 1e-9);
+  EXPECT_NEAR(o.boxes[10].y, start.y - 5.0 * std::sin(h) + std::cos(h), 1e-9);
+  EXPECT_NEAR(o.boxes[0].x, f.path.point_at(5.0).x - std::sin(h), 1e-9);
 }
 
 }  // namespace

@@ -49,6 +49,35 @@ TEST(ProblemIo, RoundTripKeepsEveryValue) {
   EXPECT_EQ(ra.states.back().x, rb.states.back().x);
 }
 
+TEST(ProblemIo, MovingObstaclesRoundTripAndTheirErrorsNameTheField) {
+  const planner::PlanningProblem p = planner::builtin_problem("yield_oncoming").problem;
+  const json j = problem_to_json("y", p);
+  const NamedProblem q = problem_from_json(j, "y.json");
+  ASSERT_EQ(q.problem.moving_obstacles.size(), 1u);
+  const planner::MovingObstacle &a = p.moving_obstacles[0], &b = q.problem.moving_obstacles[0];
+  EXPECT_EQ(b.id, a.id);
+  ASSERT_EQ(b.boxes.size(), a.boxes.size());
+  for (size_t i = 0; i < a.boxes.size(); ++i) {
+    EXPECT_EQ(b.boxes[i].x, a.boxes[i].x);
+    EXPECT_EQ(b.boxes[i].heading, a.boxes[i].heading);
+    EXPECT_EQ(b.boxes[i].length, a.boxes[i].length);
+  }
+  json bad = j;
+  bad["moving_obstacles"][0]["boxes"][4] = {1.0, 2.0, 3.0};
+  EXPECT_NE(error_of(bad).find("moving_obstacles[0].boxes[4]: expected [x, y, heading, length, "
+                               "width]"),
+            std::string::npos)
+      << error_of(bad);
+  bad = j;
+  bad["moving_obstacles"][0].erase("id");
+  EXPECT_NE(error_of(bad).find("moving_obstacles[0].id: expected a string"), std::string::npos)
+      << error_of(bad);
+  bad = j;
+  bad["moving_obstacles"][0]["speed"] = 3;
+  EXPECT_NE(error_of(bad).find("moving_obstacles[0].speed: unknown key"), std::string::npos)
+      << error_of(bad);
+}
+
 TEST(ProblemIo, ErrorsNameTheFileAndTheField) {
   json j = sample();
   j.erase("dt");
@@ -136,7 +165,8 @@ TEST(ProblemLog, RoundTripIsExactAndTruncationIsNamed) {
   o.smooth_corridor = false;
   o.ipopt_options = {{"max_soc", "2"}};
   o.time_budget_ms = 1e6;  // a warm start to record, whatever the machine's load
-  const planner::PlanningProblem p = planner::builtin_problem("u_turn").problem;
+  // With a predicted vehicle, so that its boxes and the warm start's obstacle ids go through too.
+  const planner::PlanningProblem p = planner::builtin_problem("yield_oncoming").problem;
   planner::Planner pl(o);
   const planner::PlanResult r = pl.plan(p);
   ASSERT_TRUE(r.warm_start.valid);
@@ -156,6 +186,9 @@ TEST(ProblemLog, RoundTripIsExactAndTruncationIsNamed) {
   EXPECT_EQ(problem_to_json("p", c.problem).dump(), problem_to_json("p", p).dump());
   EXPECT_EQ(c.problem.reference_id, p.reference_id);
   EXPECT_EQ(c.warm.lambda, r.warm_start.lambda);
+  EXPECT_EQ(c.warm.obstacle_ids, std::vector<std::string>{"oncoming"});
+  ASSERT_EQ(c.problem.moving_obstacles.size(), 1u);
+  EXPECT_EQ(c.problem.moving_obstacles[0].boxes[37].x, p.moving_obstacles[0].boxes[37].x);
   EXPECT_EQ(c.warm.z_lower, r.warm_start.z_lower);
   ASSERT_EQ(c.warm.states.size(), r.warm_start.states.size());
   for (size_t k = 0; k < c.warm.states.size(); ++k) {
