@@ -85,43 +85,68 @@ Trajectory p_controller_rollout(const State& start, const Polyline& reference,
   return out;
 }
 
-State trajectory_state_at(const Trajectory& traj, double dt, double t, const GaussLegendre& q) {
+namespace {
+
+// The controls that continue a trajectory beyond its end for h seconds.
+Control tail_control(const Trajectory& traj, double h, const TailBounds& b) {
+  if (traj.controls.empty() || h <= 0.0) return {0.0, 0.0};
+  const State& s = traj.states.back();
+  Control u = traj.controls.back();
+  u.j = std::clamp(u.j, std::min(0.0, (b.a_min - s.a) / h), std::max(0.0, (b.a_max - s.a) / h));
+  u.dkappa = std::clamp(u.dkappa, std::min(0.0, (-b.kappa_max - s.kappa) / h),
+                        std::max(0.0, (b.kappa_max - s.kappa) / h));
+  return u;
+}
+
+}  // namespace
+
+State trajectory_state_at(const Trajectory& traj, double dt, double t, const GaussLegendre& q,
+                          const TailBounds& bounds) {
   const int n = static_cast<int>(traj.states.size());
   if (t <= 0.0) return traj.states.front();
   const double t_end = (n - 1) * dt;
   if (t >= t_end) {
     State s = traj.states.back();
     const double h = t - t_end;
-    if (s.v + s.a * h < 0.0) {  // it would stop: stand still where the speed reaches zero
-      const double ts = s.a < 0.0 ? -s.v / s.a : 0.0;
+    const Control u = tail_control(traj, h, bounds);
+    if (s.v + s.a * h + 0.5 * u.j * h * h < 0.0) {
+      // It would stop: stand still where the speed reaches zero (under the end's acceleration).
+      const double ts = s.a < 0.0 ? std::min(h, -s.v / s.a) : 0.0;
       s = integrate_step(s, {0.0, 0.0}, ts, q);
       s.v = 0.0;
       s.a = 0.0;
       return s;
     }
-    return integrate_step(s, {0.0, 0.0}, h, q);
+    return integrate_step(s, u, h, q);
   }
   const int m = std::min(n - 2, static_cast<int>(std::floor(t / dt)));
   return integrate_step(traj.states[m], traj.controls[m], t - m * dt, q);
 }
 
 Trajectory shift_trajectory(const Trajectory& prev, double dt, double elapsed, const State& start,
-                            int n, const GaussLegendre& q) {
+                            int n, const GaussLegendre& q, const TailBounds& bounds) {
   Trajectory out;
   out.states.resize(n);
   out.controls.resize(n - 1);
   const int np = static_cast<int>(prev.states.size());
-  const double at_start = trajectory_state_at(prev, dt, elapsed, q).theta;
+  const double at_start = trajectory_state_at(prev, dt, elapsed, q, bounds).theta;
   const double branch = 2.0 * kPi * std::round((start.theta - at_start) / (2.0 * kPi));
   out.states[0] = start;
   for (int k = 1; k < n; ++k) {
-    out.states[k] = trajectory_state_at(prev, dt, elapsed + k * dt, q);
+    out.states[k] = trajectory_state_at(prev, dt, elapsed + k * dt, q, bounds);
     out.states[k].theta += branch;
   }
   for (int k = 0; k + 1 < n; ++k) {
     const double tm = elapsed + (k + 0.5) * dt;
     const int m = static_cast<int>(std::floor(tm / dt));
-    out.controls[k] = (m >= 0 && m < np - 1) ? prev.controls[m] : Control{0.0, 0.0};
+    if (m >= 0 && m < np - 1) {
+      out.controls[k] = prev.controls[m];
+    } else {
+      // The step between two continued states: the controls that produce the second.
+      const double h = elapsed + (k + 1) * dt - (np - 1) * dt;
+      const bool standing = out.states[k + 1].v == 0.0 && out.states[k + 1].a == 0.0;
+      out.controls[k] = standing ? Control{0.0, 0.0} : tail_control(prev, h, bounds);
+    }
   }
   return out;
 }

@@ -447,7 +447,8 @@ PlanResult Planner::plan(const PlanningProblem& p, const WarmStart* warm, double
   const double travel_s = d.travel_limited ? d.travel_limit_s : INFINITY;
   if (use_warm) {
     Trajectory prev{warm->states, warm->controls};
-    guess = shift_trajectory(prev, dt, elapsed_s, d.start, n, I.gl);
+    const TailBounds tail{p.limits.a_min, p.limits.a_max, p.limits.kappa_max(p.vehicle)};
+    guess = shift_trajectory(prev, dt, elapsed_s, d.start, n, I.gl, tail);
   } else {
     LateralTarget target;
     if (opt.guess_follows_corridor) {

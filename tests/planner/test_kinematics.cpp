@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "planner/initial_guess.hpp"
 #include "planner/kinematics.hpp"
 #include "planner/types.hpp"
 
@@ -236,6 +237,67 @@ TEST(StepModel, HeadingIsThePapersClosedForm) {
   EXPECT_NEAR(heading_increment(s0, u, t), expect, 1e-15);
   EXPECT_NEAR(StepModel(t, 10).increment(s0, u).dtheta, rk4(s0, u, t, 1000).theta - s0.theta,
               1e-12);
+}
+
+// A plan of constant controls, shifted beyond its end, continues with the same controls: its
+// curvature, acceleration and speed are the closed forms of the whole span from the start
+// (holding the end's curvature instead would carry a bend's plan off the road).
+TEST(ShiftTrajectory, ContinuesTheLastControlsBeyondTheEnd) {
+  const GaussLegendre q = GaussLegendre::make(10);
+  const double dt = 0.1;
+  const int n = 11;
+  const State s0{0.0, 0.0, 0.1, 0.01, 5.0, 0.2};
+  const Control u{0.5, 0.02};
+  Trajectory prev{{s0}, {}};
+  for (int k = 1; k < n; ++k) {
+    prev.states.push_back(integrate_step(prev.states.back(), u, dt, q));
+    prev.controls.push_back(u);
+  }
+  const double elapsed = 0.3;
+  const State start = integrate_step(s0, u, elapsed, q);
+  const Trajectory out = shift_trajectory(prev, dt, elapsed, start, n, q);
+  for (int k = 0; k < n; ++k) {
+    const double t = elapsed + k * dt;
+    EXPECT_NEAR(out.states[k].kappa, s0.kappa + u.dkappa * t, 1e-12) << k;
+    EXPECT_NEAR(out.states[k].a, s0.a + u.j * t, 1e-12) << k;
+    EXPECT_NEAR(out.states[k].v, s0.v + s0.a * t + 0.5 * u.j * t * t, 1e-12) << k;
+    EXPECT_NEAR(
+        out.states[k].theta,
+        s0.theta + s0.kappa * (s0.v * t + 0.5 * s0.a * t * t + u.j * t * t * t / 6.0) +
+            u.dkappa * (0.5 * s0.v * t * t + s0.a * t * t * t / 3.0 + u.j * t * t * t * t / 8.0),
+        1e-9)
+        << k;
+  }
+  for (int k = 0; k + 1 < n; ++k) {
+    EXPECT_EQ(out.controls[k].j, u.j) << k;
+    EXPECT_EQ(out.controls[k].dkappa, u.dkappa) << k;
+  }
+}
+
+// The continuation stops at the curvature and acceleration bounds instead of crossing them.
+TEST(ShiftTrajectory, ContinuationKeepsTheBounds) {
+  const GaussLegendre q = GaussLegendre::make(10);
+  const double dt = 0.1;
+  const int n = 11;
+  const State s0{0.0, 0.0, 0.0, 0.0, 5.0, 0.0};
+  const Control u{1.0, 0.05};
+  Trajectory prev{{s0}, {}};
+  for (int k = 1; k < n; ++k) {
+    prev.states.push_back(integrate_step(prev.states.back(), u, dt, q));
+    prev.controls.push_back(u);
+  }
+  const State& end = prev.states.back();  // kappa 0.05, a 1.0 at t = 1 s
+  TailBounds b;
+  b.kappa_max = end.kappa + 0.5 * u.dkappa * dt;  // reached half-way through the next step
+  b.a_max = end.a + 0.5 * u.j * dt;
+  const Trajectory out = shift_trajectory(prev, dt, 0.5, prev.states[5], n, q, b);
+  for (int k = 0; k < n; ++k) {
+    EXPECT_LE(out.states[k].kappa, b.kappa_max + 1e-12) << k;
+    EXPECT_LE(out.states[k].a, b.a_max + 1e-12) << k;
+  }
+  EXPECT_NEAR(out.states[n - 1].kappa, b.kappa_max, 1e-12);
+  EXPECT_NEAR(out.states[n - 1].a, b.a_max, 1e-12);
+  EXPECT_NEAR(out.states[n - 6].kappa, end.kappa, 1e-12);  // the old end, unchanged
 }
 
 }  // namespace

@@ -50,14 +50,24 @@ Trajectory p_controller_rollout(const State& start, const Polyline& reference,
                                 const LateralTarget* target = nullptr,
                                 const Deadline* deadline = nullptr);
 
+/// Bounds that the continuation of a trajectory beyond its end keeps (acceleration and
+/// curvature); the defaults keep none.
+struct TailBounds {
+  double a_min = -INFINITY, a_max = INFINITY;
+  double kappa_max = INFINITY;
+};
+
 /// State of a previous trajectory (uniform step dt) at time t, integrating its controls from the
-/// state before t; beyond its end, the last state is continued with zero jerk and curvature rate
-/// (standing still once the speed would reach zero).
-State trajectory_state_at(const Trajectory& traj, double dt, double t, const GaussLegendre& q);
+/// state before t; beyond its end, the last state is continued with the last step's jerk and
+/// curvature rate (the plan's own trend: zero controls would hold the end's curvature and carry
+/// it off a bend), reduced where they would take the acceleration or curvature past `bounds`,
+/// and standing still once the speed would reach zero.
+State trajectory_state_at(const Trajectory& traj, double dt, double t, const GaussLegendre& q,
+                          const TailBounds& bounds = {});
 
 /// The previous solution shifted by `elapsed` seconds, re-anchored at `start` (heading brought to
-/// the start's branch of 2 pi).
+/// the start's branch of 2 pi); beyond the previous end as trajectory_state_at continues it.
 Trajectory shift_trajectory(const Trajectory& prev, double dt, double elapsed, const State& start,
-                            int n, const GaussLegendre& q);
+                            int n, const GaussLegendre& q, const TailBounds& bounds = {});
 
 }  // namespace planner
