@@ -33,7 +33,8 @@ def self_of(pattern):
 
 
 plan = inc(r"^planner::Planner::plan$")
-solve = max(inc(r"^Ipopt::IpoptApplication::OptimizeNLP$"), 1e-9)
+# OptimizeTNLP (cold) and ReOptimizeTNLP (warm) both run the algorithm through call_optimize.
+solve = max(inc(r"^Ipopt::IpoptApplication::call_optimize$"), 1e-9)
 parts = [
     ("LDL analysis (AMD ordering, symbolic)",
      inc(r"^Ipopt::Ma27TSolverInterface::SymbolicFactorization$")),
