@@ -60,6 +60,43 @@ void apply_notch(std::vector<Interval>& iv, double s0, double s1, bool right_sid
   iv = std::move(out);
 }
 
+// A parked car's cut-out: along the window [m], its side, and the level the side moved to.
+struct Notch {
+  double s0, s1;
+  bool right;
+  double level;
+};
+
+// Gaps between parked cars on the same side shorter than kBay are closed at the lower of the two
+// cut-outs' levels, unless the route is inside a junction there: a careful driver passing a row
+// of parked cars stays out of the short bays between them. Left open, the lateral cost pulled
+// the plan into each bay, and the car stopped in one with its front 0.8 m behind the next car
+// and too little room to swerve out (issue 8, class 1: 10 of the 14 stalls on the Berlin map).
+void close_bays(std::vector<Interval>& iv, std::vector<Notch> notches, const RoutePath& path,
+                double s0) {
+  constexpr double kBay = 15.0;  // [m]
+  std::sort(notches.begin(), notches.end(),
+            [](const Notch& a, const Notch& b) { return a.s0 < b.s0; });
+  auto in_junction = [&](double a, double b) {
+    for (const PathPiece& p : path.pieces()) {
+      if (p.lane->internal && p.s0 < b + s0 && p.s0 + p.length > a + s0) return true;
+    }
+    return false;
+  };
+  for (size_t i = 0; i < notches.size(); ++i) {
+    for (size_t j = i + 1; j < notches.size(); ++j) {
+      const Notch &a = notches[i], &b = notches[j];
+      if (b.s0 - a.s1 > kBay) break;
+      if (a.right != b.right) continue;
+      if (b.s0 > a.s1 && !in_junction(a.s1, b.s0)) {
+        apply_notch(iv, a.s1, b.s0, a.right,
+                    a.right ? std::min(a.level, b.level) : std::max(a.level, b.level));
+      }
+      break;  // the next car on this side
+    }
+  }
+}
+
 // Distance from c along the normal (side +1 left, -1 right) to the junction's outline, capped.
 double junction_reach(const Junction& j, Point2 c, double heading, double side) {
   const double cap = 6.0;
@@ -283,6 +320,7 @@ CorridorBuild build_corridor(const CorridorRequest& r) {
     bool along_path;  // oncoming (predicted along the path), else crossing (straight on)
   };
   std::vector<Oncoming> moving;
+  std::vector<Notch> parked_notches;
   for (const Actor& a : r.actors) {
     OrientedBox box = a.box;
     const planner::Projection pc =
@@ -370,7 +408,9 @@ CorridorBuild build_corridor(const CorridorRequest& r) {
     apply_notch(iv, smin, smax, right_side, level);
     out.cut.push_back(a.id);
     if (a.kind == Actor::Kind::kTraffic) oncoming_cuts.push_back({smin, smax});
+    if (a.kind == Actor::Kind::kParked) parked_notches.push_back({smin, smax, right_side, level});
   }
+  close_bays(iv, parked_notches, path, s0);
 
   // The nearest oncoming and crossing vehicles, predicted over the horizon.
   const auto ego_distance = [&](const Oncoming& o) {

@@ -6,6 +6,12 @@
 #include <cmath>
 
 namespace sim {
+namespace {
+
+// How far the route's heading may turn from where the vehicle is before it stops following it.
+constexpr double kRouteTurnsAway = 0.5;  // [rad]
+
+}  // namespace
 
 planner::MovingObstacle predict_oncoming(const RoutePath& path, const Actor& a, double s,
                                          double lateral, int n, double dt,
@@ -14,13 +20,22 @@ planner::MovingObstacle predict_oncoming(const RoutePath& path, const Actor& a, 
   o.id = a.id;
   o.boxes.reserve(n);
   const double speed = std::max(0.0, a.speed);
+  const double h0 = path.heading_at(std::clamp(s, 0.0, path.length()));
+  // Along the route while it keeps its direction; where it turns away (the route came from a
+  // side street), the vehicle goes on straight, as on the road it is on.
+  double s_last = std::clamp(s, 0.0, path.length());
+  bool straight = false;
   for (int i = 0; i < n; ++i) {
     const double t = i * dt;
     const double si = s - speed * t;
     const double on = std::clamp(si, 0.0, path.length());
-    const Point2 c = path.point_at(on);
-    const double h = path.heading_at(on);
-    const double along = si - on;  // beyond either end: straight on
+    if (!straight &&
+        std::abs(std::remainder(path.heading_at(on) - h0, 2.0 * planner::kPi)) > kRouteTurnsAway)
+      straight = true;
+    if (!straight) s_last = on;
+    const Point2 c = path.point_at(s_last);
+    const double h = path.heading_at(s_last);
+    const double along = si - s_last;  // beyond the followed part: straight on
     const double nx = -std::sin(h), ny = std::cos(h);
     o.boxes.push_back({c.x + along * std::cos(h) + lateral * nx,
                        c.y + along * std::sin(h) + lateral * ny, h + planner::kPi,

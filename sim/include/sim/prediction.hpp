@@ -21,8 +21,9 @@ struct PredictionMargins {
 };
 
 /// The actor at the time of each of n states (t = i dt), driving against the path's direction
-/// from arc length s at lateral offset `lateral` (left positive) at its current speed. Before the
-/// path's start it goes on straight along the path's first heading.
+/// from arc length s at lateral offset `lateral` (left positive) at its current speed. Where the
+/// path turns more than 0.5 rad away from its heading at s (a junction where the route came from
+/// another street), and before the path's start, it goes on straight instead.
 planner::MovingObstacle predict_oncoming(const RoutePath& path, const Actor& a, double s,
                                          double lateral, int n, double dt,
                                          const PredictionMargins& m);

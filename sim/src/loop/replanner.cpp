@@ -58,7 +58,17 @@ double curve_speed(const planner::Polyline2& ref, planner::Point2 p, double behi
 
 bool plan_ends_slow(const PlanResult& r, const planner::PlanningProblem& p, bool has_lead,
                     double centri_acc_max) {
-  if (p.max_travel >= 0.0 || has_lead || !planner::has_trajectory(r.status)) return false;
+  if (has_lead || !planner::has_trajectory(r.status)) return false;
+  // A travel limit explains a slow end only where the plan ends near it. Any limit used to switch
+  // the rule off, and a plan stopping behind a parked car 60-150 m before the route's end was
+  // never rescued while the car could still swerve (issue 8, class 1).
+  constexpr double kNearLimit = 10.0;  // [m]
+  if (p.max_travel >= 0.0) {
+    double travelled = 0.0;
+    for (size_t k = 1; k < r.states.size(); ++k)
+      travelled += std::hypot(r.states[k].x - r.states[k - 1].x, r.states[k].y - r.states[k - 1].y);
+    if (travelled > p.max_travel - kNearLimit) return false;
+  }
   const planner::State& end = r.states.back();
   return end.v < 0.3 * p.target_speed &&
          end.v < 0.3 * curve_speed(r.used_reference, {end.x, end.y}, 5.0, 15.0, centri_acc_max);

@@ -142,7 +142,12 @@ TEST(RescuePolicy, APlanEndingSlowOnAStraightButNotBeforeALead) {
   r.states.back().v = 2.0;  // below 30 % of 8 m/s
   EXPECT_TRUE(plan_ends_slow(r, p, false, kCentri));
   EXPECT_FALSE(plan_ends_slow(r, p, true, kCentri));
+  // The plan travels 5 m/s x 6 s = 30 m: a limit 30 or 39 m ahead explains its slow end, the
+  // route's end 95 m ahead does not.
   EXPECT_FALSE(plan_ends_slow(r, problem(0.0, 5.0, 8.0, 30.0), false, kCentri));
+  EXPECT_FALSE(plan_ends_slow(r, problem(0.0, 5.0, 8.0, 39.0), false, kCentri));
+  EXPECT_TRUE(plan_ends_slow(r, problem(0.0, 5.0, 8.0, 41.0), false, kCentri));
+  EXPECT_TRUE(plan_ends_slow(r, problem(0.0, 5.0, 8.0, 95.0), false, kCentri));
   r.states.back().v = 2.5;
   EXPECT_FALSE(plan_ends_slow(r, p, false, kCentri));
 }

@@ -30,8 +30,9 @@ const char* to_string(KeptPlan k);
 double curve_speed(const planner::Polyline2& ref, planner::Point2 p, double behind, double ahead,
                    double centri_max);
 
-/// A plan ending below 30 % of the target speed with no travel limit and no lead vehicle ahead,
-/// unless slow for a bend: the stall rule that catches a car that still rolls.
+/// A plan ending below 30 % of the target speed with no lead vehicle ahead and no travel limit
+/// within 10 m of where it ends, unless slow for a bend: the stall rule that catches a car that
+/// still rolls.
 bool plan_ends_slow(const planner::PlanResult& r, const planner::PlanningProblem& p, bool has_lead,
                     double centri_acc_max);
 
