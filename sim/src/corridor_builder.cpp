@@ -20,6 +20,8 @@ constexpr size_t kMaxPredicted = 4;
 // An oncoming vehicle within this of the route's reverse heading is predicted along the route;
 // one more askew (turning at a junction) straight on [rad].
 constexpr double kAlongPath = 0.35;
+// How far beyond the window oncoming traffic is predicted from [m].
+constexpr double kOncomingReach = 60.0;
 
 // Piecewise-linear lateral extents along the window, in window arc length: left/right at a,
 // left_b/right_b at b (equal on lanes; varying inside junctions).
@@ -321,10 +323,25 @@ CorridorBuild build_corridor(const CorridorRequest& r) {
   };
   std::vector<Oncoming> moving;
   std::vector<Notch> parked_notches;
+  // Oncoming traffic is looked for further ahead than the window reaches: at 10 m/s it covers
+  // 60 m of the horizon towards the ego (a car first seen 63 m ahead met a passing ego head-on).
+  const double s_far = std::min(path.length(), s1 + (r.predict_oncoming ? kOncomingReach : 0.0));
+  const planner::Polyline far_ref(path.slice(s0, s_far), false);
   for (const Actor& a : r.actors) {
     OrientedBox box = a.box;
-    const planner::Projection pc =
-        ref.project({a.box.x, a.box.y}, planner::ProjectionMethod::kLinear);
+    planner::Projection pc = ref.project({a.box.x, a.box.y}, planner::ProjectionMethod::kLinear);
+    if (a.kind == Actor::Kind::kTraffic && r.predict_oncoming && s_far > s1 &&
+        pc.s >= ref.length() - 1e-6) {
+      const planner::Projection q =
+          far_ref.project({a.box.x, a.box.y}, planner::ProjectionMethod::kLinear);
+      const double rel_far = std::remainder(
+          a.box.heading - far_ref.heading_at(std::clamp(q.s, 0.0, far_ref.length())), 2.0 * kPi);
+      if (std::abs(rel_far) > 0.75 * kPi && q.s > ref.length() &&
+          std::abs(q.dist) <= reach_lat + 0.5 * std::hypot(a.box.length, a.box.width) + 1.0) {
+        moving.push_back({q.s + s0, &a, q.dist, std::abs(rel_far) > kPi - kAlongPath});
+        continue;
+      }
+    }
     // Traffic beyond the corridor's reach is no obstacle and no lead: on a curved reference its
     // nearest point may be anywhere (issue 8, class 4: a car 77 m off matched the far end).
     if (a.kind == Actor::Kind::kTraffic &&
