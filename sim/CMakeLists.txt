@@ -17,6 +17,7 @@ add_custom_target(git_revision
 add_library(sim_io
   src/geometry.cpp
   src/plan_io.cpp
+  src/planner_settings.cpp
   src/problem_io.cpp
   src/problem_log.cpp
 )

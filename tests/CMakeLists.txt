@@ -11,7 +11,7 @@ add_executable(planner_tests
 target_link_libraries(planner_tests PRIVATE planner GTest::gtest_main)
 gtest_discover_tests(planner_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(sim_io_tests sim/test_problem_io.cpp)
+add_executable(sim_io_tests sim/test_problem_io.cpp sim/test_planner_settings.cpp)
 target_link_libraries(sim_io_tests PRIVATE sim_io GTest::gtest_main)
 target_compile_definitions(sim_io_tests PRIVATE PLANNER_BENCH="$<TARGET_FILE:planner_bench>"
                                                 TESTBED_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

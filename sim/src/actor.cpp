@@ -1,27 +1,19 @@
 #include "sim/actor.hpp"
 
-#include <utility>
+#include "sim/enum_names.hpp"
 
 namespace sim {
 namespace {
 
-constexpr std::pair<ActorKind, const char*> kKindNames[] = {{ActorKind::kParked, "parked"},
-                                                            {ActorKind::kTraffic, "traffic"}};
+constexpr EnumName<ActorKind> kKindNames[] = {{ActorKind::kParked, "parked"},
+                                              {ActorKind::kTraffic, "traffic"}};
 
 }  // namespace
 
-const char* to_string(ActorKind k) {
-  for (const auto& [kind, name] : kKindNames) {
-    if (kind == k) return name;
-  }
-  return "?";
-}
+const char* to_string(ActorKind k) { return enum_name(kKindNames, k); }
 
 std::optional<ActorKind> actor_kind_from_string(const std::string& s) {
-  for (const auto& [kind, name] : kKindNames) {
-    if (s == name) return kind;
-  }
-  return std::nullopt;
+  return enum_value(kKindNames, s);
 }
 
 }  // namespace sim

@@ -11,6 +11,7 @@
 
 #include "planner/planner.hpp"
 #include "sim/errors.hpp"
+#include "sim/planner_settings.hpp"
 
 namespace sim {
 namespace {
@@ -105,8 +106,12 @@ NamedProblem problem_from_json(const json& j, const std::string& file) {
                      "expected [a-z0-9_-]{1,100} (it names the output folder), got '" +
                          out.name.substr(0, 120) + "'");
   }
-  p.dt = number(j, "dt", file, "");
-  p.horizon = number(j, "horizon", file, "");
+  PlannerSettings settings;
+  for (const SettingField& f : setting_fields()) {
+    if (f.group != SettingGroup::kProblem) continue;
+    if (!j.contains(f.key)) throw InputError(file, f.key, "missing (expected a number)");
+    read_setting(f, j.at(f.key), file, f.key, &settings);
+  }
   p.target_speed = number(j, "target_speed", file, "");
   if (!j.contains("start")) throw InputError(file, "start", "missing (expected an object)");
   const json& s = j["start"];
@@ -123,7 +128,7 @@ NamedProblem problem_from_json(const json& j, const std::string& file) {
   p.vehicle.length = number(v, "length", file, "vehicle.");
   p.vehicle.width = number(v, "width", file, "vehicle.");
   p.vehicle.wheelbase = number(v, "wheelbase", file, "vehicle.");
-  p.vehicle.rear_overhang = 0.5 * (p.vehicle.length - p.vehicle.wheelbase);
+  p.vehicle.rear_overhang = planner::default_rear_overhang(p.vehicle.length, p.vehicle.wheelbase);
   optional_number(v, "rear_overhang", &p.vehicle.rear_overhang, file, "vehicle.");
   p.reference = polyline(j, "reference", file);
   p.left = polyline(j, "left", file);
@@ -133,37 +138,16 @@ NamedProblem problem_from_json(const json& j, const std::string& file) {
     p.reference_id = j["reference_id"].get<std::string>();
   }
   optional_number(j, "max_travel", &p.max_travel, file, "");
-  if (j.contains("limits")) {
-    const json& l = j["limits"];
-    check_keys(l,
-               {"steer_max", "steer_rate_max", "a_min", "a_max", "j_min", "j_max", "centri_acc_max",
-                "centri_jerk_max", "theta_diff_max"},
-               file, "limits.");
-    optional_number(l, "steer_max", &p.limits.steer_max, file, "limits.");
-    optional_number(l, "steer_rate_max", &p.limits.steer_rate_max, file, "limits.");
-    optional_number(l, "a_min", &p.limits.a_min, file, "limits.");
-    optional_number(l, "a_max", &p.limits.a_max, file, "limits.");
-    optional_number(l, "j_min", &p.limits.j_min, file, "limits.");
-    optional_number(l, "j_max", &p.limits.j_max, file, "limits.");
-    optional_number(l, "centri_acc_max", &p.limits.centri_acc_max, file, "limits.");
-    optional_number(l, "centri_jerk_max", &p.limits.centri_jerk_max, file, "limits.");
-    optional_number(l, "theta_diff_max", &p.limits.theta_diff_max, file, "limits.");
-  }
+  if (j.contains("limits"))
+    read_settings_json(j["limits"], {SettingGroup::kLimit}, file, "limits.", false, {}, &settings);
   if (j.contains("weights")) {
-    const json& w = j["weights"];
-    check_keys(
-        w,
-        {"centri_acc", "centri_jerk", "dkappa", "jerk", "lat", "speed", "huber_lat", "huber_speed"},
-        file, "weights.");
-    optional_number(w, "centri_acc", &p.weights.centri_acc, file, "weights.");
-    optional_number(w, "centri_jerk", &p.weights.centri_jerk, file, "weights.");
-    optional_number(w, "dkappa", &p.weights.dkappa, file, "weights.");
-    optional_number(w, "jerk", &p.weights.jerk, file, "weights.");
-    optional_number(w, "lat", &p.weights.lat, file, "weights.");
-    optional_number(w, "speed", &p.weights.speed, file, "weights.");
-    optional_number(w, "huber_lat", &p.weights.huber_lat, file, "weights.");
-    optional_number(w, "huber_speed", &p.weights.huber_speed, file, "weights.");
+    read_settings_json(j["weights"], {SettingGroup::kWeight}, file, "weights.", false, {},
+                       &settings);
   }
+  p.horizon = settings.horizon;
+  p.dt = settings.dt;
+  p.limits = settings.limits;
+  p.weights = settings.weights;
   if (std::string err = planner::validate_problem(p); !err.empty()) {
     const auto colon = err.find(':');
     throw InputError(file, err.substr(0, colon),
@@ -235,11 +219,14 @@ NamedProblem load_problem_json(const std::string& path) {
 json problem_to_json(const std::string& name, const planner::PlanningProblem& p) {
   const planner::CollisionCircles c = planner::default_circles(p.vehicle);
   const planner::Limits& l = p.limits;
-  const planner::Weights& w = p.weights;
   json j;
   j["name"] = name;
-  j["dt"] = p.dt;
-  j["horizon"] = p.horizon;
+  PlannerSettings settings;
+  settings.horizon = p.horizon;
+  settings.dt = p.dt;
+  settings.limits = p.limits;
+  settings.weights = p.weights;
+  j.update(settings_json(settings, {SettingGroup::kProblem}));
   j["start"] = {{"x", p.start.x},         {"y", p.start.y}, {"theta", p.start.theta},
                 {"kappa", p.start.kappa}, {"v", p.start.v}, {"a", p.start.a}};
   j["target_speed"] = p.target_speed;
@@ -252,23 +239,8 @@ json problem_to_json(const std::string& name, const planner::PlanningProblem& p)
   j["right"] = polyline_json(p.right);
   j["reference_id"] = p.reference_id;
   j["max_travel"] = p.max_travel;
-  j["limits"] = {{"steer_max", l.steer_max},
-                 {"steer_rate_max", l.steer_rate_max},
-                 {"a_min", l.a_min},
-                 {"a_max", l.a_max},
-                 {"j_min", l.j_min},
-                 {"j_max", l.j_max},
-                 {"centri_acc_max", l.centri_acc_max},
-                 {"centri_jerk_max", l.centri_jerk_max},
-                 {"theta_diff_max", l.theta_diff_max}};
-  j["weights"] = {{"centri_acc", w.centri_acc},
-                  {"centri_jerk", w.centri_jerk},
-                  {"dkappa", w.dkappa},
-                  {"jerk", w.jerk},
-                  {"lat", w.lat},
-                  {"speed", w.speed},
-                  {"huber_lat", w.huber_lat},
-                  {"huber_speed", w.huber_speed}};
+  j["limits"] = settings_json(settings, {SettingGroup::kLimit});
+  j["weights"] = settings_json(settings, {SettingGroup::kWeight});
   // Derived, for readers (renderers, scripts).
   j["n"] = planner::num_states(p);
   j["length"] = p.vehicle.length;

@@ -6,6 +6,7 @@
 #include <type_traits>
 
 #include "sim/errors.hpp"
+#include "sim/planner_settings.hpp"
 
 namespace sim {
 namespace {
@@ -144,104 +145,22 @@ planner::WarmStart get_warm(In& in) {
   return w;
 }
 
-const char* projection_name(planner::ProjectionMethod m) {
-  return m == planner::ProjectionMethod::kLinear ? "linear" : "index";
-}
-
 }  // namespace
 
 json options_to_json(const SolverOptions& o) {
+  PlannerSettings s;
+  s.options = o;
+  json j = settings_json(s, {SettingGroup::kOption});
   json ipopt = json::array();
   for (const auto& [k, v] : o.ipopt_options) ipopt.push_back({k, v});
-  return {{"quadrature_order", o.quadrature_order},
-          {"linear_solver", o.linear_solver},
-          {"exact_hessian", o.exact_hessian},
-          {"projection", projection_name(o.projection)},
-          {"smooth_corridor", o.smooth_corridor},
-          {"resample_corridor", o.resample_corridor},
-          {"resample_step", o.resample_step},
-          {"smoothing_max_cut", o.smoothing_max_cut},
-          {"smoothing_max_bulge", o.smoothing_max_bulge},
-          {"smoothing_min_radius", o.smoothing_min_radius},
-          {"smooth_huber", o.smooth_huber},
-          {"time_budget_ms", o.time_budget_ms},
-          {"max_iterations", o.max_iterations},
-          {"tol", o.tol},
-          {"constr_viol_tol", o.constr_viol_tol},
-          {"warm_start", o.warm_start},
-          {"reuse_solver", o.reuse_solver},
-          {"fast_ipopt_clock", o.fast_ipopt_clock},
-          {"mu_strategy", o.mu_strategy},
-          {"warm_mu_init", o.warm_mu_init},
-          {"cold_bound_push", o.cold_bound_push},
-          {"warm_bound_push", o.warm_bound_push},
-          {"warm_slack_push", o.warm_slack_push},
-          {"warm_mult_push", o.warm_mult_push},
-          {"mumps_mem_percent", o.mumps_mem_percent},
-          {"guess_follows_corridor", o.guess_follows_corridor},
-          {"p_gain_speed", o.p_gain_speed},
-          {"p_preview_min", o.p_preview_min},
-          {"p_preview_time", o.p_preview_time},
-          {"recovery_rate", o.recovery_rate},
-          {"print_level", o.print_level},
-          {"ipopt_options", ipopt}};
+  j["ipopt_options"] = ipopt;
+  return j;
 }
 
 SolverOptions options_from_json(const json& j, const std::string& file) {
-  SolverOptions o;
-  if (!j.is_object()) throw InputError(file, "options", "expected an object");
-  const json ref = options_to_json(o);
-  for (auto it = j.begin(); it != j.end(); ++it) {
-    if (!ref.contains(it.key())) throw InputError(file, "options." + it.key(), "unknown key");
-  }
-  auto get = [&](const char* key, auto* out) {
-    const std::string field = std::string("options.") + key;
-    if (!j.contains(key)) throw InputError(file, field, "missing");
-    const json& v = j.at(key);
-    using T = std::remove_pointer_t<decltype(out)>;
-    const bool ok = std::is_same_v<T, bool>          ? v.is_boolean()
-                    : std::is_same_v<T, std::string> ? v.is_string()
-                    : std::is_same_v<T, int>         ? v.is_number_integer()
-                                                     : v.is_number();
-    if (!ok) throw InputError(file, field, "wrong type: " + v.dump());
-    *out = v.get<T>();
-  };
-  get("quadrature_order", &o.quadrature_order);
-  get("linear_solver", &o.linear_solver);
-  get("exact_hessian", &o.exact_hessian);
-  std::string proj;
-  get("projection", &proj);
-  if (proj != "index" && proj != "linear")
-    throw InputError(file, "options.projection", "expected index or linear, got " + proj);
-  o.projection =
-      proj == "linear" ? planner::ProjectionMethod::kLinear : planner::ProjectionMethod::kIndex;
-  get("smooth_corridor", &o.smooth_corridor);
-  get("resample_corridor", &o.resample_corridor);
-  get("resample_step", &o.resample_step);
-  get("smoothing_max_cut", &o.smoothing_max_cut);
-  get("smoothing_max_bulge", &o.smoothing_max_bulge);
-  get("smoothing_min_radius", &o.smoothing_min_radius);
-  get("smooth_huber", &o.smooth_huber);
-  get("time_budget_ms", &o.time_budget_ms);
-  get("max_iterations", &o.max_iterations);
-  get("tol", &o.tol);
-  get("constr_viol_tol", &o.constr_viol_tol);
-  get("warm_start", &o.warm_start);
-  get("reuse_solver", &o.reuse_solver);
-  get("fast_ipopt_clock", &o.fast_ipopt_clock);
-  get("mu_strategy", &o.mu_strategy);
-  get("warm_mu_init", &o.warm_mu_init);
-  get("cold_bound_push", &o.cold_bound_push);
-  get("warm_bound_push", &o.warm_bound_push);
-  get("warm_slack_push", &o.warm_slack_push);
-  get("warm_mult_push", &o.warm_mult_push);
-  get("mumps_mem_percent", &o.mumps_mem_percent);
-  get("guess_follows_corridor", &o.guess_follows_corridor);
-  get("p_gain_speed", &o.p_gain_speed);
-  get("p_preview_min", &o.p_preview_min);
-  get("p_preview_time", &o.p_preview_time);
-  get("recovery_rate", &o.recovery_rate);
-  get("print_level", &o.print_level);
+  PlannerSettings s;
+  read_settings_json(j, {SettingGroup::kOption}, file, "options.", true, {"ipopt_options"}, &s);
+  SolverOptions& o = s.options;
   if (!j.contains("ipopt_options") || !j["ipopt_options"].is_array())
     throw InputError(file, "options.ipopt_options", "expected a list of [name, value]");
   for (const json& kv : j["ipopt_options"]) {

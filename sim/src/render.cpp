@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "planner/corridor.hpp"
+#include "planner/planner.hpp"
 #include "sim/errors.hpp"
 #include "sim/plan_io.hpp"
 #include "sim/stats.hpp"
@@ -198,18 +199,18 @@ cv::Mat render_scene(const SceneInput& s, const View& v) {
 std::vector<Series> trajectory_series(const std::vector<double>& t,
                                       const std::vector<planner::State>& s,
                                       const std::vector<planner::Control>& u,
-                                      const nlohmann::json& lim) {
-  auto L = [&lim](const char* k) { return lim.contains(k) ? lim[k].get<double>() : NAN; };
+                                      const planner::Limits& lim,
+                                      const planner::VehicleParams& veh) {
+  const double k_max = lim.kappa_max(veh), dk_max = lim.dkappa_max(veh);
   std::vector<Series> out(8);
   out[0] = {"heading", "rad", {}, {}, {}, {}, NAN, NAN};
-  out[1] = {"curvature", "1/m", {}, {}, {}, {}, -L("kappa_max"), L("kappa_max")};
-  out[2] = {"curvature rate", "1/(m s)", {}, {}, {}, {}, -L("dkappa_max"), L("dkappa_max")};
+  out[1] = {"curvature", "1/m", {}, {}, {}, {}, -k_max, k_max};
+  out[2] = {"curvature rate", "1/(m s)", {}, {}, {}, {}, -dk_max, dk_max};
   out[3] = {"speed", "m/s", {}, {}, {}, {}, 0.0, NAN};
-  out[4] = {"acceleration", "m/s^2", {}, {}, {}, {}, L("a_min"), L("a_max")};
-  out[5] = {"jerk", "m/s^3", {}, {}, {}, {}, L("j_min"), L("j_max")};
-  out[6] = {"centripetal acc.", "m/s^2", {}, {}, {}, {}, -L("centri_acc_max"), L("centri_acc_max")};
-  out[7] = {"centripetal jerk",  "m/s^3", {}, {}, {}, {}, -L("centri_jerk_max"),
-            L("centri_jerk_max")};
+  out[4] = {"acceleration", "m/s^2", {}, {}, {}, {}, lim.a_min, lim.a_max};
+  out[5] = {"jerk", "m/s^3", {}, {}, {}, {}, lim.j_min, lim.j_max};
+  out[6] = {"centripetal acc.", "m/s^2", {}, {}, {}, {}, -lim.centri_acc_max, lim.centri_acc_max};
+  out[7] = {"centripetal jerk", "m/s^3", {}, {}, {}, {}, -lim.centri_jerk_max, lim.centri_jerk_max};
   for (size_t k = 0; k < s.size() && k < t.size(); ++k) {
     const planner::State& x = s[k];
     planner::Control c = k < u.size() ? u[k] : (u.empty() ? planner::Control{} : u.back());
@@ -403,13 +404,13 @@ SceneInput cycle_scene(const RunData& run, int cycle) {
       cor->second.left.size() >= 2 && cor->second.right.size() >= 2) {
     // The corridor as the optimizer used it: the same preprocessing as the planner's.
     planner::CorridorOptions co;
-    const auto& p = run.run["planner"];
-    co.smooth = p.value("smooth_corridor", true);
-    co.step = p.value("resample_step", 0.1);
+    const planner::SolverOptions& p = run.settings.options;
+    co.smooth = p.smooth_corridor;
+    co.step = p.resample_step;
     co.smoothing.step = co.step;
-    co.smoothing.max_cut = p.value("smoothing_max_cut", co.smoothing.max_cut);
-    co.smoothing.max_bulge = p.value("smoothing_max_bulge", co.smoothing.max_bulge);
-    co.smoothing.min_radius = p.value("smoothing_min_radius", 0.0);  // runs before it had none
+    co.smoothing.max_cut = p.smoothing_max_cut;
+    co.smoothing.max_bulge = p.smoothing_max_bulge;
+    co.smoothing.min_radius = planner::corridor_min_radius(p, run.vehicle);
     co.build_index = false;
     try {
       const auto c =
@@ -552,7 +553,7 @@ std::vector<std::string> render_run(const RunData& run, const RenderOptions& o) 
       }
     }
     save("profile_run.png",
-         render_profile(trajectory_series(t, st, u, run.run["limits"]),
+         render_profile(trajectory_series(t, st, u, run.settings.limits, run.vehicle),
                         run.summary.value("scenario", std::string("run")) + ": executed trajectory",
                         o.width, static_cast<int>(o.width * 0.9)));
   }
@@ -562,8 +563,7 @@ std::vector<std::string> render_run(const RunData& run, const RenderOptions& o) 
       ms.push_back(c.solve_ms);
       it.push_back(c.iterations);
     }
-    const double cutoff =
-        run.run.contains("planner") ? run.run["planner"].value("time_budget_ms", 50.0) : 50.0;
+    const double cutoff = run.settings.options.time_budget_ms;
     save("latency_hist.png", render_histograms(ms, it, cutoff,
                                                run.summary.value("scenario", std::string("run")) +
                                                    ": planner per cycle",
@@ -595,11 +595,12 @@ std::vector<std::string> render_run(const RunData& run, const RenderOptions& o) 
     save("cycle_" + name.str() + ".png", render_scene(s, scene_view(s.ego)));
     const auto pl = run.plans.find(c);
     if (pl != run.plans.end() && !pl->second.states.empty()) {
-      const double dt = run.run.contains("planner") ? run.run["planner"].value("dt", 0.1) : 0.1;
+      const double dt = run.settings.dt;
       std::vector<double> t(pl->second.states.size());
       for (size_t k = 0; k < t.size(); ++k) t[k] = k * dt;
-      auto series = trajectory_series(t, pl->second.states, pl->second.controls, run.run["limits"]);
-      const auto guess = trajectory_series(t, pl->second.guess, {}, run.run["limits"]);
+      const planner::Limits& lim = run.settings.limits;
+      auto series = trajectory_series(t, pl->second.states, pl->second.controls, lim, run.vehicle);
+      const auto guess = trajectory_series(t, pl->second.guess, {}, lim, run.vehicle);
       for (size_t q = 0; q < series.size(); ++q) {
         if (q == 2 || q == 5 || q == 7) continue;  // rates of the guess are not recorded
         series[q].t2 = guess[q].t;

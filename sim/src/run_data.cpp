@@ -93,6 +93,26 @@ double jnum(const nlohmann::json& j, const std::string& file, const std::string&
   return j[a][b].get<double>();
 }
 
+// corridors.csv and corridors_used.csv: cycle,kind,x,y with kind reference, left or right.
+void read_corridors(const Csv& co, std::map<int, CorridorRecord>* out) {
+  if (co.header.empty()) return;
+  const int c = co.col("cycle"), kind = co.col("kind"), x = co.col("x"), y = co.col("y");
+  for (size_t r = 0; r < co.rows.size(); ++r) {
+    CorridorRecord& cr = (*out)[static_cast<int>(co.num(r, c))];
+    const planner::Point2 p{co.num(r, x), co.num(r, y)};
+    const std::string& k = co.rows[r][kind];
+    if (k == "reference")
+      cr.reference.push_back(p);
+    else if (k == "left")
+      cr.left.push_back(p);
+    else if (k == "right")
+      cr.right.push_back(p);
+    else
+      throw InputError(co.file, "line " + std::to_string(r + 2) + ", kind",
+                       "expected reference, left or right");
+  }
+}
+
 }  // namespace
 
 const std::vector<ActorSample>& RunData::actors_at(double t) const {
@@ -128,6 +148,18 @@ RunData load_run(const std::string& dir, bool with_plans) {
     throw InputError(run_file, "circles.offsets", "missing or not a list");
   }
   for (const auto& o : d.run["circles"]["offsets"]) d.circles.offsets.push_back(o.get<double>());
+  if (d.run.contains("planner")) {
+    read_settings_json(d.run["planner"], {SettingGroup::kOption, SettingGroup::kProblem}, run_file,
+                       "planner.", false, {"iteration_budget"}, &d.settings);
+  }
+  if (d.run.contains("limits")) {
+    read_settings_json(d.run["limits"], {SettingGroup::kLimit}, run_file, "limits.", false,
+                       {"kappa_max", "dkappa_max"}, &d.settings);
+  }
+  if (d.run.contains("weights")) {
+    read_settings_json(d.run["weights"], {SettingGroup::kWeight}, run_file, "weights.", false, {},
+                       &d.settings);
+  }
 
   const Csv tr = read_csv(dir + "/trajectory.csv", true);
   {
@@ -200,23 +232,8 @@ RunData load_run(const std::string& dir, bool with_plans) {
       }
     }
   }
-  const Csv co = with_plans ? read_csv(dir + "/corridors.csv", false) : Csv{};
-  if (!co.header.empty()) {
-    const int c = co.col("cycle"), kind = co.col("kind"), x = co.col("x"), y = co.col("y");
-    for (size_t r = 0; r < co.rows.size(); ++r) {
-      CorridorRecord& cr = d.corridors[static_cast<int>(co.num(r, c))];
-      const planner::Point2 p{co.num(r, x), co.num(r, y)};
-      const std::string& k = co.rows[r][kind];
-      if (k == "reference")
-        cr.reference.push_back(p);
-      else if (k == "left")
-        cr.left.push_back(p);
-      else if (k == "right")
-        cr.right.push_back(p);
-      else
-        throw InputError(co.file, "line " + std::to_string(r + 2) + ", kind",
-                         "expected reference, left or right");
-    }
+  if (with_plans) {
+    read_corridors(read_csv(dir + "/corridors.csv", false), &d.corridors);
   }
   const Csv rd = read_csv(dir + "/road.csv", true);
   if (!rd.header.empty()) {

@@ -10,6 +10,7 @@
 
 #include "planner/planner.hpp"
 #include "sim/corridor_builder.hpp"
+#include "sim/enum_names.hpp"
 #include "sim/errors.hpp"
 #include "sim/geometry.hpp"
 #include "sim/loop/outcome.hpp"
@@ -135,24 +136,57 @@ std::string resolve(const std::string& scenario_file, const std::string& rel) {
   return (fs::path(scenario_file).parent_path() / p).lexically_normal().string();
 }
 
+constexpr EnumName<CorridorMode> kCorridorModes[] = {
+    {CorridorMode::kOwnLane, "own_lane"},
+    {CorridorMode::kSameDirection, "same_direction"},
+    {CorridorMode::kWholeRoad, "whole_road"}};
+
 bool valid_name(const std::string& s) {
   return !s.empty() && s.size() <= 100 &&
          s.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_-") == std::string::npos;
 }
 
+// One `planner:` override, from the text of its YAML scalar to the typed field (the table in
+// planner_settings.hpp says which fields there are and of which kind).
+void apply_planner_override(const Reader& r, const std::string& key, const std::string& value,
+                            PlannerSettings* s) {
+  const std::string field = "planner." + key;
+  const SettingField* f = find_setting(key);
+  if (f == nullptr || !f->in_scenarios) r.fail(field, "unknown planner parameter");
+  nlohmann::json v;
+  switch (f->kind) {
+    case SettingKind::kNumber:
+      v = r.number(YAML::Node(value), field);
+      break;
+    case SettingKind::kCount:
+    case SettingKind::kInteger: {
+      const double d = r.number(YAML::Node(value), field);
+      if (d != std::floor(d) || std::abs(d) > 1e9 || (f->kind == SettingKind::kCount && d < 1))
+        r.fail(field, f->kind == SettingKind::kCount ? "expected a positive integer"
+                                                     : "expected an integer");
+      v = static_cast<long long>(d);
+      break;
+    }
+    case SettingKind::kFlag:
+      if (value == "true" || value == "yes" || value == "1") {
+        v = true;
+      } else if (value == "false" || value == "no" || value == "0") {
+        v = false;
+      } else {
+        r.fail(field, "expected true or false, got '" + value + "'");
+      }
+      break;
+    case SettingKind::kChoice:
+    case SettingKind::kText:
+      v = value;
+      break;
+  }
+  read_setting(*f, v, r.file, field, s);
+}
+
 }  // namespace
 
-const char* to_string(CorridorMode m) {
-  switch (m) {
-    case CorridorMode::kOwnLane:
-      return "own_lane";
-    case CorridorMode::kSameDirection:
-      return "same_direction";
-    case CorridorMode::kWholeRoad:
-      return "whole_road";
-  }
-  return "?";
-}
+const char* to_string(CorridorMode m) { return enum_name(kCorridorModes, m); }
 
 bool is_outcome(const std::string& s) { return outcome_from_string(s).has_value(); }
 
@@ -218,7 +252,7 @@ Scenario load_scenario(const std::string& path) {
     vp.width = r.number(v, "width", "ego.vehicle.width", vp.width, false);
     vp.wheelbase = r.number(v, "wheelbase", "ego.vehicle.wheelbase", vp.wheelbase, false);
     vp.rear_overhang = r.number(v, "rear_overhang", "ego.vehicle.rear_overhang",
-                                0.45 * (vp.length - vp.wheelbase), false);
+                                planner::default_rear_overhang(vp.length, vp.wheelbase), false);
     // A car, van or small truck: beyond these sizes nothing in the loop was made for it.
     r.in_range(vp.length, 1.0, 20.0, "ego.vehicle.length", " m");
     r.in_range(vp.width, 0.5, 4.0, "ego.vehicle.width", " m");
@@ -239,14 +273,10 @@ Scenario load_scenario(const std::string& path) {
   if (const YAML::Node c = root["corridor"]) {
     r.keys(c, {"lanes"}, "corridor");
     const std::string m = r.text(c, "lanes", "corridor.lanes", "same_direction", false);
-    if (m == "own_lane")
-      s.corridor = CorridorMode::kOwnLane;
-    else if (m == "same_direction")
-      s.corridor = CorridorMode::kSameDirection;
-    else if (m == "whole_road")
-      s.corridor = CorridorMode::kWholeRoad;
-    else
-      r.fail("corridor.lanes", "expected own_lane, same_direction or whole_road, got '" + m + "'");
+    const auto mode = enum_value(kCorridorModes, m);
+    if (!mode)
+      r.fail("corridor.lanes", "expected " + enum_names(kCorridorModes) + ", got '" + m + "'");
+    s.corridor = *mode;
   }
 
   if (const YAML::Node parked = root["parked"]) {
@@ -318,22 +348,23 @@ Scenario load_scenario(const std::string& path) {
 
   if (const YAML::Node p = root["planner"]) {
     if (!p.IsMap()) r.fail("planner", "expected a mapping of parameter overrides");
+    std::set<std::string> seen;
     std::function<void(const YAML::Node&, const std::string&)> flatten =
         [&](const YAML::Node& n, const std::string& prefix) {
           for (auto it = n.begin(); it != n.end(); ++it) {
             if (!it->first.IsScalar()) r.fail("planner." + prefix, "expected plain keys");
             const std::string k = prefix + it->first.as<std::string>();
-            if (s.planner.count(k)) r.fail("planner." + k, "duplicate key");
+            if (!seen.insert(k).second) r.fail("planner." + k, "duplicate key");
             // Overrides nest one level (limits.a_max); deeper maps, or YAML aliases that
             // multiply entries, would only make work.
-            if (s.planner.size() >= 200) r.fail("planner", "more than 200 overrides");
+            if (seen.size() > 200) r.fail("planner", "more than 200 overrides");
             if (it->second.IsMap() && !prefix.empty())
               r.fail("planner." + k,
                      "expected a value (overrides nest one level, as limits.a_max)");
             if (it->second.IsMap()) {
               flatten(it->second, k + ".");
             } else if (it->second.IsScalar()) {
-              s.planner[k] = it->second.Scalar();
+              apply_planner_override(r, k, it->second.Scalar(), &s.planner);
             } else {
               r.fail("planner." + k, "expected a value");
             }
@@ -345,10 +376,7 @@ Scenario load_scenario(const std::string& path) {
   if (root["expect"]) {
     s.expect = r.text(root, "expect", "expect", "success", false);
     if (!is_outcome(s.expect)) {
-      r.fail("expect",
-             "expected one of success, collision, off_road, timeout, stuck, "
-             "planner_failure, error; got '" +
-                 s.expect + "'");
+      r.fail("expect", "expected one of " + outcome_names() + "; got '" + s.expect + "'");
     }
   }
 
@@ -493,8 +521,11 @@ void validate_scenario(const Scenario& s, const RoadNetwork& net) {
 void check_planner_settings(const Scenario& s) {
   Reader r{s.file};
   planner::PlanningProblem p;
-  planner::SolverOptions o;
-  apply_planner_overrides(s, &o, &p.limits, &p.weights, &p.horizon, &p.dt);
+  const planner::SolverOptions& o = s.planner.options;
+  p.limits = s.planner.limits;
+  p.weights = s.planner.weights;
+  p.horizon = s.planner.horizon;
+  p.dt = s.planner.dt;
   if (std::string e = planner::validate_options(o); !e.empty()) {
     const auto colon = e.find(':');
     r.fail("planner." + e.substr(0, colon), e.substr(colon + 2));
@@ -516,86 +547,6 @@ void check_planner_settings(const Scenario& s) {
                               : field == "start.v"            ? "ego.start.speed"
                                                               : "planner." + field;
     r.fail(where, e.substr(colon + 2));
-  }
-}
-
-void apply_planner_overrides(const Scenario& s, planner::SolverOptions* o, planner::Limits* l,
-                             planner::Weights* w, double* horizon, double* dt) {
-  Reader r{s.file};
-  for (const auto& [key, value] : s.planner) {
-    const std::string field = "planner." + key;
-    auto num = [&]() {
-      YAML::Node n(value);
-      return r.number(n, field);
-    };
-    auto flag = [&]() {
-      if (value == "true" || value == "yes" || value == "1") return true;
-      if (value == "false" || value == "no" || value == "0") return false;
-      r.fail(field, "expected true or false, got '" + value + "'");
-    };
-    static const std::map<std::string, double planner::Limits::*> limits = {
-        {"limits.steer_max", &planner::Limits::steer_max},
-        {"limits.steer_rate_max", &planner::Limits::steer_rate_max},
-        {"limits.a_min", &planner::Limits::a_min},
-        {"limits.a_max", &planner::Limits::a_max},
-        {"limits.j_min", &planner::Limits::j_min},
-        {"limits.j_max", &planner::Limits::j_max},
-        {"limits.centri_acc_max", &planner::Limits::centri_acc_max},
-        {"limits.centri_jerk_max", &planner::Limits::centri_jerk_max},
-        {"limits.theta_diff_max", &planner::Limits::theta_diff_max}};
-    static const std::map<std::string, double planner::Weights::*> weights = {
-        {"weights.centri_acc", &planner::Weights::centri_acc},
-        {"weights.centri_jerk", &planner::Weights::centri_jerk},
-        {"weights.dkappa", &planner::Weights::dkappa},
-        {"weights.jerk", &planner::Weights::jerk},
-        {"weights.lat", &planner::Weights::lat},
-        {"weights.speed", &planner::Weights::speed},
-        {"weights.huber_lat", &planner::Weights::huber_lat},
-        {"weights.huber_speed", &planner::Weights::huber_speed},
-        {"weights.terminal", &planner::Weights::terminal}};
-    static const std::map<std::string, double planner::SolverOptions::*> numbers = {
-        {"time_budget_ms", &planner::SolverOptions::time_budget_ms},
-        {"tol", &planner::SolverOptions::tol},
-        {"resample_step", &planner::SolverOptions::resample_step},
-        {"smoothing_max_cut", &planner::SolverOptions::smoothing_max_cut},
-        {"smoothing_min_radius", &planner::SolverOptions::smoothing_min_radius},
-        {"warm_mu_init", &planner::SolverOptions::warm_mu_init}};
-    if (auto it = limits.find(key); it != limits.end()) {
-      l->*(it->second) = num();
-    } else if (auto it2 = weights.find(key); it2 != weights.end()) {
-      w->*(it2->second) = num();
-    } else if (auto it3 = numbers.find(key); it3 != numbers.end()) {
-      o->*(it3->second) = num();
-    } else if (key == "horizon") {
-      *horizon = num();
-    } else if (key == "dt") {
-      *dt = num();
-    } else if (key == "max_iterations" || key == "quadrature_order") {
-      const double v = num();
-      if (v != std::floor(v) || v < 1) r.fail(field, "expected a positive integer");
-      (key == "max_iterations" ? o->max_iterations : o->quadrature_order) = static_cast<int>(v);
-    } else if (key == "linear_solver") {
-      static const std::set<std::string> ok = {"ldl", "mumps", "ma27", "ma57", "ma97"};
-      if (!ok.count(value))
-        r.fail(field, "expected ldl, mumps, ma27, ma57 or ma97, got '" + value + "'");
-      o->linear_solver = value;
-    } else if (key == "projection") {
-      if (value != "index" && value != "linear") r.fail(field, "expected index or linear");
-      o->projection =
-          value == "index" ? planner::ProjectionMethod::kIndex : planner::ProjectionMethod::kLinear;
-    } else if (key == "exact_hessian") {
-      o->exact_hessian = flag();
-    } else if (key == "smooth_corridor") {
-      o->smooth_corridor = flag();
-    } else if (key == "warm_start") {
-      o->warm_start = flag();
-    } else if (key == "reuse_solver") {
-      o->reuse_solver = flag();
-    } else if (key == "smooth_huber") {
-      o->smooth_huber = flag();
-    } else {
-      r.fail(field, "unknown planner parameter");
-    }
   }
 }
 

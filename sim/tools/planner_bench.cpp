@@ -174,9 +174,10 @@ void render_problem(const std::string& dir, const Case& c, const PlanResult& r,
   if (!cv::imwrite(dir + "/scene.png", scene))
     throw std::runtime_error(dir + "/scene.png: cannot write");
   if (!r.states.empty()) {
-    const nlohmann::json lim = sim::problem_to_json(c.name, c.problem);
-    auto series = sim::trajectory_series(r.t, r.states, r.controls, lim);
-    const auto guess = sim::trajectory_series(r.t, r.guess_states, r.guess_controls, lim);
+    const planner::Limits& lim = c.problem.limits;
+    const planner::VehicleParams& veh = c.problem.vehicle;
+    auto series = sim::trajectory_series(r.t, r.states, r.controls, lim, veh);
+    const auto guess = sim::trajectory_series(r.t, r.guess_states, r.guess_controls, lim, veh);
     for (size_t q = 0; q < series.size(); ++q) {
       series[q].t2 = guess[q].t;
       series[q].values2 = guess[q].values;

@@ -105,11 +105,11 @@ int cmd_report(const std::vector<std::string>& dirs, const std::string& out,
   if (!hist.empty()) {
     // Computation time and iterations of every cycle of every run, in one figure (Fig. 6).
     std::vector<double> ms, it;
-    double cutoff = 50.0;
+    double cutoff = planner::SolverOptions{}.time_budget_ms;
     try {
       for (const auto& d : runs) {
         const sim::RunData r = sim::load_run(d);
-        if (r.run.contains("planner")) cutoff = r.run["planner"].value("time_budget_ms", cutoff);
+        cutoff = r.settings.options.time_budget_ms;
         for (const auto& c : r.cycles) {
           ms.push_back(c.solve_ms);
           it.push_back(c.iterations);

@@ -200,16 +200,15 @@ TEST(Scenario, PlannerOverridesApply) {
                               "planner: {time_budget_ms: 30, limits: {a_min: -3.0}, weights.lat: "
                               "2.5, horizon: 5, linear_solver: mumps}\n");
   const Scenario s = load_scenario(file);
-  planner::SolverOptions o;
-  planner::Limits l;
-  planner::Weights w;
-  double h = 6, dt = 0.1;
-  apply_planner_overrides(s, &o, &l, &w, &h, &dt);
-  EXPECT_EQ(o.time_budget_ms, 30.0);
-  EXPECT_EQ(l.a_min, -3.0);
-  EXPECT_EQ(w.lat, 2.5);
-  EXPECT_EQ(h, 5.0);
-  EXPECT_EQ(o.linear_solver, "mumps");
+  EXPECT_EQ(s.planner.options.time_budget_ms, 30.0);
+  EXPECT_EQ(s.planner.limits.a_min, -3.0);
+  EXPECT_EQ(s.planner.weights.lat, 2.5);
+  EXPECT_EQ(s.planner.horizon, 5.0);
+  EXPECT_EQ(s.planner.dt, planner::kDefaultDt);
+  EXPECT_EQ(s.planner.options.linear_solver, "mumps");
+  // The closed loop's own default, and the planner's for what the scenario leaves alone.
+  EXPECT_TRUE(s.planner.options.guess_follows_corridor);
+  EXPECT_EQ(s.planner.options.tol, planner::SolverOptions{}.tol);
 }
 
 // The README's example scenario is a valid scenario: it loads, checks against its map, and its
@@ -238,7 +237,7 @@ TEST(Scenario, ReadmeExampleLoads) {
   EXPECT_EQ(s.loop.ego_step, 0.01);
   ASSERT_EQ(s.flows.size(), 1u);
   EXPECT_EQ(s.flows[0].period, 4.0);
-  EXPECT_EQ(s.planner.at("linear_solver"), "ldl");
+  EXPECT_EQ(s.planner.options.linear_solver, "ldl");
 }
 
 }  // namespace

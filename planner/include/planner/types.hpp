@@ -14,6 +14,10 @@ namespace planner {
 /// pi, the one definition of the code base.
 inline constexpr double kPi = 3.14159265358979323846;
 
+/// The planning horizon T [s] and step [s] unless a problem or scenario says otherwise.
+inline constexpr double kDefaultHorizon = 6.0;
+inline constexpr double kDefaultDt = 0.1;
+
 /// A point in the map frame [m].
 struct Point2 {
   double x = 0.0;
@@ -48,6 +52,13 @@ struct VehicleParams {
   /// Distance from the rear axle forward to the centre of the footprint [m].
   double rear_axle_to_center() const { return 0.5 * length - rear_overhang; }
 };
+
+/// The rear overhang of a vehicle given by its length and wheelbase alone (scenario, family and
+/// problem files that leave rear_overhang out): 45 % of the two overhangs, the front one longer
+/// as on front-engined cars. (The default car above is a measured one, 0.9 m of its 1.9 m.)
+inline double default_rear_overhang(double length, double wheelbase) {
+  return 0.45 * (length - wheelbase);
+}
 
 /// Kinematic bounds.
 struct Limits {
@@ -134,13 +145,13 @@ struct PlanningProblem {
   VehicleParams vehicle;
   Limits limits;
   Weights weights;
-  Polyline2 reference;         ///< directed reference line
-  Polyline2 left;              ///< left corridor boundary, same direction
-  Polyline2 right;             ///< right corridor boundary, same direction
-  std::string reference_id;    ///< identity of the reference line for warm starts
-  double target_speed = 10.0;  ///< [m/s]
-  double horizon = 6.0;        ///< T [s]
-  double dt = 0.1;             ///< step [s]
+  Polyline2 reference;               ///< directed reference line
+  Polyline2 left;                    ///< left corridor boundary, same direction
+  Polyline2 right;                   ///< right corridor boundary, same direction
+  std::string reference_id;          ///< identity of the reference line for warm starts
+  double target_speed = 10.0;        ///< [m/s]
+  double horizon = kDefaultHorizon;  ///< T [s]
+  double dt = kDefaultDt;            ///< step [s]
   /// Optional limit on travel: the front circle's arc length along the reference line, measured
   /// from the projection of the start, must stay <= this [m]. Negative or NaN: no limit.
   double max_travel = -1.0;

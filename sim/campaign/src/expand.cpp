@@ -87,11 +87,6 @@ void validate(const std::string& text, Maps* maps) {
   const Scenario sc = load_scenario(tmp);
   const RoadNetwork& net = maps->net(sc.map);
   validate_scenario(sc, net);
-  planner::SolverOptions o;
-  planner::Limits l;
-  planner::Weights w;
-  double horizon = 6.0, dt = 0.1;
-  apply_planner_overrides(sc, &o, &l, &w, &horizon, &dt);
 }
 
 struct Case {

@@ -109,7 +109,8 @@ struct FamilyReader {
     scalar(n, "length", "vehicle.length", 1.0, 20.0, &vp->length);
     scalar(n, "width", "vehicle.width", 0.5, 4.0, &vp->width);
     scalar(n, "wheelbase", "vehicle.wheelbase", 0.5, 15.0, &vp->wheelbase);
-    if (!n["rear_overhang"]) vp->rear_overhang = 0.45 * (vp->length - vp->wheelbase);
+    if (!n["rear_overhang"])
+      vp->rear_overhang = planner::default_rear_overhang(vp->length, vp->wheelbase);
     scalar(n, "rear_overhang", "vehicle.rear_overhang", 0.0, 10.0, &vp->rear_overhang);
     if (vp->wheelbase + vp->rear_overhang > vp->length)
       fail("vehicle.wheelbase", "wheelbase + rear_overhang exceeds the length");

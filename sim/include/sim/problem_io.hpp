@@ -7,7 +7,9 @@
 /// vehicle {length, width, wheelbase[, rear_overhang]}, reference, left, right (lists of [x, y]),
 /// optional reference_id, max_travel, limits {steer_max, steer_rate_max, a_min, a_max, j_min,
 /// j_max, centri_acc_max, centri_jerk_max, theta_diff_max} and weights {centri_acc, centri_jerk,
-/// dkappa, jerk, lat, speed, huber_lat, huber_speed} by parameter name. Keys that
+/// dkappa, jerk, lat, speed, huber_lat, huber_speed, terminal} by the names of
+/// planner_settings.hpp (a missing one keeps its default). rear_overhang defaults to
+/// planner::default_rear_overhang. Keys that
 /// write_problem_json adds for readers (n, length, width, wheelbase, circle_offsets,
 /// circle_radius, kappa_max, dkappa_max and the limits repeated at top level) are accepted and
 /// checked for consistency; any other key is an error.

@@ -69,11 +69,12 @@ cv::Mat render_profile(const std::vector<Series>& series, const std::string& tit
                        int height);
 
 /// The eight profiles of a trajectory: heading, curvature, curvature rate, speed, acceleration,
-/// jerk, centripetal acceleration and jerk, with the limits from a run.json-like object.
+/// jerk, centripetal acceleration and jerk, with the limits (curvature and its rate for `veh`).
 std::vector<Series> trajectory_series(const std::vector<double>& t,
                                       const std::vector<planner::State>& s,
                                       const std::vector<planner::Control>& u,
-                                      const nlohmann::json& limits);
+                                      const planner::Limits& limits,
+                                      const planner::VehicleParams& veh);
 
 /// Histograms of computation time (with the cutoff marked) and of iterations per cycle.
 cv::Mat render_histograms(const std::vector<double>& solve_ms,

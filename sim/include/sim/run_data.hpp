@@ -11,6 +11,7 @@
 
 #include "planner/types.hpp"
 #include "sim/geometry.hpp"
+#include "sim/planner_settings.hpp"
 
 namespace sim {
 
@@ -67,6 +68,9 @@ struct RunData {
   RoadGeometry road;
   planner::VehicleParams vehicle;
   planner::CollisionCircles circles;
+  /// run.json's planner, limits and weights (a field an older run did not record keeps its
+  /// default).
+  PlannerSettings settings;
 
   /// The actors at the sample time closest to t (empty if none).
   const std::vector<ActorSample>& actors_at(double t) const;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "planner/types.hpp"
+#include "sim/planner_settings.hpp"
 #include "sim/road_network.hpp"
 
 namespace sim {
@@ -77,7 +78,9 @@ struct Scenario {
   std::vector<ParkedCar> parked;
   std::string route_file;  ///< SUMO routes file, resolved (may be empty)
   std::vector<Flow> flows;
-  std::map<std::string, std::string> planner;  ///< overrides by parameter name (raw text)
+  /// The closed loop's defaults with the scenario's `planner:` overrides applied (parsed and
+  /// checked at load time).
+  PlannerSettings planner = closed_loop_defaults();
   std::string expect = "success";
   LoopSettings loop;
 };
@@ -89,14 +92,8 @@ Scenario load_scenario(const std::string& path);
 /// on their lanes, parked cars are on their lanes. Throws InputError naming the scenario file.
 void validate_scenario(const Scenario& s, const RoadNetwork& net);
 
-/// Applies the `planner:` overrides to the planner's options, limits and weights. Throws
-/// InputError for an unknown name or a bad value.
-void apply_planner_overrides(const Scenario& s, planner::SolverOptions* options,
-                             planner::Limits* limits, planner::Weights* weights, double* horizon,
-                             double* dt);
-
-/// Checks the planner settings a run of the scenario would use (defaults with its overrides,
-/// its vehicle and speeds) with the planner's own checks, and that the linear solver can be
+/// Checks the planner settings a run of the scenario would use (`planner`, its vehicle and
+/// speeds) with the planner's own checks, and that the linear solver can be
 /// loaded. Throws InputError naming the scenario field. load_scenario calls it.
 void check_planner_settings(const Scenario& s);
 

@@ -1,11 +1,11 @@
 #include "sim/loop/outcome.hpp"
 
-#include <utility>
+#include "sim/enum_names.hpp"
 
 namespace sim {
 namespace {
 
-constexpr std::pair<Outcome, const char*> kOutcomeNames[] = {
+constexpr EnumName<Outcome> kOutcomeNames[] = {
     {Outcome::kSuccess, "success"},  {Outcome::kCollision, "collision"},
     {Outcome::kOffRoad, "off_road"}, {Outcome::kTimeout, "timeout"},
     {Outcome::kStuck, "stuck"},      {Outcome::kPlannerFailure, "planner_failure"},
@@ -13,18 +13,12 @@ constexpr std::pair<Outcome, const char*> kOutcomeNames[] = {
 
 }  // namespace
 
-const char* to_string(Outcome o) {
-  for (const auto& [outcome, name] : kOutcomeNames) {
-    if (outcome == o) return name;
-  }
-  return "?";
-}
+const char* to_string(Outcome o) { return enum_name(kOutcomeNames, o); }
 
 std::optional<Outcome> outcome_from_string(const std::string& s) {
-  for (const auto& [outcome, name] : kOutcomeNames) {
-    if (s == name) return outcome;
-  }
-  return std::nullopt;
+  return enum_value(kOutcomeNames, s);
 }
+
+std::string outcome_names() { return enum_names(kOutcomeNames); }
 
 }  // namespace sim

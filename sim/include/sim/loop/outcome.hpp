@@ -14,6 +14,8 @@ enum class Outcome { kSuccess, kCollision, kOffRoad, kTimeout, kStuck, kPlannerF
 const char* to_string(Outcome o);
 /// The outcome named by to_string, or nothing for any other text.
 std::optional<Outcome> outcome_from_string(const std::string& s);
+/// "success, collision, ... or error", for error messages.
+std::string outcome_names();
 
 /// A monitor's finding that ends the run.
 struct Verdict {

@@ -12,21 +12,17 @@ namespace sim {
 
 struct RunOptions;
 
-/// The planner settings of a run: the defaults, the scenario's overrides, and the iteration
-/// budget that replaces the wall clock.
-struct PlannerSetup {
-  planner::SolverOptions options;
+/// The planner settings of a run: the scenario's (the closed loop's defaults with its
+/// overrides), with the iteration budget that replaces the wall clock, and the stall rescue's.
+struct PlannerSetup : PlannerSettings {
   planner::SolverOptions rescue_options;  ///< the stall rescue's cold solve
-  planner::Limits limits;
-  planner::Weights weights;
-  double horizon = 6.0;  ///< [s]
-  double dt = 0.1;       ///< [s]
 };
 
-/// Throws InputError for a bad override (load_scenario has checked them already).
 PlannerSetup planner_setup(const Scenario& s, int iteration_budget);
 
-/// run.json without the simulator's version.
+/// run.json without the simulator's version: the scenario, the vehicle, `planner` (every
+/// option, horizon, dt, and the iteration budget), `limits` (with the derived kappa_max and
+/// dkappa_max) and `weights`, by the names of planner_settings.hpp.
 nlohmann::json run_json(const Scenario& s, const RunOptions& o, const PlannerSetup& p);
 
 }  // namespace sim
