@@ -5,6 +5,7 @@ add_executable(planner_tests
   planner/test_derivatives.cpp
   planner/test_geometry.cpp
   planner/test_kinematics.cpp
+  planner/test_plan_record.cpp
   planner/test_planner.cpp
   planner/test_sparse_ldl.cpp
 )

@@ -120,6 +120,19 @@ double corridor_min_radius(const SolverOptions& o, const VehicleParams& veh) {
   return o.smoothing_min_radius >= 0.0 ? o.smoothing_min_radius : default_circles(veh).radius + 0.5;
 }
 
+CorridorOptions corridor_options(const SolverOptions& opt, const VehicleParams& veh) {
+  CorridorOptions c;
+  c.smoothing.min_radius = corridor_min_radius(opt, veh);
+  c.smooth = opt.smooth_corridor;
+  c.resample = opt.resample_corridor;
+  c.step = opt.resample_step;
+  c.smoothing.max_cut = opt.smoothing_max_cut;
+  c.smoothing.max_bulge = opt.smoothing_max_bulge;
+  c.smoothing.step = opt.resample_step;
+  c.build_index = opt.projection == ProjectionMethod::kIndex;
+  return c;
+}
+
 int num_states(const PlanningProblem& p) {
   return static_cast<int>(std::lround(p.horizon / p.dt)) + 1;
 }
@@ -138,19 +151,6 @@ struct Planner::Impl {
   bool app_solved_once = false;
   std::vector<double> x0, zl0, zu0, lam0;
 
-  CorridorOptions corridor_options(const PlanningProblem& p) const {
-    CorridorOptions c;
-    c.smoothing.min_radius = corridor_min_radius(opt, p.vehicle);
-    c.smooth = opt.smooth_corridor;
-    c.resample = opt.resample_corridor;
-    c.step = opt.resample_step;
-    c.smoothing.max_cut = opt.smoothing_max_cut;
-    c.smoothing.max_bulge = opt.smoothing_max_bulge;
-    c.smoothing.step = opt.resample_step;
-    c.build_index = opt.projection == ProjectionMethod::kIndex;
-    return c;
-  }
-
   static bool same(const Polyline2& a, const Polyline2& b) {
     if (a.size() != b.size()) return false;
     for (size_t i = 0; i < a.size(); ++i) {
@@ -160,7 +160,7 @@ struct Planner::Impl {
   }
 
   void prepare(const PlanningProblem& p) {
-    const CorridorOptions c = corridor_options(p);
+    const CorridorOptions c = corridor_options(opt, p.vehicle);
     const bool same_opts = c.smooth == raw_copt.smooth && c.resample == raw_copt.resample &&
                            c.step == raw_copt.step &&
                            c.smoothing.min_radius == raw_copt.smoothing.min_radius &&
@@ -284,6 +284,9 @@ PlanResult Planner::plan(const PlanningProblem& p, const WarmStart* warm, double
   r.used_reference = cor.reference.points();
   r.used_left = cor.left.points();
   r.used_right = cor.right.points();
+  r.used_left_margin = cor.left_margin;
+  r.used_right_margin = cor.right_margin;
+  r.corridor_options = I.raw_copt;
   r.timing.prepare_ms = ms_since(t_start);
 
   const int n = num_states(p);

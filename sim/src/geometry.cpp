@@ -72,4 +72,35 @@ bool inside_polygon(Point2 p, const std::vector<Point2>& poly) {
   return in;
 }
 
+planner::Polyline2 simplify_polyline(const planner::Polyline2& pts, double tol) {
+  if (pts.size() <= 2) return pts;
+  std::vector<bool> keep(pts.size(), false);
+  keep.front() = keep.back() = true;
+  // Spans still to split, as an explicit stack (a recursion could be as deep as the polyline).
+  std::vector<std::pair<size_t, size_t>> spans = {{0, pts.size() - 1}};
+  while (!spans.empty()) {
+    const auto [a, b] = spans.back();
+    spans.pop_back();
+    double worst = -1.0;
+    size_t at = a;
+    for (size_t i = a + 1; i < b; ++i) {
+      const double d = point_segment_distance(pts[i], pts[a], pts[b]);
+      if (d > worst) {
+        worst = d;
+        at = i;
+      }
+    }
+    if (worst > tol) {
+      keep[at] = true;
+      spans.push_back({a, at});
+      spans.push_back({at, b});
+    }
+  }
+  planner::Polyline2 out;
+  for (size_t i = 0; i < pts.size(); ++i) {
+    if (keep[i]) out.push_back(pts[i]);
+  }
+  return out;
+}
+
 }  // namespace sim

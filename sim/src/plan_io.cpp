@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <sstream>
 #include <stdexcept>
 #include <thread>
 
@@ -62,6 +63,29 @@ void write_corridor_csv(const std::string& path, const planner::Polyline2& refer
   for (const auto& p : right) out << "right," << p.x << ',' << p.y << '\n';
   out.close();
   if (!out) throw OutputError(path, "write failed");
+}
+
+std::string cycle_name(int cycle) {
+  std::ostringstream name;
+  name << "cycle_" << std::setw(4) << std::setfill('0') << cycle;
+  return name.str();
+}
+
+nlohmann::json corridor_options_json(const planner::CorridorOptions& c) {
+  const planner::SmoothingOptions& s = c.smoothing;
+  return {{"smooth", c.smooth},
+          {"resample", c.resample},
+          {"step", c.step},
+          {"build_index", c.build_index},
+          {"smoothing",
+           {{"min_angle", s.min_angle},
+            {"max_cut", s.max_cut},
+            {"max_bulge", s.max_bulge},
+            {"gentle_angle", s.gentle_angle},
+            {"step", s.step},
+            {"min_radius", s.min_radius},
+            {"fill_depth", s.fill_depth},
+            {"fill_span", s.fill_span}}}};
 }
 
 nlohmann::json provenance() {

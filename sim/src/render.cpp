@@ -10,8 +10,6 @@
 #include <opencv2/videoio.hpp>
 #include <sstream>
 
-#include "planner/corridor.hpp"
-#include "planner/planner.hpp"
 #include "sim/errors.hpp"
 #include "sim/plan_io.hpp"
 #include "sim/stats.hpp"
@@ -399,30 +397,15 @@ SceneInput cycle_scene(const RunData& run, int cycle) {
       ms = c.solve_ms;
     }
   }
-  const auto cor = run.corridors.find(cycle);
-  if (cor != run.corridors.end() && cor->second.reference.size() >= 2 &&
-      cor->second.left.size() >= 2 && cor->second.right.size() >= 2) {
-    // The corridor as the optimizer used it: the same preprocessing as the planner's.
-    planner::CorridorOptions co;
-    const planner::SolverOptions& p = run.settings.options;
-    co.smooth = p.smooth_corridor;
-    co.step = p.resample_step;
-    co.smoothing.step = co.step;
-    co.smoothing.max_cut = p.smoothing_max_cut;
-    co.smoothing.max_bulge = p.smoothing_max_bulge;
-    co.smoothing.min_radius = planner::corridor_min_radius(p, run.vehicle);
-    co.build_index = false;
-    try {
-      const auto c =
-          planner::prepare_corridor(cor->second.reference, cor->second.left, cor->second.right, co);
-      s.reference = c->reference.points();
-      s.left = c->left.points();
-      s.right = c->right.points();
-    } catch (const std::invalid_argument&) {
-      s.reference = cor->second.reference;
-      s.left = cor->second.left;
-      s.right = cor->second.right;
-    }
+  // The corridor as the optimizer used it; a run without that record (before
+  // corridors_used.csv) shows the corridor as it was built.
+  for (const auto* recorded : {&run.used_corridors, &run.corridors}) {
+    const auto cor = recorded->find(cycle);
+    if (cor == recorded->end() || cor->second.reference.size() < 2) continue;
+    s.reference = cor->second.reference;
+    s.left = cor->second.left;
+    s.right = cor->second.right;
+    break;
   }
   const auto pl = run.plans.find(cycle);
   if (pl != run.plans.end()) {
@@ -590,9 +573,8 @@ std::vector<std::string> render_run(const RunData& run, const RenderOptions& o) 
   };
   for (int c : cycles) {
     const SceneInput s = cycle_scene(run, c);
-    std::ostringstream name;
-    name << std::setw(4) << std::setfill('0') << c;
-    save("cycle_" + name.str() + ".png", render_scene(s, scene_view(s.ego)));
+    const std::string name = cycle_name(c);
+    save(name + ".png", render_scene(s, scene_view(s.ego)));
     const auto pl = run.plans.find(c);
     if (pl != run.plans.end() && !pl->second.states.empty()) {
       const double dt = run.settings.dt;
@@ -606,7 +588,7 @@ std::vector<std::string> render_run(const RunData& run, const RenderOptions& o) 
         series[q].t2 = guess[q].t;
         series[q].values2 = guess[q].values;
       }
-      save("profile_cycle_" + name.str() + ".png",
+      save("profile_" + name + ".png",
            render_profile(series, s.caption.front() + ": plan (dark) and initial guess (light)",
                           o.width, static_cast<int>(o.width * 0.9)));
     }

@@ -234,6 +234,7 @@ RunData load_run(const std::string& dir, bool with_plans) {
   }
   if (with_plans) {
     read_corridors(read_csv(dir + "/corridors.csv", false), &d.corridors);
+    read_corridors(read_csv(dir + "/corridors_used.csv", false), &d.used_corridors);
   }
   const Csv rd = read_csv(dir + "/road.csv", true);
   if (!rd.header.empty()) {

@@ -13,7 +13,10 @@
 #include <sstream>
 
 #include "planner/builtin_problems.hpp"
+#include "planner/corridor.hpp"
 #include "sim/errors.hpp"
+#include "sim/geometry.hpp"
+#include "sim/plan_io.hpp"
 #include "sim/problem_io.hpp"
 #include "sim/render.hpp"
 #include "sim/run_data.hpp"
@@ -581,6 +584,67 @@ TEST(PlannerBenchRender, SceneShowsThePlanWhereItIs) {
     hits += same_color(scene, col, row, colors::kPlan, 40) ? 1 : 0;
   }
   EXPECT_EQ(hits, tried);
+}
+
+}  // namespace
+}  // namespace sim
+
+namespace sim {
+namespace {
+
+double distance_to_polyline(const planner::Point2& p, const planner::Polyline2& line) {
+  double d = INFINITY;
+  for (size_t i = 0; i + 1 < line.size(); ++i)
+    d = std::min(d, point_segment_distance(p, line[i], line[i + 1]));
+  return d;
+}
+
+TEST(RenderRun, SceneShowsTheCorridorThePlannerUsed) {
+  const RunFolder& r = rendered_run();
+  ASSERT_EQ(r.exit_code, 0);
+  const RunData run = load_run(r.dir.string());
+  ASSERT_FALSE(run.used_corridors.empty());
+  // The planner's preprocessing of the raw corridor, redone here with the options run.json
+  // recorded: every point of it lies within the recording's tolerance of the recorded corridor.
+  const nlohmann::json& c = run.run.at("corridor");
+  planner::CorridorOptions co;
+  co.smooth = c.at("smooth");
+  co.resample = c.at("resample");
+  co.step = c.at("step");
+  co.build_index = false;
+  const nlohmann::json& sm = c.at("smoothing");
+  co.smoothing.min_angle = sm.at("min_angle");
+  co.smoothing.max_cut = sm.at("max_cut");
+  co.smoothing.max_bulge = sm.at("max_bulge");
+  co.smoothing.gentle_angle = sm.at("gentle_angle");
+  co.smoothing.step = sm.at("step");
+  co.smoothing.min_radius = sm.at("min_radius");
+  co.smoothing.fill_depth = sm.at("fill_depth");
+  co.smoothing.fill_span = sm.at("fill_span");
+  int checked = 0;
+  for (const int cycle : {0, static_cast<int>(run.cycles.size()) / 2}) {
+    const CorridorRecord& raw = run.corridors.at(cycle);
+    const CorridorRecord& used = run.used_corridors.at(cycle);
+    const auto prepared = planner::prepare_corridor(raw.reference, raw.left, raw.right, co);
+    double worst = 0.0;
+    for (const auto& p : prepared->left.points())
+      worst = std::max(worst, distance_to_polyline(p, used.left));
+    for (const auto& p : prepared->right.points())
+      worst = std::max(worst, distance_to_polyline(p, used.right));
+    EXPECT_LE(worst, kUsedCorridorTolerance + 1e-9) << "cycle " << cycle;
+    // Fewer points than the resampled corridor: straight runs are not written point by point.
+    EXPECT_LT(used.left.size(), prepared->left.points().size());
+    // The scene draws the recorded corridor as it is.
+    const SceneInput s = cycle_scene(run, cycle);
+    ASSERT_EQ(s.left.size(), used.left.size());
+    EXPECT_EQ(s.left.back().x, used.left.back().x);
+    ++checked;
+  }
+  EXPECT_EQ(checked, 2);
+  // A run recorded before corridors_used.csv shows the corridor as it was built.
+  RunData old = run;
+  old.used_corridors.clear();
+  EXPECT_EQ(cycle_scene(old, 0).left.size(), run.corridors.at(0).left.size());
 }
 
 }  // namespace

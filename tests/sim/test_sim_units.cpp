@@ -242,3 +242,37 @@ TEST(Scenario, ReadmeExampleLoads) {
 
 }  // namespace
 }  // namespace sim
+
+namespace sim {
+namespace {
+
+TEST(SimplifyPolyline, DropsStraightRunsAndKeepsArcsWithinTheTolerance) {
+  // A straight run of 100 points, a quarter circle of radius 3 m sampled every 0.1 m, and a
+  // second straight run.
+  planner::Polyline2 pts;
+  for (int i = 0; i < 100; ++i) pts.push_back({0.1 * i, 0.0});
+  const int arc = 47;
+  for (int i = 0; i <= arc; ++i) {
+    const double a = 0.5 * planner::kPi * i / arc;
+    pts.push_back({10.0 + 3.0 * std::sin(a), 3.0 - 3.0 * std::cos(a)});
+  }
+  for (int i = 1; i <= 50; ++i) pts.push_back({13.0, 3.0 + 0.1 * i});
+  const double tol = 1e-4;
+  const planner::Polyline2 s = simplify_polyline(pts, tol);
+  EXPECT_EQ(s.front().x, pts.front().x);
+  EXPECT_EQ(s.back().y, pts.back().y);
+  EXPECT_LT(s.size(), static_cast<size_t>(arc + 4));  // the straight runs went
+  // The arc stays: over two of its steps it bulges 1.7 mm from the chord.
+  EXPECT_GT(s.size(), static_cast<size_t>(arc / 2));
+  for (const auto& p : pts) {
+    double d = INFINITY;
+    for (size_t i = 0; i + 1 < s.size(); ++i)
+      d = std::min(d, point_segment_distance(p, s[i], s[i + 1]));
+    EXPECT_LE(d, tol + 1e-12);
+  }
+  EXPECT_EQ(simplify_polyline({{0, 0}, {1, 1}}, tol).size(), 2u);
+  EXPECT_TRUE(simplify_polyline({}, tol).empty());
+}
+
+}  // namespace
+}  // namespace sim

@@ -15,22 +15,6 @@ namespace planner {
 /// Which side of a directed boundary the drivable corridor lies on.
 enum class CorridorSide { kLeftOfBoundary, kRightOfBoundary };
 
-struct SmoothingOptions {
-  double min_angle = 0.002;   ///< corners turning less [rad] stay as they are
-  double max_cut = 0.3;       ///< a fillet cuts at most this far into the corridor [m]
-  double max_bulge = 0.01;    ///< ... and a gentle reflex corner's fillet bulges at most this [m]
-  double gentle_angle = 0.5;  ///< reflex corners turning more [rad] (obstacle corners) stay sharp
-  double step = 0.1;          ///< arcs are sampled at this spacing [m]
-  /// Corners turning towards the corridor are rounded to at least this radius [m] (as the edges
-  /// allow). Larger than the collision circles, it keeps their clearance smooth in the corner (a
-  /// smaller fillet leaves the distance's kink along the corner's bisector where a circle touches
-  /// both edges); the area lost is small (a 90-degree corner: the circle's closest approach moves
-  /// (radius - circle radius)(sqrt 2 - 1) along the bisector).
-  double min_radius = 0.0;
-  double fill_depth = 1.0;  ///< dents between protruding corners are bridged up to this deep [m]
-  double fill_span = 10.0;  ///< ... and this long along the boundary [m] (0: no bridging)
-};
-
 /// Lines and arcs, and how far the path may lie on the obstacle's side of the raw polygon.
 struct SmoothedPath {
   std::vector<PathElement> elements;
@@ -71,13 +55,9 @@ SmoothedPath smooth_reference(const Polyline2& pts, const SmoothingOptions& o);
 /// True when the two polylines intersect or touch.
 bool polylines_intersect(const Polyline2& a, const Polyline2& b);
 
-struct CorridorOptions {
-  bool smooth = true;
-  bool resample = true;
-  double step = 0.1;
-  SmoothingOptions smoothing;
-  bool build_index = true;
-};
+/// The corridor options of a plan() call with these solver options and this vehicle (the
+/// planner's own choice, recorded in PlanResult::corridor_options).
+CorridorOptions corridor_options(const SolverOptions& o, const VehicleParams& veh);
 
 /// The three paths as the optimizer uses them.
 struct PreparedCorridor {

@@ -139,6 +139,31 @@ struct SolverOptions {
   std::vector<std::pair<std::string, std::string>> ipopt_options;
 };
 
+struct SmoothingOptions {
+  double min_angle = 0.002;   ///< corners turning less [rad] stay as they are
+  double max_cut = 0.3;       ///< a fillet cuts at most this far into the corridor [m]
+  double max_bulge = 0.01;    ///< ... and a gentle reflex corner's fillet bulges at most this [m]
+  double gentle_angle = 0.5;  ///< reflex corners turning more [rad] (obstacle corners) stay sharp
+  double step = 0.1;          ///< arcs are sampled at this spacing [m]
+  /// Corners turning towards the corridor are rounded to at least this radius [m] (as the edges
+  /// allow). Larger than the collision circles, it keeps their clearance smooth in the corner (a
+  /// smaller fillet leaves the distance's kink along the corner's bisector where a circle touches
+  /// both edges); the area lost is small (a 90-degree corner: the circle's closest approach moves
+  /// (radius - circle radius)(sqrt 2 - 1) along the bisector).
+  double min_radius = 0.0;
+  double fill_depth = 1.0;  ///< dents between protruding corners are bridged up to this deep [m]
+  double fill_span = 10.0;  ///< ... and this long along the boundary [m] (0: no bridging)
+};
+
+/// Corridor preprocessing (see corridor.hpp): rounding, resampling, indexing.
+struct CorridorOptions {
+  bool smooth = true;
+  bool resample = true;
+  double step = 0.1;
+  SmoothingOptions smoothing;
+  bool build_index = true;
+};
+
 /// The trajectory planning problem (the paper's "Trajectory Planning Problem Input").
 struct PlanningProblem {
   State start;  ///< s0, fixed
@@ -233,8 +258,12 @@ struct PlanResult {
   double max_violation = 0.0;  ///< max constraint violation of the returned trajectory
   PlanTiming timing;
   WarmStart warm_start;  ///< valid when has_trajectory(status)
-  /// The polylines as the optimizer used them (after smoothing and resampling).
+  /// The polylines as the optimizer used them (after smoothing and resampling), empty if the
+  /// corridor was not prepared (invalid input), and the options it was prepared with.
   Polyline2 used_reference, used_left, used_right;
+  double used_left_margin = 0.0;  ///< added to the circles' clearance from used_left [m]
+  double used_right_margin = 0.0;
+  CorridorOptions corridor_options;
 };
 
 }  // namespace planner

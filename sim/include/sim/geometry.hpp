@@ -32,6 +32,11 @@ double distance(const OrientedBox& a, const OrientedBox& b);
 /// Distance from p to segment ab.
 double point_segment_distance(Point2 p, Point2 a, Point2 b);
 
+/// The polyline with the points dropped that lie within `tol` [m] of the line through the
+/// points kept around them (Douglas-Peucker; the ends are kept). A densely resampled line keeps
+/// its corners and arcs and loses its straight runs.
+planner::Polyline2 simplify_polyline(const planner::Polyline2& pts, double tol);
+
 /// Point in polygon (even-odd rule); the polygon is closed implicitly.
 bool inside_polygon(Point2 p, const std::vector<Point2>& poly);
 

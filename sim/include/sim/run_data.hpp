@@ -41,7 +41,7 @@ struct PlanRecord {
 };
 
 struct CorridorRecord {
-  planner::Polyline2 reference, left, right;  ///< as the corridor builder made them (raw)
+  planner::Polyline2 reference, left, right;
 };
 
 struct RoadLane {
@@ -64,7 +64,8 @@ struct RunData {
   std::vector<std::vector<ActorSample>> actors;  ///< per actor time
   std::vector<CycleRecord> cycles;
   std::map<int, PlanRecord> plans;
-  std::map<int, CorridorRecord> corridors;
+  std::map<int, CorridorRecord> corridors;       ///< as the corridor builder made them (raw)
+  std::map<int, CorridorRecord> used_corridors;  ///< as the planner used them (corridors_used.csv)
   RoadGeometry road;
   planner::VehicleParams vehicle;
   planner::CollisionCircles circles;
@@ -79,7 +80,8 @@ struct RunData {
 };
 
 /// Reads a run folder. Throws InputError naming the file (and line or field) when a file is
-/// missing or malformed; plans.csv and corridors.csv may be absent (runs with --no-plans), and
+/// missing or malformed; plans.csv, corridors.csv and corridors_used.csv may be absent (runs
+/// with --no-plans, or runs before corridors_used.csv), and
 /// are not read with `with_plans = false` (what the score needs is in the other files).
 RunData load_run(const std::string& dir, bool with_plans = true);
 

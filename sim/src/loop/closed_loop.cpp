@@ -223,6 +223,7 @@ void ClosedLoop::record(const planner::PlanningProblem& prob, const PlannedCycle
   }
   rec_.cycle({cycle_, t_, &r, !ok, corridor_ms, &cb, pc.retry_iterations, to_string(pc.kept)});
   rec_.corridor_rows(cycle_, cb);
+  rec_.used_corridor_rows(cycle_, r);
   if (ok) {
     rec_.plan_rows(cycle_, "plan", r.states, r.controls, setup_.dt);
     rec_.plan_rows(cycle_, "guess", r.guess_states, r.guess_controls, setup_.dt);

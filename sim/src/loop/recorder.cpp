@@ -9,6 +9,8 @@
 #include <utility>
 
 #include "sim/errors.hpp"
+#include "sim/geometry.hpp"
+#include "sim/plan_io.hpp"
 
 namespace sim {
 namespace {
@@ -29,12 +31,6 @@ std::string csv_text(std::string s) {
   return s;
 }
 
-std::string cycle_name(int cycle) {
-  std::ostringstream name;
-  name << "cycle_" << std::setw(4) << std::setfill('0') << cycle;
-  return name.str();
-}
-
 Recorder::Recorder(const std::string& dir, bool plans_too) : dir_(dir), write_plans_(plans_too) {
   traj_ = open_csv(dir + "/trajectory.csv", "t,x,y,theta,kappa,v,a");
   actors_ = open_csv(dir + "/actors.csv", "t,id,kind,x,y,theta,length,width,speed");
@@ -45,6 +41,7 @@ Recorder::Recorder(const std::string& dir, bool plans_too) : dir_(dir), write_pl
   if (write_plans_) {
     plans_ = open_csv(dir + "/plans.csv", "cycle,kind,k,t,x,y,theta,kappa,v,a,j,dkappa");
     corridors_ = open_csv(dir + "/corridors.csv", "cycle,kind,x,y");
+    used_corridors_ = open_csv(dir + "/corridors_used.csv", "cycle,kind,x,y");
   }
 }
 
@@ -93,12 +90,21 @@ void Recorder::corridor_rows(int cycle, const CorridorBuild& c) {
   for (const auto& p : c.right) corridors_ << cycle << ",right," << p.x << ',' << p.y << '\n';
 }
 
+void Recorder::used_corridor_rows(int cycle, const planner::PlanResult& r) {
+  if (!write_plans_) return;
+  const std::pair<const char*, const Polyline2*> sides[] = {
+      {"reference", &r.used_reference}, {"left", &r.used_left}, {"right", &r.used_right}};
+  for (const auto& [kind, pts] : sides) {
+    for (const Point2& p : simplify_polyline(*pts, kUsedCorridorTolerance))
+      used_corridors_ << cycle << ',' << kind << ',' << p.x << ',' << p.y << '\n';
+  }
+}
+
 void Recorder::check() const {
-  const std::pair<const std::ofstream*, const char*> files[] = {{&traj_, "trajectory.csv"},
-                                                                {&actors_, "actors.csv"},
-                                                                {&cycles_, "cycles.csv"},
-                                                                {&plans_, "plans.csv"},
-                                                                {&corridors_, "corridors.csv"}};
+  const std::pair<const std::ofstream*, const char*> files[] = {
+      {&traj_, "trajectory.csv"},     {&actors_, "actors.csv"},
+      {&cycles_, "cycles.csv"},       {&plans_, "plans.csv"},
+      {&corridors_, "corridors.csv"}, {&used_corridors_, "corridors_used.csv"}};
   for (const auto& [f, name] : files) {
     if (f->is_open() && !*f)
       throw OutputError(dir_ + "/" + name,
@@ -107,11 +113,11 @@ void Recorder::check() const {
 }
 
 void Recorder::close() {
-  for (std::ofstream* f : {&traj_, &actors_, &cycles_, &plans_, &corridors_}) {
+  for (std::ofstream* f : {&traj_, &actors_, &cycles_, &plans_, &corridors_, &used_corridors_}) {
     if (f->is_open()) f->flush();
   }
   check();
-  for (std::ofstream* f : {&traj_, &actors_, &cycles_, &plans_, &corridors_}) {
+  for (std::ofstream* f : {&traj_, &actors_, &cycles_, &plans_, &corridors_, &used_corridors_}) {
     if (f->is_open()) f->close();
   }
   check();

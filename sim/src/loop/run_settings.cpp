@@ -1,5 +1,6 @@
 #include "sim/loop/run_settings.hpp"
 
+#include "planner/corridor.hpp"
 #include "sim/closed_loop.hpp"
 #include "sim/plan_io.hpp"
 
@@ -45,6 +46,9 @@ nlohmann::json run_json(const Scenario& sc, const RunOptions& opt, const Planner
   run["weights"] = settings_json(p, {SettingGroup::kWeight});
   run["planner"] = settings_json(p, {SettingGroup::kOption, SettingGroup::kProblem});
   run["planner"]["iteration_budget"] = opt.iteration_budget;
+  // What the planner prepares every corridor with (the function it calls itself); each cycle's
+  // corridor as it came out is in corridors_used.csv.
+  run["corridor"] = corridor_options_json(planner::corridor_options(p.options, veh));
   return run;
 }
 

@@ -1,9 +1,10 @@
 #pragma once
 /// @file recorder.hpp
 /// The record phase: everything a run writes besides run.json and summary.json, as CSV files in
-/// the run's folder (trajectory, actors, cycles; plans and corridors unless turned off; the road
-/// around the route). Every stream is checked after each cycle: a full disk stops the run at the
-/// first failed write (within a buffer's worth of data), naming the file (OutputError).
+/// the run's folder (trajectory, actors, cycles; plans, the built corridors and the corridors
+/// the planner used unless turned off; the road around the route). Every stream is checked after
+/// each cycle: a full disk stops the run at the first failed write (within a buffer's worth of
+/// data), naming the file (OutputError).
 
 #include <fstream>
 #include <string>
@@ -32,12 +33,10 @@ struct CycleRow {
 /// Replaces the characters that would break a CSV field (comma, newline, quote) by ';'.
 std::string csv_text(std::string s);
 
-/// The name of a cycle's files: cycle_0042.
-std::string cycle_name(int cycle);
-
 class Recorder {
  public:
-  /// Creates the CSV files in `dir` with their headers; `plans_too`: plans.csv, corridors.csv.
+  /// Creates the CSV files in `dir` with their headers; `plans_too`: plans.csv, corridors.csv,
+  /// corridors_used.csv.
   Recorder(const std::string& dir, bool plans_too);
   void state(double t, const planner::State& s);
   void actor_rows(double t, const std::vector<Actor>& actors);
@@ -46,6 +45,10 @@ class Recorder {
   void plan_rows(int cycle, const char* kind, const std::vector<planner::State>& states,
                  const std::vector<planner::Control>& controls, double dt);
   void corridor_rows(int cycle, const CorridorBuild& c);
+  /// The corridor as the planner used it (PlanResult::used_*, after its smoothing and
+  /// resampling), without the points that lie within kUsedCorridorTolerance (plan_io.hpp) of the
+  /// line through their neighbours: a renderer draws it as it is.
+  void used_corridor_rows(int cycle, const planner::PlanResult& r);
   /// Throws OutputError naming the first stream whose write failed.
   void check() const;
   void close();
@@ -53,7 +56,7 @@ class Recorder {
 
  private:
   std::string dir_;
-  std::ofstream traj_, actors_, cycles_, plans_, corridors_;
+  std::ofstream traj_, actors_, cycles_, plans_, corridors_, used_corridors_;
   bool write_plans_;
   int cycle_rows_ = 0;
 };
