@@ -143,14 +143,6 @@ double first_crossing(const Polyline2& left, const Polyline2& right, const Polyl
 
 }  // namespace
 
-OrientedBox parked_box(const RoadNetwork& net, const ParkedCar& car) {
-  const Lane* lane = net.lane(car.edge, car.lane);
-  if (lane == nullptr) return {};
-  double heading = 0.0;
-  const Point2 c = lane_point(*lane, car.pos, car.lat, &heading);
-  return {c.x, c.y, heading + car.angle_deg * kPi / 180.0, car.length, car.width};
-}
-
 double idm_acceleration(double v, double v_desired, double gap, double v_lead, const IdmParams& p) {
   const double v0 = std::max(v_desired, 0.1);
   const double s_star =

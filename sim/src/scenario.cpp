@@ -9,7 +9,6 @@
 #include <sstream>
 
 #include "planner/planner.hpp"
-#include "sim/corridor_builder.hpp"
 #include "sim/enum_names.hpp"
 #include "sim/errors.hpp"
 #include "sim/geometry.hpp"
@@ -187,6 +186,14 @@ void apply_planner_override(const Reader& r, const std::string& key, const std::
 }  // namespace
 
 const char* to_string(CorridorMode m) { return enum_name(kCorridorModes, m); }
+
+OrientedBox parked_box(const RoadNetwork& net, const ParkedCar& car) {
+  const Lane* lane = net.lane(car.edge, car.lane);
+  if (lane == nullptr) return {};
+  double heading = 0.0;
+  const Point2 c = lane_point(*lane, car.pos, car.lat, &heading);
+  return {c.x, c.y, heading + car.angle_deg * planner::kPi / 180.0, car.length, car.width};
+}
 
 bool is_outcome(const std::string& s) { return outcome_from_string(s).has_value(); }
 

@@ -17,9 +17,6 @@
 
 namespace sim {
 
-/// The footprint where the scenario puts a parked car.
-OrientedBox parked_box(const RoadNetwork& net, const ParkedCar& car);
-
 /// Intelligent Driver Model parameters for the lead vehicle.
 struct IdmParams {
   double time_headway = 1.2;  ///< T [s]

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "planner/types.hpp"
+#include "sim/geometry.hpp"
 #include "sim/planner_settings.hpp"
 #include "sim/road_network.hpp"
 
@@ -84,6 +85,9 @@ struct Scenario {
   std::string expect = "success";
   LoopSettings loop;
 };
+
+/// The footprint where the scenario puts a parked car (empty if its lane is not in `net`).
+OrientedBox parked_box(const RoadNetwork& net, const ParkedCar& car);
 
 /// Reads and checks a scenario file (syntax, types, ranges; not the map). Throws InputError.
 Scenario load_scenario(const std::string& path);
