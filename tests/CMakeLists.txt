@@ -12,32 +12,32 @@ add_executable(planner_tests
 target_link_libraries(planner_tests PRIVATE planner GTest::gtest_main)
 gtest_discover_tests(planner_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(sim_io_tests sim/test_problem_io.cpp sim/test_planner_settings.cpp)
+add_executable(sim_io_tests sim/io/test_problem_io.cpp sim/io/test_planner_settings.cpp)
 target_link_libraries(sim_io_tests PRIVATE sim_io GTest::gtest_main)
 target_compile_definitions(sim_io_tests PRIVATE PLANNER_BENCH="$<TARGET_FILE:planner_bench>"
                                                 TESTBED_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(sim_io_tests planner_bench)
 gtest_discover_tests(sim_io_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(sim_tests sim/test_corridor_builder.cpp sim/test_corridor_sides.cpp sim/test_sim_units.cpp
-                         sim/test_stall.cpp)
-target_link_libraries(sim_tests PRIVATE sim_core GTest::gtest_main)
+add_executable(sim_tests sim/loop/test_corridor_builder.cpp sim/loop/test_corridor_sides.cpp
+                         sim/scenario/test_sim_units.cpp sim/loop/test_stall.cpp)
+target_link_libraries(sim_tests PRIVATE sim_loop GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE TESTBED_MAPS="${CMAKE_SOURCE_DIR}/maps"
                                             TESTBED_README="${CMAKE_SOURCE_DIR}/README.md")
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)
 
 # The closed loop's parts and the loop itself against a fake world (roads in memory, no SUMO).
-add_library(sim_fake STATIC sim/fake/fake_roads.cpp sim/fake/fake_world.cpp)
-target_link_libraries(sim_fake PUBLIC sim_core)
+add_library(sim_fake STATIC sim/loop/fake/fake_roads.cpp sim/loop/fake/fake_world.cpp)
+target_link_libraries(sim_fake PUBLIC sim_loop)
 add_executable(loop_tests sim/loop/test_monitor.cpp sim/loop/test_policies.cpp
                           sim/loop/test_tables.cpp sim/loop/test_loop_reactions.cpp
-                          sim/fake/test_fake_world.cpp)
+                          sim/loop/fake/test_fake_world.cpp)
 target_link_libraries(loop_tests PRIVATE sim_fake GTest::gtest_main)
 gtest_discover_tests(loop_tests DISCOVERY_TIMEOUT 60)
 
 # End-to-end: each test runs the testbed executable (SUMO in its own process).
-add_executable(closed_loop_tests sim/test_closed_loop.cpp)
-target_link_libraries(closed_loop_tests PRIVATE sim_core GTest::gtest_main)
+add_executable(closed_loop_tests sim/tools/test_closed_loop.cpp)
+target_link_libraries(closed_loop_tests PRIVATE sim_loop GTest::gtest_main)
 target_compile_definitions(closed_loop_tests PRIVATE TESTBED_EXE="$<TARGET_FILE:testbed>"
                                                      PLANNER_BENCH="$<TARGET_FILE:planner_bench>"
                                                      TESTBED_SCENARIOS="${CMAKE_SOURCE_DIR}/scenarios")
@@ -49,7 +49,7 @@ set_property(TARGET closed_loop_tests APPEND PROPERTY LINK_DEPENDS ${shipped_sce
 gtest_discover_tests(closed_loop_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # Rendering: known scenes pixel by pixel, and run folders drawn by the testbed executable.
-add_executable(render_tests sim/test_render.cpp)
+add_executable(render_tests sim/render/test_render.cpp)
 target_link_libraries(render_tests PRIVATE sim_render GTest::gtest_main)
 target_compile_definitions(render_tests PRIVATE TESTBED_EXE="$<TARGET_FILE:testbed>"
                                                 TESTBED_SCENARIOS="${CMAKE_SOURCE_DIR}/scenarios"
@@ -58,7 +58,7 @@ add_dependencies(render_tests testbed planner_bench)
 gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # Random scenario families (no SUMO): draws checked against the maps.
-add_executable(random_family_tests sim/test_random_family.cpp)
+add_executable(random_family_tests sim/campaign/test_random_family.cpp)
 target_link_libraries(random_family_tests PRIVATE sim_campaign GTest::gtest_main)
 target_compile_definitions(random_family_tests PRIVATE TESTBED_MAPS="${CMAKE_SOURCE_DIR}/maps"
                                                        TESTBED_FAMILIES="${CMAKE_SOURCE_DIR}/scenarios/families")
@@ -66,13 +66,13 @@ gtest_discover_tests(random_family_tests DISCOVERY_TIMEOUT 60)
 
 # Campaigns: statistics, score, campaign files (no SUMO), then the driver end to end through the
 # testbed executable (one process: the tests share one straight-through run as their baseline).
-add_executable(campaign_tests campaign/test_stats.cpp campaign/test_score.cpp
-                              campaign/test_campaign_file.cpp campaign/test_aggregate.cpp)
+add_executable(campaign_tests sim/campaign/test_stats.cpp sim/campaign/test_score.cpp
+                              sim/campaign/test_campaign_file.cpp sim/campaign/test_aggregate.cpp)
 target_link_libraries(campaign_tests PRIVATE sim_campaign GTest::gtest_main)
 target_compile_definitions(campaign_tests PRIVATE TESTBED_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(campaign_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(campaign_e2e_tests campaign/test_campaign_e2e.cpp)
+add_executable(campaign_e2e_tests sim/campaign/test_campaign_e2e.cpp)
 target_link_libraries(campaign_e2e_tests PRIVATE sim_io GTest::gtest_main)
 target_compile_definitions(campaign_e2e_tests PRIVATE TESTBED_EXE="$<TARGET_FILE:testbed>"
                                                       TESTBED_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -82,15 +82,15 @@ add_test(NAME campaign_e2e COMMAND campaign_e2e_tests)
 set_tests_properties(campaign_e2e PROPERTIES TIMEOUT 900 LABELS campaign RUN_SERIAL TRUE)
 
 # Across machines: a real single-node Slurm cluster, and GNU parallel, each against a single run.
-add_test(NAME campaign_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign/slurm_test.sh
+add_test(NAME campaign_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sim/campaign/slurm_test.sh
          $<TARGET_FILE:testbed> ${CMAKE_SOURCE_DIR})
-add_test(NAME campaign_parallel COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign/parallel_test.sh
+add_test(NAME campaign_parallel COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sim/campaign/parallel_test.sh
          $<TARGET_FILE:testbed> ${CMAKE_SOURCE_DIR})
 set_tests_properties(campaign_slurm campaign_parallel PROPERTIES TIMEOUT 600 LABELS campaign
                      RUN_SERIAL TRUE)
 
 # Bad input and faults (issue 9): each hostile input through the executables, checked on disk.
-add_executable(bad_input_tests sim/test_bad_input.cpp)
+add_executable(bad_input_tests sim/tools/test_bad_input.cpp)
 target_link_libraries(bad_input_tests PRIVATE sim_io GTest::gtest_main
                                               ${CMAKE_DL_LIBS})
 target_compile_definitions(bad_input_tests PRIVATE TESTBED_EXE="$<TARGET_FILE:testbed>"

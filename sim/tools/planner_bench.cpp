@@ -19,12 +19,12 @@
 
 #include "planner/builtin_problems.hpp"
 #include "planner/planner.hpp"
-#include "sim/errors.hpp"
-#include "sim/plan_io.hpp"
-#include "sim/problem_io.hpp"
-#include "sim/problem_log.hpp"
-#include "sim/render.hpp"
-#include "sim/stats.hpp"
+#include "sim/io/errors.hpp"
+#include "sim/io/plan_io.hpp"
+#include "sim/io/problem_io.hpp"
+#include "sim/io/problem_log.hpp"
+#include "sim/render/render.hpp"
+#include "sim/io/stats.hpp"
 
 namespace {
 

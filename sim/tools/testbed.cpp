@@ -17,13 +17,13 @@
 #include <sstream>
 
 #include "sim/campaign/random_family.hpp"
-#include "sim/closed_loop.hpp"
-#include "sim/errors.hpp"
-#include "sim/render.hpp"
-#include "sim/road_network.hpp"
-#include "sim/run_data.hpp"
-#include "sim/scenario.hpp"
-#include "sim/sumo_world.hpp"
+#include "sim/loop/run_scenario.hpp"
+#include "sim/io/errors.hpp"
+#include "sim/render/render.hpp"
+#include "sim/scenario/road_network.hpp"
+#include "sim/render/run_data.hpp"
+#include "sim/scenario/scenario.hpp"
+#include "sim/sumo/sumo_world.hpp"
 #include "testbed_campaign.hpp"
 
 namespace {

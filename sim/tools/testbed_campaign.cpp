@@ -14,8 +14,8 @@
 #include "sim/campaign/expand.hpp"
 #include "sim/campaign/files.hpp"
 #include "sim/campaign/score.hpp"
-#include "sim/errors.hpp"
-#include "sim/run_data.hpp"
+#include "sim/io/errors.hpp"
+#include "sim/render/run_data.hpp"
 
 namespace testbed {
 namespace {

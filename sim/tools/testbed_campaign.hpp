@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/road_network.hpp"
-#include "sim/scenario.hpp"
+#include "sim/scenario/road_network.hpp"
+#include "sim/scenario/scenario.hpp"
 
 namespace testbed {
 

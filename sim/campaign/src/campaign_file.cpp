@@ -9,7 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "sim/errors.hpp"
+#include "sim/io/errors.hpp"
 
 namespace sim::campaign {
 namespace {

@@ -5,7 +5,7 @@
 #include <limits>
 #include <utility>
 
-#include "sim/corridor_builder.hpp"
+#include "sim/loop/corridor_builder.hpp"
 
 namespace sim {
 namespace {

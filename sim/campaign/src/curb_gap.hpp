@@ -3,10 +3,10 @@
 
 #include <vector>
 
-#include "sim/geometry.hpp"
-#include "sim/road_network.hpp"
-#include "sim/route_path.hpp"
-#include "sim/scenario.hpp"
+#include "sim/io/geometry.hpp"
+#include "sim/scenario/road_network.hpp"
+#include "sim/scenario/route_path.hpp"
+#include "sim/scenario/scenario.hpp"
 
 namespace sim {
 

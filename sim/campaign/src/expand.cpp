@@ -11,9 +11,9 @@
 #include <stdexcept>
 
 #include "sim/campaign/files.hpp"
-#include "sim/errors.hpp"
-#include "sim/road_network.hpp"
-#include "sim/scenario.hpp"
+#include "sim/io/errors.hpp"
+#include "sim/scenario/road_network.hpp"
+#include "sim/scenario/scenario.hpp"
 
 namespace sim::campaign {
 namespace {

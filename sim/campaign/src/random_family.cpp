@@ -13,10 +13,10 @@
 #include <stdexcept>
 
 #include "curb_gap.hpp"
-#include "sim/corridor_builder.hpp"
-#include "sim/errors.hpp"
-#include "sim/road_surface.hpp"
-#include "sim/route_path.hpp"
+#include "sim/loop/corridor_builder.hpp"
+#include "sim/io/errors.hpp"
+#include "sim/scenario/road_surface.hpp"
+#include "sim/scenario/route_path.hpp"
 
 namespace sim {
 namespace {

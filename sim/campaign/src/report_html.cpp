@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "sim/campaign/aggregate.hpp"
-#include "sim/render.hpp"
+#include "sim/render/render.hpp"
 
 namespace sim::campaign {
 namespace {

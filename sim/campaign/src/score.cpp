@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/geometry.hpp"
-#include "sim/route_path.hpp"
+#include "sim/io/geometry.hpp"
+#include "sim/scenario/route_path.hpp"
 
 namespace sim::campaign {
 

@@ -13,8 +13,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "../fake/fake_roads.hpp"
-#include "../fake/fake_world.hpp"
+#include "fake/fake_roads.hpp"
+#include "fake/fake_world.hpp"
 #include "sim/loop/closed_loop.hpp"
 
 namespace sim {

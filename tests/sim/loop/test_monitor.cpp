@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "../fake/fake_roads.hpp"
+#include "fake/fake_roads.hpp"
 #include "sim/loop/monitor.hpp"
 
 namespace sim {

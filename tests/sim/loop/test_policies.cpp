@@ -6,7 +6,7 @@
 #include <cmath>
 #include <optional>
 
-#include "sim/ego.hpp"
+#include "sim/loop/ego.hpp"
 #include "sim/loop/fallback.hpp"
 #include "sim/loop/replanner.hpp"
 

@@ -4,12 +4,12 @@
 
 #include <gtest/gtest.h>
 
-#include "../fake/fake_roads.hpp"
-#include "sim/actor.hpp"
-#include "sim/corridor_builder.hpp"
-#include "sim/loop/outcome.hpp"
+#include "fake/fake_roads.hpp"
+#include "sim/loop/actor.hpp"
+#include "sim/loop/corridor_builder.hpp"
+#include "sim/scenario/outcome.hpp"
 #include "sim/loop/stop_reason.hpp"
-#include "sim/scenario.hpp"
+#include "sim/scenario/scenario.hpp"
 
 namespace sim {
 namespace {

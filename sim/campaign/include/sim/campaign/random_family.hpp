@@ -15,8 +15,8 @@
 #include <string>
 
 #include "planner/types.hpp"
-#include "sim/road_network.hpp"
-#include "sim/scenario.hpp"
+#include "sim/scenario/road_network.hpp"
+#include "sim/scenario/scenario.hpp"
 
 namespace sim {
 

@@ -8,9 +8,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/road_network.hpp"
-#include "sim/run_data.hpp"
-#include "sim/scenario.hpp"
+#include "sim/scenario/road_network.hpp"
+#include "sim/render/run_data.hpp"
+#include "sim/scenario/scenario.hpp"
 
 namespace sim::campaign {
 

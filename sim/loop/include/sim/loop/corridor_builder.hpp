@@ -1,0 +1,71 @@
+#pragma once
+/// @file corridor_builder.hpp
+/// Builds the planner's input from the map each cycle: the reference line (centre of the ego's
+/// lane along its route, through the junctions' internal lanes), the corridor's left and right
+/// boundaries (lane or road edges per the corridor mode) with parked cars' footprints cut out, a
+/// limit on travel where the way is blocked or the route ends, and a car-following (IDM) cap on
+/// the target speed behind a lead vehicle.
+
+#include <string>
+#include <vector>
+
+#include "sim/loop/actor.hpp"
+#include "sim/io/geometry.hpp"
+#include "sim/scenario/road_network.hpp"
+#include "sim/scenario/route_path.hpp"
+#include "sim/scenario/scenario.hpp"
+
+namespace sim {
+
+/// Intelligent Driver Model parameters for the lead vehicle.
+struct IdmParams {
+  double time_headway = 1.2;  ///< T [s]
+  double min_gap = 2.5;       ///< s0 [m]
+  double accel = 1.5;         ///< a [m/s^2]
+  double decel = 2.0;         ///< comfortable b [m/s^2]
+  double horizon = 1.0;       ///< the capped target speed is v + a_IDM * horizon [s]
+};
+
+/// IDM acceleration behind a lead (gap [m] from front bumper to its rear, speeds [m/s]).
+double idm_acceleration(double v, double v_desired, double gap, double v_lead, const IdmParams& p);
+
+struct CorridorRequest {
+  const RoadNetwork* net = nullptr;
+  const RoutePath* path = nullptr;
+  planner::State ego;
+  planner::VehicleParams vehicle;
+  double s_hint = 0.0;  ///< the ego's arc length on the path last cycle
+  CorridorMode mode = CorridorMode::kSameDirection;
+  double target_speed = 10.0;
+  double horizon = 6.0;          ///< [s]
+  double obstacle_margin = 0.3;  ///< parked footprints inflated by this [m]
+  double min_width = 3.0;        ///< a corridor narrower than this is blocked [m]
+  /// A junction passage tighter than this (RoutePath::turns) is blocked [m]; 0: no check.
+  double min_turn_radius = 0.0;
+  std::vector<Actor> actors;
+  IdmParams idm;
+  /// Next traffic light: distance from the front bumper to its stop line [m] and its state;
+  /// distance < 0 for none.
+  double signal_distance = -1.0;
+  char signal_state = 'G';
+  std::string signal_id;
+};
+
+struct CorridorBuild {
+  Polyline2 reference, left, right;
+  double ego_s = 0.0;  ///< rear axle's arc length on the path [m]
+  double window_s0 = 0.0, window_s1 = 0.0;
+  double max_travel = -1.0;      ///< front bumper limit from the ego's projection [m]; < 0: none
+  std::string stop_reason;       ///< why there is a travel limit
+  double target_speed = 0.0;     ///< after the IDM cap
+  std::string lead_id;           ///< the vehicle ahead in the ego's lane, if any
+  double lead_gap = -1.0;        ///< [m]
+  std::vector<std::string> cut;  ///< actors cut into the corridor
+};
+
+/// Lateral extent of the corridor around a lane's centre line: (left, right) offsets [m].
+std::pair<double, double> lane_extent(const RoadNetwork& net, const Lane& lane, CorridorMode mode);
+
+CorridorBuild build_corridor(const CorridorRequest& r);
+
+}  // namespace sim

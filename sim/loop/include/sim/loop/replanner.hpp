@@ -1,0 +1,111 @@
+#pragma once
+/// @file replanner.hpp
+/// The plan phase of the closed loop: one planner call per cycle, warm-started from the last
+/// successful plan, and the rescue policy that re-solves a cycle cold when the warm solve failed
+/// or its plan stalled (issue 8, class 1), keeping the better plan.
+
+#include <deque>
+#include <functional>
+#include <utility>
+
+#include "planner/types.hpp"
+#include "sim/loop/stall.hpp"
+
+namespace sim {
+
+/// One planner call: the problem, the warm start to offer (may be null) and the time since the
+/// plan it came from [s] (planner::Planner::plan's signature).
+using PlanFunction = std::function<planner::PlanResult(
+    const planner::PlanningProblem&, const planner::WarmStart*, double elapsed_s)>;
+
+/// Why a cycle is re-solved cold.
+enum class RescueTrigger { kNone, kWarmFailed, kStalled };
+/// Which plan a re-solved cycle kept ("", "warm", "cold": the `kept` column of cycles.csv).
+enum class KeptPlan { kNotRetried, kWarm, kCold };
+const char* to_string(KeptPlan k);
+
+/// The speed the road's curvature allows near a point of the reference: the largest three-point
+/// curvature (points 1.5 m apart) from `behind` metres before the point's nearest sample to
+/// `ahead` metres after it, against the centripetal limit (infinite on a straight).
+double curve_speed(const planner::Polyline2& ref, planner::Point2 p, double behind, double ahead,
+                   double centri_max);
+
+/// A plan ending below 30 % of the target speed with no travel limit and no lead vehicle ahead,
+/// unless slow for a bend: the stall rule that catches a car that still rolls.
+bool plan_ends_slow(const planner::PlanResult& r, const planner::PlanningProblem& p, bool has_lead,
+                    double centri_acc_max);
+
+/// When to re-solve a cycle cold, and which plan to keep. The first kFreeRescues stalled cycles in
+/// a row are all rescued (in `oncoming_while_passing` the fourth rescue is the one that drives
+/// on; a pause after three skipped it); after that many fruitless ones, every kRescueEvery-th
+/// stalled cycle is (a standing car whose cold solve finds nothing better paid for a 180-iteration
+/// solve every cycle: 90 % of the wall time of the default campaign's stuck runs).
+class RescuePolicy {
+ public:
+  static constexpr int kFreeRescues = 10;
+  static constexpr int kRescueEvery = 5;
+  /// `front_m`: rear axle to front bumper [m] (the travel limit is the front bumper's).
+  RescuePolicy(const StallCheck& check, double front_m, double centri_acc_max)
+      : check_(check), front_m_(front_m), centri_acc_max_(centri_acc_max) {}
+  /// Why this cycle's plan `r` should be solved cold too (kNone: it should not); `s_ego` is the
+  /// ego's arc length on the route at cycle time t.
+  RescueTrigger trigger(const planner::PlanResult& r, const planner::PlanningProblem& p,
+                        bool has_lead, double t, double s_ego);
+  /// Keeps `cold` in *r if it has a trajectory and the warm one failed or is worse; *r then
+  /// counts both solves' iterations and time.
+  KeptPlan merge(planner::PlanResult* r, planner::PlanResult cold, RescueTrigger why);
+  /// The ego's progress, after each cycle.
+  void record_progress(double t, double s_ego) { progress_.emplace_back(t, s_ego); }
+
+ private:
+  StallCheck check_;
+  double front_m_, centri_acc_max_;
+  std::deque<std::pair<double, double>> progress_;  ///< (t, s_ego) over the last window
+  int fruitless_ = 0;  ///< stalled-cycle rescues in a row that kept the warm plan
+  int skip_ = 0;       ///< stalled cycles still to pass over before the next rescue
+};
+
+/// The last successful plan's warm-start data; too old to help after a second of failures.
+class WarmStartMemory {
+ public:
+  const planner::WarmStart* offer() const { return have_ ? &warm_ : nullptr; }
+  double elapsed(double t) const { return have_ ? t - t_ : 0.0; }
+  void keep(const planner::PlanResult& r, double t);
+  void plan_failed(double t) {
+    if (t - t_ > 1.0) have_ = false;
+  }
+
+ private:
+  bool have_ = false;
+  double t_ = 0.0;
+  planner::WarmStart warm_;
+};
+
+/// What the plan phase produced for a cycle.
+struct PlannedCycle {
+  planner::PlanResult result;  ///< with a rescue, both solves' iterations and time
+  double elapsed_s = 0.0;      ///< offered with the warm start
+  int retry_iterations = 0;    ///< of the cold rescue solve
+  KeptPlan kept = KeptPlan::kNotRetried;
+};
+
+class Replanner {
+ public:
+  Replanner(PlanFunction cycle, PlanFunction rescue, RescuePolicy policy)
+      : cycle_(std::move(cycle)), rescue_(std::move(rescue)), policy_(std::move(policy)) {}
+  /// Plans the cycle at time t; call accepted or failed after it.
+  PlannedCycle plan(const planner::PlanningProblem& p, bool has_lead, double t, double s_ego);
+  /// The warm start the last plan() offered (null: a cold start).
+  const planner::WarmStart* warm_start() const { return memory_.offer(); }
+  void accepted(const planner::PlanResult& r, double t) { memory_.keep(r, t); }
+  void failed(double t) { memory_.plan_failed(t); }
+  int retried_cycles() const { return retried_cycles_; }
+
+ private:
+  PlanFunction cycle_, rescue_;
+  RescuePolicy policy_;
+  WarmStartMemory memory_;
+  int retried_cycles_ = 0;
+};
+
+}  // namespace sim

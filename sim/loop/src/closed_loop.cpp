@@ -1,0 +1,293 @@
+#include "sim/loop/closed_loop.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "sim/io/errors.hpp"
+#include "sim/loop/perceive.hpp"
+#include "sim/io/plan_io.hpp"
+#include "sim/io/problem_io.hpp"
+
+namespace sim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using planner::PlanResult;
+using planner::State;
+
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+// The ego starts on its lane, rear axle at the start position, heading along the lane.
+State start_state(const Scenario& sc, const RoadNetwork& net) {
+  const Lane* l0 = net.lane(sc.ego.route[0], sc.ego.start_lane);
+  double h0 = 0.0;
+  const Point2 p0 = lane_point(*l0, sc.ego.start_pos, 0.0, &h0);
+  return {p0.x, p0.y, h0, 0.0, sc.ego.start_speed, 0.0};
+}
+
+PlanFunction planner_call(planner::Planner* p) {
+  return [p](const planner::PlanningProblem& prob, const planner::WarmStart* warm, double elapsed) {
+    return p->plan(prob, warm, elapsed);
+  };
+}
+
+}  // namespace
+
+ClosedLoop::ClosedLoop(const Scenario& sc, const RoadNetwork& net, World& world,
+                       const RunOptions& opt, LoopPlanners planners)
+    : sc_(sc),
+      net_(net),
+      world_(world),
+      opt_(opt),
+      wall0_(Clock::now()),
+      rec_(opt.out_dir, opt.write_plans),
+      setup_(planner_setup(sc, opt.iteration_budget)),
+      planner_(std::make_unique<planner::Planner>(setup_.options)),
+      rescue_planner_(std::make_unique<planner::Planner>(setup_.rescue_options)),
+      replanner_(
+          planners.cycle ? planners.cycle : planner_call(planner_.get()),
+          planners.rescue ? planners.rescue : planner_call(rescue_planner_.get()),
+          RescuePolicy(StallCheck{}, sc.ego.vehicle.wheelbase + sc.ego.vehicle.front_overhang(),
+                       setup_.limits.centri_acc_max)),
+      fallback_(setup_.dt),
+      veh_(sc.ego.vehicle),
+      front_m_(veh_.wheelbase + veh_.front_overhang()),
+      road_(net),
+      ego_(start_state(sc, net)),
+      path_(RoutePath::build(net, sc.ego.route, sc.ego.start_lane, sc.file)),
+      s_goal_(path_.s_of(sc.ego.goal_edge, sc.ego.goal_pos)),
+      s_ego_(path_.s_of(sc.ego.route[0], sc.ego.start_pos)),
+      progress_(s_ego_, sc.loop.stuck_time),
+      substeps_(std::max(1, static_cast<int>(std::lround(sc.loop.plan_period / sc.loop.ego_step)))),
+      h_(sc.loop.plan_period / substeps_) {
+  std::error_code ec;
+  std::filesystem::copy_file(sc.file, opt.out_dir + "/scenario.yaml",
+                             std::filesystem::copy_options::overwrite_existing, ec);
+  if (ec) throw OutputError(opt.out_dir + "/scenario.yaml", "cannot copy: " + ec.message());
+  run_ = run_json(sc, opt, setup_);
+  write_road_csv(opt.out_dir + "/road.csv", net, path_);
+  if (opt.record_problems) {
+    problem_log_ = std::make_unique<ProblemLogWriter>(
+        opt.out_dir + "/problems.bin",
+        nlohmann::json{{"scenario", sc.name}, {"options", options_to_json(setup_.options)}});
+  }
+}
+
+ClosedLoop::~ClosedLoop() = default;
+
+// SUMO maps internal lanes itself; on one, hint the route's edge before the junction.
+EgoPlacement ClosedLoop::placement() const {
+  const int piece = path_.piece_at(s_ego_);
+  const PathPiece& p = path_.pieces()[piece];
+  EgoPlacement e{ego_.state(), p.lane->edge, p.lane->index};
+  if (!p.lane->internal) return e;
+  for (int k = piece; k >= 0; --k) {
+    if (!path_.pieces()[k].lane->internal) {
+      e.edge = path_.pieces()[k].lane->edge;
+      e.lane = path_.pieces()[k].lane->index;
+      break;
+    }
+  }
+  return e;
+}
+
+void ClosedLoop::start() {
+  const auto tw = Clock::now();
+  world_.start(sc_, net_, placement());
+  stats_.world_ms += ms_since(tw);
+  run_["sumo_version"] = world_.version();
+  write_json_file(opt_.out_dir + "/run.json", run_);
+  t_ = world_.time();
+  rec_.state(t_, ego_.state());
+  actors_ = perceive(world_);
+  check_start_clear(actors_, footprint(ego_.state(), veh_), t_,
+                    sc_.route_file.empty() ? sc_.file : sc_.route_file);
+  rec_.actor_rows(t_, actors_);
+  progress_.start(t_);
+}
+
+bool ClosedLoop::step() {
+  change_lane_if_due();
+  double corridor_ms = 0.0;
+  const CorridorBuild cb = build_corridor_now(&corridor_ms);
+  const planner::PlanningProblem prob = problem_for(cb);
+  const PlannedCycle pc = plan(prob, cb);
+  record(prob, pc, cb, corridor_ms);
+  verdict_ = check_planner_failures(fallback_.failed_in_row(), sc_.loop.max_failed_cycles,
+                                    planner::to_string(pc.result.status), pc.result.message);
+  if (verdict_) return true;
+  execute();
+  if (verdict_) return true;
+  advance_world();
+  judge(cb);
+  ++cycle_;
+  return verdict_.has_value();
+}
+
+// A scheduled lane change switches the reference line (a cold start of the planner).
+void ClosedLoop::change_lane_if_due() {
+  const LaneChange& lc = sc_.ego.lane_change;
+  if (lc.time < 0 || lane_epoch_ != 0 || t_ < lc.time) return;
+  const int ri = std::max(0, path_.pieces()[path_.piece_at(s_ego_)].route_index);
+  path_ = RoutePath::build(net_, sc_.ego.route, sc_.ego.start_lane, sc_.file, ri, lc.lane);
+  lane_epoch_ = 1;
+}
+
+CorridorBuild ClosedLoop::build_corridor_now(double* ms) {
+  const auto tc = Clock::now();
+  CorridorRequest req;
+  req.net = &net_;
+  req.path = &path_;
+  req.ego = ego_.state();
+  req.vehicle = veh_;
+  req.s_hint = s_ego_;
+  req.mode = sc_.corridor;
+  req.target_speed = sc_.ego.target_speed;
+  req.horizon = setup_.horizon;
+  req.obstacle_margin = sc_.loop.obstacle_margin;
+  req.min_width = 2.0 * planner::default_circles(veh_).radius + 0.2;
+  req.min_turn_radius = 1.0 / setup_.limits.kappa_max(veh_);
+  req.actors = actors_;
+  const SignalAhead sig = world_.signal_ahead();
+  if (sig.present) {
+    req.signal_distance = sig.distance;
+    req.signal_state = sig.state;
+    req.signal_id = sig.id;
+  }
+  CorridorBuild cb = build_corridor(req);
+  *ms = ms_since(tc);
+  stats_.corridor_ms += *ms;
+  s_ego_ = cb.ego_s;
+  return cb;
+}
+
+planner::PlanningProblem ClosedLoop::problem_for(const CorridorBuild& cb) const {
+  planner::PlanningProblem prob;
+  prob.start = ego_.state();
+  prob.vehicle = veh_;
+  prob.limits = setup_.limits;
+  prob.weights = setup_.weights;
+  prob.reference = cb.reference;
+  prob.left = cb.left;
+  prob.right = cb.right;
+  prob.reference_id = path_.id() + "#" + std::to_string(lane_epoch_);
+  prob.target_speed = cb.target_speed;
+  prob.horizon = setup_.horizon;
+  prob.dt = setup_.dt;
+  prob.max_travel = cb.max_travel;
+  return prob;
+}
+
+PlannedCycle ClosedLoop::plan(const planner::PlanningProblem& prob, const CorridorBuild& cb) {
+  const auto tp = Clock::now();
+  PlannedCycle pc = replanner_.plan(prob, !cb.lead_id.empty(), t_, s_ego_);
+  stats_.plan_ms += ms_since(tp);
+  const PlanResult& r = pc.result;
+  const bool ok = planner::has_trajectory(r.status);
+  if (r.cut_off_by_time) ++(ok ? stats_.cutoff_feasible : stats_.cutoff_none);
+  stats_.retried_cycles = replanner_.retried_cycles();
+  if (problem_log_) {
+    problem_log_->write(cycle_, t_, pc.elapsed_s, pc.kept != KeptPlan::kNotRetried, prob,
+                        replanner_.warm_start());
+  }
+  stats_.latency_ms.push_back(r.timing.total_ms);
+  stats_.iterations.push_back(r.iterations);
+  if (ok) {
+    fallback_.adopt(r.controls, t_);
+    replanner_.accepted(r, t_);
+  } else {
+    ++stats_.failed_cycles;
+    fallback_.plan_failed();
+    replanner_.failed(t_);
+  }
+  return pc;
+}
+
+void ClosedLoop::record(const planner::PlanningProblem& prob, const PlannedCycle& pc,
+                        const CorridorBuild& cb, double corridor_ms) {
+  const PlanResult& r = pc.result;
+  const bool ok = planner::has_trajectory(r.status);
+  const std::string name = cycle_name(cycle_);
+  if (!ok && problem_files_ < opt_.max_failed_problem_files) {
+    make_dirs(opt_.out_dir + "/failed");
+    write_json_file(opt_.out_dir + "/failed/" + name + ".json", problem_to_json(name, prob));
+    ++problem_files_;
+  }
+  if (std::find(opt_.dump_cycles.begin(), opt_.dump_cycles.end(), cycle_) !=
+      opt_.dump_cycles.end()) {
+    make_dirs(opt_.out_dir + "/problems");
+    write_json_file(opt_.out_dir + "/problems/" + name + ".json", problem_to_json(name, prob));
+  }
+  rec_.cycle({cycle_, t_, &r, !ok, corridor_ms, &cb, pc.retry_iterations, to_string(pc.kept)});
+  rec_.corridor_rows(cycle_, cb);
+  rec_.used_corridor_rows(cycle_, r);
+  if (ok) {
+    rec_.plan_rows(cycle_, "plan", r.states, r.controls, setup_.dt);
+    rec_.plan_rows(cycle_, "guess", r.guess_states, r.guess_controls, setup_.dt);
+  }
+  rec_.check();
+}
+
+// The plan on the ego at the fine step, with the collision and road checks after every step.
+void ClosedLoop::execute() {
+  for (int k = 1; k <= substeps_ && !verdict_; ++k) {
+    const planner::Control u = fallback_.control(ego_.state(), t_ + (k - 1) * h_, h_);
+    const State before = ego_.state();
+    ego_.step(u, h_);
+    const State& s = ego_.state();
+    const double tk = t_ + k * h_;
+    rec_.state(tk, s);
+    stats_.comfort(before, s, u);
+    const OrientedBox fp = footprint(s, veh_);
+    if (const auto c = check_collision(fp, actors_, k * h_, tk, &stats_.clearance)) {
+      stats_.collisions.push_back(
+          {{"time", c->time}, {"other", c->other}, {"kind", to_string(c->kind)}});
+      verdict_ = collision_verdict(*c);
+    } else {
+      verdict_ = check_road_departure(fp, road_, tk);
+    }
+  }
+}
+
+// The ego back into the simulation; step it; read the other vehicles.
+void ClosedLoop::advance_world() {
+  const auto tw = Clock::now();
+  const planner::Projection pr = path_.project_near({ego_.state().x, ego_.state().y}, s_ego_);
+  s_ego_ = std::clamp(pr.s, 0.0, path_.length());
+  world_.set_ego(placement());
+  world_.step();
+  t_ = world_.time();
+  actors_ = perceive(world_);
+  stats_.world_ms += ms_since(tw);
+  rec_.actor_rows(t_, actors_);
+  rec_.check();
+}
+
+void ClosedLoop::judge(const CorridorBuild& cb) {
+  verdict_ = check_goal(s_ego_, s_goal_, sc_.loop.goal_tolerance, t_);
+  if (!verdict_) verdict_ = check_time_limit(t_, sc_.duration);
+  if (verdict_) return;
+  const bool waiting =
+      is_waiting(stop_reason_of(cb.stop_reason), cb.max_travel, front_m_, ego_.state().v);
+  verdict_ = progress_.update(t_, s_ego_, waiting, s_goal_, cb.stop_reason);
+  if (!verdict_ && stop_signal() != 0) verdict_ = Verdict{Outcome::kError, "interrupted"};
+}
+
+RunResult ClosedLoop::finish() {
+  world_.close();
+  if (problem_log_) problem_log_->flush();
+  rec_.close();
+  const double wall_s = ms_since(wall0_) / 1000.0;
+  const Verdict v = verdict_.value_or(Verdict{Outcome::kError, "the run did not end"});
+  RunResult res;
+  res.summary = summary_json(sc_, v, t_, rec_.cycle_rows(), stats_, stop_signal(), wall_s);
+  write_json_file(opt_.out_dir + "/summary.json", res.summary);
+  res.outcome = v.outcome;
+  res.reason = v.reason;
+  return res;
+}
+
+}  // namespace sim

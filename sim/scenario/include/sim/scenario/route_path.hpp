@@ -1,0 +1,75 @@
+#pragma once
+/// @file route_path.hpp
+/// The ego's lane sequence along its route (normal lanes joined by the junctions' internal
+/// lanes) and its centre line: the reference line of the planner.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "planner/polyline.hpp"
+#include "sim/scenario/road_network.hpp"
+
+namespace sim {
+
+/// A turn through a junction: a run of internal lanes between two normal lanes of the path.
+struct PathTurn {
+  double s0 = 0.0, s1 = 0.0;  ///< arc length of the internal lanes' start and end [m]
+  double angle = 0.0;         ///< heading change [rad], + left (headings over 1 m either side)
+  /// (s1 - s0) / |angle| [m]; infinite for |angle| < kink_angle (a kink the car cuts).
+  double radius = 0.0;
+};
+
+/// Heading changes below this are kinks a car cuts within its lane, not turns [rad] (30 deg:
+/// at the minimum turning radius of 4.9 m the cut is under 0.17 m).
+constexpr double kTurnKinkAngle = 0.5235987755982988;
+
+struct PathPiece {
+  const Lane* lane = nullptr;
+  double s0 = 0.0;       ///< arc length of the piece's start on the path [m]
+  double length = 0.0;   ///< geometric length of the lane's shape [m]
+  int route_index = -1;  ///< index in the route for normal lanes, -1 for internal lanes
+};
+
+class RoutePath {
+ public:
+  /// Lanes along `route`: on each edge the lane continuing from the previous one if it connects
+  /// onwards, else the nearest lane that does; from edge `lane_from` on, lane `lane` is preferred
+  /// (a lane change by switching the reference line). Throws InputError (naming `file`) if the
+  /// route does not connect.
+  static RoutePath build(const RoadNetwork& net, const std::vector<std::string>& route,
+                         int start_lane, const std::string& file, int lane_from = -1,
+                         int lane = -1);
+
+  const std::vector<PathPiece>& pieces() const { return pieces_; }
+  const Polyline2& centerline() const { return line_; }
+  double length() const { return length_; }
+  /// Identity for warm starts: the lane ids joined.
+  const std::string& id() const { return id_; }
+
+  /// Arc length of a lane position (SUMO's position along a lane of `edge`), -1 if not on the path.
+  double s_of(const std::string& edge, double pos) const;
+  /// Piece that contains s (clamped).
+  int piece_at(double s) const;
+  /// The centre line between s0 and s1 (clamped to the path).
+  Polyline2 slice(double s0, double s1) const;
+  /// Point on the centre line at s (clamped).
+  Point2 point_at(double s) const;
+  double heading_at(double s) const;
+  /// The junction passages and the rounded sharp corners inside lanes, with their radius, in
+  /// order.
+  std::vector<PathTurn> turns() const;
+  /// Projection of p onto the path near s_hint (searches [s_hint - back, s_hint + ahead]).
+  planner::Projection project_near(Point2 p, double s_hint, double back = 30.0,
+                                   double ahead = 60.0) const;
+
+ private:
+  std::vector<PathPiece> pieces_;
+  Polyline2 line_;
+  std::vector<double> line_s_;     ///< cumulative arc length of line_ points
+  std::vector<PathTurn> corners_;  ///< sharp corners inside lanes, rounded into arcs
+  double length_ = 0.0;
+  std::string id_;
+};
+
+}  // namespace sim

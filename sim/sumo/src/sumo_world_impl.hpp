@@ -1,0 +1,255 @@
+#pragma once
+// The SUMO adapter, written once for libsumo and libtraci (the same static API in two
+// namespaces; their headers cannot be included in one translation unit).
+
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "planner/planner.hpp"
+#include "sim/loop/corridor_builder.hpp"
+#include "sim/sumo/sumo_world.hpp"
+
+namespace sim {
+namespace sumo_detail {
+
+using planner::kPi;
+inline const char* const kEgo = "ego";
+
+// SUMO: position is the front bumper's middle, angle in degrees clockwise from north.
+inline double to_sumo_angle(double heading) {
+  double a = 90.0 - heading * 180.0 / kPi;
+  a = std::fmod(a, 360.0);
+  return a < 0 ? a + 360.0 : a;
+}
+inline double from_sumo_angle(double deg) { return (90.0 - deg) * kPi / 180.0; }
+
+inline std::string num(double v) {
+  std::ostringstream os;
+  os.precision(10);
+  os << v;
+  return os.str();
+}
+
+// The API is libsumo or libtraci: the same static classes in two namespaces.
+template <class Simulation, class Vehicle, class VehicleType, class Route,
+          class Exception = libsumo::TraCIException>
+class SumoWorldT final : public World {
+ public:
+  explicit SumoWorldT(const SumoOptions& o) : opt_(o) {}
+  ~SumoWorldT() override { close(); }
+
+  void start(const Scenario& s, const RoadNetwork& net, const EgoPlacement& ego) override {
+    ensure_sumo_home();
+    std::vector<std::string> cmd = {opt_.gui ? "sumo-gui" : "sumo",
+                                    "-n",
+                                    s.map,
+                                    "--step-length",
+                                    num(opt_.step),
+                                    "--seed",
+                                    std::to_string(s.seed),
+                                    "--no-step-log",
+                                    "true",
+                                    "--no-warnings",
+                                    "true",
+                                    "--xml-validation",
+                                    "never",
+                                    "--collision.action",
+                                    "none",
+                                    "--time-to-teleport",
+                                    "-1",
+                                    "--begin",
+                                    "0"};
+    if (!s.route_file.empty()) {
+      cmd.push_back("-r");
+      cmd.push_back(s.route_file);
+    }
+    if (opt_.gui) {
+      cmd.push_back("--start");
+      cmd.push_back("--quit-on-end");
+    }
+    try {
+      Simulation::start(cmd);
+      started_ = true;
+      // The ego: its own type, and SUMO does not steer or brake it.
+      VehicleType::copy("DEFAULT_VEHTYPE", "ego_type");
+      VehicleType::setLength("ego_type", s.ego.vehicle.length);
+      VehicleType::setWidth("ego_type", s.ego.vehicle.width);
+      VehicleType::setColor("ego_type", libsumo::TraCIColor(40, 90, 220, 255));
+      // Every speed a scenario may give (SUMO's default type stops at 55.6 m/s and refuses a
+      // faster departure as an error).
+      VehicleType::setMaxSpeed("ego_type", planner::kMaxSpeed);
+      VehicleType::copy("DEFAULT_VEHTYPE", "flow_type");
+      VehicleType::setMaxSpeed("flow_type", planner::kMaxSpeed);
+      Route::add("ego_route", s.ego.route);
+      Vehicle::add(kEgo, "ego_route", "ego_type", "now", std::to_string(s.ego.start_lane),
+                   num(std::max(0.0, s.ego.start_pos)), num(s.ego.start_speed));
+      Vehicle::setSpeedMode(kEgo, 0);
+      Vehicle::setLaneChangeMode(kEgo, 0);
+      // Parked cars stand where the scenario puts them, as stopped vehicles on their lanes.
+      for (const ParkedCar& c : s.parked) {
+        const std::string type = c.id + "_type";
+        VehicleType::copy("DEFAULT_VEHTYPE", type);
+        VehicleType::setLength(type, c.length);
+        VehicleType::setWidth(type, c.width);
+        VehicleType::setColor(type, libsumo::TraCIColor(120, 120, 120, 255));
+        Route::add(c.id + "_route", {c.edge});
+        Vehicle::add(c.id, c.id + "_route", type, "now", std::to_string(c.lane),
+                     num(std::max(0.0, c.pos)), "0");
+        Vehicle::setSpeedMode(c.id, 0);
+        Vehicle::setLaneChangeMode(c.id, 0);
+        parked_.push_back({c, parked_box(net, c)});
+      }
+      for (size_t i = 0; i < s.flows.size(); ++i) {
+        Route::add("flow_route_" + std::to_string(i), s.flows[i].route);
+        flows_.push_back({s.flows[i], s.flows[i].begin, 0});
+      }
+      duration_ = s.duration;
+      ego_front_ = s.ego.vehicle.wheelbase + s.ego.vehicle.front_overhang();
+      set_ego(ego);
+      pin_parked();
+      // The ego is in the network before any flow departs (the first flows are added at the next
+      // step), so that SUMO's insertion respects it: a flow vehicle that would be inserted on top
+      // of the ego waits in SUMO's insertion queue until there is room.
+      Simulation::step();
+      pin_parked();
+    } catch (const Exception& e) {
+      throw std::runtime_error(std::string("SUMO: ") + e.what());
+    }
+  }
+
+  double time() const override { return started_ ? Simulation::getTime() : 0.0; }
+
+  void set_ego(const EgoPlacement& e) override {
+    const planner::State& s = e.state;
+    const double front = ego_front_;
+    const double fx = s.x + front * std::cos(s.theta), fy = s.y + front * std::sin(s.theta);
+    try {
+      // Keep the ego on its route (traffic lights ahead stay known); off the route's lanes,
+      // place it freely.
+      try {
+        Vehicle::moveToXY(kEgo, e.edge, e.lane, fx, fy, to_sumo_angle(s.theta), 1);
+      } catch (const Exception&) {
+        Vehicle::moveToXY(kEgo, e.edge, e.lane, fx, fy, to_sumo_angle(s.theta), 2);
+      }
+      Vehicle::setSpeed(kEgo, s.v);
+    } catch (const Exception& ex) {
+      throw std::runtime_error(std::string("SUMO: ") + ex.what());
+    }
+  }
+
+  void step() override {
+    try {
+      insert_flows();
+      Simulation::step();
+      pin_parked();
+    } catch (const Exception& e) {
+      throw std::runtime_error(std::string("SUMO: ") + e.what());
+    }
+  }
+
+  std::vector<Actor> actors() override {
+    std::vector<Actor> out;
+    try {
+      for (const std::string& id : Vehicle::getIDList()) {
+        if (id == kEgo) continue;
+        const auto p = Vehicle::getPosition(id);
+        const double h = from_sumo_angle(Vehicle::getAngle(id));
+        const double L = Vehicle::getLength(id), W = Vehicle::getWidth(id);
+        Actor a;
+        a.id = id;
+        a.kind = id.rfind("parked_", 0) == 0 ? Actor::Kind::kParked : Actor::Kind::kTraffic;
+        a.box = {p.x - 0.5 * L * std::cos(h), p.y - 0.5 * L * std::sin(h), h, L, W};
+        a.speed = Vehicle::getSpeed(id);
+        out.push_back(a);
+      }
+    } catch (const Exception& e) {
+      throw std::runtime_error(std::string("SUMO: ") + e.what());
+    }
+    return out;
+  }
+
+  SignalAhead signal_ahead() override {
+    SignalAhead a;
+    try {
+      const auto tls = Vehicle::getNextTLS(kEgo);
+      if (!tls.empty()) {
+        a.present = true;
+        a.id = tls.front().id;
+        a.distance = tls.front().dist;
+        a.state = tls.front().state;
+      }
+    } catch (const Exception&) {
+      // The ego is not on a route SUMO knows (it left the road): no signal.
+    }
+    return a;
+  }
+
+  void close() override {
+    if (!started_) return;
+    started_ = false;
+    try {
+      Simulation::close();
+    } catch (...) {
+    }
+  }
+
+  std::string version() override {
+    try {
+      return Simulation::getVersion().second;
+    } catch (...) {
+      return "unknown";
+    }
+  }
+
+ private:
+  struct Parked {
+    ParkedCar car;
+    OrientedBox box;
+  };
+  struct FlowState {
+    Flow flow;
+    double next = 0.0;
+    int count = 0;
+  };
+
+  void insert_flows() {
+    const double t = Simulation::getTime();
+    for (size_t i = 0; i < flows_.size(); ++i) {
+      FlowState& f = flows_[i];
+      while (f.next <= t + 1e-9 && f.next <= f.flow.end && f.next <= duration_) {
+        const std::string id = "flow" + std::to_string(i) + "." + std::to_string(f.count++);
+        Vehicle::add(id, "flow_route_" + std::to_string(i), "flow_type", "now",
+                     std::to_string(f.flow.lane), f.flow.pos >= 0 ? num(f.flow.pos) : "base",
+                     num(f.flow.speed));
+        // The flow's speed is its vehicles' cruising speed, not only their departure speed.
+        Vehicle::setMaxSpeed(id, std::max(0.1, f.flow.speed));
+        f.next += f.flow.period;
+      }
+    }
+  }
+
+  // Parked cars keep exactly the pose of the scenario (lateral offset and angle included).
+  // moveToXY also inserts a car SUMO has not inserted yet (its lane space is taken by another
+  // parked car, which SUMO's insertion would refuse).
+  void pin_parked() {
+    for (const Parked& p : parked_) {
+      const double h = p.box.heading, L = p.box.length;
+      Vehicle::moveToXY(p.car.id, p.car.edge, p.car.lane, p.box.x + 0.5 * L * std::cos(h),
+                        p.box.y + 0.5 * L * std::sin(h), to_sumo_angle(h), 2);
+      Vehicle::setSpeed(p.car.id, 0.0);
+    }
+  }
+
+  SumoOptions opt_;
+  bool started_ = false;
+  std::vector<Parked> parked_;
+  std::vector<FlowState> flows_;
+  double duration_ = 0.0;
+  double ego_front_ = 0.0;
+};
+
+}  // namespace sumo_detail
+}  // namespace sim

@@ -1,0 +1,209 @@
+// The corridor builder on the project's maps (read from their .net.xml, no SUMO): straight
+// lanes, a curve, a junction's internal lane, one parked car, cars on both sides leaving a gap,
+// a blocked lane, the car-following cap and red lights.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "planner/corridor.hpp"
+#include "planner/polyline.hpp"
+#include "sim/loop/corridor_builder.hpp"
+
+#ifndef TESTBED_MAPS
+#error "TESTBED_MAPS must point to maps/"
+#endif
+
+namespace sim {
+namespace {
+
+const std::string kMaps = TESTBED_MAPS;
+
+struct Fixture {
+  RoadNetwork net;
+  RoutePath path;
+  CorridorRequest req;
+};
+
+Fixture make(const std::string& map, const std::vector<std::string>& route, int lane, double pos,
+             CorridorMode mode) {
+  Fixture f{RoadNetwork::load(kMaps + "/" + map), {}, {}};
+  f.path = RoutePath::build(f.net, route, lane, "test");
+  const Lane* l = f.net.lane(route[0], lane);
+  double h = 0.0;
+  const Point2 p = lane_point(*l, pos, 0.0, &h);
+  f.req.net = &f.net;
+  f.req.path = &f.path;
+  f.req.ego = {p.x, p.y, h, 0.0, 8.0, 0.0};
+  f.req.s_hint = f.path.s_of(route[0], pos);
+  f.req.mode = mode;
+  f.req.target_speed = 10.0;
+  f.req.min_width = 2 * planner::default_circles(f.req.vehicle).radius + 0.2;
+  return f;
+}
+
+// Signed lateral offset of p from the reference (independent projection on the raw points).
+double offset_of(const Polyline2& reference, Point2 p) {
+  const planner::Polyline ref(reference, false);
+  return ref.project(p, planner::ProjectionMethod::kLinear).dist;
+}
+
+// Width of the corridor at arc length s of the reference (left minus right offset there).
+double width_at(const CorridorBuild& c, double s) {
+  const planner::Polyline ref(c.reference, false);
+  const planner::Polyline left(c.left, false), right(c.right, false);
+  const Point2 p = ref.point_at(s);
+  const double h = ref.heading_at(s);
+  const Point2 a{p.x + 20 * std::sin(h), p.y - 20 * std::cos(h)},
+      b{p.x - 20 * std::sin(h), p.y + 20 * std::cos(h)};
+  const auto lu = left.crossings(a, b), ru = right.crossings(a, b);
+  if (lu.empty() || ru.empty()) return NAN;
+  return (lu.front() - ru.front()) * 40.0;
+}
+
+TEST(CorridorBuilder, StraightLaneOwnAndSameDirection) {
+  Fixture f = make("straight_2lane.net.xml", {"E0", "E1"}, 0, 20.0, CorridorMode::kOwnLane);
+  const CorridorBuild own = build_corridor(f.req);
+  EXPECT_NEAR(own.ego_s, 20.0, 1e-6);
+  EXPECT_LT(own.max_travel, 0.0);
+  // Lane 0 of E0 is 3.5 m wide around y = -5.25.
+  for (const Point2& p : own.left) EXPECT_NEAR(p.y, -3.5, 1e-6);
+  for (const Point2& p : own.right) EXPECT_NEAR(p.y, -7.0, 1e-6);
+  f.req.mode = CorridorMode::kSameDirection;
+  const CorridorBuild both = build_corridor(f.req);
+  for (const Point2& p : both.left) EXPECT_NEAR(p.y, 0.0, 1e-6);
+  // Long enough for the horizon at the target speed.
+  EXPECT_GT(planner::polyline_length(both.reference), 10.0 * 6.0);
+}
+
+TEST(CorridorBuilder, FollowsACurveAtHalfTheLaneWidth) {
+  Fixture f =
+      make("curvy.net.xml", {"approach", "curves", "exit"}, 0, 50.0, CorridorMode::kOwnLane);
+  f.req.s_hint = f.path.s_of("curves", 60.0);
+  const Lane* l = f.net.lane("curves", 0);
+  double h;
+  const Point2 p = lane_point(*l, 60.0, 0.0, &h);
+  f.req.ego = {p.x, p.y, h, 0.0, 8.0, 0.0};
+  const CorridorBuild c = build_corridor(f.req);
+  EXPECT_NEAR(c.ego_s, f.path.s_of("curves", 60.0), 0.05);
+  // Every boundary point is half a lane width from the centre line (the curve's radii are >= 25 m).
+  for (const Point2& q : c.left) EXPECT_NEAR(offset_of(c.reference, q), 0.5 * l->width, 0.02);
+  for (const Point2& q : c.right) EXPECT_NEAR(offset_of(c.reference, q), -0.5 * l->width, 0.02);
+}
+
+TEST(CorridorBuilder, RunsThroughTheJunctionsInternalLanes) {
+  Fixture f = make("urban_grid.net.xml", {"J20toJ10", "J10toJ11", "J11toJ12"}, 0, 70.0,
+                   CorridorMode::kOwnLane);
+  bool internal = false;
+  for (const PathPiece& p : f.path.pieces()) internal |= p.lane->internal;
+  EXPECT_TRUE(internal);
+  const CorridorBuild c = build_corridor(f.req);
+  // The reference turns right by 90 degrees and has no gaps: its length is the window's.
+  EXPECT_NEAR(planner::polyline_length(c.reference), c.window_s1 - c.window_s0, 1e-6);
+  const double h0 =
+      std::atan2(c.reference[1].y - c.reference[0].y, c.reference[1].x - c.reference[0].x);
+  const size_t n = c.reference.size();
+  const double h1 = std::atan2(c.reference[n - 1].y - c.reference[n - 2].y,
+                               c.reference[n - 1].x - c.reference[n - 2].x);
+  EXPECT_NEAR(std::remainder(h1 - h0, 2 * 3.14159265358979), -0.5 * 3.14159265358979, 0.05);
+  // Left and right do not cross.
+  EXPECT_FALSE(planner::polylines_intersect(c.left, c.right));
+}
+
+Actor parked(const RoadNetwork& net, const std::string& edge, int lane, double pos, double lat,
+             double length = 4.6, double width = 1.8) {
+  ParkedCar car;
+  car.edge = edge;
+  car.lane = lane;
+  car.pos = pos;
+  car.lat = lat;
+  car.length = length;
+  car.width = width;
+  Actor a;
+  a.id = "p" + std::to_string(static_cast<int>(pos));
+  a.kind = Actor::Kind::kParked;
+  a.box = parked_box(net, car);
+  return a;
+}
+
+TEST(CorridorBuilder, CutsOneParkedCarOutOfTheRightBoundary) {
+  Fixture f = make("straight_2lane.net.xml", {"E0", "E1"}, 0, 20.0, CorridorMode::kSameDirection);
+  f.req.actors = {parked(f.net, "E0", 0, 60.0, -0.6)};
+  f.req.obstacle_margin = 0.3;
+  const CorridorBuild c = build_corridor(f.req);
+  ASSERT_EQ(c.cut.size(), 1u);
+  // Beside the car the right boundary sits at its inner side plus the margin:
+  // lane centre -5.25, car centre -5.85, inner side -4.95, + 0.3 -> -4.65.
+  double notch = -INFINITY;
+  for (const Point2& p : c.right) {
+    if (p.x > 58.0 && p.x < 62.0) notch = std::max(notch, p.y);
+  }
+  EXPECT_NEAR(notch, -4.65, 1e-6);
+  // Before and after the car the right boundary is the road edge.
+  for (const Point2& p : c.right) {
+    if (p.x < 55.0 || p.x > 65.0) {
+      EXPECT_NEAR(p.y, -7.0, 1e-6);
+    }
+  }
+  EXPECT_LT(c.max_travel, 0.0);  // still passable
+}
+
+TEST(CorridorBuilder, CarsOnBothSidesLeaveTheGap) {
+  Fixture f = make("narrow_street.net.xml", {"S0", "S1"}, 0, 10.0, CorridorMode::kOwnLane);
+  f.req.obstacle_margin = 0.2;
+  f.req.actors = {parked(f.net, "S0", 0, 50.0, -2.6), parked(f.net, "S0", 0, 51.0, 2.6)};
+  const CorridorBuild c = build_corridor(f.req);
+  ASSERT_EQ(c.cut.size(), 2u);
+  // 7.2 m lane, cars 1.8 m wide at +-2.6 leave [-1.7, 1.7]; with 0.2 m margins 3.0 m.
+  EXPECT_NEAR(width_at(c, 50.5 - c.window_s0), 3.0, 1e-6);
+  EXPECT_NEAR(width_at(c, 30.0 - c.window_s0), 7.2, 1e-6);
+  EXPECT_LT(c.max_travel, 0.0);
+}
+
+TEST(CorridorBuilder, EndsBeforeABlockedLane) {
+  Fixture f = make("narrow_street.net.xml", {"S0", "S1"}, 0, 10.0, CorridorMode::kOwnLane);
+  f.req.actors = {parked(f.net, "S0", 0, 70.0, -1.3, 6.5, 2.4), parked(f.net, "S0", 0, 71.0, 2.6)};
+  const CorridorBuild c = build_corridor(f.req);
+  // Beside the van (inflated rear at 70 - 3.25 - 0.3 = 66.45) 3.4 m are left; the parked car
+  // opposite (inflated rear at 71 - 2.3 - 0.3 = 68.4) closes the gap: stop 0.3 m before that.
+  ASSERT_GE(c.max_travel, 0.0);
+  EXPECT_NEAR(c.ego_s + c.max_travel, 68.4 - 0.3, 1e-6);
+  EXPECT_NE(c.stop_reason.find("blocked"), std::string::npos);
+  EXPECT_FALSE(planner::polylines_intersect(c.left, c.right));
+}
+
+TEST(CorridorBuilder, CapsTheTargetSpeedBehindALeadAndStopsAtRed) {
+  Fixture f = make("straight_2lane.net.xml", {"E0", "E1"}, 0, 20.0, CorridorMode::kOwnLane);
+  Actor lead;
+  lead.id = "lead";
+  lead.kind = Actor::Kind::kTraffic;
+  lead.box = {40.0, -5.25, 0.0, 5.0, 1.8};
+  lead.speed = 3.0;
+  f.req.actors = {lead};
+  const CorridorBuild c = build_corridor(f.req);
+  EXPECT_EQ(c.lead_id, "lead");
+  EXPECT_NEAR(c.lead_gap, 40.0 - 2.5 - (20.0 + 4.0), 1e-6);
+  EXPECT_LT(c.target_speed, 8.0);  // IDM brakes at 8 m/s this close
+  EXPECT_GE(c.max_travel, 0.0);
+  // A vehicle in the other lane is not a lead.
+  f.req.actors[0].box.y = -1.75;
+  EXPECT_TRUE(build_corridor(f.req).lead_id.empty());
+  // Red light 30 m ahead: stop a metre before the line.
+  f.req.actors.clear();
+  f.req.signal_distance = 30.0;
+  f.req.signal_state = 'r';
+  const CorridorBuild red = build_corridor(f.req);
+  EXPECT_NEAR(red.max_travel, 4.0 + 30.0 - 1.0, 1e-9);
+  f.req.signal_state = 'G';
+  EXPECT_LT(build_corridor(f.req).max_travel, 0.0);
+}
+
+TEST(Idm, FreeRoadAndStandstill) {
+  const IdmParams p;
+  EXPECT_NEAR(idm_acceleration(0.0, 10.0, 1e6, 0.0, p), p.accel, 1e-9);
+  EXPECT_LT(idm_acceleration(10.0, 10.0, 5.0, 0.0, p), -p.decel);
+  EXPECT_NEAR(idm_acceleration(10.0, 10.0, 1e6, 10.0, p), 0.0, 1e-6);
+}
+
+}  // namespace
+}  // namespace sim
