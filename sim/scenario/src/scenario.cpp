@@ -356,6 +356,7 @@ Scenario load_scenario(const std::string& path) {
   if (const YAML::Node p = root["planner"]) {
     if (!p.IsMap()) r.fail("planner", "expected a mapping of parameter overrides");
     std::set<std::string> seen;
+    std::vector<std::pair<std::string, std::string>> overrides;  // in file order
     std::function<void(const YAML::Node&, const std::string&)> flatten =
         [&](const YAML::Node& n, const std::string& prefix) {
           for (auto it = n.begin(); it != n.end(); ++it) {
@@ -371,13 +372,15 @@ Scenario load_scenario(const std::string& path) {
             if (it->second.IsMap()) {
               flatten(it->second, k + ".");
             } else if (it->second.IsScalar()) {
-              apply_planner_override(r, k, it->second.Scalar(), &s.planner);
+              overrides.emplace_back(k, it->second.Scalar());
             } else {
               r.fail("planner." + k, "expected a value");
             }
           }
         };
+    // The structure first (a nesting error wins over an unknown name), then the values.
     flatten(p, "");
+    for (const auto& [key, value] : overrides) apply_planner_override(r, key, value, &s.planner);
   }
 
   if (root["expect"]) {
