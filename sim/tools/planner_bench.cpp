@@ -23,8 +23,8 @@
 #include "sim/io/plan_io.hpp"
 #include "sim/io/problem_io.hpp"
 #include "sim/io/problem_log.hpp"
-#include "sim/render/render.hpp"
 #include "sim/io/stats.hpp"
+#include "sim/render/render.hpp"
 
 namespace {
 

@@ -17,11 +17,11 @@
 #include <sstream>
 
 #include "sim/campaign/random_family.hpp"
-#include "sim/loop/run_scenario.hpp"
 #include "sim/io/errors.hpp"
+#include "sim/loop/run_scenario.hpp"
 #include "sim/render/render.hpp"
-#include "sim/scenario/road_network.hpp"
 #include "sim/render/run_data.hpp"
+#include "sim/scenario/road_network.hpp"
 #include "sim/scenario/scenario.hpp"
 #include "sim/sumo/sumo_world.hpp"
 #include "testbed_campaign.hpp"

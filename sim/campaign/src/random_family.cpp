@@ -13,8 +13,8 @@
 #include <stdexcept>
 
 #include "curb_gap.hpp"
-#include "sim/loop/corridor_builder.hpp"
 #include "sim/io/errors.hpp"
+#include "sim/loop/corridor_builder.hpp"
 #include "sim/scenario/road_surface.hpp"
 #include "sim/scenario/route_path.hpp"
 

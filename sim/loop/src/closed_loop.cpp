@@ -5,9 +5,9 @@
 #include <filesystem>
 
 #include "sim/io/errors.hpp"
-#include "sim/loop/perceive.hpp"
 #include "sim/io/plan_io.hpp"
 #include "sim/io/problem_io.hpp"
+#include "sim/loop/perceive.hpp"
 
 namespace sim {
 namespace {

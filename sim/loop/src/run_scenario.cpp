@@ -10,8 +10,8 @@
 #include <string>
 
 #include "sim/io/errors.hpp"
-#include "sim/loop/closed_loop.hpp"
 #include "sim/io/plan_io.hpp"
+#include "sim/loop/closed_loop.hpp"
 
 namespace sim {
 namespace {

@@ -1,8 +1,8 @@
 #include "sim/loop/run_settings.hpp"
 
 #include "planner/corridor.hpp"
-#include "sim/loop/run_scenario.hpp"
 #include "sim/io/plan_io.hpp"
+#include "sim/loop/run_scenario.hpp"
 
 namespace sim {
 

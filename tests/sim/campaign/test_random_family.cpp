@@ -11,8 +11,8 @@
 #include <set>
 
 #include "sim/campaign/random_family.hpp"
-#include "sim/loop/corridor_builder.hpp"
 #include "sim/io/errors.hpp"
+#include "sim/loop/corridor_builder.hpp"
 #include "sim/scenario/road_surface.hpp"
 #include "sim/scenario/route_path.hpp"
 #include "sim/scenario/scenario.hpp"

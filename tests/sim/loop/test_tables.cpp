@@ -7,8 +7,8 @@
 #include "fake/fake_roads.hpp"
 #include "sim/loop/actor.hpp"
 #include "sim/loop/corridor_builder.hpp"
-#include "sim/scenario/outcome.hpp"
 #include "sim/loop/stop_reason.hpp"
+#include "sim/scenario/outcome.hpp"
 #include "sim/scenario/scenario.hpp"
 
 namespace sim {

@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "sim/loop/ego.hpp"
 #include "sim/io/errors.hpp"
 #include "sim/io/geometry.hpp"
+#include "sim/loop/ego.hpp"
 #include "sim/scenario/road_network.hpp"
 #include "sim/scenario/road_surface.hpp"
 #include "sim/scenario/scenario.hpp"

@@ -10,8 +10,8 @@
 #include <utility>
 #include <vector>
 
-#include "sim/scenario/route_path.hpp"
 #include "sim/loop/world.hpp"
+#include "sim/scenario/route_path.hpp"
 
 namespace sim::fake {
 

@@ -8,8 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/scenario/road_network.hpp"
 #include "sim/render/run_data.hpp"
+#include "sim/scenario/road_network.hpp"
 #include "sim/scenario/scenario.hpp"
 
 namespace sim::campaign {

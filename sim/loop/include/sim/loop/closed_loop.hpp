@@ -11,16 +11,16 @@
 #include <vector>
 
 #include "planner/planner.hpp"
-#include "sim/loop/run_scenario.hpp"
+#include "sim/io/problem_log.hpp"
 #include "sim/loop/corridor_builder.hpp"
 #include "sim/loop/ego.hpp"
 #include "sim/loop/fallback.hpp"
 #include "sim/loop/monitor.hpp"
 #include "sim/loop/recorder.hpp"
 #include "sim/loop/replanner.hpp"
+#include "sim/loop/run_scenario.hpp"
 #include "sim/loop/run_settings.hpp"
 #include "sim/loop/run_summary.hpp"
-#include "sim/io/problem_log.hpp"
 #include "sim/scenario/road_surface.hpp"
 #include "sim/scenario/route_path.hpp"
 

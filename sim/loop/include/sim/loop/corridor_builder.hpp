@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/loop/actor.hpp"
 #include "sim/io/geometry.hpp"
+#include "sim/loop/actor.hpp"
 #include "sim/scenario/road_network.hpp"
 #include "sim/scenario/route_path.hpp"
 #include "sim/scenario/scenario.hpp"

@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "sim/loop/actor.hpp"
 #include "sim/io/geometry.hpp"
-#include "sim/scenario/outcome.hpp"
+#include "sim/loop/actor.hpp"
 #include "sim/loop/stop_reason.hpp"
+#include "sim/scenario/outcome.hpp"
 #include "sim/scenario/road_surface.hpp"
 
 namespace sim {

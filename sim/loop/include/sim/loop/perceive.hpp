@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/loop/actor.hpp"
 #include "sim/io/geometry.hpp"
+#include "sim/loop/actor.hpp"
 #include "sim/loop/world.hpp"
 
 namespace sim {

@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
+#include "sim/loop/world.hpp"
 #include "sim/scenario/outcome.hpp"
 #include "sim/scenario/road_network.hpp"
 #include "sim/scenario/scenario.hpp"
-#include "sim/loop/world.hpp"
 
 namespace sim {
 
