@@ -14,6 +14,10 @@ namespace planner {
 /// pi, the one definition of the code base.
 inline constexpr double kPi = 3.14159265358979323846;
 
+/// The planning horizon T [s] and step [s] unless a problem or scenario says otherwise.
+inline constexpr double kDefaultHorizon = 6.0;
+inline constexpr double kDefaultDt = 0.1;
+
 /// A point in the map frame [m].
 struct Point2 {
   double x = 0.0;
@@ -48,6 +52,13 @@ struct VehicleParams {
   /// Distance from the rear axle forward to the centre of the footprint [m].
   double rear_axle_to_center() const { return 0.5 * length - rear_overhang; }
 };
+
+/// The rear overhang of a vehicle given by its length and wheelbase alone (scenario, family and
+/// problem files that leave rear_overhang out): 45 % of the two overhangs, the front one longer
+/// as on front-engined cars. (The default car above is a measured one, 0.9 m of its 1.9 m.)
+inline double default_rear_overhang(double length, double wheelbase) {
+  return 0.45 * (length - wheelbase);
+}
 
 /// Kinematic bounds.
 struct Limits {
@@ -146,19 +157,44 @@ struct MovingObstacle {
   std::vector<PredictedBox> boxes;
 };
 
+struct SmoothingOptions {
+  double min_angle = 0.002;   ///< corners turning less [rad] stay as they are
+  double max_cut = 0.3;       ///< a fillet cuts at most this far into the corridor [m]
+  double max_bulge = 0.01;    ///< ... and a gentle reflex corner's fillet bulges at most this [m]
+  double gentle_angle = 0.5;  ///< reflex corners turning more [rad] (obstacle corners) stay sharp
+  double step = 0.1;          ///< arcs are sampled at this spacing [m]
+  /// Corners turning towards the corridor are rounded to at least this radius [m] (as the edges
+  /// allow). Larger than the collision circles, it keeps their clearance smooth in the corner (a
+  /// smaller fillet leaves the distance's kink along the corner's bisector where a circle touches
+  /// both edges); the area lost is small (a 90-degree corner: the circle's closest approach moves
+  /// (radius - circle radius)(sqrt 2 - 1) along the bisector).
+  double min_radius = 0.0;
+  double fill_depth = 1.0;  ///< dents between protruding corners are bridged up to this deep [m]
+  double fill_span = 10.0;  ///< ... and this long along the boundary [m] (0: no bridging)
+};
+
+/// Corridor preprocessing (see corridor.hpp): rounding, resampling, indexing.
+struct CorridorOptions {
+  bool smooth = true;
+  bool resample = true;
+  double step = 0.1;
+  SmoothingOptions smoothing;
+  bool build_index = true;
+};
+
 /// The trajectory planning problem (the paper's "Trajectory Planning Problem Input").
 struct PlanningProblem {
   State start;  ///< s0, fixed
   VehicleParams vehicle;
   Limits limits;
   Weights weights;
-  Polyline2 reference;         ///< directed reference line
-  Polyline2 left;              ///< left corridor boundary, same direction
-  Polyline2 right;             ///< right corridor boundary, same direction
-  std::string reference_id;    ///< identity of the reference line for warm starts
-  double target_speed = 10.0;  ///< [m/s]
-  double horizon = 6.0;        ///< T [s]
-  double dt = 0.1;             ///< step [s]
+  Polyline2 reference;               ///< directed reference line
+  Polyline2 left;                    ///< left corridor boundary, same direction
+  Polyline2 right;                   ///< right corridor boundary, same direction
+  std::string reference_id;          ///< identity of the reference line for warm starts
+  double target_speed = 10.0;        ///< [m/s]
+  double horizon = kDefaultHorizon;  ///< T [s]
+  double dt = kDefaultDt;            ///< step [s]
   /// Optional limit on travel: the front circle's arc length along the reference line, measured
   /// from the projection of the start, must stay <= this [m]. Negative or NaN: no limit.
   double max_travel = -1.0;
@@ -244,8 +280,12 @@ struct PlanResult {
   double max_violation = 0.0;  ///< max constraint violation of the returned trajectory
   PlanTiming timing;
   WarmStart warm_start;  ///< valid when has_trajectory(status)
-  /// The polylines as the optimizer used them (after smoothing and resampling).
+  /// The polylines as the optimizer used them (after smoothing and resampling), empty if the
+  /// corridor was not prepared (invalid input), and the options it was prepared with.
   Polyline2 used_reference, used_left, used_right;
+  double used_left_margin = 0.0;  ///< added to the circles' clearance from used_left [m]
+  double used_right_margin = 0.0;
+  CorridorOptions corridor_options;
 };
 
 }  // namespace planner

@@ -1,0 +1,36 @@
+#pragma once
+/// @file prediction.hpp
+/// Where oncoming traffic will be over the planning horizon: each vehicle keeps its speed and its
+/// lateral offset from the ego's route and drives against the route's direction. The planner
+/// checks the predicted boxes state by state (a vehicle passed need not be avoided before it
+/// comes), instead of one box swept over the whole horizon.
+
+#include <vector>
+
+#include "planner/types.hpp"
+#include "sim/loop/actor.hpp"
+#include "sim/scenario/route_path.hpp"
+
+namespace sim {
+
+/// How the predicted footprints are enlarged around the actor's own box.
+struct PredictionMargins {
+  double side = 0.3;  ///< on every side [m]
+  /// Added before and behind the box per second of prediction (its speed is uncertain) [m/s].
+  double growth = 0.5;
+};
+
+/// The actor at the time of each of n states (t = i dt), driving against the path's direction
+/// from arc length s at lateral offset `lateral` (left positive) at its current speed. Where the
+/// path turns more than 0.5 rad away from its heading at s (a junction where the route came from
+/// another street), and before the path's start, it goes on straight instead.
+planner::MovingObstacle predict_oncoming(const RoutePath& path, const Actor& a, double s,
+                                         double lateral, int n, double dt,
+                                         const PredictionMargins& m);
+
+/// The actor at the time of each of n states, going straight on along its heading at its
+/// current speed (crossing traffic at a junction).
+planner::MovingObstacle predict_straight(const Actor& a, int n, double dt,
+                                         const PredictionMargins& m);
+
+}  // namespace sim
