@@ -4,6 +4,7 @@ add_executable(planner_tests
   planner/test_allocation.cpp
   planner/test_derivatives.cpp
   planner/test_geometry.cpp
+  planner/test_initial_guess.cpp
   planner/test_kinematics.cpp
   planner/test_plan_record.cpp
   planner/test_planner.cpp
@@ -12,23 +13,28 @@ add_executable(planner_tests
 target_link_libraries(planner_tests PRIVATE planner GTest::gtest_main)
 gtest_discover_tests(planner_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(sim_io_tests sim/io/test_problem_io.cpp sim/io/test_planner_settings.cpp)
+add_executable(sim_io_tests sim/io/test_geometry.cpp sim/io/test_planner_settings.cpp
+                            sim/io/test_problem_io.cpp)
 target_link_libraries(sim_io_tests PRIVATE sim_io GTest::gtest_main)
 target_compile_definitions(sim_io_tests PRIVATE PLANNER_BENCH="$<TARGET_FILE:planner_bench>"
                                                 TESTBED_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(sim_io_tests planner_bench)
 gtest_discover_tests(sim_io_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(sim_tests sim/loop/test_corridor_builder.cpp sim/loop/test_corridor_sides.cpp
-                         sim/scenario/test_sim_units.cpp sim/loop/test_stall.cpp)
-target_link_libraries(sim_tests PRIVATE sim_loop GTest::gtest_main)
+# Roads and a world in memory (no SUMO) for the loop's tests and the route path's.
+add_library(sim_fake STATIC sim/loop/fake/fake_roads.cpp sim/loop/fake/fake_world.cpp)
+target_link_libraries(sim_fake PUBLIC sim_loop)
+
+add_executable(sim_tests sim/scenario/test_road_network.cpp sim/scenario/test_route_path.cpp
+                         sim/scenario/test_scenario.cpp sim/loop/test_corridor_builder.cpp
+                         sim/loop/test_corridor_sides.cpp sim/loop/test_ego.cpp
+                         sim/loop/test_stall.cpp)
+target_link_libraries(sim_tests PRIVATE sim_loop sim_fake GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE TESTBED_MAPS="${CMAKE_SOURCE_DIR}/maps"
                                             TESTBED_README="${CMAKE_SOURCE_DIR}/README.md")
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)
 
 # The closed loop's parts and the loop itself against a fake world (roads in memory, no SUMO).
-add_library(sim_fake STATIC sim/loop/fake/fake_roads.cpp sim/loop/fake/fake_world.cpp)
-target_link_libraries(sim_fake PUBLIC sim_loop)
 add_executable(loop_tests sim/loop/test_monitor.cpp sim/loop/test_policies.cpp
                           sim/loop/test_tables.cpp sim/loop/test_loop_reactions.cpp
                           sim/loop/fake/test_fake_world.cpp)
@@ -49,7 +55,7 @@ set_property(TARGET closed_loop_tests APPEND PROPERTY LINK_DEPENDS ${shipped_sce
 gtest_discover_tests(closed_loop_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # Rendering: known scenes pixel by pixel, and run folders drawn by the testbed executable.
-add_executable(render_tests sim/render/test_render.cpp)
+add_executable(render_tests sim/render/test_render.cpp sim/render/test_run_data.cpp)
 target_link_libraries(render_tests PRIVATE sim_render GTest::gtest_main)
 target_compile_definitions(render_tests PRIVATE TESTBED_EXE="$<TARGET_FILE:testbed>"
                                                 TESTBED_SCENARIOS="${CMAKE_SOURCE_DIR}/scenarios"

@@ -1,0 +1,132 @@
+// Scenario files: loading, errors naming the file and the field, planner overrides, the README's
+// example.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "sim/io/errors.hpp"
+#include "sim/scenario/road_network.hpp"
+#include "sim/scenario/scenario.hpp"
+
+namespace sim {
+namespace {
+
+const std::string kMaps = TESTBED_MAPS;
+
+std::string scenario_error(const std::string& yaml) {
+  const std::string dir = testing::TempDir();
+  const std::string file = dir + "/s.yaml";
+  std::ofstream(file) << yaml;
+  try {
+    const Scenario s = load_scenario(file);
+    const RoadNetwork net = RoadNetwork::load(s.map);
+    validate_scenario(s, net);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string sub(std::string s, const std::string& from, const std::string& to) {
+  const auto at = s.find(from);
+  if (at != std::string::npos) s.replace(at, from.size(), to);
+  return s;
+}
+
+std::string base(const std::string& ego_extra = "", const std::string& top_extra = "") {
+  return "name: t\nmap: " + kMaps + "/straight_2lane.net.xml\nduration: 10\n" + top_extra +
+         "ego:\n  route: [E0, E1]\n  start: {lane: 0, pos: 5.0, speed: 3.0}\n"
+         "  goal: {edge: E1, pos: 50.0}\n  target_speed: 10.0\n" +
+         ego_extra;
+}
+
+TEST(Scenario, ValidFileLoads) { EXPECT_EQ(scenario_error(base()), ""); }
+
+TEST(Scenario, ErrorsNameTheFileAndField) {
+  struct Case {
+    std::string yaml, expect;
+  };
+  const std::vector<Case> cases = {
+      {"name: t\nmap: [", "malformed YAML"},
+      {base("", "speedd: 3\n"), "speedd: unknown key"},
+      {base("  colour: red\n"), "ego.colour: unknown key"},
+      {"name: t\nmap: x.net.xml\nduration: 10\n", "ego: missing"},
+      {sub(base(), "speed: 3.0", "speed: -1.0"),
+       "ego.start.speed: expected a number in [0, 70] m/s, got -1"},
+      {sub(base(), "speed: 3.0", "speed: fast"), "ego.start.speed: expected a number, got 'fast'"},
+      {sub(base(), "speed: 3.0", "speed: .nan"), "ego.start.speed: expected a finite number"},
+      {sub(base(), "[E0, E1]", "[E0, E7]"), "ego.route[1]: edge 'E7' is not in the map"},
+      {sub(base(), "[E0, E1]", "[E1, E0]"), "ego.route[1]: edge 'E0' does not connect to 'E1'"},
+      {sub(base(), "lane: 0, pos: 5.0", "lane: 4, pos: 5.0"),
+       "ego.start.lane: edge 'E0' has no lane 4"},
+      {sub(base(), "edge: E1, pos: 50.0", "edge: E1, pos: 500.0"), "ego.goal.pos: beyond the end"},
+      {base("", "parked:\n  - {edge: E0, lane: 0, pos: 40, lat: 2.0}\n"),
+       "parked[0].lat: the car's centre is off its lane"},
+      {base("", "parked:\n  - {edge: E0, lane: 0, pos: 400}\n"), "parked[0].pos: beyond the end"},
+      {base("", "corridor: {lanes: everything}\n"), "corridor.lanes: expected own_lane"},
+      {base("", "planner: {time_budget: 3}\n"), "planner.time_budget: unknown planner parameter"},
+      {base("", "planner: {linear_solver: pardiso}\n"), "planner.linear_solver: expected ldl"},
+      {base("", "expect: win\n"), "expect: expected one of"},
+      {sub(base(), "straight_2lane.net.xml", "missing.net.xml"), "cannot open the network file"},
+      {base("", "traffic: {flows: [{route: [E0], period: 0}]}\n"),
+       "traffic.flows[0].period: expected a number in [0.5, 3600] s, got 0"},
+      {base("", "traffic: {route_file: nope.rou.xml}\n"), "traffic.route_file: file not found"},
+  };
+  for (const Case& c : cases) {
+    const std::string e = scenario_error(c.yaml);
+    EXPECT_NE(e.find(c.expect), std::string::npos)
+        << "expected '" << c.expect << "', got '" << e << "'";
+  }
+}
+
+TEST(Scenario, PlannerOverridesApply) {
+  const std::string file = testing::TempDir() + "/o.yaml";
+  std::ofstream(file) << base("",
+                              "planner: {time_budget_ms: 30, limits: {a_min: -3.0}, weights.lat: "
+                              "2.5, horizon: 5, linear_solver: mumps}\n");
+  const Scenario s = load_scenario(file);
+  EXPECT_EQ(s.planner.options.time_budget_ms, 30.0);
+  EXPECT_EQ(s.planner.limits.a_min, -3.0);
+  EXPECT_EQ(s.planner.weights.lat, 2.5);
+  EXPECT_EQ(s.planner.horizon, 5.0);
+  EXPECT_EQ(s.planner.dt, planner::kDefaultDt);
+  EXPECT_EQ(s.planner.options.linear_solver, "mumps");
+  // The closed loop's own default, and the planner's for what the scenario leaves alone.
+  EXPECT_TRUE(s.planner.options.guess_follows_corridor);
+  EXPECT_EQ(s.planner.options.tol, planner::SolverOptions{}.tol);
+}
+
+// The README's example scenario is a valid scenario: it loads, checks against its map, and its
+// loop settings and flow arrive as written.
+TEST(Scenario, ReadmeExampleLoads) {
+  std::ifstream in(TESTBED_README);
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  const auto intro = text.find("**Scenario files**");
+  ASSERT_NE(intro, std::string::npos);
+  const auto begin = text.find("```yaml\n", intro);
+  ASSERT_NE(begin, std::string::npos);
+  const auto end = text.find("```", begin + 8);
+  const std::string block = text.substr(begin + 8, end - begin - 8);
+  // Laid out as in the repository: the map path is relative to the scenario's folder.
+  const std::filesystem::path root = std::filesystem::path(testing::TempDir()) / "readme_example";
+  std::filesystem::remove_all(root);
+  std::filesystem::create_directories(root / "scenarios");
+  std::filesystem::create_directory_symlink(kMaps, root / "maps");
+  std::ofstream(root / "scenarios/readme.yaml") << block;
+  Scenario s;
+  ASSERT_NO_THROW(s = load_scenario((root / "scenarios/readme.yaml").string()));
+  const RoadNetwork net = RoadNetwork::load(s.map);
+  EXPECT_NO_THROW(validate_scenario(s, net));
+  EXPECT_EQ(s.name, "junction_turn_parked");
+  EXPECT_EQ(s.loop.plan_period, 0.1);
+  EXPECT_EQ(s.loop.ego_step, 0.01);
+  ASSERT_EQ(s.flows.size(), 1u);
+  EXPECT_EQ(s.flows[0].period, 4.0);
+  EXPECT_EQ(s.planner.options.linear_solver, "ldl");
+}
+
+}  // namespace
+}  // namespace sim
