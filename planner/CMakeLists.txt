@@ -4,6 +4,7 @@ add_library(planner
   src/initial_guess.cpp
   src/ipopt_adapter.cpp
   src/ipopt_clock.cpp
+  src/ipopt_version.cpp
   src/kinematics.cpp
   src/nlp.cpp
   src/planner.cpp
@@ -12,4 +13,5 @@ add_library(planner
   src/validation.cpp
 )
 target_include_directories(planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(planner PUBLIC Eigen3::Eigen PRIVATE PkgConfig::IPOPT Boost::headers amd ${CMAKE_DL_LIBS})
+# No public header uses Eigen or Ipopt: both are private (ifopt links Ipopt the same way).
+target_link_libraries(planner PRIVATE Eigen3::Eigen PkgConfig::IPOPT Boost::headers amd ${CMAKE_DL_LIBS})

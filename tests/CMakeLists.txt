@@ -10,7 +10,7 @@ add_executable(planner_tests
   planner/test_planner.cpp
   planner/test_sparse_ldl.cpp
 )
-target_link_libraries(planner_tests PRIVATE planner GTest::gtest_main)
+target_link_libraries(planner_tests PRIVATE planner Eigen3::Eigen GTest::gtest_main)  # Eigen: dense checks
 gtest_discover_tests(planner_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(sim_io_tests sim/io/test_geometry.cpp sim/io/test_planner_settings.cpp
@@ -65,7 +65,7 @@ gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # Random scenario families (no SUMO): draws checked against the maps.
 add_executable(random_family_tests sim/campaign/test_random_family.cpp)
-target_link_libraries(random_family_tests PRIVATE sim_campaign GTest::gtest_main)
+target_link_libraries(random_family_tests PRIVATE sim_campaign sim_loop GTest::gtest_main)
 target_compile_definitions(random_family_tests PRIVATE TESTBED_MAPS="${CMAKE_SOURCE_DIR}/maps"
                                                        TESTBED_FAMILIES="${CMAKE_SOURCE_DIR}/scenarios/families")
 gtest_discover_tests(random_family_tests DISCOVERY_TIMEOUT 60)

@@ -42,7 +42,6 @@ void IpoptAdapter::prepare(TrajectoryNlp* nlp, const std::vector<double>* x0,
   iterations = 0;
   cut_off = false;
   eval_ms = 0.0;
-  status = Ipopt::INTERNAL_ERROR;
   nlp_->reset_projection_time();
 }
 
@@ -143,19 +142,17 @@ bool IpoptAdapter::eval_h(Ipopt::Index, const Ipopt::Number* x, bool new_x,
   return true;
 }
 
-void IpoptAdapter::finalize_solution(Ipopt::SolverReturn st, Ipopt::Index n,
-                                     const Ipopt::Number* xs, const Ipopt::Number* zl,
-                                     const Ipopt::Number* zu, Ipopt::Index m, const Ipopt::Number*,
-                                     const Ipopt::Number* lam, Ipopt::Number obj_value,
-                                     const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) {
-  status = st;
+void IpoptAdapter::finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number* xs,
+                                     const Ipopt::Number* zl, const Ipopt::Number* zu,
+                                     Ipopt::Index m, const Ipopt::Number*, const Ipopt::Number* lam,
+                                     Ipopt::Number, const Ipopt::IpoptData*,
+                                     Ipopt::IpoptCalculatedQuantities*) {
   finalized = xs != nullptr;
   if (!finalized) return;
   x.assign(xs, xs + n);
   z_l.assign(zl, zl + n);
   z_u.assign(zu, zu + n);
   lambda.assign(lam, lam + m);
-  objective = obj_value;
 }
 
 bool IpoptAdapter::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter, Ipopt::Number,

@@ -22,9 +22,7 @@ class IpoptAdapter : public Ipopt::TNLP {
 
   // Results of the last solve.
   std::vector<double> x, z_l, z_u, lambda;
-  double objective = 0.0;
   bool finalized = false;
-  Ipopt::SolverReturn status = Ipopt::INTERNAL_ERROR;
   std::vector<double> best_x;
   bool have_best = false;
   double best_objective = 0.0;

@@ -10,6 +10,7 @@
 
 #include "ipopt_adapter.hpp"
 #include "ipopt_clock.hpp"
+#include "ma27_shim.hpp"
 #include "planner/corridor.hpp"
 #include "planner/initial_guess.hpp"
 #include "planner/nlp.hpp"

@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <string>
 
+#include "ma27_shim.hpp"
+
 namespace planner {
 
 // ---------------------------------------------------------------------------------------------

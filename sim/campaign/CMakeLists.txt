@@ -16,4 +16,4 @@ add_library(sim_campaign
   src/stats.cpp
 )
 target_include_directories(sim_campaign PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(sim_campaign PUBLIC sim_loop sim_render yaml-cpp)
+target_link_libraries(sim_campaign PUBLIC sim_scenario sim_render yaml-cpp PRIVATE sim_loop)

@@ -8,7 +8,7 @@ add_library(sim_io
   src/problem_log.cpp
 )
 target_include_directories(sim_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(sim_io PUBLIC planner nlohmann_json::nlohmann_json PRIVATE PkgConfig::IPOPT)
+target_link_libraries(sim_io PUBLIC planner nlohmann_json::nlohmann_json)
 target_include_directories(sim_io PRIVATE ${CMAKE_BINARY_DIR}/sim/generated)
 target_compile_definitions(sim_io PRIVATE TESTBED_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 add_dependencies(sim_io git_revision)

@@ -39,6 +39,9 @@ std::string validate_options(const SolverOptions& o);
 /// solvers need a user's libhsl.so; without it Ipopt would abort the process).
 std::string linear_solver_unavailable(const std::string& name);
 
+/// The version of the Ipopt the planner is built with ("3.14.10"), for provenance records.
+const char* ipopt_version();
+
 /// Number of states (including the start) of a problem: round(horizon / dt) + 1.
 int num_states(const PlanningProblem& p);
 

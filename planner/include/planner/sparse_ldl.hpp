@@ -11,8 +11,8 @@
 /// primal diagonal, -eps on the dual diagonal: a quasi-definite matrix has an LDL^T for every
 /// symmetric ordering) and dynamic regularization of tiny pivots, followed by iterative
 /// refinement against the unregularized matrix. The number of negative pivots is the inertia
-/// Ipopt needs to detect non-convexity. The primal/dual split comes from ldl_set_kkt_layout();
-/// without it no static regularization is applied.
+/// Ipopt needs to detect non-convexity. The primal/dual split comes from ldl_set_kkt_layout()
+/// (ma27_shim.hpp); without it no static regularization is applied.
 
 #include <string>
 #include <vector>
@@ -76,16 +76,5 @@ class SparseLdl {
   double refinement_tol_ = 0.0;
   double k_max_ = 0.0;  // largest |entry| of the unregularized matrix
 };
-
-/// Layout of the KKT matrix Ipopt is about to factorize: [x (n_x), slacks (m_ineq),
-/// equality duals (m_eq), inequality duals (m_ineq)]. Thread-local; 0 clears it.
-void ldl_set_kkt_layout(int n_x, int m_eq, int m_ineq);
-
-/// Installs SparseLdl as Ipopt's MA27 (linear_solver "ma27" then means this solver). Returns
-/// false with a message if Ipopt's linear solver loader refuses.
-bool ldl_install_as_ma27(std::string* error);
-/// Restores Ipopt's own MA27 look-up (the HSL library), e.g. for linear_solver "ma27".
-void ldl_uninstall_ma27();
-bool ldl_installed();
 
 }  // namespace planner

@@ -1,7 +1,5 @@
 #include "sim/io/plan_io.hpp"
 
-#include <IpoptConfig.h>
-
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +9,7 @@
 #include <thread>
 
 #include "git_revision.inc"  // generated at build time: TESTBED_GIT_REVISION
+#include "planner/planner.hpp"
 #include "sim/io/errors.hpp"
 #ifndef TESTBED_BUILD_TYPE
 #define TESTBED_BUILD_TYPE "unknown"
@@ -92,7 +91,7 @@ nlohmann::json provenance() {
   nlohmann::json j;
   j["git_revision"] = TESTBED_GIT_REVISION;
   j["build_type"] = TESTBED_BUILD_TYPE;
-  j["ipopt_version"] = IPOPT_VERSION;
+  j["ipopt_version"] = planner::ipopt_version();
   j["compiler"] = std::string("g++ ") + __VERSION__;
   j["cpu"] = cpu_model();
   j["hardware_threads"] = std::thread::hardware_concurrency();
