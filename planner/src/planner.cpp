@@ -10,6 +10,7 @@
 
 #include "ipopt_adapter.hpp"
 #include "ipopt_clock.hpp"
+#include "ma27_shim.hpp"
 #include "moving_obstacles.hpp"
 #include "multiplier_shift.hpp"
 #include "planner/corridor.hpp"
