@@ -47,6 +47,10 @@ void IpoptAdapter::prepare(TrajectoryNlp* nlp, const std::vector<double>* x0,
 }
 
 void IpoptAdapter::use(const Ipopt::Number* x, bool new_x) {
+  // Ipopt flags a new x also when it returns to the point it evaluated last (about one in 12
+  // evaluations on the closed-loop replays, e.g. after a rejected trial): the projections of
+  // that point are still there.
+  if (new_x && have_x_ && std::equal(x, x + xbuf_.size(), xbuf_.begin())) return;
   if (new_x || !have_x_) {
     std::copy(x, x + xbuf_.size(), xbuf_.begin());
     nlp_->set_x(xbuf_.data());

@@ -39,9 +39,9 @@ Point2 point_on(const PathElement& e, double sigma) {
   return {c.x + cs * ax - sn * ay, c.y + sn * ax + cs * ay};
 }
 
-// Signed angle from the arc's start radius to p's radius, and p's radius vector.
-double arc_angle(const PathElement& e, Point2 p, Point2* u) {
-  const Point2 c = arc_center(e);
+// Signed angle from the arc's start radius to p's radius, and p's radius vector (c: the
+// arc's centre, arc_center(e)).
+double arc_angle(const PathElement& e, Point2 c, Point2 p, Point2* u) {
   const double ax = e.a.x - c.x, ay = e.a.y - c.y;
   *u = {p.x - c.x, p.y - c.y};
   return std::atan2(ax * u->y - ay * u->x, ax * u->x + ay * u->y);
@@ -157,6 +157,12 @@ void Polyline::build(double step, bool build_index) {
     const double end_prev = elems_[k - 1].heading_a + elems_[k - 1].kappa * elems_[k - 1].length;
     elems_[k].heading_a = end_prev + wrap_to_pi(elems_[k].heading_a - end_prev);
   }
+  frames_.resize(ne);
+  for (int k = 0; k < ne; ++k) {
+    frames_[k].ux = std::cos(elems_[k].heading_a);
+    frames_[k].uy = std::sin(elems_[k].heading_a);
+    if (elems_[k].kappa != 0.0) frames_[k].centre = arc_center(elems_[k]);
+  }
   elem_s_.assign(ne + 1, 0.0);
   for (int k = 0; k < ne; ++k) elem_s_[k + 1] = elem_s_[k] + elems_[k].length;
   joint_heading_.assign(ne + 1, 0.0);
@@ -208,30 +214,42 @@ int Polyline::nearest_segment(Point2 p, ProjectionMethod method, int hint) const
         }
       }
     }
-    // Depth-first branch and bound, nearer child first; the depth is at most log2(leaves).
-    int stack[2 * 64];
-    int top = 0;
-    stack[top++] = 1;
     const auto& nodes = index_->nodes;
     const int first_leaf = index_->first_leaf;
-    while (top > 0) {
-      const int q = stack[--top];
-      if (!(nodes[q].distance2(p) < best_d2)) continue;
-      if (q >= first_leaf) {
-        const int k0 = (q - first_leaf) * kLeaf, k1 = std::min(ns, k0 + kLeaf);
-        for (int k = k0; k < k1; ++k) {
-          const double d = d2(k);
-          if (d < best_d2) {
-            best_d2 = d;
-            best = k;
+    // Depth-first branch and bound below node q, nearer child first; the depth is at most
+    // log2(leaves).
+    auto search = [&](int q0) {
+      int stack[2 * 64];
+      int top = 0;
+      stack[top++] = q0;
+      while (top > 0) {
+        const int q = stack[--top];
+        if (!(nodes[q].distance2(p) < best_d2)) continue;
+        if (q >= first_leaf) {
+          const int k0 = (q - first_leaf) * kLeaf, k1 = std::min(ns, k0 + kLeaf);
+          for (int k = k0; k < k1; ++k) {
+            const double d = d2(k);
+            if (d < best_d2) {
+              best_d2 = d;
+              best = k;
+            }
           }
+          continue;
         }
-        continue;
+        const double da = nodes[2 * q].distance2(p), db = nodes[2 * q + 1].distance2(p);
+        stack[top++] = da <= db ? 2 * q + 1 : 2 * q;
+        stack[top++] = da <= db ? 2 * q : 2 * q + 1;
       }
-      const double da = nodes[2 * q].distance2(p), db = nodes[2 * q + 1].distance2(p);
-      stack[top++] = da <= db ? 2 * q + 1 : 2 * q;
-      stack[top++] = da <= db ? 2 * q : 2 * q + 1;
+    };
+    if (best < 0) {
+      search(1);
+      return best;
     }
+    // From the walk's leaf up to the root: each ancestor's other child is searched unless its
+    // box is already farther than the best, so every leaf is either searched or pruned.
+    int q = first_leaf + best / kLeaf;
+    search(q);
+    for (; q > 1; q /= 2) search(q ^ 1);
     return best;
   }
   int best = 0;
@@ -250,10 +268,18 @@ double Polyline::element_distance(Point2 p, int k) const {
   const PathElement& e = elems_[k];
   if (e.kappa == 0.0) return std::sqrt(squared_distance_to_segment(p, e.a, e.b));
   Point2 u;
-  const double sigma = arc_angle(e, p, &u) / e.kappa;
+  const double sigma = arc_angle(e, frames_[k].centre, p, &u) / e.kappa;
   if (sigma >= 0.0 && sigma <= e.length)
     return std::abs(std::hypot(u.x, u.y) - 1.0 / std::abs(e.kappa));
   return std::min(std::hypot(p.x - e.a.x, p.y - e.a.y), std::hypot(p.x - e.b.x, p.y - e.b.y));
+}
+
+double Polyline::element_distance_bound(Point2 p, int k) const {
+  const PathElement& e = elems_[k];
+  if (e.kappa == 0.0) return std::sqrt(squared_distance_to_segment(p, e.a, e.b));
+  // Distance to the whole circle: no farther than to any point of the arc on it.
+  const Point2 c = frames_[k].centre;
+  return std::abs(std::hypot(p.x - c.x, p.y - c.y) - 1.0 / std::abs(e.kappa));
 }
 
 Projection Polyline::project(Point2 p, ProjectionMethod method, int hint) const {
@@ -264,8 +290,11 @@ Projection Polyline::project(Point2 p, ProjectionMethod method, int hint) const 
   // neighbour at a joint.
   int best = e;
   double best_d = element_distance(p, e);
+  // A neighbour whose lower bound is clearly farther cannot win (the margin covers rounding).
+  constexpr double kBoundMargin = 1e-9;  // [m]
   for (int c : {e - 1, e + 1}) {
     if (c < 0 || c >= ne) continue;
+    if (element_distance_bound(p, c) > best_d + kBoundMargin) continue;
     const double d = element_distance(p, c);
     if (d < best_d) {
       best_d = d;
@@ -284,7 +313,7 @@ Projection Polyline::project_on_element(Point2 p, int k) const {
   r.element = k;
   int joint = -1;  // the corner the foot sits on, if any
   if (e.kappa == 0.0) {
-    const double ux = std::cos(e.heading_a), uy = std::sin(e.heading_a);
+    const double ux = frames_[k].ux, uy = frames_[k].uy;
     const double wx = p.x - e.a.x, wy = p.y - e.a.y;
     const double sigma = wx * ux + wy * uy;
     const bool before = sigma <= 0.0, after = sigma >= e.length;
@@ -318,7 +347,7 @@ Projection Polyline::project_on_element(Point2 p, int k) const {
     }
   } else {
     Point2 u;
-    const double phi = arc_angle(e, p, &u);
+    const double phi = arc_angle(e, frames_[k].centre, p, &u);
     const double sigma = phi / e.kappa;
     if (sigma >= 0.0 && sigma <= e.length) {
       const double rho = std::hypot(u.x, u.y);

@@ -306,7 +306,7 @@ void run_replay(const std::string& run_dir, const std::vector<Config>& configs, 
     std::ofstream csv(dir + "/cycles_" + cfg.name + ".csv");
     if (!csv) throw std::runtime_error(dir + ": cannot write");
     csv << "cycle,warm_offered,warm_started,status,iterations,ms,prepare_ms,guess_ms,solve_ms,"
-           "eval_ms,proj_ms,cut_off,retried\n";
+           "eval_ms,proj_ms,cut_off,retried,objective\n";
     for (const sim::LoggedCycle& c : log.cycles) {
       const PlanResult r = pl.plan(c.problem, c.has_warm ? &c.warm : nullptr, c.elapsed_s);
       const Sample s = sample_of(r, true);
@@ -315,7 +315,8 @@ void run_replay(const std::string& run_dir, const std::vector<Config>& configs, 
           << planner::to_string(r.status) << ',' << r.iterations << ',' << fmt(s.ms, 4) << ','
           << fmt(s.prepare_ms, 4) << ',' << fmt(s.guess_ms, 4) << ',' << fmt(s.solve_ms, 4) << ','
           << fmt(s.eval_ms, 4) << ',' << fmt(s.proj_ms, 4) << ',' << r.cut_off_by_time << ','
-          << c.retried << '\n';
+          << c.retried << ',' << std::setprecision(17) << r.objective << std::setprecision(6)
+          << '\n';
     }
     rows->push_back(std::move(warm));
     rows->push_back(std::move(cold));

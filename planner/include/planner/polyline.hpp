@@ -88,8 +88,16 @@ class Polyline {
   void build(double step, bool build_index);
   Projection project_on_element(Point2 p, int e) const;
   double element_distance(Point2 p, int e) const;
+  /// A lower bound of element_distance(p, e) without trigonometry.
+  double element_distance_bound(Point2 p, int e) const;
   struct Index;
+  /// Per element, what every query needs: the direction at the start and an arc's centre.
+  struct ElementFrame {
+    double ux = 1.0, uy = 0.0;  ///< cos and sin of heading_a
+    Point2 centre;              ///< arcs only
+  };
   std::vector<PathElement> elems_;
+  std::vector<ElementFrame> frames_;
   std::vector<double> elem_s_;         ///< arc length at each element's start, and the total
   std::vector<double> joint_heading_;  ///< mean heading at each joint (size elements + 1)
   std::vector<bool> joint_sharp_;      ///< joint is a corner (not tangent-continuous)
