@@ -43,8 +43,9 @@ Point2 point_on(const PathElement& e, double sigma) {
 // arc's centre, arc_center(e)).
 double arc_angle(const PathElement& e, Point2 c, Point2 p, Point2* u) {
   const double ax = e.a.x - c.x, ay = e.a.y - c.y;
-  *u = {p.x - c.x, p.y - c.y};
-  return std::atan2(ax * u->y - ay * u->x, ax * u->x + ay * u->y);
+  const Point2 v{p.x - c.x, p.y - c.y};
+  if (u != nullptr) *u = v;
+  return std::atan2(ax * v.y - ay * v.x, ax * v.x + ay * v.y);
 }
 
 }  // namespace
@@ -264,11 +265,13 @@ int Polyline::nearest_segment(Point2 p, ProjectionMethod method, int hint) const
   return best;
 }
 
-double Polyline::element_distance(Point2 p, int k) const {
+double Polyline::element_distance(Point2 p, int k, double* phi) const {
   const PathElement& e = elems_[k];
   if (e.kappa == 0.0) return std::sqrt(squared_distance_to_segment(p, e.a, e.b));
   Point2 u;
-  const double sigma = arc_angle(e, frames_[k].centre, p, &u) / e.kappa;
+  const double angle = arc_angle(e, frames_[k].centre, p, &u);
+  if (phi != nullptr) *phi = angle;
+  const double sigma = angle / e.kappa;
   if (sigma >= 0.0 && sigma <= e.length)
     return std::abs(std::hypot(u.x, u.y) - 1.0 / std::abs(e.kappa));
   return std::min(std::hypot(p.x - e.a.x, p.y - e.a.y), std::hypot(p.x - e.b.x, p.y - e.b.y));
@@ -289,24 +292,26 @@ Projection Polyline::project(Point2 p, ProjectionMethod method, int hint) const 
   // The samples lie within a hair of the path, so the nearest element is the sample's own or a
   // neighbour at a joint.
   int best = e;
-  double best_d = element_distance(p, e);
+  double phi = 0.0, best_phi = 0.0;  // an arc's angle at p, for project_on_element
+  double best_d = element_distance(p, e, &best_phi);
   // A neighbour whose lower bound is clearly farther cannot win (the margin covers rounding).
   constexpr double kBoundMargin = 1e-9;  // [m]
   for (int c : {e - 1, e + 1}) {
     if (c < 0 || c >= ne) continue;
     if (element_distance_bound(p, c) > best_d + kBoundMargin) continue;
-    const double d = element_distance(p, c);
+    const double d = element_distance(p, c, &phi);
     if (d < best_d) {
       best_d = d;
       best = c;
+      best_phi = phi;
     }
   }
-  Projection r = project_on_element(p, best);
+  Projection r = project_on_element(p, best, &best_phi);
   r.segment = seg;
   return r;
 }
 
-Projection Polyline::project_on_element(Point2 p, int k) const {
+Projection Polyline::project_on_element(Point2 p, int k, const double* arc_phi) const {
   const PathElement& e = elems_[k];
   const int ne = static_cast<int>(elems_.size());
   Projection r;
@@ -346,8 +351,9 @@ Projection Polyline::project_on_element(Point2 p, int k) const {
       return r;
     }
   } else {
-    Point2 u;
-    const double phi = arc_angle(e, frames_[k].centre, p, &u);
+    const Point2 c = frames_[k].centre;
+    const Point2 u{p.x - c.x, p.y - c.y};
+    const double phi = arc_phi != nullptr ? *arc_phi : arc_angle(e, c, p, nullptr);
     const double sigma = phi / e.kappa;
     if (sigma >= 0.0 && sigma <= e.length) {
       const double rho = std::hypot(u.x, u.y);

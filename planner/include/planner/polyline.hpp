@@ -86,8 +86,9 @@ class Polyline {
 
  private:
   void build(double step, bool build_index);
-  Projection project_on_element(Point2 p, int e) const;
-  double element_distance(Point2 p, int e) const;
+  /// arc_phi: the arc's angle at p if known (element_distance computes it).
+  Projection project_on_element(Point2 p, int e, const double* arc_phi = nullptr) const;
+  double element_distance(Point2 p, int e, double* arc_phi = nullptr) const;
   /// A lower bound of element_distance(p, e) without trigonometry.
   double element_distance_bound(Point2 p, int e) const;
   struct Index;
