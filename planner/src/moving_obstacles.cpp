@@ -43,31 +43,13 @@ class MovingObstacleConstraints final : public nlp_detail::StateConstraint {
  private:
   static int per_state(const NlpData& d) { return d.num_obstacles() * d.num_circles(); }
 
-  // Row r of state i: circle r % nc against obstacle r / nc. level 1 fills g (d/d(x, y, theta)),
-  // level 2 also H (row-major 3 x 3).
+  // Row r of state i: circle r % nc against obstacle r / nc, its distance from Evaluation::update.
+  // level 1 fills g (d/d(x, y, theta)), level 2 also H (row-major 3 x 3).
   static double clearance_row(const Evaluation& e, int i, int r, int level, double* g, double* H) {
     const NlpData& d = *e.data;
-    const int nc = d.num_circles();
-    const double o = d.circles.offsets[r % nc];
-    const double* b = e.x + var_index(i, 0);
-    const double cth = e.cos_theta[i - 1], sth = e.sin_theta[i - 1];
-    const PredictedBox& box = d.obstacles[r / nc].boxes[i];
-    const BoxDistance bd = box_distance({b[kX] + o * cth, b[kY] + o * sth}, box);
-    if (level < 1) return bd.dist;
-    const double ex = -o * sth, ey = o * cth;  // d centre / d theta
-    g[0] = bd.grad[0];
-    g[1] = bd.grad[1];
-    g[2] = bd.grad[0] * ex + bd.grad[1] * ey;
-    if (level < 2) return bd.dist;
-    const double hxx = bd.hess[0], hxy = bd.hess[1], hyy = bd.hess[2];
-    const double hx_e = hxx * ex + hxy * ey, hy_e = hxy * ex + hyy * ey;
-    const double dex = -o * cth, dey = -o * sth;  // d2 centre / d theta2
-    H[0] = hxx;
-    H[1] = H[3] = hxy;
-    H[4] = hyy;
-    H[2] = H[6] = hx_e;
-    H[5] = H[7] = hy_e;
-    H[8] = ex * hx_e + ey * hy_e + bd.grad[0] * dex + bd.grad[1] * dey;
+    const BoxDistance& bd = e.obstacle[(i - 1) * per_state(d) + r];
+    nlp_detail::circle_chain(1.0, bd.grad, bd.hess, d.circles.offsets[r % d.num_circles()],
+                             e.cos_theta[i - 1], e.sin_theta[i - 1], level, g, H);
     return bd.dist;
   }
 };

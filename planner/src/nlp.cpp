@@ -36,13 +36,14 @@ Evaluation::Evaluation(const NlpData& d) : data(&d) {
   sin_theta.resize(ref.size());
   left.resize(std::max(0, d.n - 1) * d.num_circles());
   right.resize(left.size());
+  obstacle.resize(left.size() * d.num_obstacles());
 }
 
 void Evaluation::update(const double* x_new) {
   x = x_new;
   const auto t0 = std::chrono::steady_clock::now();
   const NlpData& d = *data;
-  const int nc = d.num_circles();
+  const int nc = d.num_circles(), nk = d.num_obstacles();
   // Each projection starts its search at the previous point's segment (Ipopt's iterates move
   // little): the result is the same, the search shorter.
   for (int i = 1; i < d.n; ++i) {
@@ -59,6 +60,8 @@ void Evaluation::update(const double* x_new) {
       Projection& pq = right[(i - 1) * nc + k];
       pl = d.left->project(centre, d.projection, pl.segment);
       pq = d.right->project(centre, d.projection, pq.segment);
+      for (int q = 0; q < nk; ++q)
+        obstacle[((i - 1) * nk + q) * nc + k] = box_distance(centre, d.obstacles[q].boxes[i]);
     }
   }
   projection_ms +=

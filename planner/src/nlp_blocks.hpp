@@ -15,6 +15,29 @@ namespace nlp_detail {
 inline constexpr double kInf = 2e19;  // beyond Ipopt's nlp_{lower,upper}_bound_inf
 inline constexpr int kMaxLocal = 8;
 
+// Derivatives of sigma * f(centre) in (x, y, theta) of a state, where the collision circle's centre
+// is (x + o cos theta, y + o sin theta) and f has gradient `grad` and Hessian `hess` (xx, xy, yy)
+// in the centre: level 1 fills g (3), level 2 also H (row-major 3 x 3). The corridor's and the
+// moving obstacles' clearances.
+inline void circle_chain(double sigma, const double* grad, const double* hess, double o, double cth,
+                         double sth, int level, double* g, double* H) {
+  if (level < 1) return;
+  const double ex = -o * sth, ey = o * cth;  // d centre / d theta
+  g[0] = sigma * grad[0];
+  g[1] = sigma * grad[1];
+  g[2] = sigma * (grad[0] * ex + grad[1] * ey);
+  if (level < 2) return;
+  const double hxx = hess[0], hxy = hess[1], hyy = hess[2];
+  const double hx_e = hxx * ex + hxy * ey, hy_e = hxy * ex + hyy * ey;
+  const double dex = -o * cth, dey = -o * sth;  // d2 centre / d theta2
+  H[0] = sigma * hxx;
+  H[1] = H[3] = sigma * hxy;
+  H[4] = sigma * hyy;
+  H[2] = H[6] = sigma * hx_e;
+  H[5] = H[7] = sigma * hy_e;
+  H[8] = sigma * (ex * hx_e + ey * hy_e + grad[0] * dex + grad[1] * dey);
+}
+
 // Lower triangle of a dense local block over global indices g (skipping fixed variables).
 inline void dense_pattern(const int* g, int m, std::vector<HessEntry>& out) {
   for (int a = 0; a < m; ++a) {

@@ -36,25 +36,8 @@ class CorridorConstraints final : public StateConstraint {
     const double sigma = left ? -1.0 : 1.0;
     const int nc = d.num_circles();
     const Projection& p = left ? e.left[(i - 1) * nc + c] : e.right[(i - 1) * nc + c];
-    if (level >= 1) {
-      const double o = d.circles.offsets[c];
-      const double cth = e.cos_theta[i - 1], sth = e.sin_theta[i - 1];
-      const double ex = -o * sth, ey = o * cth;  // d centre / d theta
-      g[0] = sigma * p.grad[0];
-      g[1] = sigma * p.grad[1];
-      g[2] = sigma * (p.grad[0] * ex + p.grad[1] * ey);
-      if (level >= 2) {
-        const double hxx = p.hess[0], hxy = p.hess[1], hyy = p.hess[2];
-        const double hx_e = hxx * ex + hxy * ey, hy_e = hxy * ex + hyy * ey;
-        const double dex = -o * cth, dey = -o * sth;  // d2 centre / d theta2
-        H[0] = sigma * hxx;
-        H[1] = H[3] = sigma * hxy;
-        H[4] = sigma * hyy;
-        H[2] = H[6] = sigma * hx_e;
-        H[5] = H[7] = sigma * hy_e;
-        H[8] = sigma * (ex * hx_e + ey * hy_e + p.grad[0] * dex + p.grad[1] * dey);
-      }
-    }
+    circle_chain(sigma, p.grad, p.hess, d.circles.offsets[c], e.cos_theta[i - 1],
+                 e.sin_theta[i - 1], level, g, H);
     return sigma * p.dist;
   }
 };

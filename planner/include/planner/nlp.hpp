@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/box_distance.hpp"
 #include "planner/kinematics.hpp"
 #include "planner/polyline.hpp"
 #include "planner/types.hpp"
@@ -67,10 +68,13 @@ struct Evaluation {
   std::vector<Projection> ref;          ///< rear axle of state i onto the reference (index i-1)
   std::vector<Projection> left, right;  ///< circle centres onto the boundaries, (i-1)*nc + c
   std::vector<double> cos_theta, sin_theta;  ///< of state i's heading (index i-1)
-  double projection_ms = 0.0;                ///< accumulated time spent projecting
+  /// Circle centres from the moving obstacles' boxes of their state's time, ((i-1)*nk + k)*nc + c.
+  std::vector<BoxDistance> obstacle;
+  double projection_ms = 0.0;  ///< accumulated time spent projecting
 
   explicit Evaluation(const NlpData& d);
-  /// Recomputes the projections at x (which must outlive the use of this object).
+  /// Recomputes the projections (and obstacle distances) at x (which must outlive the use of this
+  /// object).
   void update(const double* x_new);
 
   State state(int i) const;      ///< state i (the start for i == 0)
