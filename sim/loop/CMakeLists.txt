@@ -11,6 +11,7 @@ add_library(sim_loop
   src/perceive.cpp
   src/recorder.cpp
   src/replanner.cpp
+  src/road_reach.cpp
   src/run_scenario.cpp
   src/run_settings.cpp
   src/run_summary.cpp

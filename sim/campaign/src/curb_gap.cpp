@@ -35,9 +35,19 @@ bool cut_by_box(Point2 c, Point2 n, const OrientedBox& b, double* t0, double* t1
 
 }  // namespace
 
+std::pair<double, double> uncut_extent(const RoadNetwork& net, const RoutePath& path,
+                                       CorridorMode mode, const RoadReach* reach, double s) {
+  auto [left, right] = lane_extent(net, *path.pieces()[path.piece_at(s)].lane, mode);
+  if (reach != nullptr) {
+    left = std::min(left, reach->least(s, s, 1));
+    right = std::max(right, -reach->least(s, s, -1));
+  }
+  return {left, right};
+}
+
 double curb_gap(const RoadNetwork& net, const RoutePath& path, CorridorMode mode,
-                const std::vector<OrientedBox>& boxes, const OrientedBox& target, double s_from,
-                double s_to) {
+                const RoadReach* reach, const std::vector<OrientedBox>& boxes,
+                const OrientedBox& target, double s_from, double s_to) {
   double worst = std::numeric_limits<double>::infinity();
   s_from = std::max(0.0, s_from);
   s_to = std::min(path.length(), s_to);
@@ -47,7 +57,7 @@ double curb_gap(const RoadNetwork& net, const RoutePath& path, CorridorMode mode
     const Point2 n{-std::sin(h), std::cos(h)};
     double a, b;
     if (!cut_by_box(c, n, target, &a, &b)) continue;
-    const auto [left, right] = lane_extent(net, *path.pieces()[path.piece_at(s)].lane, mode);
+    const auto [left, right] = uncut_extent(net, path, mode, reach, s);
     std::vector<std::pair<double, double>> occupied;
     for (const OrientedBox& box : boxes) {
       if (cut_by_box(c, n, box, &a, &b) && b > right && a < left)

@@ -369,8 +369,8 @@ struct Placed {
 
 // Cars at the right curb of the route's edges between `s_from` and `s_to`, each kept only if it
 // leaves the gap its family asks for (passable: >= pass; narrow: in [narrow, pass)).
-Placed park_cars(const RandomFamily& f, const RoadNetwork& net, const RoutePath& path, Draw& d,
-                 double s_from, double s_to) {
+Placed park_cars(const RandomFamily& f, const RoadNetwork& net, const RoutePath& path,
+                 const RoadReach& reach, Draw& d, double s_from, double s_to) {
   Placed out;
   const double pass = passable_gap(f.vehicle, f.obstacle_margin);
   const double narrow = narrow_gap(f.vehicle, f.obstacle_margin);
@@ -403,12 +403,12 @@ Placed park_cars(const RandomFamily& f, const RoadNetwork& net, const RoutePath&
     std::vector<OrientedBox> with = boxes;
     with.push_back(parked_box(net, c));
     const double span0 = s - 0.5 * c.length - 1.5, span1 = s + 0.5 * c.length + 1.5;
-    double gap = curb_gap(net, path, f.corridor, with, with.back(), span0, span1);
+    double gap = curb_gap(net, path, f.corridor, &reach, with, with.back(), span0, span1);
     if (f.gap == GapClass::kNarrow && std::isfinite(gap)) {
       // Move the car across so that the gap beside it is the drawn one.
       c.lat = quantised(c.lat + gap - target_gap);
       with.back() = parked_box(net, c);
-      gap = curb_gap(net, path, f.corridor, with, with.back(), span0, span1);
+      gap = curb_gap(net, path, f.corridor, &reach, with, with.back(), span0, span1);
     }
     bool clear = std::abs(c.lat) <= 0.5 * curb->width && std::isfinite(gap);
     for (const OrientedBox& b : boxes) clear = clear && distance(b, with.back()) >= 0.8;
@@ -429,13 +429,14 @@ Placed park_cars(const RandomFamily& f, const RoadNetwork& net, const RoutePath&
   return out;
 }
 
-// The narrowest corridor (the builder's lane extents) along the route up to `s_to` [m].
+// The narrowest corridor (the builder's lane extents clipped to the road surface) on the normal
+// lanes of the route up to `s_to` [m], at stations every 0.5 m.
 double narrowest_corridor(const RoadNetwork& net, const RoutePath& path, CorridorMode mode,
-                          double s_to) {
+                          const RoadReach& reach, double s_to) {
   double w = std::numeric_limits<double>::infinity();
-  for (const PathPiece& p : path.pieces()) {
-    if (p.s0 > s_to || p.lane->internal) continue;
-    const auto [left, right] = lane_extent(net, *p.lane, mode);
+  for (double s = 0.0; s <= std::min(s_to, path.length()); s += 0.5) {
+    if (path.pieces()[path.piece_at(s)].lane->internal) continue;
+    const auto [left, right] = uncut_extent(net, path, mode, &reach, s);
     w = std::min(w, left - right);
   }
   return w;
@@ -545,12 +546,13 @@ DrawnScenario draw_scenario(const RandomFamily& f, const RoadNetwork& net, std::
       last_reject = os.str();
       continue;
     }
-    const double narrowest = narrowest_corridor(net, path, f.corridor, s_goal + front);
+    const RoadReach reach(path, road);
+    const double narrowest = narrowest_corridor(net, path, f.corridor, reach, s_goal + front);
     if (narrowest < min_width) {
       last_reject = "a lane narrower than " + num(min_width) + " m";
       continue;
     }
-    Placed parked = park_cars(f, net, path, d, s_start + 12.0, s_goal - 3.0);
+    Placed parked = park_cars(f, net, path, reach, d, s_start + 12.0, s_goal - 3.0);
     if (f.gap == GapClass::kNarrow && parked.cars.empty()) {
       last_reject = "no narrow gap could be placed";
       continue;

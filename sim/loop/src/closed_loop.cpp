@@ -58,6 +58,7 @@ ClosedLoop::ClosedLoop(const Scenario& sc, const RoadNetwork& net, World& world,
       road_(net),
       ego_(start_state(sc, net)),
       path_(RoutePath::build(net, sc.ego.route, sc.ego.start_lane, sc.file)),
+      reach_(path_, road_),
       s_goal_(path_.s_of(sc.ego.goal_edge, sc.ego.goal_pos)),
       s_ego_(path_.s_of(sc.ego.route[0], sc.ego.start_pos)),
       progress_(s_ego_, sc.loop.stuck_time),
@@ -133,6 +134,7 @@ void ClosedLoop::change_lane_if_due() {
   if (lc.time < 0 || lane_epoch_ != 0 || t_ < lc.time) return;
   const int ri = std::max(0, path_.pieces()[path_.piece_at(s_ego_)].route_index);
   path_ = RoutePath::build(net_, sc_.ego.route, sc_.ego.start_lane, sc_.file, ri, lc.lane);
+  reach_ = RoadReach(path_, road_);
   lane_epoch_ = 1;
 }
 
@@ -152,6 +154,7 @@ CorridorBuild ClosedLoop::build_corridor_now(double* ms) {
   req.min_width = 2.0 * planner::default_circles(veh_).radius + 0.2;
   req.min_turn_radius = 1.0 / setup_.limits.kappa_max(veh_);
   req.actors = actors_;
+  req.road_reach = &reach_;
   const SignalAhead sig = world_.signal_ahead();
   if (sig.present) {
     req.signal_distance = sig.distance;

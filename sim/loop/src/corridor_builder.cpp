@@ -16,10 +16,13 @@ using planner::kPi;
 
 // Oncoming vehicles predicted for the planner: the nearest few (each adds a row per state and
 // circle to the NLP).
-constexpr size_t kMaxPredicted = 4;
+constexpr size_t kMaxPredicted = 6;
 // An oncoming vehicle within this of the route's reverse heading is predicted along the route;
 // one more askew (turning at a junction) straight on [rad].
 constexpr double kAlongPath = 0.35;
+// Same-direction vehicles in the lanes beside the ego's are predicted from this far behind the
+// ego's rear axle on [m].
+constexpr double kBesideBehind = 15.0;
 // How far beyond the window oncoming traffic is predicted from [m].
 constexpr double kOncomingReach = 60.0;
 
@@ -62,6 +65,47 @@ void apply_notch(std::vector<Interval>& iv, double s0, double s1, bool right_sid
   iv = std::move(out);
 }
 
+// How far out a side reaches anywhere over [a, b] of the window (left: highest, right: lowest).
+double outermost(const std::vector<Interval>& iv, double a, double b, bool right_side) {
+  double e = right_side ? INFINITY : -INFINITY;
+  for (const Interval& x : iv) {
+    if (x.b <= a || x.a >= b) continue;
+    const Interval y = x.cut(std::max(x.a, a), std::min(x.b, b));
+    e = right_side ? std::min({e, y.right, y.right_b}) : std::max({e, y.left, y.left_b});
+  }
+  return e;
+}
+
+// The approach to a parked car's cut-out at `s_cut` narrows in steps of 1 m over kTaper metres
+// instead of at a wall, but only ahead of `s_front` (the ego's front bumper, so that the
+// corridor never moves onto the car). A car waiting behind a parked car for oncoming traffic
+// stopped with its front circle at the wall, 0.6-1.7 m behind it, where it could no longer steer
+// out beside it from standstill (issue 8, class 1); the taper keeps it a car length back, on a
+// slope it can drive along.
+void taper_before(std::vector<Interval>& iv, double s_cut, bool right_side, double level,
+                  double s_front, double min_width) {
+  constexpr double kTaper = 5.0, kStep = 1.0;  // [m]
+  const int steps = static_cast<int>(kTaper / kStep);
+  for (int k = 1; k <= steps; ++k) {
+    const double a = s_cut - kTaper + (k - 1) * kStep, b = a + kStep;
+    if (a < s_front + 0.5 || a < 0.0) continue;
+    const double base = outermost(iv, a, b, right_side);
+    if (!std::isfinite(base)) continue;
+    double step = base + (level - base) * k / (steps + 1.0);
+    // At least 1 m wider than the car passes: a taper must neither block a chicane of parked
+    // cars nor squeeze the plan into a channel between the tapers of cars on both sides.
+    constexpr double kRoom = 1.0;  // [m]
+    double other = right_side ? INFINITY : -INFINITY;
+    for (const Interval& x : iv) {
+      if (x.b <= a || x.a >= b) continue;
+      other = right_side ? std::min(other, x.min_left()) : std::max(other, x.max_right());
+    }
+    step = right_side ? std::min(step, other - min_width - kRoom)
+                      : std::max(step, other + min_width + kRoom);
+    if (right_side ? step > base : step < base) apply_notch(iv, a, b, right_side, step);
+  }
+}
+
 // A parked car's cut-out: along the window [m], its side, and the level the side moved to.
 struct Notch {
   double s0, s1;
@@ -95,6 +139,23 @@ void close_bays(std::vector<Interval>& iv, std::vector<Notch> notches, const Rou
                     a.right ? std::min(a.level, b.level) : std::max(a.level, b.level));
       }
       break;  // the next car on this side
+    }
+  }
+}
+
+// Clips the sides to the road surface in pieces of 1 m, each at the least reach within 0.5 m of
+// it, where the road ends before the side (a traffic island between two roads that fork).
+void clip_to_road(std::vector<Interval>& iv, const RoadReach& reach, double s0, double len) {
+  constexpr double kPiece = 0.5, kAround = 0.25, kSlack = 1e-3;  // [m]
+  for (double a = 0.0; a < len; a += kPiece) {
+    const double b = std::min(a + kPiece, len);
+    for (const bool right_side : {false, true}) {
+      const double r = reach.least(s0 + a - kAround, s0 + b + kAround, right_side ? -1 : 1);
+      if (!std::isfinite(r)) continue;
+      const double level = right_side ? -r : r;
+      const double side = outermost(iv, a, b, right_side);
+      if (right_side ? side < level - kSlack : side > level + kSlack)
+        apply_notch(iv, a, b, right_side, level);
     }
   }
 }
@@ -291,6 +352,7 @@ CorridorBuild build_corridor(const CorridorRequest& r) {
   iv.front().a = 0.0;
   iv.back().b = s1 - s0;
   for (size_t k = 1; k < iv.size(); ++k) iv[k].a = iv[k - 1].b;
+  if (r.road_reach != nullptr) clip_to_road(iv, *r.road_reach, s0, s1 - s0);
 
   const Polyline2 ref_pts = path.slice(s0, s1);
   const planner::Polyline ref(ref_pts, false);
@@ -310,8 +372,9 @@ CorridorBuild build_corridor(const CorridorRequest& r) {
   struct Oncoming {
     double s;  // on the path [m]
     const Actor* actor;
-    double lateral;   // [m], left positive
-    bool along_path;  // oncoming (predicted along the path), else crossing (straight on)
+    double lateral;      // [m], left positive
+    bool along_path;     // predicted along the path (oncoming, same direction), else straight on
+    int direction = -1;  // along the path: -1 oncoming, +1 the same direction
   };
   std::vector<Oncoming> moving;
   std::vector<Notch> parked_notches;
@@ -374,13 +437,20 @@ CorridorBuild build_corridor(const CorridorRequest& r) {
       const planner::Projection pa =
           ref.project({a.box.x, a.box.y}, planner::ProjectionMethod::kLinear);
       const double s_a = pa.s + s0;
-      if (!oncoming && s_a > out.ego_s && std::abs(pa.dist) < lane_half + 0.5 * a.box.width - 0.3) {
+      const bool in_lane = std::abs(pa.dist) < lane_half + 0.5 * a.box.width - 0.3;
+      if (!oncoming && s_a > out.ego_s && in_lane) {
         const double rear = s_a - 0.5 * a.box.length;
         if (rear < lead_s) {
           lead_s = rear;
           lead_speed = a.speed;
           out.lead_id = a.id;
         }
+      } else if (!oncoming && !in_lane && r.predict_oncoming &&
+                 s_a + 0.5 * a.box.length > out.ego_s - kBesideBehind) {
+        // Same-direction traffic in the lanes beside: the planner avoids it in time where it
+        // swerves into those lanes (issue 8: hersfeld_passable-13 swerved around a parked car
+        // into a car driving beside it).
+        moving.push_back({s_a, &a, pa.dist, true, +1});
       }
       continue;
     }
@@ -414,6 +484,8 @@ CorridorBuild build_corridor(const CorridorRequest& r) {
       right_side = false;
       level = std::max(lmin, lane_half);
     }
+    if (a.kind == Actor::Kind::kParked)
+      taper_before(iv, smin, right_side, level, out.ego_s - s0 + front, r.min_width);
     apply_notch(iv, smin, smax, right_side, level);
     out.cut.push_back(a.id);
     if (a.kind == Actor::Kind::kTraffic) oncoming_cuts.push_back({smin, smax});
@@ -433,9 +505,9 @@ CorridorBuild build_corridor(const CorridorRequest& r) {
   margins.side = r.obstacle_margin;
   for (size_t k = 0; k < moving.size() && k < kMaxPredicted; ++k) {
     const Oncoming& o = moving[k];
-    out.moving.push_back(
-        o.along_path ? predict_oncoming(path, *o.actor, o.s, o.lateral, n_states, r.dt, margins)
-                     : predict_straight(*o.actor, n_states, r.dt, margins));
+    out.moving.push_back(o.along_path ? predict_along(path, *o.actor, o.s, o.lateral, o.direction,
+                                                      n_states, r.dt, margins)
+                                      : predict_straight(*o.actor, n_states, r.dt, margins));
   }
 
   // Where the corridor is too narrow for the car, it ends; the front bumper stops before.

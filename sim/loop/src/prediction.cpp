@@ -1,4 +1,5 @@
-// Constant-speed prediction of oncoming vehicles along the ego's route.
+// Constant-speed prediction of traffic along the ego's route (oncoming or in the same direction)
+// and straight on.
 
 #include "sim/loop/prediction.hpp"
 
@@ -16,6 +17,12 @@ constexpr double kRouteTurnsAway = 0.5;  // [rad]
 planner::MovingObstacle predict_oncoming(const RoutePath& path, const Actor& a, double s,
                                          double lateral, int n, double dt,
                                          const PredictionMargins& m) {
+  return predict_along(path, a, s, lateral, -1, n, dt, m);
+}
+
+planner::MovingObstacle predict_along(const RoutePath& path, const Actor& a, double s,
+                                      double lateral, int direction, int n, double dt,
+                                      const PredictionMargins& m) {
   planner::MovingObstacle o;
   o.id = a.id;
   o.boxes.reserve(n);
@@ -27,7 +34,7 @@ planner::MovingObstacle predict_oncoming(const RoutePath& path, const Actor& a, 
   bool straight = false;
   for (int i = 0; i < n; ++i) {
     const double t = i * dt;
-    const double si = s - speed * t;
+    const double si = s + direction * speed * t;
     const double on = std::clamp(si, 0.0, path.length());
     if (!straight &&
         std::abs(std::remainder(path.heading_at(on) - h0, 2.0 * planner::kPi)) > kRouteTurnsAway)
@@ -35,10 +42,11 @@ planner::MovingObstacle predict_oncoming(const RoutePath& path, const Actor& a, 
     if (!straight) s_last = on;
     const Point2 c = path.point_at(s_last);
     const double h = path.heading_at(s_last);
-    const double along = si - s_last;  // beyond the followed part: straight on
+    const double along = si - s_last;  // beyond the followed part: straight on (signed)
     const double nx = -std::sin(h), ny = std::cos(h);
     o.boxes.push_back({c.x + along * std::cos(h) + lateral * nx,
-                       c.y + along * std::sin(h) + lateral * ny, h + planner::kPi,
+                       c.y + along * std::sin(h) + lateral * ny,
+                       direction < 0 ? h + planner::kPi : h,
                        a.box.length + 2.0 * (m.side + m.growth * t), a.box.width + 2.0 * m.side});
   }
   return o;

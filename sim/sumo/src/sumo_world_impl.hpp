@@ -134,10 +134,23 @@ class SumoWorldT final : public World {
       } catch (const Exception&) {
         Vehicle::moveToXY(kEgo, e.edge, e.lane, fx, fy, to_sumo_angle(s.theta), 2);
       }
+      refresh_lane_continuations();
       Vehicle::setSpeed(kEgo, s.v);
     } catch (const Exception& ex) {
       throw std::runtime_error(std::string("SUMO: ") + ex.what());
     }
+  }
+
+  /// moveToXY can leave SUMO's lane continuations of a lane the ego left behind: placed past a
+  /// 0.2 m route edge inside a junction cluster, the ego kept the continuations of that edge and
+  /// SUMO 1.15 aborted in MSVehicle::planMoveInternal (`bestLaneConts.size() > 0`). They are
+  /// rebuilt whenever the ego arrives on another (normal) lane.
+  void refresh_lane_continuations() {
+    // getRoadID dereferences the lane of a car not yet inserted; getLaneID returns "" for it.
+    std::string lane = Vehicle::getLaneID(kEgo);
+    if (lane == ego_lane_ || lane.empty() || lane[0] == ':') return;
+    ego_lane_ = std::move(lane);
+    Vehicle::updateBestLanes(kEgo);
   }
 
   void step() override {
@@ -249,6 +262,7 @@ class SumoWorldT final : public World {
   std::vector<FlowState> flows_;
   double duration_ = 0.0;
   double ego_front_ = 0.0;
+  std::string ego_lane_;  ///< the (normal) lane of the ego's last placement
 };
 
 }  // namespace sumo_detail

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <set>
 
 #include "sim/campaign/random_family.hpp"
@@ -55,9 +56,28 @@ bool inside(const sim::OrientedBox& b, sim::Point2 p) {
   return std::abs(u) <= 0.5 * b.length && std::abs(v) <= 0.5 * b.width;
 }
 
+// How far the road reaches from c along the unit vector d, by points every centimetre: up to
+// the first stretch of at least 0.5 m off the road surface (as the road-departure check sees it,
+// 0.1 m tolerance; shorter stretches are seams of the map), at most `cap`.
+double road_edge(const sim::RoadSurface& road, sim::Point2 c, sim::Point2 d, double cap) {
+  double last_on = 0.0;
+  for (double t = 0.01; t <= cap; t += 0.01) {
+    if (road.on_road({c.x + t * d.x, c.y + t * d.y}, 0.1)) {
+      last_on = t;
+    } else if (t - last_on >= 0.5) {
+      break;
+    }
+  }
+  return last_on;
+}
+
 // The narrowest free width beside any parked car, by sampling points across the corridor every
-// centimetre at stations every 0.137 m (no line clipping, unlike the generator).
+// centimetre at stations every 0.137 m (no line clipping, unlike the generator), within the
+// corridor's lane extents and the road surface around the path (road_edge).
 double sampled_min_gap(const sim::Scenario& s, const sim::RoadNetwork& net) {
+  static std::map<const sim::RoadNetwork*, std::unique_ptr<sim::RoadSurface>> roads;
+  auto& road = roads[&net];
+  if (!road) road = std::make_unique<sim::RoadSurface>(net);
   const sim::RoutePath path = sim::RoutePath::build(net, s.ego.route, s.ego.start_lane, s.file);
   std::vector<sim::OrientedBox> boxes;
   for (const auto& c : s.parked) boxes.push_back(sim::parked_box(net, c));
@@ -65,8 +85,15 @@ double sampled_min_gap(const sim::Scenario& s, const sim::RoadNetwork& net) {
   for (double st = 0.0; st < path.length(); st += 0.137) {
     const sim::Point2 c = path.point_at(st);
     const double h = path.heading_at(st);
-    const auto [left, right] =
-        sim::lane_extent(net, *path.pieces()[path.piece_at(st)].lane, s.corridor);
+    auto [left, right] = sim::lane_extent(net, *path.pieces()[path.piece_at(st)].lane, s.corridor);
+    bool near = false;  // stations far from every car cannot be beside one
+    for (const auto& b : boxes) near = near || std::hypot(b.x - c.x, b.y - c.y) < 15.0;
+    if (!near) continue;
+    if (road->on_road(c, 0.1)) {
+      const sim::Point2 n{-std::sin(h), std::cos(h)};
+      left = std::min(left, road_edge(*road, c, n, left + 0.5));
+      right = std::max(right, -road_edge(*road, c, {-n.x, -n.y}, -right + 0.5));
+    }
     bool hit = false;
     double run = 0.0, best = 0.0;
     for (double t = right; t <= left; t += 0.01) {
@@ -166,7 +193,6 @@ int start_outline_off_road(const sim::Scenario& s, const sim::RoadNetwork& net,
   const sim::Point2 c = path.point_at(st);
   const double h = path.heading_at(st);
   const auto& v = s.ego.vehicle;
-  std::cerr << "DBG st " << st << " c " << c.x << "," << c.y << " h " << h << "\n";
   const double lo = -v.rear_overhang, hi = v.length - v.rear_overhang, w = 0.5 * v.width;
   int off = 0;
   auto check = [&](double u, double t) {

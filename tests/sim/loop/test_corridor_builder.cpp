@@ -141,10 +141,22 @@ TEST(CorridorBuilder, CutsOneParkedCarOutOfTheRightBoundary) {
     if (p.x > 58.0 && p.x < 62.0) notch = std::max(notch, p.y);
   }
   EXPECT_NEAR(notch, -4.65, 1e-6);
-  // Before and after the car the right boundary is the road edge.
+  // After the car, and more than 5 m before its inflated rear (60 - 2.3 - 0.3 = 57.4), the
+  // right boundary is the road edge; on the 5 m before, it steps in by a sixth of the depth
+  // (-7 -> -4.65) every metre.
+  const double rear = 60.0 - 2.3 - 0.3;
   for (const Point2& p : c.right) {
-    if (p.x < 55.0 || p.x > 65.0) {
+    if (p.x < rear - 5.0 - 1e-6 || p.x > 65.0) {
       EXPECT_NEAR(p.y, -7.0, 1e-6);
+    } else if (p.x > rear - 5.0 + 1e-6 && p.x < rear - 1e-6) {
+      // Step k covers (rear - 6 + k, rear - 5 + k]; a vertex on the wall between steps k and
+      // k + 1 has either level.
+      const double j = p.x - (rear - 5.0);
+      const bool wall = std::abs(j - std::round(j)) < 1e-6;
+      const int k = wall ? static_cast<int>(std::round(j)) : static_cast<int>(std::ceil(j));
+      auto level = [](int k) { return -7.0 + 2.35 * k / 6.0; };
+      EXPECT_TRUE(std::abs(p.y - level(k)) < 1e-6 || (wall && std::abs(p.y - level(k + 1)) < 1e-6))
+          << p.x << " " << p.y;
     }
   }
   EXPECT_LT(c.max_travel, 0.0);  // still passable
@@ -167,9 +179,11 @@ TEST(CorridorBuilder, EndsBeforeABlockedLane) {
   f.req.actors = {parked(f.net, "S0", 0, 70.0, -1.3, 6.5, 2.4), parked(f.net, "S0", 0, 71.0, 2.6)};
   const CorridorBuild c = build_corridor(f.req);
   // Beside the van (inflated rear at 70 - 3.25 - 0.3 = 66.45) 3.4 m are left; the parked car
-  // opposite (inflated rear at 71 - 2.3 - 0.3 = 68.4) closes the gap: stop 0.3 m before that.
+  // opposite (inflated rear at 71 - 2.3 - 0.3 = 68.4) closes the gap: stop 0.3 m before that,
+  // or before its taper (at most 5 m) where the taper already narrows the corridor too much.
   ASSERT_GE(c.max_travel, 0.0);
-  EXPECT_NEAR(c.ego_s + c.max_travel, 68.4 - 0.3, 1e-6);
+  EXPECT_LE(c.ego_s + c.max_travel, 68.4 - 0.3 + 1e-6);
+  EXPECT_GE(c.ego_s + c.max_travel, 68.4 - 0.3 - 5.0 - 1e-6);
   EXPECT_NE(c.stop_reason.find("blocked"), std::string::npos);
   EXPECT_FALSE(planner::polylines_intersect(c.left, c.right));
 }
@@ -257,6 +271,30 @@ TEST(CorridorBuilder, PredictsOncomingTrafficAlongTheRouteInsteadOfCuttingItOut)
   f.req.predict_oncoming = true;
   f.req.actors[0].box.x = 4.0;  // path s 0.5: its front 3.0 m, behind the rear bumper - 1 m (3.1)
   EXPECT_TRUE(build_corridor(f.req).moving.empty());
+}
+
+TEST(CorridorBuilder, PredictsSameDirectionTrafficBesideTheEgo) {
+  // Ego in lane 0 of E0 (centre y = -5.25) at x = 20; lane 1 (centre y = -1.75) beside it.
+  Fixture f = make("straight_2lane.net.xml", {"E0", "E1"}, 0, 20.0, CorridorMode::kSameDirection);
+  f.req.obstacle_margin = 0.3;
+  f.req.actors = {traffic("beside", {30.0, -1.75, 0.0, 5.0, 1.8}, 7.0),
+                  traffic("lead", {50.0, -5.25, 0.0, 5.0, 1.8}, 6.0),
+                  traffic("far_behind", {0.0, -1.75, 0.0, 5.0, 1.8}, 7.0)};
+  const CorridorBuild c = build_corridor(f.req);
+  // The car in the ego's lane is the lead of the car-following rule, not an obstacle in time;
+  // the one beside is predicted along the lane at its speed; one more than 15 m behind is not.
+  EXPECT_EQ(c.lead_id, "lead");
+  ASSERT_EQ(c.moving.size(), 1u);
+  const planner::MovingObstacle& o = c.moving[0];
+  EXPECT_EQ(o.id, "beside");
+  for (int i = 0; i < static_cast<int>(o.boxes.size()); i += 10) {
+    const double t = 0.1 * i;
+    SCOPED_TRACE("t = " + std::to_string(t));
+    EXPECT_NEAR(o.boxes[i].x, 30.0 + 7.0 * t, 1e-6);
+    EXPECT_NEAR(o.boxes[i].y, -1.75, 1e-6);
+    EXPECT_NEAR(std::remainder(o.boxes[i].heading, 2 * kPi), 0.0, 1e-9);
+    EXPECT_NEAR(o.boxes[i].length, 5.0 + 2 * (0.3 + 0.5 * t), 1e-9);
+  }
 }
 
 TEST(CorridorBuilder, PredictsCrossingTrafficStraightOn) {

@@ -18,6 +18,7 @@
 #include "sim/loop/monitor.hpp"
 #include "sim/loop/recorder.hpp"
 #include "sim/loop/replanner.hpp"
+#include "sim/loop/road_reach.hpp"
 #include "sim/loop/run_scenario.hpp"
 #include "sim/loop/run_settings.hpp"
 #include "sim/loop/run_summary.hpp"
@@ -85,6 +86,7 @@ class ClosedLoop {
   RoadSurface road_;
   EgoVehicle ego_;
   RoutePath path_;
+  RoadReach reach_;  ///< of road_ beside path_, to clip the corridor to
   int lane_epoch_ = 0;
   const double s_goal_;
   double s_ego_;

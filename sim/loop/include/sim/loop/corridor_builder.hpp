@@ -11,6 +11,7 @@
 
 #include "sim/io/geometry.hpp"
 #include "sim/loop/actor.hpp"
+#include "sim/loop/road_reach.hpp"
 #include "sim/scenario/road_network.hpp"
 #include "sim/scenario/route_path.hpp"
 #include "sim/scenario/scenario.hpp"
@@ -47,6 +48,9 @@ struct CorridorRequest {
   /// A junction passage tighter than this (RoutePath::turns) is blocked [m]; 0: no check.
   double min_turn_radius = 0.0;
   std::vector<Actor> actors;
+  /// The road surface's reach beside `path`; the corridor's sides are clipped to it (null: not
+  /// clipped).
+  const RoadReach* road_reach = nullptr;
   IdmParams idm;
   /// Next traffic light: distance from the front bumper to its stop line [m] and its state;
   /// distance < 0 for none.

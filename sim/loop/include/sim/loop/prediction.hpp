@@ -28,6 +28,12 @@ planner::MovingObstacle predict_oncoming(const RoutePath& path, const Actor& a, 
                                          double lateral, int n, double dt,
                                          const PredictionMargins& m);
 
+/// The same along the path's direction (direction +1: same-direction traffic in the lanes beside
+/// the ego's) or against it (direction -1, as predict_oncoming).
+planner::MovingObstacle predict_along(const RoutePath& path, const Actor& a, double s,
+                                      double lateral, int direction, int n, double dt,
+                                      const PredictionMargins& m);
+
 /// The actor at the time of each of n states, going straight on along its heading at its
 /// current speed (crossing traffic at a junction).
 planner::MovingObstacle predict_straight(const Actor& a, int n, double dt,

@@ -2,7 +2,7 @@
 # degrees to the right, two-way with a 3.2 m lane each way; cars parked at the kerb before and after
 # the bend, and oncoming traffic that the ego must let through before it uses the opposite lane.
 name: real_hersfeld_bend_oncoming
-map: ../../maps/real_bad_hersfeld.net.xml
+map: ../maps/real_bad_hersfeld.net.xml
 duration: 60.0
 seed: 42
 ego:
@@ -19,7 +19,7 @@ traffic:
     - {route: ['-830000331#4', '-25945929#1', '25945925#0'], period: 9.0, speed: 7.0, pos: 120.0, end: 40.0}
 expect: success
 #
-# KNOWN FAILURE (measured with --iteration-budget 60): ends `planner_failure` at t = 31.0 s.
+# WAS A KNOWN FAILURE (measured with --iteration-budget 60 before the fix below): ended `planner_failure` at t = 31.0 s.
 # At cycle 300 (t = 30.0 s) the ego is on the bend's second leg at s = 297.0 m, 20 m before the
 # second parked car; the oncoming car flow0.2, 48 m ahead in its own lane, is on a lane segment
 # heading 106 deg just before a 5 deg kink of the OSM polyline. The corridor builder sweeps
@@ -29,3 +29,6 @@ expect: success
 # stopping distance") and then the box covers the ego itself ("start outside the corridor by
 # 5.77 m"); 10 failed cycles in a row (301-310). A careful driver keeps to its lane and passes.
 # Fix: sweep oncoming traffic along its lane (or its route), not along a straight line.
+# FIXED (issue 8, fourth round; regression scenario since): oncoming traffic is predicted along
+# the route in time instead of swept straight along its heading. Success at 53.5 s
+# (--iteration-budget 60).

@@ -1,7 +1,7 @@
 # A car parked in the ego's lane of a two-way street just as two oncoming cars arrive there: the
 # ego may use the opposite lane only once they are past, so it waits behind the parked car.
 name: oncoming_wait_behind_parked
-map: ../../maps/urban_grid.net.xml
+map: ../maps/urban_grid.net.xml
 duration: 40.0
 seed: 34
 ego:
@@ -17,7 +17,7 @@ traffic:
     - {route: [J10toJ00], period: 3.0, speed: 9.0, pos: 5.0, begin: 0.0, end: 3.0}
 expect: success
 #
-# KNOWN FAILURE (measured with --iteration-budget 60): ends `stuck` at t = 19.5 s ("no progress for 10 s, 111.198 m before the goal").
+# WAS A KNOWN FAILURE (measured with --iteration-budget 60 before the fix below): ended `stuck` at t = 19.5 s ("no progress for 10 s, 111.198 m before the goal").
 # The swept boxes of the two oncoming cars close the opposite lane beside the parked car, so the
 # corridor builder's travel limit stops the ego 0.3 m before the parked car's inflated box: its
 # front bumper comes to rest 0.7 m behind the car (rear axle at s = 37.80 m, cycle 79). From
@@ -27,3 +27,7 @@ expect: success
 # stops a car length back and passes once the oncoming cars are by. Starting at rest 0.8 m behind
 # such a car fails too (planner_failure: 10 failed cycles from the first). Fix: stop before a blocked gap
 # far enough back to pull out (about the distance the turning radius needs), not 0.3 m.
+# FIXED (issue 8, fifth round; regression scenario since): the oncoming cars are moving obstacles
+# in time (fourth round), so the builder no longer sets a travel limit 0.3 m before the parked
+# car, and the approach to a parked car's cut-out is tapered over 5 m, so a car waiting behind it
+# stands back far enough to pull out. Success at 21.5 s (--iteration-budget 60).
