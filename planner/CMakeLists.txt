@@ -2,6 +2,7 @@ add_library(planner
   src/box_distance.cpp
   src/builtin_problems.cpp
   src/corridor.cpp
+  src/corridor_cache.cpp
   src/initial_guess.cpp
   src/ipopt_adapter.cpp
   src/ipopt_clock.cpp
@@ -13,6 +14,11 @@ add_library(planner
   src/nlp_constraints.cpp
   src/nlp_costs.cpp
   src/nlp_dynamics.cpp
+  src/plan_guess.cpp
+  src/plan_precheck.cpp
+  src/plan_result.cpp
+  src/plan_setup.cpp
+  src/plan_solve.cpp
   src/planner.cpp
   src/polyline.cpp
   src/sparse_ldl.cpp

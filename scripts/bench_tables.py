@@ -32,7 +32,8 @@ def pct(r, key):
 
 def stamp(meta, what):
     budget = meta.get("budget_ms", 50.0)
-    cut = "no wall-clock cutoff" if budget == 0 else f"{budget:g} ms cutoff"
+    # null (0 before the budget became optional): no cutoff
+    cut = "no wall-clock cutoff" if budget in (None, 0) else f"{budget:g} ms cutoff"
     runs = (f", {meta['cold_runs']} cold runs and {meta['warm_cycles']} self-replay cycles per "
             f"problem" if "cold_runs" in meta else "")
     return (f"*{what}: revision {meta['git_revision']}, {meta['cpu']}, {meta['hardware_threads']} "

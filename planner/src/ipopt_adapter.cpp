@@ -175,9 +175,9 @@ bool IpoptAdapter::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter
       viol = nlp_->max_violation();
       obj = viol <= feas_tol_ ? nlp_->objective() : 0.0;
     }
-    if (viol <= feas_tol_ && (!have_best || obj <= best_objective)) {
+    if (viol <= feas_tol_ && (!have_best || obj <= best_objective_)) {
       best_x = xbuf_;
-      best_objective = obj;
+      best_objective_ = obj;
       have_best = true;
     }
   }

@@ -25,7 +25,6 @@ class IpoptAdapter : public Ipopt::TNLP {
   bool finalized = false;
   std::vector<double> best_x;
   bool have_best = false;
-  double best_objective = 0.0;
   int iterations = 0;
   bool cut_off = false;
   double eval_ms = 0.0;
@@ -72,6 +71,7 @@ class IpoptAdapter : public Ipopt::TNLP {
   double feas_tol_ = 1e-6;
   std::vector<double> xbuf_;
   bool have_x_ = false;
+  double best_objective_ = 0.0;
 };
 
 }  // namespace planner

@@ -21,6 +21,33 @@ std::vector<int> previous_index(const NlpData& d, const WarmStart& warm) {
   return out;
 }
 
+// Row offset of each of nlp's constraint blocks in the previous solve's lambda: the same blocks
+// in the same order, only the moving obstacles' block had prev_obstacles obstacles.
+std::vector<int> previous_offsets(const TrajectoryNlp& nlp, int prev_obstacles) {
+  const NlpData& d = nlp.data();
+  std::vector<int> out;
+  int off = 0;
+  for (const ConstraintBlock& b : nlp.constraint_blocks()) {
+    out.push_back(off);
+    const bool obstacles = std::string(b.set->name()) == kMovingObstacleSet;
+    off += obstacles ? (d.n - 1) * d.num_circles() * prev_obstacles : b.rows;
+  }
+  out.push_back(off);  // the previous number of rows
+  return out;
+}
+
+// The bound multipliers of block i take those of block i + shift (the last one beyond).
+void shift_bound_multipliers(const WarmStart& warm, int n, int shift, std::vector<double>* zl,
+                             std::vector<double>* zu) {
+  for (int i = 1; i < n; ++i) {
+    const int src = std::min(i + shift, n - 1);
+    for (int c = 0; c < kBlockSize; ++c) {
+      (*zl)[var_index(i, c)] = warm.z_lower[var_index(src, c)];
+      (*zu)[var_index(i, c)] = warm.z_upper[var_index(src, c)];
+    }
+  }
+}
+
 }  // namespace
 
 bool shift_multipliers(const TrajectoryNlp& nlp, const WarmStart& warm, double elapsed_s,
@@ -29,31 +56,25 @@ bool shift_multipliers(const TrajectoryNlp& nlp, const WarmStart& warm, double e
   const NlpData& d = nlp.data();
   const int n = d.n, nv = nlp.num_vars(), m = nlp.num_constraints(), nc = d.num_circles();
   const int prev_obstacles = static_cast<int>(warm.obstacle_ids.size());
-  const int obstacle_rows = (n - 1) * nc * d.num_obstacles();
-  const int prev_m = m - obstacle_rows + (n - 1) * nc * prev_obstacles;
-  if (static_cast<int>(warm.lambda.size()) != prev_m ||
+  const std::vector<int> prev_offset = previous_offsets(nlp, prev_obstacles);
+  if (static_cast<int>(warm.lambda.size()) != prev_offset.back() ||
       static_cast<int>(warm.z_lower.size()) != nv || static_cast<int>(warm.z_upper.size()) != nv)
     return false;
   const int shift = static_cast<int>(std::lround(elapsed_s / d.dt));
   zl->resize(nv);
   zu->resize(nv);
   lambda->resize(m);
-  for (int i = 1; i < n; ++i) {
-    const int src = std::min(i + shift, n - 1);
-    for (int c = 0; c < kBlockSize; ++c) {
-      (*zl)[var_index(i, c)] = warm.z_lower[var_index(src, c)];
-      (*zu)[var_index(i, c)] = warm.z_upper[var_index(src, c)];
-    }
-  }
+  shift_bound_multipliers(warm, n, shift, zl, zu);
   // A step beyond the previous horizon gets zero dynamics multipliers: the previous last
   // step's costates balanced its end state alone, and copying them would count them twice.
   const std::vector<int> prev_index = previous_index(d, warm);
-  int off = 0;
-  for (const auto& set : nlp.constraint_sets()) {
-    const int rows = set->rows(d);
-    const bool dynamics = off == 0;
-    const bool obstacles = std::string(set->name()) == kMovingObstacleSet;
-    const int k = rows / (n - 1);
+  const std::vector<ConstraintBlock>& blocks = nlp.constraint_blocks();
+  for (size_t b = 0; b < blocks.size(); ++b) {
+    const int off = blocks[b].offset, prev_off = prev_offset[b];
+    const std::string name = blocks[b].set->name();
+    const bool dynamics = name == kDynamicsSet;
+    const bool obstacles = name == kMovingObstacleSet;
+    const int k = blocks[b].rows / (n - 1);
     for (int i = 1; i < n; ++i) {
       const int src = std::min(i + shift, n - 1);
       const bool beyond = i + shift > n - 1;
@@ -61,14 +82,13 @@ bool shift_multipliers(const TrajectoryNlp& nlp, const WarmStart& warm, double e
         double value = 0.0;
         if (obstacles) {
           const int o = prev_index[q / nc];
-          if (o >= 0) value = warm.lambda[off + (src - 1) * prev_obstacles * nc + o * nc + q % nc];
+          if (o >= 0) value = warm.lambda[prev_off + (src - 1) * prev_obstacles * nc + o * nc + q % nc];
         } else if (!(dynamics && beyond)) {
-          value = warm.lambda[off + (src - 1) * k + q];
+          value = warm.lambda[prev_off + (src - 1) * k + q];
         }
         (*lambda)[off + (i - 1) * k + q] = value;
       }
     }
-    off += rows;
   }
   return true;
 }

@@ -92,7 +92,7 @@ TrajectoryNlp::TrajectoryNlp(NlpData data)
   // Constraint rows and Jacobian.
   std::vector<JacEntry> jac;
   for (const auto& c : cons_) {
-    con_offset_.push_back(m_);
+    blocks_.push_back({c.get(), m_, c->rows(data_)});
     con_jac_offset_.push_back(static_cast<int>(jac_rows_.size()));
     jac.clear();
     c->jacobian_pattern(data_, jac);
@@ -100,7 +100,7 @@ TrajectoryNlp::TrajectoryNlp(NlpData data)
       jac_rows_.push_back(m_ + e.row);
       jac_cols_.push_back(e.col);
     }
-    m_ += c->rows(data_);
+    m_ += blocks_.back().rows;
   }
   if (static_cast<int>(data_.corridor_lower.size()) != (data_.n - 1) * 2 * data_.num_circles()) {
     throw std::invalid_argument("corridor_lower: wrong size");
@@ -185,15 +185,26 @@ void TrajectoryNlp::variable_bounds(double* lo, double* hi) const {
 
 void TrajectoryNlp::constraint_bounds(double* lo, double* hi) const {
   for (size_t c = 0; c < cons_.size(); ++c) {
-    cons_[c]->bounds(data_, lo + con_offset_[c], hi + con_offset_[c]);
+    cons_[c]->bounds(data_, lo + blocks_[c].offset, hi + blocks_[c].offset);
   }
 }
 
-int TrajectoryNlp::constraint_offset(const std::string& name) const {
-  for (size_t c = 0; c < cons_.size(); ++c) {
-    if (name == cons_[c]->name()) return con_offset_[c];
+const ConstraintBlock* TrajectoryNlp::constraint_block(const std::string& name) const {
+  for (const ConstraintBlock& b : blocks_) {
+    if (name == b.set->name()) return &b;
   }
-  return -1;
+  return nullptr;
+}
+
+int TrajectoryNlp::constraint_offset(const std::string& name) const {
+  const ConstraintBlock* b = constraint_block(name);
+  return b == nullptr ? -1 : b->offset;
+}
+
+int TrajectoryNlp::num_equality_rows() const {
+  int count = 0;
+  for (int r = 0; r < m_; ++r) count += glo_[r] == ghi_[r] ? 1 : 0;
+  return count;
 }
 
 void TrajectoryNlp::set_x(const double* x) {
@@ -215,7 +226,7 @@ void TrajectoryNlp::objective_gradient(double* grad) {
 const std::vector<double>& TrajectoryNlp::constraint_values() {
   if (!g_valid_) {
     for (size_t c = 0; c < cons_.size(); ++c)
-      cons_[c]->values(eval_, g_tmp_.data() + con_offset_[c]);
+      cons_[c]->values(eval_, g_tmp_.data() + blocks_[c].offset);
     g_valid_ = true;
   }
   return g_tmp_;
@@ -240,7 +251,7 @@ void TrajectoryNlp::hessian(double obj_factor, const double* lambda, double* val
     for (size_t k = 0; k < map.size(); ++k) values[map[k]] += scratch_[k];
   }
   for (size_t c = 0; c < cons_.size(); ++c) {
-    cons_[c]->fill_hessian(eval_, lambda + con_offset_[c], scratch_.data());
+    cons_[c]->fill_hessian(eval_, lambda + blocks_[c].offset, scratch_.data());
     const auto& map = con_hess_map_[c];
     for (size_t k = 0; k < map.size(); ++k) values[map[k]] += scratch_[k];
   }
@@ -285,9 +296,9 @@ std::vector<TrajectoryNlp::Violation> TrajectoryNlp::worst_violations(int top) {
       os << "bound on " << kVarNames[k % kBlockSize] << " of state " << k / kBlockSize + 1;
     } else {
       size_t c = 0;
-      while (c + 1 < cons_.size() && con_offset_[c + 1] <= row) ++c;
-      const int local = row - con_offset_[c];
-      const std::string name = cons_[c]->name();
+      while (c + 1 < blocks_.size() && blocks_[c + 1].offset <= row) ++c;
+      const int local = row - blocks_[c].offset;
+      const std::string name = blocks_[c].set->name();
       os << name << ": ";
       if (name == "corridor") {
         os << "state " << local / (2 * nc) + 1 << " circle " << (local % (2 * nc)) / 2 << " "

@@ -14,7 +14,7 @@ namespace {
 // X_i - X_{i-1} - Delta X(state_{i-1}, controls_i) = 0 for X in (x, y, theta, kappa, v, a).
 class DynamicsConstraints final : public ConstraintSet {
  public:
-  const char* name() const override { return "dynamics"; }
+  const char* name() const override { return kDynamicsSet; }
   int rows(const NlpData& d) const override { return 6 * (d.n - 1); }
   void bounds(const NlpData& d, double* lo, double* hi) const override {
     std::fill(lo, lo + rows(d), 0.0);

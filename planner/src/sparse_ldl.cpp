@@ -444,6 +444,4 @@ void ldl_uninstall_ma27() {
   g_installed = false;
 }
 
-bool ldl_installed() { return g_installed; }
-
 }  // namespace planner

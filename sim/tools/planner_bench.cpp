@@ -63,7 +63,8 @@ std::vector<Config> all_configs() {
 
 // --budget-ms: < 0 keeps the options' cutoff, 0 lifts it.
 void apply_budget(double budget_ms, SolverOptions* o) {
-  if (budget_ms >= 0.0) o->time_budget_ms = budget_ms > 0.0 ? budget_ms : 1e9;
+  if (budget_ms > 0.0) o->time_budget_ms = budget_ms;
+  if (budget_ms == 0.0) o->time_budget_ms.reset();
 }
 
 struct Case {
@@ -437,7 +438,10 @@ int main(int argc, char** argv) {
     nlohmann::json meta = sim::provenance();
     meta["cold_runs"] = cold_runs;
     meta["warm_cycles"] = warm_cycles;
-    meta["budget_ms"] = budget_ms < 0.0 ? 50.0 : budget_ms;
+    SolverOptions budget;
+    apply_budget(budget_ms, &budget);
+    meta["budget_ms"] = budget.time_budget_ms ? nlohmann::json(*budget.time_budget_ms)
+                                              : nlohmann::json(nullptr);  // null: no cutoff
     sim::write_json_file(out_dir + "/meta.json", meta);
   } catch (const sim::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";

@@ -13,6 +13,7 @@
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
@@ -105,7 +106,7 @@ int cmd_report(const std::vector<std::string>& dirs, const std::string& out,
   if (!hist.empty()) {
     // Computation time and iterations of every cycle of every run, in one figure (Fig. 6).
     std::vector<double> ms, it;
-    double cutoff = planner::SolverOptions{}.time_budget_ms;
+    std::optional<double> cutoff = planner::SolverOptions{}.time_budget_ms;
     try {
       for (const auto& d : runs) {
         const sim::RunData r = sim::load_run(d);

@@ -118,6 +118,8 @@ class ConstraintSet {
   virtual void fill_hessian(const Evaluation& e, const double* lambda, double* values) const = 0;
 };
 
+/// Name of the vehicle dynamics' constraint family (the equality constraints).
+inline constexpr const char* kDynamicsSet = "dynamics";
 /// Name of the moving obstacles' constraint family.
 inline constexpr const char* kMovingObstacleSet = "moving_obstacles";
 
@@ -134,6 +136,14 @@ std::vector<std::unique_ptr<ConstraintSet>> make_constraint_sets();
 double huber(double r, double delta, bool smooth);
 double huber_d1(double r, double delta, bool smooth);
 double huber_d2(double r, double delta, bool smooth);
+
+/// Where a constraint family's rows sit in g, recorded when the NLP is built: rows
+/// [offset, offset + rows). Readers locate a family by this table, never by its position.
+struct ConstraintBlock {
+  const ConstraintSet* set = nullptr;
+  int offset = 0;
+  int rows = 0;
+};
 
 /// The assembled NLP: global sparsity, bounds and evaluation into preallocated buffers.
 class TrajectoryNlp {
@@ -157,8 +167,14 @@ class TrajectoryNlp {
 
   void variable_bounds(double* lo, double* hi) const;
   void constraint_bounds(double* lo, double* hi) const;
+  /// The constraint families' rows in g, in the order of constraint_sets().
+  const std::vector<ConstraintBlock>& constraint_blocks() const { return blocks_; }
+  /// The block of the constraint family `name`, or null if there is none.
+  const ConstraintBlock* constraint_block(const std::string& name) const;
   /// Row offset of a constraint family by name, -1 if none.
   int constraint_offset(const std::string& name) const;
+  /// Rows whose lower and upper bounds are equal: the equality constraints as Ipopt counts them.
+  int num_equality_rows() const;
 
   /// Sets the evaluation point; all following calls use it.
   void set_x(const double* x);
@@ -184,13 +200,12 @@ class TrajectoryNlp {
 
   const std::vector<std::unique_ptr<CostTerm>>& cost_terms() const { return costs_; }
   const std::vector<std::unique_ptr<ConstraintSet>>& constraint_sets() const { return cons_; }
-  const Evaluation& evaluation() const { return eval_; }
 
  private:
   NlpData data_;
   std::vector<std::unique_ptr<CostTerm>> costs_;
   std::vector<std::unique_ptr<ConstraintSet>> cons_;
-  std::vector<int> con_offset_;
+  std::vector<ConstraintBlock> blocks_;
   int m_ = 0;
   std::vector<int> jac_rows_, jac_cols_;
   std::vector<int> hess_rows_, hess_cols_;

@@ -23,7 +23,7 @@ inline constexpr double kMaxCoordinate = 1e7;          ///< |x|, |y| [m]
 inline constexpr double kMaxPolylineLength = 10000.0;  ///< each polyline [m]
 inline constexpr size_t kMaxPolylinePoints = 100000;
 inline constexpr double kMaxWeight = 1e6;
-inline constexpr double kMaxTimeBudgetMs = 1e9;
+inline constexpr double kMaxTimeBudgetMs = 1e9;  ///< a given time budget's upper end [ms]
 /// Each moving obstacle adds (n - 1) x circles rows to the NLP.
 inline constexpr size_t kMaxMovingObstacles = 16;
 /// The reference line must come this close to the corridor somewhere [m].
@@ -63,8 +63,9 @@ class Planner {
   /// Plans one cycle. `warm` is the previous cycle's result.warm_start (may be null);
   /// it is used when options.warm_start is set, it is valid, and its reference_id, n and dt match
   /// the problem's; the previous solution is then shifted by `elapsed_s` seconds. The whole call
-  /// (preparation, guess and solve) is cut off after options.time_budget_ms of wall clock; a
-  /// cut-off before Ipopt is a `timeout` whose message says where. Invalid problems or options,
+  /// (preparation, guess and solve) is cut off after options.time_budget_ms of wall clock (when
+  /// given; without it only options.max_iterations ends a solve); a cut-off before Ipopt is a
+  /// `timeout` whose message says where. Invalid problems or options,
   /// and corridors whose sides run against the reference or are swapped, are `invalid_input`.
   PlanResult plan(const PlanningProblem& problem, const WarmStart* warm = nullptr,
                   double elapsed_s = 0.0);

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -110,8 +111,10 @@ struct SolverOptions {
   /// Corners turning towards the corridor are rounded to at least this radius [m]; < 0: the
   /// collision circles' radius + 0.5 m (see corridor_min_radius).
   double smoothing_min_radius = -1.0;
-  bool smooth_huber = true;      ///< pseudo-Huber instead of the exact Huber loss
-  double time_budget_ms = 50.0;  ///< wall-clock cutoff of one plan() call
+  bool smooth_huber = true;  ///< pseudo-Huber instead of the exact Huber loss
+  /// Wall-clock cutoff of one plan() call [ms]; absent: none (the iteration limit alone ends a
+  /// solve, so that a run is reproducible on any machine).
+  std::optional<double> time_budget_ms = 50.0;
   int max_iterations = 300;
   double tol = 1e-5;              ///< Ipopt tol
   double constr_viol_tol = 1e-5;  ///< feasibility of the returned trajectory

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "sim/io/enum_names.hpp"
 #include "sim/io/errors.hpp"
@@ -39,9 +40,26 @@ constexpr EnumName<ProjectionMethod> kProjectionNames[] = {{ProjectionMethod::kI
         [](PlannerSettings& s, const json& v) { v.get_to(s.key); } \
   }
 
+// An optional number: null when absent.
+json optional_json(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+std::optional<double> optional_from(const json& v) {
+  return v.is_null() ? std::nullopt : std::optional<double>(v.get<double>());
+}
+
 std::vector<SettingField> make_fields() {
   SettingField linear_solver = TB_OPTION(linear_solver, K::kChoice, true);
   linear_solver.choices = {"ldl", "mumps", "ma27", "ma57", "ma97"};
+  SettingField time_budget{SettingGroup::kOption,
+                           "time_budget_ms",
+                           K::kOptionalNumber,
+                           true,
+                           {},
+                           [](const PlannerSettings& s) -> json {
+                             return optional_json(s.options.time_budget_ms);
+                           },
+                           [](PlannerSettings& s, const json& v) {
+                             s.options.time_budget_ms = optional_from(v);
+                           }};
   SettingField projection{SettingGroup::kOption,
                           "projection",
                           K::kChoice,
@@ -68,7 +86,7 @@ std::vector<SettingField> make_fields() {
       TB_OPTION(smoothing_max_bulge, K::kNumber, false),
       TB_OPTION(smoothing_min_radius, K::kNumber, true),
       TB_OPTION(smooth_huber, K::kFlag, true),
-      TB_OPTION(time_budget_ms, K::kNumber, true),
+      time_budget,
       TB_OPTION(max_iterations, K::kCount, true),
       TB_OPTION(tol, K::kNumber, true),
       TB_OPTION(constr_viol_tol, K::kNumber, false),
@@ -172,6 +190,10 @@ void read_setting(const SettingField& f, const json& v, const std::string& file,
     case K::kNumber:
       if (!v.is_number()) fail("expected a number, got " + v.dump());
       if (!std::isfinite(v.get<double>())) fail("expected a finite number");
+      break;
+    case K::kOptionalNumber:
+      if (!v.is_null() && !v.is_number()) fail("expected a number or null, got " + v.dump());
+      if (v.is_number() && !std::isfinite(v.get<double>())) fail("expected a finite number");
       break;
     case K::kCount:
       if (!v.is_number_integer() || v.get<long long>() < 1) fail("expected a positive integer");

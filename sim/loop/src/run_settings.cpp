@@ -11,14 +11,14 @@ PlannerSetup planner_setup(const Scenario& s, int iteration_budget) {
   static_cast<PlannerSettings&>(p) = s.planner;
   if (iteration_budget > 0) {
     p.options.max_iterations = iteration_budget;
-    p.options.time_budget_ms = 1e9;  // no wall clock: the run is reproducible on any machine
+    p.options.time_budget_ms.reset();  // no wall clock: the run is reproducible on any machine
   }
   // The stall rescue's cold solve has its own budget (three times the cycle's): a cold start
   // from the P-controller needs more iterations than a warm one, and cutting it short at the
   // cycle's budget kept the stalled plan (issue 8, class 1).
   p.rescue_options = p.options;
   p.rescue_options.max_iterations = 3 * p.options.max_iterations;
-  if (iteration_budget <= 0) p.rescue_options.time_budget_ms = 3.0 * p.options.time_budget_ms;
+  if (p.options.time_budget_ms) p.rescue_options.time_budget_ms = 3.0 * *p.options.time_budget_ms;
   return p;
 }
 

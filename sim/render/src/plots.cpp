@@ -146,7 +146,7 @@ cv::Mat render_profile(const std::vector<Series>& series, const std::string& tit
 }
 
 cv::Mat render_histograms(const std::vector<double>& solve_ms,
-                          const std::vector<double>& iterations, double cutoff_ms,
+                          const std::vector<double>& iterations, std::optional<double> cutoff_ms,
                           const std::string& title, int width, int height) {
   cv::Mat img(height, width, CV_8UC3, cv::Scalar(255, 255, 255));
   text(img, title, cv::Point(10, 22), 0.6, cv::Scalar(0, 0, 0), false);
@@ -196,10 +196,11 @@ cv::Mat render_histograms(const std::vector<double>& solve_ms,
          cv::Point(area.x + area.width - 90, area.y - 6), 0.45, cv::Scalar(0, 0, 0), false);
   };
   const int half = width / 2;
-  const double tmax = std::max(
-      cutoff_ms * 1.1, max_of(solve_ms.empty() ? std::vector<double>{1.0} : solve_ms) * 1.02);
+  const double tmax =
+      std::max(cutoff_ms.value_or(0.0) * 1.1,
+               max_of(solve_ms.empty() ? std::vector<double>{1.0} : solve_ms) * 1.02);
   hist(solve_ms, std::max(0.5, nice(tmax / 60)), tmax, cv::Rect(60, 60, half - 90, height - 110),
-       "computation time [ms]", cutoff_ms);
+       "computation time [ms]", cutoff_ms.value_or(NAN));
   const double imax =
       std::max(10.0, max_of(iterations.empty() ? std::vector<double>{1.0} : iterations) + 1);
   hist(iterations, 1.0, imax, cv::Rect(half + 60, 60, half - 90, height - 110),

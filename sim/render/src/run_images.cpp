@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>
+#include <optional>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
@@ -183,7 +184,7 @@ std::vector<std::string> render_run(const RunData& run, const RenderOptions& o) 
       ms.push_back(c.solve_ms);
       it.push_back(c.iterations);
     }
-    const double cutoff = run.settings.options.time_budget_ms;
+    const std::optional<double> cutoff = run.settings.options.time_budget_ms;
     save("latency_hist.png", render_histograms(ms, it, cutoff,
                                                run.summary.value("scenario", std::string("run")) +
                                                    ": planner per cycle",

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -145,16 +146,23 @@ bool valid_name(const std::string& s) {
          s.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_-") == std::string::npos;
 }
 
-// One `planner:` override, from the text of its YAML scalar to the typed field (the table in
-// planner_settings.hpp says which fields there are and of which kind).
-void apply_planner_override(const Reader& r, const std::string& key, const std::string& value,
-                            PlannerSettings* s) {
+// One `planner:` override, from the text of its YAML scalar (none for a YAML null) to the typed
+// field (the table in planner_settings.hpp says which fields there are and of which kind).
+void apply_planner_override(const Reader& r, const std::string& key,
+                            const std::optional<std::string>& text, PlannerSettings* s) {
   const std::string field = "planner." + key;
   const SettingField* f = find_setting(key);
   if (f == nullptr || !f->in_scenarios) r.fail(field, "unknown planner parameter");
+  if (!text) {
+    if (f->kind != SettingKind::kOptionalNumber) r.fail(field, "expected a value");
+    read_setting(*f, nullptr, r.file, field, s);
+    return;
+  }
+  const std::string& value = *text;
   nlohmann::json v;
   switch (f->kind) {
     case SettingKind::kNumber:
+    case SettingKind::kOptionalNumber:
       v = r.number(YAML::Node(value), field);
       break;
     case SettingKind::kCount:
@@ -356,7 +364,8 @@ Scenario load_scenario(const std::string& path) {
   if (const YAML::Node p = root["planner"]) {
     if (!p.IsMap()) r.fail("planner", "expected a mapping of parameter overrides");
     std::set<std::string> seen;
-    std::vector<std::pair<std::string, std::string>> overrides;  // in file order
+    // In file order; no text for a YAML null (an optional number's "none").
+    std::vector<std::pair<std::string, std::optional<std::string>>> overrides;
     std::function<void(const YAML::Node&, const std::string&)> flatten =
         [&](const YAML::Node& n, const std::string& prefix) {
           for (auto it = n.begin(); it != n.end(); ++it) {
@@ -373,6 +382,8 @@ Scenario load_scenario(const std::string& path) {
               flatten(it->second, k + ".");
             } else if (it->second.IsScalar()) {
               overrides.emplace_back(k, it->second.Scalar());
+            } else if (it->second.IsNull()) {
+              overrides.emplace_back(k, std::nullopt);
             } else {
               r.fail("planner." + k, "expected a value");
             }

@@ -33,6 +33,8 @@ enum class SettingGroup { kOption, kLimit, kWeight, kProblem /* horizon, dt */ }
 
 enum class SettingKind {
   kNumber,   ///< a finite double
+  /// a finite double, or none: null in JSON, null or ~ in YAML (a time budget: no cutoff)
+  kOptionalNumber,
   kCount,    ///< a positive integer
   kInteger,  ///< any integer
   kFlag,     ///< true or false
@@ -48,7 +50,8 @@ struct SettingField {
   /// log records.)
   bool in_scenarios;
   std::vector<std::string> choices;  ///< kChoice
-  /// The value as JSON (number, integer, boolean or string by kind).
+  /// The value as JSON (number, integer, boolean or string by kind; null for an absent optional
+  /// number).
   nlohmann::json (*get)(const PlannerSettings&);
   /// Sets the value from JSON of the field's kind (checked by the caller: see read_setting).
   void (*set)(PlannerSettings&, const nlohmann::json&);

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,9 +33,10 @@ std::vector<Series> trajectory_series(const std::vector<double>& t,
                                       const planner::Limits& limits,
                                       const planner::VehicleParams& veh);
 
-/// Histograms of computation time (with the cutoff marked) and of iterations per cycle.
+/// Histograms of computation time (with the cutoff marked, if there was one) and of iterations
+/// per cycle.
 cv::Mat render_histograms(const std::vector<double>& solve_ms,
-                          const std::vector<double>& iterations, double cutoff_ms,
+                          const std::vector<double>& iterations, std::optional<double> cutoff_ms,
                           const std::string& title, int width, int height);
 
 }  // namespace sim

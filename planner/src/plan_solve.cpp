@@ -1,0 +1,162 @@
+// The solve of one plan() call: Ipopt's application, its options and the run.
+
+#include "plan_solve.hpp"
+
+#include <cstdlib>
+#include <stdexcept>
+
+#include "ipopt_clock.hpp"
+#include "ma27_shim.hpp"
+#include "multiplier_shift.hpp"
+#include "planner/planner.hpp"
+
+namespace planner {
+namespace {
+
+void pack(const Trajectory& t, std::vector<double>& x) {
+  const int n = static_cast<int>(t.states.size());
+  x.resize(kBlockSize * (n - 1));
+  for (int i = 1; i < n; ++i) {
+    double* b = x.data() + var_index(i, 0);
+    const State& s = t.states[i];
+    b[kX] = s.x;
+    b[kY] = s.y;
+    b[kTheta] = s.theta;
+    b[kKappa] = s.kappa;
+    b[kV] = s.v;
+    b[kA] = s.a;
+    b[kJ] = t.controls[i - 1].j;
+    b[kDkappa] = t.controls[i - 1].dkappa;
+  }
+}
+
+// Ipopt's options that stay for the application's life.
+void set_app_options(const SolverOptions& opt, Ipopt::OptionsList& o) {
+  o.SetIntegerValue("print_level", opt.print_level);
+  o.SetStringValue("sb", "yes");
+  o.SetStringValue("print_user_options", "no");
+  if (opt.linear_solver == "ldl") {
+    std::string err;
+    if (!ldl_install_as_ma27(&err)) throw std::runtime_error(err);
+    o.SetStringValue("linear_solver", "ma27");
+    o.SetStringValue("linear_system_scaling", "none");
+    // Our LDL^T refines its own solves against the unregularized matrix until Ipopt's
+    // residual test passes by far; Ipopt's obligatory extra step (a residual through its
+    // compound KKT matrix and another solve) then changes nothing. Ipopt still checks the
+    // residual of every solve and refines when it is too large.
+    o.SetIntegerValue("min_refinement_steps", 0);
+  } else {
+    if (opt.linear_solver == "ma27") ldl_uninstall_ma27();
+    o.SetStringValue("linear_solver", opt.linear_solver);
+  }
+  o.SetStringValue("hessian_approximation", opt.exact_hessian ? "exact" : "limited-memory");
+  o.SetNumericValue("tol", opt.tol);
+  o.SetNumericValue("constr_viol_tol", opt.constr_viol_tol);
+  o.SetNumericValue("acceptable_tol", 1e-4);
+  o.SetNumericValue("acceptable_constr_viol_tol", opt.constr_viol_tol);
+  o.SetIntegerValue("acceptable_iter", 5);
+  o.SetStringValue("mu_strategy", opt.mu_strategy);
+  // A cold start from the P-controller's rollout is often close to the optimum: keep it
+  // close (Ipopt's default pushes it 1e-2 into the bounds). Measured over the built-in
+  // problems: 89 instead of 141 iterations.
+  o.SetNumericValue("bound_push", opt.cold_bound_push);
+  o.SetNumericValue("bound_frac", opt.cold_bound_push);
+  if (opt.linear_solver == "mumps") o.SetIntegerValue("mumps_mem_percent", opt.mumps_mem_percent);
+  for (const auto& [key, value] : opt.ipopt_options) {
+    char* end = nullptr;
+    const long iv = std::strtol(value.c_str(), &end, 10);
+    if (end != value.c_str() && *end == '\0' && o.SetIntegerValue(key, static_cast<int>(iv)))
+      continue;
+    const double dv = std::strtod(value.c_str(), &end);
+    if (end != value.c_str() && *end == '\0' && o.SetNumericValue(key, dv)) continue;
+    o.SetStringValue(key, value);
+  }
+}
+
+}  // namespace
+
+TrajectoryNlp& SolverSession::bind(NlpData d, const Trajectory& guess) {
+  pack(guess, x0_);
+  // The NLP keeps its sparsity between cycles of the same size.
+  const bool same_structure = nlp_ && nlp_->data().n == d.n &&
+                              nlp_->data().num_circles() == d.num_circles() &&
+                              nlp_->data().num_obstacles() == d.num_obstacles();
+  if (same_structure) {
+    nlp_->reset_data(std::move(d));
+  } else {
+    nlp_ = std::make_unique<TrajectoryNlp>(std::move(d));
+    app_ = nullptr;
+  }
+  return *nlp_;
+}
+
+bool SolverSession::shift_duals(const WarmStart& warm, double elapsed_s) {
+  return shift_multipliers(*nlp_, warm, elapsed_s, &zl0_, &zu0_, &lam0_);
+}
+
+std::string SolverSession::make_app(const SolverOptions& opt) {
+  if (std::string err = linear_solver_unavailable(opt.linear_solver); !err.empty()) return err;
+  try {
+    app_ = new Ipopt::IpoptApplication(opt.print_level > 0);
+    set_app_options(opt, *app_->Options());
+    app_->Initialize("");
+  } catch (const std::exception& e) {
+    app_ = nullptr;
+    return e.what();
+  }
+  app_solved_once_ = false;
+  adapter_ = new IpoptAdapter();
+  return "";
+}
+
+// The options of this solve's start: cold, or warm from the shifted multipliers.
+void SolverSession::set_start_options(const SolverOptions& opt, bool dual_warm) {
+  auto o = app_->Options();
+  o->SetIntegerValue("max_iter", opt.max_iterations);
+  if (dual_warm) {
+    o->SetStringValue("warm_start_init_point", "yes");
+    o->SetNumericValue("mu_init", opt.warm_mu_init);
+    o->SetNumericValue("warm_start_bound_push", opt.warm_bound_push);
+    o->SetNumericValue("warm_start_bound_frac", opt.warm_bound_push);
+    o->SetNumericValue("warm_start_slack_bound_push", opt.warm_slack_push);
+    o->SetNumericValue("warm_start_slack_bound_frac", opt.warm_slack_push);
+    o->SetNumericValue("warm_start_mult_bound_push", opt.warm_mult_push);
+  } else {
+    o->SetStringValue("warm_start_init_point", "no");
+    o->SetNumericValue("mu_init", 0.1);
+  }
+}
+
+SolveRun SolverSession::solve(const SolverOptions& opt, bool dual_warm,
+                              Clock::time_point deadline) {
+  SolveRun run;
+  if (!opt.reuse_solver) app_ = nullptr;
+  if (!Ipopt::IsValid(app_)) {
+    run.error = make_app(opt);
+    if (!run.error.empty()) return run;
+  }
+  set_start_options(opt, dual_warm);
+  TrajectoryNlp& nlp = *nlp_;
+  adapter_->prepare(&nlp, &x0_, dual_warm ? &zl0_ : nullptr, dual_warm ? &zu0_ : nullptr,
+                    dual_warm ? &lam0_ : nullptr, deadline, opt.constr_viol_tol);
+  // The KKT matrix's primal/dual split for our LDL^T: Ipopt's equality rows are those with equal
+  // bounds, wherever they stand in g.
+  const int m_eq = nlp.num_equality_rows();
+  ldl_set_kkt_layout(nlp.num_vars(), m_eq, nlp.num_constraints() - m_eq);
+  ipopt_clock::fast.store(opt.fast_ipopt_clock, std::memory_order_relaxed);
+  const auto t_solve = Clock::now();
+  try {
+    run.status = app_solved_once_ ? app_->ReOptimizeTNLP(adapter_) : app_->OptimizeTNLP(adapter_);
+    app_solved_once_ = true;
+  } catch (const std::exception& e) {
+    app_ = nullptr;
+    run.error = std::string("Ipopt threw: ") + e.what();
+  } catch (...) {
+    app_ = nullptr;
+    run.error = "Ipopt threw an exception";
+  }
+  run.solve_ms = std::chrono::duration<double, std::milli>(Clock::now() - t_solve).count();
+  return run;
+}
+
+}  // namespace planner
