@@ -8,10 +8,13 @@ add_executable(planner_tests
   planner/test_kinematics.cpp
   planner/test_moving_obstacles.cpp
   planner/test_plan_record.cpp
+  planner/test_plan_setup.cpp
   planner/test_planner.cpp
   planner/test_sparse_ldl.cpp
 )
 target_link_libraries(planner_tests PRIVATE planner Eigen3::Eigen GTest::gtest_main)  # Eigen: dense checks
+# The planner's private units (plan_setup, plan_precheck) are tested directly too.
+target_include_directories(planner_tests PRIVATE ${CMAKE_SOURCE_DIR}/planner/src)
 gtest_discover_tests(planner_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(sim_io_tests sim/io/test_geometry.cpp sim/io/test_planner_settings.cpp

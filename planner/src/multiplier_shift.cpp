@@ -82,7 +82,8 @@ bool shift_multipliers(const TrajectoryNlp& nlp, const WarmStart& warm, double e
         double value = 0.0;
         if (obstacles) {
           const int o = prev_index[q / nc];
-          if (o >= 0) value = warm.lambda[prev_off + (src - 1) * prev_obstacles * nc + o * nc + q % nc];
+          if (o >= 0)
+            value = warm.lambda[prev_off + (src - 1) * prev_obstacles * nc + o * nc + q % nc];
         } else if (!(dynamics && beyond)) {
           value = warm.lambda[prev_off + (src - 1) * k + q];
         }

@@ -12,10 +12,9 @@ namespace planner {
 
 bool warm_start_usable(const SolverOptions& opt, const WarmStart* warm, const PlanningProblem& p,
                        int n, double elapsed_s) {
-  return opt.warm_start && warm != nullptr && warm->valid &&
-         warm->reference_id == p.reference_id && warm->n == n &&
-         std::abs(warm->dt - p.dt) < 1e-12 && std::isfinite(elapsed_s) && elapsed_s >= 0.0 &&
-         warm->z_lower.size() == static_cast<size_t>(kBlockSize * (n - 1));
+  return opt.warm_start && warm != nullptr && warm->valid && warm->reference_id == p.reference_id &&
+         warm->n == n && std::abs(warm->dt - p.dt) < 1e-12 && std::isfinite(elapsed_s) &&
+         elapsed_s >= 0.0 && warm->z_lower.size() == static_cast<size_t>(kBlockSize * (n - 1));
 }
 
 namespace {

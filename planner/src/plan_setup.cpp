@@ -88,8 +88,8 @@ StartBand start_band(const NlpData& d, double left_margin, double right_margin,
   // curvature and acceleration barely change): a start heading at a boundary can be inside now
   // and unavoidably too close after 0.1 s.
   const std::vector<double> deficit1 =
-      deficits(d, integrate_step(d.start, Control{0.0, 0.0}, d.dt, d.quadrature_order),
-               left_margin, right_margin);
+      deficits(d, integrate_step(d.start, Control{0.0, 0.0}, d.dt, d.quadrature_order), left_margin,
+               right_margin);
   // The smoothing's margins widen the clearance from each boundary.
   const double side_lower[2] = {R + left_margin, R + right_margin};
   b.corridor_lower.resize((n - 1) * 2 * nc);
@@ -145,8 +145,7 @@ ProblemSetup set_up_problem(const PlanningProblem& p, const SolverOptions& opt,
   s.front_s = p0.s + lf * std::cos(d.start.theta - p0.heading);
   double t_stop = 0.0;
   s.stop_distance = min_stopping_distance(p.start.v, p.start.a, p.limits, &t_stop);
-  s.travel =
-      travel_limit_setup(p.max_travel, p0.s, s.front_s, s.stop_distance, t_stop, p.horizon);
+  s.travel = travel_limit_setup(p.max_travel, p0.s, s.front_s, s.stop_distance, t_stop, p.horizon);
   d.travel_limited = s.travel.limited;
   if (s.travel.limited) d.travel_limit_s = s.travel.limit_s;
   d.travel_stop_coef = s.travel.stop_coef;

@@ -194,8 +194,7 @@ PlanResult Planner::plan(const PlanningProblem& p, const WarmStart* warm, double
   const auto t_guess = Clock::now();
   if (I.gl.nodes.size() != static_cast<size_t>(opt.quadrature_order))
     I.gl = GaussLegendre::make(opt.quadrature_order);
-  const InitialGuess guess =
-      initial_guess(setup, p, opt, cor, warm, elapsed_s, I.gl, call.budget);
+  const InitialGuess guess = initial_guess(setup, p, opt, cor, warm, elapsed_s, I.gl, call.budget);
   if (call.budget.passed() || static_cast<int>(guess.trajectory.states.size()) != setup.nlp.n)
     return call.cut_off("in the initial guess");
   r.guess_states = guess.trajectory.states;

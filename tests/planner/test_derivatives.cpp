@@ -316,3 +316,39 @@ TEST(Values, ObjectiveAndConstraintsFollowThePapersFormulas) {
 
 }  // namespace
 }  // namespace planner
+
+namespace planner {
+namespace {
+
+// The block table recorded when the NLP is built tiles the rows in the families' order, each
+// block as long as its family says; the equality rows (equal bounds, as Ipopt counts them) are
+// the dynamics' 6 per step, wherever their block stands.
+TEST(ConstraintBlocks, TileTheRowsAndLocateEachFamily) {
+  auto f = testing::make_fixture(builtin_problem("yield_oncoming").problem, true);
+  const TrajectoryNlp& nlp = *f.nlp;
+  const NlpData& d = nlp.data();
+  ASSERT_EQ(nlp.constraint_blocks().size(), nlp.constraint_sets().size());
+  int next = 0;
+  for (size_t b = 0; b < nlp.constraint_blocks().size(); ++b) {
+    const ConstraintBlock& block = nlp.constraint_blocks()[b];
+    EXPECT_EQ(block.set, nlp.constraint_sets()[b].get());
+    EXPECT_EQ(block.offset, next);
+    EXPECT_EQ(block.rows, block.set->rows(d));
+    EXPECT_EQ(nlp.constraint_block(block.set->name()), &block);
+    EXPECT_EQ(nlp.constraint_offset(block.set->name()), block.offset);
+    next += block.rows;
+  }
+  EXPECT_EQ(next, nlp.num_constraints());
+  EXPECT_EQ(nlp.constraint_block("no_such_family"), nullptr);
+  EXPECT_EQ(nlp.constraint_offset("no_such_family"), -1);
+  ASSERT_NE(nlp.constraint_block(kDynamicsSet), nullptr);
+  EXPECT_EQ(nlp.constraint_block(kDynamicsSet)->rows, 6 * (d.n - 1));
+  EXPECT_EQ(nlp.num_equality_rows(), 6 * (d.n - 1));
+  ASSERT_GT(d.num_obstacles(), 0);
+  EXPECT_EQ(nlp.constraint_block(kMovingObstacleSet)->rows,
+            (d.n - 1) * d.num_circles() * d.num_obstacles());
+  EXPECT_EQ(nlp.constraint_block("corridor")->rows, (d.n - 1) * 2 * d.num_circles());
+}
+
+}  // namespace
+}  // namespace planner

@@ -584,6 +584,20 @@ TEST(Planner, ATinyBudgetCutsTheSolveOff) {
   }
 }
 
+// Without a time budget only the iteration limit ends a solve: the same iterations and plan as
+// with a budget far beyond the solve's time, and no cut-off.
+TEST(Planner, WithoutATimeBudgetNothingIsCutOff) {
+  SolverOptions o;
+  o.time_budget_ms.reset();
+  const PlanResult r = Planner(o).plan(builtin_problem("fig5_obstacle").problem);
+  const PlanResult u = Planner(unhurried()).plan(builtin_problem("fig5_obstacle").problem);
+  ASSERT_TRUE(has_trajectory(r.status)) << r.message;
+  EXPECT_FALSE(r.cut_off_by_time);
+  EXPECT_EQ(r.iterations, u.iterations);
+  ASSERT_EQ(r.states.size(), u.states.size());
+  EXPECT_EQ(r.states.back().x, u.states.back().x);
+}
+
 // The README's claims about the limited-memory Hessian: it solves the cruise with more
 // iterations than the exact Hessian, and does not solve the S-curve within 300 iterations.
 TEST(Planner, LimitedMemoryHessianNeedsMoreIterations) {

@@ -49,17 +49,14 @@ std::optional<double> optional_from(const json& v) {
 std::vector<SettingField> make_fields() {
   SettingField linear_solver = TB_OPTION(linear_solver, K::kChoice, true);
   linear_solver.choices = {"ldl", "mumps", "ma27", "ma57", "ma97"};
-  SettingField time_budget{SettingGroup::kOption,
-                           "time_budget_ms",
-                           K::kOptionalNumber,
-                           true,
-                           {},
-                           [](const PlannerSettings& s) -> json {
-                             return optional_json(s.options.time_budget_ms);
-                           },
-                           [](PlannerSettings& s, const json& v) {
-                             s.options.time_budget_ms = optional_from(v);
-                           }};
+  SettingField time_budget{
+      SettingGroup::kOption,
+      "time_budget_ms",
+      K::kOptionalNumber,
+      true,
+      {},
+      [](const PlannerSettings& s) -> json { return optional_json(s.options.time_budget_ms); },
+      [](PlannerSettings& s, const json& v) { s.options.time_budget_ms = optional_from(v); }};
   SettingField projection{SettingGroup::kOption,
                           "projection",
                           K::kChoice,

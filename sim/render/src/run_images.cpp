@@ -5,10 +5,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>
-#include <optional>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
+#include <optional>
 #include <sstream>
 
 #include "draw.hpp"

@@ -36,6 +36,8 @@ json changed(const SettingField& f, const PlannerSettings& s) {
   switch (f.kind) {
     case SettingKind::kNumber:
       return v.get<double>() + 0.125;
+    case SettingKind::kOptionalNumber:
+      return v.is_null() ? json(40.0) : json(v.get<double>() + 0.125);
     case SettingKind::kCount:
     case SettingKind::kInteger:
       return v.get<int>() + 3;
@@ -95,6 +97,31 @@ TEST(PlannerSettings, KindsAreCheckedWithTheFieldInTheMessage) {
   EXPECT_EQ(error_of(*find_setting("projection"), "nearest"),
             "f.json: projection: expected index or linear, got 'nearest'");
   EXPECT_EQ(error_of(*find_setting("limits.a_max"), 3.0), "");
+}
+
+// "No cutoff" is an absent time budget, null in files; a number (also an old file's 1e9, the
+// sentinel before the budget became optional) is read as that budget.
+TEST(PlannerSettings, AnAbsentTimeBudgetIsNullAndOldNumbersStillLoad) {
+  const SettingField& f = *find_setting("time_budget_ms");
+  EXPECT_EQ(f.kind, SettingKind::kOptionalNumber);
+  PlannerSettings s;
+  EXPECT_EQ(f.get(s), json(50.0));
+  s.options.time_budget_ms.reset();
+  const json j = settings_json(s, {SettingGroup::kOption});
+  ASSERT_TRUE(j.contains("time_budget_ms"));
+  EXPECT_TRUE(j["time_budget_ms"].is_null());
+  PlannerSettings r;  // 50 ms by default
+  read_settings_json(j, {SettingGroup::kOption}, "run.json", "planner.", true, {}, &r);
+  EXPECT_FALSE(r.options.time_budget_ms.has_value());
+  read_setting(f, 1e9, "run.json", "planner.time_budget_ms", &r);
+  EXPECT_EQ(r.options.time_budget_ms, 1e9);
+  EXPECT_EQ(error_of(f, "fast"), "f.json: time_budget_ms: expected a number or null, got \"fast\"");
+  EXPECT_EQ(error_of(f, json::array()),
+            "f.json: time_budget_ms: expected a number or null, got []");
+  // Through the problem log's options, as planner_bench --replay reads them.
+  planner::SolverOptions o;
+  o.time_budget_ms.reset();
+  EXPECT_FALSE(options_from_json(options_to_json(o), "problems.bin").time_budget_ms.has_value());
 }
 
 TEST(PlannerSettings, GroupsRejectUnknownKeysAndMayRequireAll) {

@@ -99,6 +99,17 @@ TEST(Scenario, PlannerOverridesApply) {
   EXPECT_EQ(s.planner.options.tol, planner::SolverOptions{}.tol);
 }
 
+// A YAML null (null, ~ or nothing) lifts the wall-clock cutoff; other fields need a value.
+TEST(Scenario, ANullTimeBudgetMeansNoCutoff) {
+  const std::string file = testing::TempDir() + "/n.yaml";
+  for (const char* none : {"null", "~", ""}) {
+    std::ofstream(file) << base("", std::string("planner: {time_budget_ms: ") + none + "}\n");
+    EXPECT_FALSE(load_scenario(file).planner.options.time_budget_ms.has_value()) << none;
+  }
+  EXPECT_NE(scenario_error(base("", "planner: {tol: ~}\n")).find("planner.tol: expected a value"),
+            std::string::npos);
+}
+
 // The README's example scenario is a valid scenario: it loads, checks against its map, and its
 // loop settings and flow arrive as written.
 TEST(Scenario, ReadmeExampleLoads) {

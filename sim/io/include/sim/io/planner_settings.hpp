@@ -32,7 +32,7 @@ PlannerSettings closed_loop_defaults();
 enum class SettingGroup { kOption, kLimit, kWeight, kProblem /* horizon, dt */ };
 
 enum class SettingKind {
-  kNumber,   ///< a finite double
+  kNumber,  ///< a finite double
   /// a finite double, or none: null in JSON, null or ~ in YAML (a time budget: no cutoff)
   kOptionalNumber,
   kCount,    ///< a positive integer
