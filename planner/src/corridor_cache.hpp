@@ -17,7 +17,6 @@ class CorridorCache {
   const PreparedCorridor& prepare(const PlanningProblem& p, const CorridorOptions& options);
   /// The options the kept corridor was prepared with.
   const CorridorOptions& options() const { return options_; }
-  void clear() { corridor_.reset(); }
 
  private:
   Polyline2 reference_, left_, right_;

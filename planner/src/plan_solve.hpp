@@ -33,8 +33,6 @@ class SolverSession {
   /// The bound and constraint multipliers of `warm` shifted by `elapsed_s` onto the bound NLP
   /// (shift_multipliers); false if warm's layout does not fit it.
   bool shift_duals(const WarmStart& warm, double elapsed_s);
-  /// Drops the Ipopt application (new options, or a solve that threw).
-  void reset_app() { app_ = nullptr; }
   /// Ipopt on the bound NLP from its starting point (and the shifted multipliers if
   /// `dual_warm`) with opt's options, cut off at `deadline` (max: never). Makes the Ipopt
   /// application first if there is none (or !opt.reuse_solver).

@@ -97,12 +97,6 @@ Planner::~Planner() = default;
 
 const SolverOptions& Planner::options() const { return impl_->opt; }
 
-void Planner::set_options(const SolverOptions& options) {
-  impl_->opt = options;
-  impl_->session.reset_app();
-  impl_->corridors.clear();
-}
-
 namespace {
 
 // One plan() call's clock, wall-clock budget and result under construction.

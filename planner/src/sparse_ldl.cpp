@@ -156,7 +156,6 @@ bool SparseLdl::factorize(const std::vector<double>& values, const LdlOptions& o
     }
   }
   neg_ = 0;
-  dyn_ = 0;
   std::fill(lnz_.begin(), lnz_.end(), 0);
   for (int k = 0; k < n; ++k) {
     // Row k of L by a sparse triangular solve along the elimination tree (up-looking LDL^T).
@@ -179,7 +178,6 @@ bool SparseLdl::factorize(const std::vector<double>& values, const LdlOptions& o
     if (!(std::abs(d) >= opt.tiny_pivot)) {
       if (sign_[k] == 0 || !std::isfinite(d)) return false;
       d = sign_[k] * opt.dynamic_reg;
-      ++dyn_;
       regularized = true;
     }
     d_[k] = d;

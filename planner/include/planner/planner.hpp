@@ -71,7 +71,6 @@ class Planner {
                   double elapsed_s = 0.0);
 
   const SolverOptions& options() const;
-  void set_options(const SolverOptions& options);
 
  private:
   struct Impl;

@@ -48,7 +48,6 @@ class SparseLdl {
   void solve(double* b) const;
 
   int negative_pivots() const { return neg_; }
-  int regularized_pivots() const { return dyn_; }
   int n() const { return n_; }
   long nnz_factor() const { return static_cast<long>(li_.size()); }
 
@@ -71,7 +70,7 @@ class SparseLdl {
   std::vector<double> lx_, d_;
   mutable std::vector<double> y_, r_, dx_, rhs_;
   mutable std::vector<int> flag_, pattern_;
-  int neg_ = 0, dyn_ = 0;
+  int neg_ = 0;
   int refinement_ = 2;
   double refinement_tol_ = 0.0;
   double k_max_ = 0.0;  // largest |entry| of the unregularized matrix
