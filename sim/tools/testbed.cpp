@@ -14,6 +14,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <optional>
 #include <sstream>
 
 #include "sim/campaign/random_family.hpp"
@@ -105,7 +106,7 @@ int cmd_report(const std::vector<std::string>& dirs, const std::string& out,
   if (!hist.empty()) {
     // Computation time and iterations of every cycle of every run, in one figure (Fig. 6).
     std::vector<double> ms, it;
-    double cutoff = planner::SolverOptions{}.time_budget_ms;
+    std::optional<double> cutoff = planner::SolverOptions{}.time_budget_ms;
     try {
       for (const auto& d : runs) {
         const sim::RunData r = sim::load_run(d);
