@@ -1,6 +1,7 @@
 add_library(planner
   src/box_distance.cpp
   src/builtin_problems.cpp
+  src/circles.cpp
   src/corridor.cpp
   src/initial_guess.cpp
   src/ipopt_adapter.cpp

@@ -112,15 +112,12 @@ bool has_trajectory(PlanStatus s) {
 }
 
 CollisionCircles default_circles(const VehicleParams& veh) {
-  const double hw = 0.5 * veh.width;
-  CollisionCircles c;
-  c.offsets = {0.0, veh.wheelbase};
-  c.radius = std::max(std::hypot(veh.rear_overhang, hw), std::hypot(veh.front_overhang(), hw));
-  return c;
+  return collision_circles(veh, SolverOptions{}.num_circles);
 }
 
 double corridor_min_radius(const SolverOptions& o, const VehicleParams& veh) {
-  return o.smoothing_min_radius >= 0.0 ? o.smoothing_min_radius : default_circles(veh).radius + 0.5;
+  return o.smoothing_min_radius >= 0.0 ? o.smoothing_min_radius
+                                     : collision_circles(veh, o.num_circles).radius + 0.5;
 }
 
 CorridorOptions corridor_options(const SolverOptions& opt, const VehicleParams& veh) {
@@ -298,7 +295,7 @@ PlanResult Planner::plan(const PlanningProblem& p, const WarmStart* warm, double
   d.n = n;
   d.dt = dt;
   d.vehicle = p.vehicle;
-  d.circles = default_circles(p.vehicle);
+  d.circles = collision_circles(p.vehicle, opt.num_circles);
   d.limits = p.limits;
   d.weights = p.weights;
   d.target_speed = p.target_speed;
@@ -396,11 +393,11 @@ PlanResult Planner::plan(const PlanningProblem& p, const WarmStart* warm, double
     const double progress =
         p.limits.theta_diff_max < 0.5 * kPi ? d_stop * std::cos(p.limits.theta_diff_max) : 0.0;
     // Up to where the front circle's centre can get (the travel limit holds the front bumper,
-    // the front overhang ahead of it): the builder stops the bumper just before a narrowing,
-    // and the corner rounding there must not make the stop infeasible (issue 8, class 3).
+    // ahead of that centre): the builder stops the bumper just before a narrowing, and the
+    // corner rounding there must not make the stop infeasible (issue 8, class 3).
     const double s_hi = p0.s + lf * std::cos(d.start.theta - p0.heading) + progress;
-    const double s_end =
-        std::min(s_hi, d.travel_limited ? d.travel_limit_s : s_hi) - p.vehicle.front_overhang();
+    const double s_end = std::min(s_hi, d.travel_limited ? d.travel_limit_s : s_hi) -
+                         (lf - d.circles.offsets.back());
     for (double s = p0.s; s <= s_end; s += 0.5) {
       if (budget.passed()) return cut_off("in the corridor width check");
       const double w = corridor_width_at(cor, s);

@@ -58,6 +58,10 @@ std::vector<Config> all_configs() {
       {"no_solver_reuse", [](SolverOptions& o) { o.reuse_solver = false; }},
       {"corridor_guess", [](SolverOptions& o) { o.guess_follows_corridor = true; }},
       {"rusage_clock", [](SolverOptions& o) { o.fast_ipopt_clock = false; }},
+      // The collision circles (issue 8, class 7): the paper's two, or 3 or 4 covering the car.
+      {"circles2", [](SolverOptions& o) { o.num_circles = 2; }},
+      {"circles3", [](SolverOptions& o) { o.num_circles = 3; }},
+      {"circles4", [](SolverOptions& o) { o.num_circles = 4; }},
   };
 }
 
@@ -139,7 +143,7 @@ std::vector<Sample> run_warm(const Case& c, const SolverOptions& o, int cycles) 
 
 // The cold solution drawn like the paper's figures: scene and profiles.
 void render_problem(const std::string& dir, const Case& c, const PlanResult& r,
-                    const std::vector<planner::Box>& obstacles) {
+                    const std::vector<planner::Box>& obstacles, int num_circles) {
   sim::SceneInput s;
   s.reference = r.used_reference;
   s.left = r.used_left;
@@ -149,7 +153,7 @@ void render_problem(const std::string& dir, const Case& c, const PlanResult& r,
   s.has_ego = true;
   s.ego = c.problem.start;
   s.vehicle = c.problem.vehicle;
-  s.circles = planner::default_circles(c.problem.vehicle);
+  s.circles = planner::collision_circles(c.problem.vehicle, num_circles);
   for (const auto& b : obstacles)
     s.actors.push_back({"obstacle", "parked", {b.x, b.y, b.heading, b.length, b.width}, 0.0});
   std::ostringstream cap;
@@ -198,7 +202,8 @@ void write_problem_outputs(const std::string& dir, const Case& c, const SolverOp
   const PlanResult& r = *result;
   sim::write_trajectory_csv(dir + "/trajectory.csv", r.t, r.states, r.controls);
   sim::write_corridor_csv(dir + "/corridor.csv", r.used_reference, r.used_left, r.used_right);
-  sim::write_json_file(dir + "/problem.json", sim::problem_to_json(c.name, c.problem));
+  sim::write_json_file(dir + "/problem.json",
+                       sim::problem_to_json(c.name, c.problem, o.num_circles));
   // The initial guess too, for the figures.
   std::vector<double> tg(r.guess_states.size());
   for (size_t k = 0; k < tg.size(); ++k) tg[k] = k * c.problem.dt;
@@ -364,6 +369,7 @@ int main(int argc, char** argv) {
       PlanResult r;
       const std::string dir = out_dir + "/" + c.name;
       SolverOptions o;
+      o.num_circles = np.num_circles;
       if (!configs_arg.empty()) {
         bool found = false;
         for (auto& cfg : all_configs()) {
@@ -378,7 +384,7 @@ int main(int argc, char** argv) {
       check_options(o, "--configs/--budget-ms");
       claim_out_dir(out_dir);
       write_problem_outputs(dir, c, o, &r);
-      if (render) render_problem(dir, c, r, {});
+      if (render) render_problem(dir, c, r, {}, o.num_circles);
       nlohmann::json res = {{"status", planner::to_string(r.status)},
                             {"message", r.message},
                             {"iterations", r.iterations},
@@ -422,7 +428,7 @@ int main(int argc, char** argv) {
       SolverOptions base;
       apply_budget(budget_ms, &base);
       write_problem_outputs(out_dir + "/" + c.name, c, base, &r);
-      if (render) render_problem(out_dir + "/" + c.name, c, r, c.obstacles);
+      if (render) render_problem(out_dir + "/" + c.name, c, r, c.obstacles, base.num_circles);
       for (const Config& cfg : configs) {
         SolverOptions o;
         cfg.apply(o);

@@ -110,6 +110,9 @@ struct SolverOptions {
   /// Corners turning towards the corridor are rounded to at least this radius [m]; < 0: the
   /// collision circles' radius + 0.5 m (see corridor_min_radius).
   double smoothing_min_radius = -1.0;
+  /// Collision circles of the body (see collision_circles): 2 is the paper's pair at the axles;
+  /// 3 or 4 cover the footprint with smaller circles (narrower gaps passable, more NLP rows).
+  int num_circles = 2;
   bool smooth_huber = true;      ///< pseudo-Huber instead of the exact Huber loss
   double time_budget_ms = 50.0;  ///< wall-clock cutoff of one plan() call
   int max_iterations = 300;
@@ -208,13 +211,24 @@ struct CollisionCircles {
   double radius = 0.0;
 };
 
-/// The paper's two circles at the rear- and front-axle midpoints. The radius covers the
-/// footprint's corners from the nearer axle; against a straight or outward-bending boundary this
-/// keeps the whole rectangle inside (the distance to a line is affine along the body).
+/// The collision circles of `count` (2..4; otherwise std::invalid_argument) circles of equal
+/// radius along the body's axis.
+/// - 2: the paper's circles at the rear- and front-axle midpoints. The radius covers the
+///   footprint's corners from the nearer axle; against a straight or outward-bending boundary this
+///   keeps the whole rectangle inside (the distance to a line is affine along the body), but parts
+///   of the body between the axles are outside both circles (with the default car, 0.24 m of its
+///   axis and more of its sides).
+/// - k >= 3: the k circles cover the whole length x width rectangle: each covers a sub-rectangle
+///   of length / k x width about its centre, so the centres sit at (i + 1/2) length / k from the
+///   rear bumper (offsets from the rear axle: minus rear_overhang) and the radius is
+///   hypot(length / (2k), width / 2), the smallest with which they cover it.
+CollisionCircles collision_circles(const VehicleParams& veh, int count);
+
+/// The circles of the default options (collision_circles with SolverOptions{}.num_circles).
 CollisionCircles default_circles(const VehicleParams& veh);
 
 /// The radius to which corridor corners turning towards the corridor are rounded at least:
-/// `smoothing_min_radius`, or if that is < 0 the circles' radius plus 0.5 m. A fillet larger
+/// `smoothing_min_radius`, or if that is < 0 the radius of the options' circles plus 0.5 m. A fillet larger
 /// than the circles keeps their clearance smooth in the corner: with a smaller one, the distance
 /// to the boundary has a kink along the corner's bisector exactly where a circle touches both
 /// edges, and Ipopt cycles between the two edges' normals (measured: 300 iterations without

@@ -67,6 +67,7 @@ std::vector<SettingField> make_fields() {
       TB_OPTION(smoothing_max_cut, K::kNumber, true),
       TB_OPTION(smoothing_max_bulge, K::kNumber, false),
       TB_OPTION(smoothing_min_radius, K::kNumber, true),
+      TB_OPTION(num_circles, K::kCount, true),
       TB_OPTION(smooth_huber, K::kFlag, true),
       TB_OPTION(time_budget_ms, K::kNumber, true),
       TB_OPTION(max_iterations, K::kCount, true),

@@ -123,7 +123,8 @@ std::vector<planner::MovingObstacle> moving_obstacles(const json& j, const std::
 NamedProblem problem_from_json(const json& j, const std::string& file) {
   std::set<std::string> top = {
       "name", "dt",    "horizon",      "start",      "target_speed", "vehicle", "reference",
-      "left", "right", "reference_id", "max_travel", "limits",       "weights", "moving_obstacles"};
+      "left", "right", "reference_id", "max_travel", "limits",       "weights", "moving_obstacles",
+      "num_circles"};
   top.insert(kDerived.begin(), kDerived.end());
   check_keys(j, top, file, "");
   NamedProblem out;
@@ -176,6 +177,12 @@ NamedProblem problem_from_json(const json& j, const std::string& file) {
     read_settings_json(j["weights"], {SettingGroup::kWeight}, file, "weights.", false, {},
                        &settings);
   }
+  if (j.contains("num_circles")) {
+    read_setting(*find_setting("num_circles"), j["num_circles"], file, "num_circles", &settings);
+    const std::string err = planner::validate_options(settings.options);
+    if (!err.empty()) throw InputError(file, "num_circles", err.substr(err.find(':') + 2));
+  }
+  out.num_circles = settings.options.num_circles;
   p.horizon = settings.horizon;
   p.dt = settings.dt;
   p.limits = settings.limits;
@@ -186,7 +193,7 @@ NamedProblem problem_from_json(const json& j, const std::string& file) {
                      err.substr(colon == std::string::npos ? 0 : colon + 2));
   }
   // Derived keys must agree with what they are derived from: a reader may have edited one.
-  const json derived = problem_to_json(out.name, p);
+  const json derived = problem_to_json(out.name, p, out.num_circles);
   for (const auto& key : kDerived) {
     if (!j.contains(key)) continue;
     const json& a = j.at(key);
@@ -248,8 +255,9 @@ NamedProblem load_problem_json(const std::string& path) {
   return problem_from_json(j, path);
 }
 
-json problem_to_json(const std::string& name, const planner::PlanningProblem& p) {
-  const planner::CollisionCircles c = planner::default_circles(p.vehicle);
+json problem_to_json(const std::string& name, const planner::PlanningProblem& p,
+                     int num_circles) {
+  const planner::CollisionCircles c = planner::collision_circles(p.vehicle, num_circles);
   const planner::Limits& l = p.limits;
   json j;
   j["name"] = name;
@@ -271,6 +279,7 @@ json problem_to_json(const std::string& name, const planner::PlanningProblem& p)
   j["right"] = polyline_json(p.right);
   j["reference_id"] = p.reference_id;
   j["max_travel"] = p.max_travel;
+  j["num_circles"] = num_circles;
   j["limits"] = settings_json(settings, {SettingGroup::kLimit});
   j["weights"] = settings_json(settings, {SettingGroup::kWeight});
   if (!p.moving_obstacles.empty()) {

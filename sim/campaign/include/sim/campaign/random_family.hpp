@@ -5,7 +5,7 @@
 /// and target speeds). A draw is the text of an ordinary scenario file (sim::load_scenario), so
 /// it can be re-run and debugged alone. Its expected outcome follows from the geometry (see the
 /// README, "Random scenario families"): `passable` families keep only parked cars that leave a
-/// gap the two-circle vehicle model can pass and routes whose turns the car can make; `narrow`
+/// gap the default collision circles can pass and routes whose turns the car can make; `narrow`
 /// families draw gaps between the car's width and that, which a careful driver still passes.
 
 #include <yaml-cpp/yaml.h>
@@ -75,7 +75,8 @@ struct DrawnScenario {
   int attempts = 0;    ///< draws tried (1 = the first was kept)
 };
 
-/// The width a parked car must leave free for the two-circle model to pass: the circles'
+/// The width a parked car must leave free for the default collision circles (families run with
+/// the default planner options) to pass: the circles'
 /// diameter plus twice the obstacle margin [m].
 double passable_gap(const planner::VehicleParams& veh, double obstacle_margin);
 /// The narrowest gap of a `narrow` family: the car's width plus twice the margin [m].
