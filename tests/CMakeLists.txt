@@ -2,6 +2,7 @@ include(GoogleTest)
 
 add_executable(planner_tests
   planner/test_allocation.cpp
+  planner/test_circles.cpp
   planner/test_derivatives.cpp
   planner/test_geometry.cpp
   planner/test_initial_guess.cpp

@@ -19,8 +19,7 @@ CollisionCircles collision_circles(const VehicleParams& veh, int count) {
   }
   // Each circle covers a length / count slice of the body about its centre.
   const double half_slice = 0.5 * veh.length / count;
-  for (int i = 0; i < count; ++i)
-    c.offsets.push_back((2 * i + 1) * half_slice - veh.rear_overhang);
+  for (int i = 0; i < count; ++i) c.offsets.push_back((2 * i + 1) * half_slice - veh.rear_overhang);
   c.radius = std::hypot(half_slice, hw);
   return c;
 }

@@ -117,7 +117,7 @@ CollisionCircles default_circles(const VehicleParams& veh) {
 
 double corridor_min_radius(const SolverOptions& o, const VehicleParams& veh) {
   return o.smoothing_min_radius >= 0.0 ? o.smoothing_min_radius
-                                     : collision_circles(veh, o.num_circles).radius + 0.5;
+                                       : collision_circles(veh, o.num_circles).radius + 0.5;
 }
 
 CorridorOptions corridor_options(const SolverOptions& opt, const VehicleParams& veh) {

@@ -41,12 +41,14 @@ std::vector<double> densify(const std::vector<HessEntry>& pat, const std::vector
 struct Case {
   std::string problem;
   bool travel;
+  int circles = 2;  ///< SolverOptions::num_circles
 };
 
 class Derivatives : public ::testing::TestWithParam<Case> {};
 
 TEST_P(Derivatives, CostTermsMatchFiniteDifferences) {
-  auto f = make_fixture(builtin_problem(GetParam().problem).problem, GetParam().travel);
+  auto f = make_fixture(builtin_problem(GetParam().problem).problem, GetParam().travel,
+                        GetParam().circles);
   const NlpData& d = f.nlp->data();
   const int n = d.num_vars();
   std::mt19937 rng(42);
@@ -88,7 +90,8 @@ TEST_P(Derivatives, CostTermsMatchFiniteDifferences) {
 }
 
 TEST_P(Derivatives, ConstraintsMatchFiniteDifferences) {
-  auto f = make_fixture(builtin_problem(GetParam().problem).problem, GetParam().travel);
+  auto f = make_fixture(builtin_problem(GetParam().problem).problem, GetParam().travel,
+                        GetParam().circles);
   const NlpData& d = f.nlp->data();
   const int n = d.num_vars();
   std::mt19937 rng(7);
@@ -150,7 +153,8 @@ TEST_P(Derivatives, ConstraintsMatchFiniteDifferences) {
 // The assembled NLP (global sparsity, scatter of every block) against finite differences of
 // the assembled objective and constraints.
 TEST_P(Derivatives, AssembledProblemMatchesFiniteDifferences) {
-  auto f = make_fixture(builtin_problem(GetParam().problem).problem, GetParam().travel);
+  auto f = make_fixture(builtin_problem(GetParam().problem).problem, GetParam().travel,
+                        GetParam().circles);
   TrajectoryNlp& nlp = *f.nlp;
   const int n = nlp.num_vars(), m = nlp.num_constraints();
   std::mt19937 rng(3);
@@ -194,11 +198,17 @@ TEST_P(Derivatives, AssembledProblemMatchesFiniteDifferences) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Problems, Derivatives,
-                         ::testing::Values(Case{"fig5_obstacle", false}, Case{"s_curve", true},
-                                           Case{"u_turn", true}, Case{"narrow_passage", false},
-                                           Case{"yield_oncoming", false}),
-                         [](const auto& info) { return info.param.problem; });
+INSTANTIATE_TEST_SUITE_P(
+    Problems, Derivatives,
+    ::testing::Values(Case{"fig5_obstacle", false}, Case{"s_curve", true}, Case{"u_turn", true},
+                      Case{"narrow_passage", false}, Case{"yield_oncoming", false},
+                      // More circles: more corridor and obstacle rows.
+                      Case{"narrow_passage", false, 3}, Case{"yield_oncoming", false, 3},
+                      Case{"s_curve", true, 4}, Case{"narrow_passage", false, 4},
+                      Case{"yield_oncoming", false, 4}),
+    [](const auto& info) {
+      return info.param.problem + "_" + std::to_string(info.param.circles) + "_circles";
+    });
 
 }  // namespace
 }  // namespace planner

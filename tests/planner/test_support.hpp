@@ -20,7 +20,8 @@ struct NlpFixture {
   std::vector<double> guess;  // P-controller rollout, packed
 };
 
-inline NlpFixture make_fixture(const PlanningProblem& p, bool travel_limit = false) {
+inline NlpFixture make_fixture(const PlanningProblem& p, bool travel_limit = false,
+                               int num_circles = SolverOptions{}.num_circles) {
   NlpFixture f;
   CorridorOptions co;
   f.corridor = prepare_corridor(p.reference, p.left, p.right, co);
@@ -29,7 +30,7 @@ inline NlpFixture make_fixture(const PlanningProblem& p, bool travel_limit = fal
   d.dt = p.dt;
   d.start = p.start;
   d.vehicle = p.vehicle;
-  d.circles = default_circles(p.vehicle);
+  d.circles = collision_circles(p.vehicle, num_circles);
   d.limits = p.limits;
   d.weights = p.weights;
   d.weights.terminal = 1.0;  // exercise the optional terminal term too

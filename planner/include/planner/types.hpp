@@ -228,11 +228,11 @@ CollisionCircles collision_circles(const VehicleParams& veh, int count);
 CollisionCircles default_circles(const VehicleParams& veh);
 
 /// The radius to which corridor corners turning towards the corridor are rounded at least:
-/// `smoothing_min_radius`, or if that is < 0 the radius of the options' circles plus 0.5 m. A fillet larger
-/// than the circles keeps their clearance smooth in the corner: with a smaller one, the distance
-/// to the boundary has a kink along the corner's bisector exactly where a circle touches both
-/// edges, and Ipopt cycles between the two edges' normals (measured: 300 iterations without
-/// converging when the horizon ends behind a parked car, 13 with the larger fillet).
+/// `smoothing_min_radius`, or if that is < 0 the radius of the options' circles plus 0.5 m. A
+/// fillet larger than the circles keeps their clearance smooth in the corner: with a smaller one,
+/// the distance to the boundary has a kink along the corner's bisector exactly where a circle
+/// touches both edges, and Ipopt cycles between the two edges' normals (measured: 300 iterations
+/// without converging when the horizon ends behind a parked car, 13 with the larger fillet).
 double corridor_min_radius(const SolverOptions& o, const VehicleParams& veh);
 
 enum class PlanStatus {

@@ -121,10 +121,14 @@ std::vector<planner::MovingObstacle> moving_obstacles(const json& j, const std::
 }  // namespace
 
 NamedProblem problem_from_json(const json& j, const std::string& file) {
-  std::set<std::string> top = {
-      "name", "dt",    "horizon",      "start",      "target_speed", "vehicle", "reference",
-      "left", "right", "reference_id", "max_travel", "limits",       "weights", "moving_obstacles",
-      "num_circles"};
+  std::set<std::string> top = {"name",         "dt",
+                               "horizon",      "start",
+                               "target_speed", "vehicle",
+                               "reference",    "left",
+                               "right",        "reference_id",
+                               "max_travel",   "limits",
+                               "weights",      "moving_obstacles",
+                               "num_circles"};
   top.insert(kDerived.begin(), kDerived.end());
   check_keys(j, top, file, "");
   NamedProblem out;
@@ -255,8 +259,7 @@ NamedProblem load_problem_json(const std::string& path) {
   return problem_from_json(j, path);
 }
 
-json problem_to_json(const std::string& name, const planner::PlanningProblem& p,
-                     int num_circles) {
+json problem_to_json(const std::string& name, const planner::PlanningProblem& p, int num_circles) {
   const planner::CollisionCircles c = planner::collision_circles(p.vehicle, num_circles);
   const planner::Limits& l = p.limits;
   json j;

@@ -149,8 +149,7 @@ CorridorBuild ClosedLoop::build_corridor_now(double* ms) {
   req.horizon = setup_.horizon;
   req.dt = setup_.dt;
   req.obstacle_margin = sc_.loop.obstacle_margin;
-  req.min_width =
-      2.0 * planner::collision_circles(veh_, setup_.options.num_circles).radius + 0.2;
+  req.min_width = 2.0 * planner::collision_circles(veh_, setup_.options.num_circles).radius + 0.2;
   req.min_turn_radius = 1.0 / setup_.limits.kappa_max(veh_);
   req.actors = actors_;
   const SignalAhead sig = world_.signal_ahead();
@@ -216,13 +215,15 @@ void ClosedLoop::record(const planner::PlanningProblem& prob, const PlannedCycle
   const std::string name = cycle_name(cycle_);
   if (!ok && problem_files_ < opt_.max_failed_problem_files) {
     make_dirs(opt_.out_dir + "/failed");
-    write_json_file(opt_.out_dir + "/failed/" + name + ".json", problem_to_json(name, prob, setup_.options.num_circles));
+    write_json_file(opt_.out_dir + "/failed/" + name + ".json",
+                    problem_to_json(name, prob, setup_.options.num_circles));
     ++problem_files_;
   }
   if (std::find(opt_.dump_cycles.begin(), opt_.dump_cycles.end(), cycle_) !=
       opt_.dump_cycles.end()) {
     make_dirs(opt_.out_dir + "/problems");
-    write_json_file(opt_.out_dir + "/problems/" + name + ".json", problem_to_json(name, prob, setup_.options.num_circles));
+    write_json_file(opt_.out_dir + "/problems/" + name + ".json",
+                    problem_to_json(name, prob, setup_.options.num_circles));
   }
   rec_.cycle({cycle_, t_, &r, !ok, corridor_ms, &cb, pc.retry_iterations, to_string(pc.kept)});
   rec_.corridor_rows(cycle_, cb);

@@ -38,8 +38,7 @@ nlohmann::json run_json(const Scenario& sc, const RunOptions& opt, const Planner
                     {"width", veh.width},
                     {"wheelbase", veh.wheelbase},
                     {"rear_overhang", veh.rear_overhang}};
-  const planner::CollisionCircles circles =
-      planner::collision_circles(veh, p.options.num_circles);
+  const planner::CollisionCircles circles = planner::collision_circles(veh, p.options.num_circles);
   run["circles"] = {{"offsets", circles.offsets}, {"radius", circles.radius}};
   run["limits"] = settings_json(p, {SettingGroup::kLimit});
   run["limits"]["kappa_max"] = p.limits.kappa_max(veh);
