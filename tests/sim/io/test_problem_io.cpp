@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -76,6 +77,34 @@ TEST(ProblemIo, MovingObstaclesRoundTripAndTheirErrorsNameTheField) {
   bad["moving_obstacles"][0]["speed"] = 3;
   EXPECT_NE(error_of(bad).find("moving_obstacles[0].speed: unknown key"), std::string::npos)
       << error_of(bad);
+}
+
+// num_circles: carried by the file, the derived circle keys follow it, bad values are named.
+TEST(ProblemIo, NumCirclesIsCarriedAndChecked) {
+  const planner::PlanningProblem p = planner::builtin_problem("cruise_6s").problem;
+  const json j = problem_to_json("c", p, 4);
+  EXPECT_EQ(j["num_circles"], 4);
+  ASSERT_EQ(j["circle_offsets"].size(), 4u);
+  // Four circles over 4.9 m: centres 0.6125 m into each 1.225 m slice from the rear bumper.
+  EXPECT_NEAR(j["circle_offsets"][0].get<double>(), 0.6125 - 0.9, 1e-12);
+  EXPECT_NEAR(j["circle_radius"].get<double>(), std::hypot(0.6125, 0.95), 1e-12);
+  EXPECT_EQ(problem_from_json(j, "c.json").num_circles, 4);
+  json missing = j;
+  missing.erase("num_circles");
+  missing.erase("circle_offsets");
+  missing.erase("circle_radius");
+  EXPECT_EQ(problem_from_json(missing, "c.json").num_circles, planner::SolverOptions{}.num_circles);
+  json bad = j;
+  bad["num_circles"] = 5;
+  EXPECT_EQ(error_of(bad), "p.json: num_circles: must be in [2, 4], got 5");
+  bad["num_circles"] = "four";
+  EXPECT_NE(error_of(bad).find("p.json: num_circles: expected a positive integer"),
+            std::string::npos)
+      << error_of(bad);
+  // Derived keys of another count than the file's disagree.
+  bad = j;
+  bad["num_circles"] = 3;
+  EXPECT_NE(error_of(bad).find("circle_offsets: is derived"), std::string::npos) << error_of(bad);
 }
 
 TEST(ProblemIo, ErrorsNameTheFileAndTheField) {
