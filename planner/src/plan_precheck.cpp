@@ -18,11 +18,12 @@ WidthCheck check_corridor_width(const ProblemSetup& s, const PlanningProblem& p,
                               ? s.stop_distance * std::cos(p.limits.theta_diff_max)
                               : 0.0;
   // Up to where the front circle's centre can get (the travel limit holds the front bumper,
-  // the front overhang ahead of it): the builder stops the bumper just before a narrowing,
-  // and the corner rounding there must not make the stop infeasible (issue 8, class 3).
+  // ahead of that centre): the builder stops the bumper just before a narrowing, and the corner
+  // rounding there must not make the stop infeasible (issue 8, class 3).
+  const double lf = p.vehicle.wheelbase + p.vehicle.front_overhang();
   const double s_hi = s.front_s + progress;
   const double s_end = std::min(s_hi, s.nlp.travel_limited ? s.nlp.travel_limit_s : s_hi) -
-                       p.vehicle.front_overhang();
+                       (lf - s.nlp.circles.offsets.back());
   WidthCheck out;
   for (double at = p0.s; at <= s_end; at += 0.5) {
     if (budget.passed()) {

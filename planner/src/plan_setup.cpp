@@ -122,7 +122,7 @@ ProblemSetup set_up_problem(const PlanningProblem& p, const SolverOptions& opt,
   d.n = num_states(p);
   d.dt = p.dt;
   d.vehicle = p.vehicle;
-  d.circles = default_circles(p.vehicle);
+  d.circles = collision_circles(p.vehicle, opt.num_circles);
   d.limits = p.limits;
   d.weights = p.weights;
   d.target_speed = p.target_speed;

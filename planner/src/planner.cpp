@@ -55,15 +55,12 @@ bool has_trajectory(PlanStatus s) {
 }
 
 CollisionCircles default_circles(const VehicleParams& veh) {
-  const double hw = 0.5 * veh.width;
-  CollisionCircles c;
-  c.offsets = {0.0, veh.wheelbase};
-  c.radius = std::max(std::hypot(veh.rear_overhang, hw), std::hypot(veh.front_overhang(), hw));
-  return c;
+  return collision_circles(veh, SolverOptions{}.num_circles);
 }
 
 double corridor_min_radius(const SolverOptions& o, const VehicleParams& veh) {
-  return o.smoothing_min_radius >= 0.0 ? o.smoothing_min_radius : default_circles(veh).radius + 0.5;
+  return o.smoothing_min_radius >= 0.0 ? o.smoothing_min_radius
+                                       : collision_circles(veh, o.num_circles).radius + 0.5;
 }
 
 CorridorOptions corridor_options(const SolverOptions& opt, const VehicleParams& veh) {
