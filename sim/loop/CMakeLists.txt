@@ -2,6 +2,7 @@
 # (with the rescue and fallback policies), execute (the ego), monitor, record.
 add_library(sim_loop
   src/actor.cpp
+  src/actor_paths.cpp
   src/closed_loop.cpp
   src/corridor_builder.cpp
   src/prediction.cpp

@@ -59,6 +59,7 @@ ClosedLoop::ClosedLoop(const Scenario& sc, const RoadNetwork& net, World& world,
       ego_(start_state(sc, net)),
       path_(RoutePath::build(net, sc.ego.route, sc.ego.start_lane, sc.file)),
       reach_(path_, road_),
+      actor_paths_(net),
       s_goal_(path_.s_of(sc.ego.goal_edge, sc.ego.goal_pos)),
       s_ego_(path_.s_of(sc.ego.route[0], sc.ego.start_pos)),
       progress_(s_ego_, sc.loop.stuck_time),
@@ -104,6 +105,7 @@ void ClosedLoop::start() {
   t_ = world_.time();
   rec_.state(t_, ego_.state());
   actors_ = perceive(world_);
+  actor_paths_.attach(actors_);
   check_start_clear(actors_, footprint(ego_.state(), veh_), t_,
                     sc_.route_file.empty() ? sc_.file : sc_.route_file);
   rec_.actor_rows(t_, actors_);
@@ -268,6 +270,7 @@ void ClosedLoop::advance_world() {
   world_.step();
   t_ = world_.time();
   actors_ = perceive(world_);
+  actor_paths_.attach(actors_);
   stats_.world_ms += ms_since(tw);
   rec_.actor_rows(t_, actors_);
   rec_.check();

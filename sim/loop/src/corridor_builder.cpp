@@ -505,6 +505,13 @@ CorridorBuild build_corridor(const CorridorRequest& r) {
   margins.side = r.obstacle_margin;
   for (size_t k = 0; k < moving.size() && k < kMaxPredicted; ++k) {
     const Oncoming& o = moving[k];
+    // Oncoming and crossing traffic where it will drive, through its turns; traffic beside the
+    // ego in its direction keeps to its lane (its own path would change lanes where SUMO's
+    // lanes connect, at once and into the ego: hersfeld_passable-13).
+    if (o.actor->path != nullptr && o.direction < 0) {
+      out.moving.push_back(predict_on_own_path(*o.actor->path, *o.actor, n_states, r.dt, margins));
+      continue;
+    }
     out.moving.push_back(o.along_path ? predict_along(path, *o.actor, o.s, o.lateral, o.direction,
                                                       n_states, r.dt, margins)
                                       : predict_straight(*o.actor, n_states, r.dt, margins));

@@ -12,6 +12,12 @@ namespace {
 // How far the route's heading may turn from where the vehicle is before it stops following it.
 constexpr double kRouteTurnsAway = 0.5;  // [rad]
 
+// Along the path from s at `lateral` in `direction` at the actor's speed; where the path's
+// heading turns more than `turns_away` from its heading at s (or ends), straight on.
+planner::MovingObstacle follow(const RoutePath& path, const Actor& a, double s, double lateral,
+                               int direction, int n, double dt, const PredictionMargins& m,
+                               double turns_away);
+
 }  // namespace
 
 planner::MovingObstacle predict_oncoming(const RoutePath& path, const Actor& a, double s,
@@ -23,6 +29,22 @@ planner::MovingObstacle predict_oncoming(const RoutePath& path, const Actor& a, 
 planner::MovingObstacle predict_along(const RoutePath& path, const Actor& a, double s,
                                       double lateral, int direction, int n, double dt,
                                       const PredictionMargins& m) {
+  return follow(path, a, s, lateral, direction, n, dt, m, kRouteTurnsAway);
+}
+
+planner::MovingObstacle predict_on_own_path(const RoutePath& own, const Actor& a, int n, double dt,
+                                            const PredictionMargins& m) {
+  const planner::Projection p = own.project_near({a.box.x, a.box.y}, 0.0, 0.0, 100.0);
+  // Its offset from its lane's centre, at most a metre (a car swinging wide in a turn).
+  const double lateral = std::clamp(p.dist, -1.0, 1.0);
+  return follow(own, a, p.s, lateral, +1, n, dt, m, INFINITY);
+}
+
+namespace {
+
+planner::MovingObstacle follow(const RoutePath& path, const Actor& a, double s, double lateral,
+                               int direction, int n, double dt, const PredictionMargins& m,
+                               double turns_away) {
   planner::MovingObstacle o;
   o.id = a.id;
   o.boxes.reserve(n);
@@ -37,7 +59,7 @@ planner::MovingObstacle predict_along(const RoutePath& path, const Actor& a, dou
     const double si = s + direction * speed * t;
     const double on = std::clamp(si, 0.0, path.length());
     if (!straight &&
-        std::abs(std::remainder(path.heading_at(on) - h0, 2.0 * planner::kPi)) > kRouteTurnsAway)
+        std::abs(std::remainder(path.heading_at(on) - h0, 2.0 * planner::kPi)) > turns_away)
       straight = true;
     if (!straight) s_last = on;
     const Point2 c = path.point_at(s_last);
@@ -51,6 +73,8 @@ planner::MovingObstacle predict_along(const RoutePath& path, const Actor& a, dou
   }
   return o;
 }
+
+}  // namespace
 
 planner::MovingObstacle predict_straight(const Actor& a, int n, double dt,
                                          const PredictionMargins& m) {

@@ -104,7 +104,12 @@ class SumoWorldT final : public World {
       }
       for (size_t i = 0; i < s.flows.size(); ++i) {
         Route::add("flow_route_" + std::to_string(i), s.flows[i].route);
-        flows_.push_back({s.flows[i], s.flows[i].begin, 0});
+        const Flow& fl = s.flows[i];
+        const Lane* entry = net.lane(fl.route.front(), fl.lane);
+        double h = 0.0;
+        flows_.push_back({fl, fl.begin, 0,
+                          entry != nullptr ? lane_point(*entry, std::max(0.0, fl.pos), 0.0, &h)
+                                           : Point2{INFINITY, INFINITY}});
       }
       duration_ = s.duration;
       ego_front_ = s.ego.vehicle.wheelbase + s.ego.vehicle.front_overhang();
@@ -126,6 +131,7 @@ class SumoWorldT final : public World {
     const planner::State& s = e.state;
     const double front = ego_front_;
     const double fx = s.x + front * std::cos(s.theta), fy = s.y + front * std::sin(s.theta);
+    ego_xy_ = {s.x, s.y};
     try {
       // Keep the ego on its route (traffic lights ahead stay known); off the route's lanes,
       // place it freely.
@@ -176,6 +182,13 @@ class SumoWorldT final : public World {
         a.kind = id.rfind("parked_", 0) == 0 ? Actor::Kind::kParked : Actor::Kind::kTraffic;
         a.box = {p.x - 0.5 * L * std::cos(h), p.y - 0.5 * L * std::sin(h), h, L, W};
         a.speed = Vehicle::getSpeed(id);
+        if (a.kind == Actor::Kind::kTraffic) {
+          const std::vector<std::string> route = Vehicle::getRoute(id);
+          const int index = Vehicle::getRouteIndex(id);
+          if (index >= 0 && index < static_cast<int>(route.size()))
+            a.route_ahead.assign(route.begin() + index, route.end());
+          if (Vehicle::getLaneID(id).rfind(':', 0) != 0) a.lane_index = Vehicle::getLaneIndex(id);
+        }
         out.push_back(a);
       }
     } catch (const Exception& e) {
@@ -226,13 +239,21 @@ class SumoWorldT final : public World {
     Flow flow;
     double next = 0.0;
     int count = 0;
+    Point2 depart;  ///< where its vehicles enter the network
   };
+
+  // A flow's vehicle enters at full speed at the start of its first lane; with the ego there
+  // (in the middle of passing a parked car on that lane, which SUMO does not see it occupy),
+  // it appeared 5 m from the ego at 8 m/s and hit it (issue 8: hersfeld_passable-62). It waits
+  // until the ego is this far from the entry [m].
+  static constexpr double kEntryClear = 20.0;
 
   void insert_flows() {
     const double t = Simulation::getTime();
     for (size_t i = 0; i < flows_.size(); ++i) {
       FlowState& f = flows_[i];
-      while (f.next <= t + 1e-9 && f.next <= f.flow.end && f.next <= duration_) {
+      const bool clear = std::hypot(f.depart.x - ego_xy_.x, f.depart.y - ego_xy_.y) >= kEntryClear;
+      while (clear && f.next <= t + 1e-9 && f.next <= f.flow.end && f.next <= duration_) {
         const std::string id = "flow" + std::to_string(i) + "." + std::to_string(f.count++);
         Vehicle::add(id, "flow_route_" + std::to_string(i), "flow_type", "now",
                      std::to_string(f.flow.lane), f.flow.pos >= 0 ? num(f.flow.pos) : "base",
@@ -262,7 +283,9 @@ class SumoWorldT final : public World {
   std::vector<FlowState> flows_;
   double duration_ = 0.0;
   double ego_front_ = 0.0;
-  std::string ego_lane_;  ///< the (normal) lane of the ego's last placement
+  std::string ego_lane_;
+  Point2 ego_xy_{INFINITY, INFINITY};  ///< the ego's rear axle at its last placement  ///< the
+                                       ///< (normal) lane of the ego's last placement
 };
 
 }  // namespace sumo_detail

@@ -297,6 +297,28 @@ TEST(CorridorBuilder, PredictsSameDirectionTrafficBesideTheEgo) {
   }
 }
 
+TEST(Prediction, FollowsTheActorsOwnLanesThroughItsTurn) {
+  // A car on J00toJ10 (lane centre y = -1.75, eastwards) at x = 70, 8 m/s, that turns left at
+  // J10 onto J10toJ11 (lane centre x = 101.75, northwards).
+  const RoadNetwork net = RoadNetwork::load(kMaps + "/urban_grid.net.xml");
+  const RoutePath own = RoutePath::build(net, {"J00toJ10", "J10toJ11"}, 0, "test");
+  Actor a = traffic("turning", {70.0, -1.75, 0.0, 5.0, 1.8}, 8.0);
+  PredictionMargins m;
+  const planner::MovingObstacle o = predict_on_own_path(own, a, 61, 0.1, m);
+  ASSERT_EQ(o.boxes.size(), 61u);
+  // At t = 1 s still on its street, 8 m on.
+  EXPECT_NEAR(o.boxes[10].x, 78.0, 1e-6);
+  EXPECT_NEAR(o.boxes[10].y, -1.75, 1e-6);
+  // Its path's arc length at t: 8 t past where it was; after the turn (t = 6 s: 48 m on) it is
+  // on the northbound lane, heading north, where straight on would put it at x = 118.
+  const Point2 c = own.point_at(own.project_near({70.0, -1.75}, 0.0, 0.0, 100.0).s + 48.0);
+  EXPECT_NEAR(o.boxes[60].x, c.x, 1e-6);
+  EXPECT_NEAR(o.boxes[60].y, c.y, 1e-6);
+  EXPECT_NEAR(o.boxes[60].x, 101.75, 1e-6);
+  EXPECT_GT(o.boxes[60].y, 12.5);
+  EXPECT_NEAR(std::remainder(o.boxes[60].heading - 0.5 * kPi, 2 * kPi), 0.0, 1e-6);
+}
+
 TEST(CorridorBuilder, PredictsCrossingTrafficStraightOn) {
   Fixture f =
       make("urban_grid.net.xml", {"J00toJ10", "J10toJ20"}, 0, 5.0, CorridorMode::kWholeRoad);

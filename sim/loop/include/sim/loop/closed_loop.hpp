@@ -12,6 +12,7 @@
 
 #include "planner/planner.hpp"
 #include "sim/io/problem_log.hpp"
+#include "sim/loop/actor_paths.hpp"
 #include "sim/loop/corridor_builder.hpp"
 #include "sim/loop/ego.hpp"
 #include "sim/loop/fallback.hpp"
@@ -86,7 +87,8 @@ class ClosedLoop {
   RoadSurface road_;
   EgoVehicle ego_;
   RoutePath path_;
-  RoadReach reach_;  ///< of road_ beside path_, to clip the corridor to
+  RoadReach reach_;         ///< of road_ beside path_, to clip the corridor to
+  ActorPaths actor_paths_;  ///< the lanes the traffic will drive along
   int lane_epoch_ = 0;
   const double s_goal_;
   double s_ego_;

@@ -34,6 +34,11 @@ planner::MovingObstacle predict_along(const RoutePath& path, const Actor& a, dou
                                       double lateral, int direction, int n, double dt,
                                       const PredictionMargins& m);
 
+/// The actor at the time of each of n states along its own lanes (Actor::path, here `own`) at its
+/// current speed, through their turns, keeping its offset from their centre (at most 1 m).
+planner::MovingObstacle predict_on_own_path(const RoutePath& own, const Actor& a, int n, double dt,
+                                            const PredictionMargins& m);
+
 /// The actor at the time of each of n states, going straight on along its heading at its
 /// current speed (crossing traffic at a junction).
 planner::MovingObstacle predict_straight(const Actor& a, int n, double dt,
