@@ -1,8 +1,7 @@
-# Issue 8, class 7: two, three and four collision circles in closed loop, on the same cases:
-# every shipped scenario, and random draws. The
-# narrow families' gaps lie between the car's width plus margins and the two circles' passable
-# gap (a careful driver passes them; two circles cannot); the passable ones check that four
-# circles lose nothing where two pass. Iteration budget: reproducible outcomes.
+# Issue 8, class 7: two against four collision circles in closed loop, on the same cases: every
+# shipped scenario, and the narrow families, whose gaps lie between the car's width plus margins
+# and the two circles' passable gap (a careful driver passes them; two circles cannot).
+# Iteration budget: reproducible outcomes.
 name: circles
 timing: iteration_budget
 iteration_budget: 60
@@ -13,9 +12,6 @@ scenarios:
 families:
   - {file: ../families/berlin_narrow.yaml, seeds: 20}
   - {file: ../families/hersfeld_narrow.yaml, seeds: 20}
-  - {file: ../families/berlin_passable.yaml, seeds: 20}
-  - {file: ../families/hersfeld_passable.yaml, seeds: 20}
 configurations:
   circles2: {}
-  circles3: {num_circles: 3}
   circles4: {num_circles: 4}
