@@ -196,11 +196,6 @@ const ConstraintBlock* TrajectoryNlp::constraint_block(const std::string& name) 
   return nullptr;
 }
 
-int TrajectoryNlp::constraint_offset(const std::string& name) const {
-  const ConstraintBlock* b = constraint_block(name);
-  return b == nullptr ? -1 : b->offset;
-}
-
 int TrajectoryNlp::num_equality_rows() const {
   int count = 0;
   for (int r = 0; r < m_; ++r) count += glo_[r] == ghi_[r] ? 1 : 0;

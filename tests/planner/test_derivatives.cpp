@@ -262,12 +262,15 @@ TEST(Values, ObjectiveAndConstraintsFollowThePapersFormulas) {
     f.nlp->set_x(x.data());
     std::vector<double> g(f.nlp->num_constraints());
     f.nlp->constraints(g.data());
-    const int dyn = f.nlp->constraint_offset("dynamics"),
-              cor = f.nlp->constraint_offset("corridor");
-    const int ca = f.nlp->constraint_offset("centri_acc"),
-              cj = f.nlp->constraint_offset("centri_jerk");
-    const int hd = f.nlp->constraint_offset("heading"), tr = f.nlp->constraint_offset("travel");
-    ASSERT_TRUE(dyn >= 0 && cor >= 0 && ca >= 0 && cj >= 0 && hd >= 0 && tr >= 0);
+    const ConstraintBlock *dyn_b = f.nlp->constraint_block("dynamics"),
+                          *cor_b = f.nlp->constraint_block("corridor"),
+                          *ca_b = f.nlp->constraint_block("centri_acc"),
+                          *cj_b = f.nlp->constraint_block("centri_jerk"),
+                          *hd_b = f.nlp->constraint_block("heading"),
+                          *tr_b = f.nlp->constraint_block("travel");
+    ASSERT_TRUE(dyn_b && cor_b && ca_b && cj_b && hd_b && tr_b);
+    const int dyn = dyn_b->offset, cor = cor_b->offset, ca = ca_b->offset, cj = cj_b->offset,
+              hd = hd_b->offset, tr = tr_b->offset;
     const double dt = d.dt, lf = d.vehicle.wheelbase + d.vehicle.front_overhang();
     const int nc = d.num_circles();
     for (int i = 1; i < n; ++i) {
@@ -345,12 +348,10 @@ TEST(ConstraintBlocks, TileTheRowsAndLocateEachFamily) {
     EXPECT_EQ(block.offset, next);
     EXPECT_EQ(block.rows, block.set->rows(d));
     EXPECT_EQ(nlp.constraint_block(block.set->name()), &block);
-    EXPECT_EQ(nlp.constraint_offset(block.set->name()), block.offset);
     next += block.rows;
   }
   EXPECT_EQ(next, nlp.num_constraints());
   EXPECT_EQ(nlp.constraint_block("no_such_family"), nullptr);
-  EXPECT_EQ(nlp.constraint_offset("no_such_family"), -1);
   ASSERT_NE(nlp.constraint_block(kDynamicsSet), nullptr);
   EXPECT_EQ(nlp.constraint_block(kDynamicsSet)->rows, 6 * (d.n - 1));
   EXPECT_EQ(nlp.num_equality_rows(), 6 * (d.n - 1));

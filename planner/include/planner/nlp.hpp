@@ -28,7 +28,7 @@ inline int var_index(int i, int c) { return i == 0 ? -1 : kBlockSize * (i - 1) +
 /// Everything the NLP needs, fixed during one solve.
 struct NlpData {
   int n = 0;  ///< number of states including the start
-  double dt = 0.1;
+  double dt = kDefaultDt;
   State start;
   VehicleParams vehicle;
   CollisionCircles circles;
@@ -171,8 +171,6 @@ class TrajectoryNlp {
   const std::vector<ConstraintBlock>& constraint_blocks() const { return blocks_; }
   /// The block of the constraint family `name`, or null if there is none.
   const ConstraintBlock* constraint_block(const std::string& name) const;
-  /// Row offset of a constraint family by name, -1 if none.
-  int constraint_offset(const std::string& name) const;
   /// Rows whose lower and upper bounds are equal: the equality constraints as Ipopt counts them.
   int num_equality_rows() const;
 

@@ -277,9 +277,8 @@ void ClosedLoop::judge(const CorridorBuild& cb) {
   verdict_ = check_goal(s_ego_, s_goal_, sc_.loop.goal_tolerance, t_);
   if (!verdict_) verdict_ = check_time_limit(t_, sc_.duration);
   if (verdict_) return;
-  const bool waiting =
-      is_waiting(stop_reason_of(cb.stop_reason), cb.max_travel, front_m_, ego_.state().v);
-  verdict_ = progress_.update(t_, s_ego_, waiting, s_goal_, cb.stop_reason);
+  const bool waiting = is_waiting(cb.stop.reason, cb.max_travel, front_m_, ego_.state().v);
+  verdict_ = progress_.update(t_, s_ego_, waiting, s_goal_, sentence(cb.stop));
   if (!verdict_ && stop_signal() != 0) verdict_ = Verdict{Outcome::kError, "interrupted"};
 }
 

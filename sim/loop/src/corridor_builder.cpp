@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <sstream>
 
 #include "planner/builtin_problems.hpp"
 #include "planner/polyline.hpp"
@@ -518,11 +517,11 @@ CorridorBuild build_corridor(const CorridorRequest& r) {
     if (x.min_left() - x.max_right() < r.min_width) {
       const double block = std::max(x.a, ego_rel);  // where it narrows
       limit = std::max(0.0, block + s0 - out.ego_s - 0.3);
-      out.stop_reason = "corridor blocked " + std::to_string(block + s0 - out.ego_s) + " m ahead";
+      out.stop = TravelStop::ahead(StopReason::kBlocked, block + s0 - out.ego_s);
       // Narrowed there by oncoming traffic: the car waits for it to pass (not stuck).
       for (const auto& [a, b] : oncoming_cuts) {
         if (x.a < b && x.b > a) {
-          out.stop_reason += " by oncoming traffic";
+          out.stop.reason = StopReason::kBlockedByOncoming;
           break;
         }
       }
@@ -539,17 +538,14 @@ CorridorBuild build_corridor(const CorridorRequest& r) {
       const double stop = std::max(0.0, t.s0 - out.ego_s - 0.3);
       if (stop < limit) {
         limit = stop;
-        std::ostringstream os;
-        os << "turn of radius " << t.radius << " m " << (t.s0 - out.ego_s)
-           << " m ahead, tighter than the car's turning radius " << r.min_turn_radius << " m";
-        out.stop_reason = os.str();
+        out.stop = TravelStop::tight_turn(t.s0 - out.ego_s, t.radius, r.min_turn_radius);
       }
       break;
     }
   }
   if (s1 >= path.length() - 1e-6 && path.length() - out.ego_s < limit) {
     limit = std::max(0.0, path.length() - out.ego_s - 0.5);
-    out.stop_reason = "end of the route";
+    out.stop = TravelStop::of(StopReason::kEndOfRoute);
   }
   if (std::isfinite(lead_s)) {
     out.lead_gap = lead_s - (out.ego_s + front);
@@ -559,7 +555,7 @@ CorridorBuild build_corridor(const CorridorRequest& r) {
         std::max(0.0, lead_s + lead_speed * r.idm.horizon - r.idm.min_gap - out.ego_s);
     if (lead_limit < limit) {
       limit = lead_limit;
-      out.stop_reason = "behind " + out.lead_id;
+      out.stop = TravelStop::named(StopReason::kBehindLead, out.lead_id);
     }
   }
   // Red (and yellow, where the car can still stop comfortably) means stop at the line.
@@ -573,7 +569,8 @@ CorridorBuild build_corridor(const CorridorRequest& r) {
       const double stop = std::max(0.0, front + r.signal_distance - 1.0);
       if (stop < limit) {
         limit = stop;
-        out.stop_reason = std::string(red ? "red" : "yellow") + " light " + r.signal_id;
+        out.stop =
+            TravelStop::named(red ? StopReason::kRedLight : StopReason::kYellowLight, r.signal_id);
       }
     }
   }
@@ -621,7 +618,7 @@ CorridorBuild build_corridor(const CorridorRequest& r) {
     const double stop = std::max(0.0, fold - 1.0 - ego_rel);
     if (out.max_travel < 0.0 || stop < out.max_travel) {
       out.max_travel = stop;
-      out.stop_reason = "corridor folds " + std::to_string(fold - ego_rel) + " m ahead";
+      out.stop = TravelStop::ahead(StopReason::kCorridorFolds, fold - ego_rel);
     }
     out.reference = path.slice(s0, s0 + keep);
     std::vector<Interval> kept;

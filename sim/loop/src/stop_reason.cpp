@@ -1,54 +1,83 @@
 #include "sim/loop/stop_reason.hpp"
 
+#include <sstream>
 #include <utility>
+
+#include "sim/io/enum_names.hpp"
 
 namespace sim {
 namespace {
 
-// The sentences of corridor_builder.cpp start with these (the first match wins: the oncoming
-// variant is recognised by its ending below).
-constexpr std::pair<StopReason, const char*> kPrefixes[] = {
-    {StopReason::kBlocked, "corridor blocked"},    {StopReason::kTightTurn, "turn of radius"},
-    {StopReason::kEndOfRoute, "end of the route"}, {StopReason::kBehindLead, "behind"},
-    {StopReason::kRedLight, "red light"},          {StopReason::kYellowLight, "yellow light"},
-    {StopReason::kCorridorFolds, "corridor folds"}};
-constexpr const char* kOncoming = " by oncoming traffic";
-
-bool starts_with(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
-
-bool ends_with(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() &&
-         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
+constexpr EnumName<StopReason> kStopReasonNames[] = {
+    {StopReason::kNone, "none"},
+    {StopReason::kBlocked, "blocked"},
+    {StopReason::kBlockedByOncoming, "blocked_by_oncoming"},
+    {StopReason::kTightTurn, "tight_turn"},
+    {StopReason::kEndOfRoute, "end_of_route"},
+    {StopReason::kBehindLead, "behind_lead"},
+    {StopReason::kRedLight, "red_light"},
+    {StopReason::kYellowLight, "yellow_light"},
+    {StopReason::kCorridorFolds, "corridor_folds"}};
 
 }  // namespace
 
-const char* to_string(StopReason r) {
-  switch (r) {
-    case StopReason::kNone:
-      return "none";
-    case StopReason::kBlockedByOncoming:
-      return "corridor blocked by oncoming traffic";
-    case StopReason::kOther:
-      return "other";
-    default:
-      break;
-  }
-  for (const auto& [reason, prefix] : kPrefixes) {
-    if (reason == r) return prefix;
-  }
-  return "other";
+const char* to_string(StopReason r) { return enum_name(kStopReasonNames, r); }
+
+std::optional<StopReason> stop_reason_from_string(const std::string& s) {
+  return enum_value(kStopReasonNames, s);
 }
 
-StopReason stop_reason_of(const std::string& sentence) {
-  if (sentence.empty()) return StopReason::kNone;
-  for (const auto& [reason, prefix] : kPrefixes) {
-    if (!starts_with(sentence, prefix)) continue;
-    if (reason == StopReason::kBlocked && ends_with(sentence, kOncoming))
-      return StopReason::kBlockedByOncoming;
-    return reason;
+TravelStop TravelStop::of(StopReason reason) {
+  TravelStop s;
+  s.reason = reason;
+  return s;
+}
+
+TravelStop TravelStop::ahead(StopReason reason, double distance) {
+  TravelStop s = of(reason);
+  s.distance = distance;
+  return s;
+}
+
+TravelStop TravelStop::tight_turn(double distance, double turn_radius, double turning_radius) {
+  TravelStop s = ahead(StopReason::kTightTurn, distance);
+  s.turn_radius = turn_radius;
+  s.turning_radius = turning_radius;
+  return s;
+}
+
+TravelStop TravelStop::named(StopReason reason, std::string id) {
+  TravelStop s = of(reason);
+  s.id = std::move(id);
+  return s;
+}
+
+std::string sentence(const TravelStop& stop) {
+  switch (stop.reason) {
+    case StopReason::kNone:
+      return "";
+    case StopReason::kBlocked:
+      return "corridor blocked " + std::to_string(stop.distance) + " m ahead";
+    case StopReason::kBlockedByOncoming:
+      return "corridor blocked " + std::to_string(stop.distance) + " m ahead by oncoming traffic";
+    case StopReason::kTightTurn: {
+      std::ostringstream os;
+      os << "turn of radius " << stop.turn_radius << " m " << stop.distance
+         << " m ahead, tighter than the car's turning radius " << stop.turning_radius << " m";
+      return os.str();
+    }
+    case StopReason::kEndOfRoute:
+      return "end of the route";
+    case StopReason::kBehindLead:
+      return "behind " + stop.id;
+    case StopReason::kRedLight:
+      return "red light " + stop.id;
+    case StopReason::kYellowLight:
+      return "yellow light " + stop.id;
+    case StopReason::kCorridorFolds:
+      return "corridor folds " + std::to_string(stop.distance) + " m ahead";
   }
-  return StopReason::kOther;
+  return "";
 }
 
 }  // namespace sim

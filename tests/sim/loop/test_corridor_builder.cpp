@@ -184,7 +184,7 @@ TEST(CorridorBuilder, EndsBeforeABlockedLane) {
   ASSERT_GE(c.max_travel, 0.0);
   EXPECT_LE(c.ego_s + c.max_travel, 68.4 - 0.3 + 1e-6);
   EXPECT_GE(c.ego_s + c.max_travel, 68.4 - 0.3 - 5.0 - 1e-6);
-  EXPECT_NE(c.stop_reason.find("blocked"), std::string::npos);
+  EXPECT_EQ(c.stop.reason, StopReason::kBlocked) << sentence(c.stop);
   EXPECT_FALSE(planner::polylines_intersect(c.left, c.right));
 }
 

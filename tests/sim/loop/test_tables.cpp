@@ -1,6 +1,5 @@
-// The typed glue of the loop: each enum's string table both ways, and the corridor builder's
-// stop-reason sentences, produced by the builder itself on a road made in memory, mapped onto
-// StopReason.
+// The typed glue of the loop: each enum's string table both ways, the stop reasons (and their
+// details) the corridor builder sets on a road made in memory, and the sentences made from them.
 
 #include <gtest/gtest.h>
 
@@ -66,44 +65,73 @@ Actor vehicle(const std::string& id, ActorKind kind, double x, double y, double 
   return a;
 }
 
-TEST(StopReasons, TheBuildersSentencesMapOntoTheEnum) {
+TEST(StopReasons, TheBuilderSetsTheReasonAndItsDetails) {
   Road r = road(300.0, 20.0);
-  EXPECT_EQ(stop_reason_of(build_corridor(r.req).stop_reason), StopReason::kNone);
+  CorridorBuild c = build_corridor(r.req);
+  EXPECT_EQ(c.stop.reason, StopReason::kNone);
+  EXPECT_EQ(sentence(c.stop), "");
   r.req.signal_distance = 40.0;
   r.req.signal_id = "J7";
   r.req.signal_state = 'r';
-  CorridorBuild c = build_corridor(r.req);
-  EXPECT_EQ(stop_reason_of(c.stop_reason), StopReason::kRedLight) << c.stop_reason;
+  c = build_corridor(r.req);
+  EXPECT_EQ(c.stop.reason, StopReason::kRedLight) << sentence(c.stop);
+  EXPECT_EQ(c.stop.id, "J7");
+  EXPECT_EQ(sentence(c.stop), "red light J7");
   r.req.signal_state = 'y';
   c = build_corridor(r.req);
-  EXPECT_EQ(stop_reason_of(c.stop_reason), StopReason::kYellowLight) << c.stop_reason;
+  EXPECT_EQ(c.stop.reason, StopReason::kYellowLight) << sentence(c.stop);
+  EXPECT_EQ(sentence(c.stop), "yellow light J7");
   r.req.signal_distance = -1.0;
   r.req.actors = {vehicle("lead", ActorKind::kTraffic, 40.0, 0.0, 2.0)};
   c = build_corridor(r.req);
-  EXPECT_EQ(stop_reason_of(c.stop_reason), StopReason::kBehindLead) << c.stop_reason;
+  EXPECT_EQ(c.stop.reason, StopReason::kBehindLead) << sentence(c.stop);
+  EXPECT_EQ(c.stop.id, "lead");
+  EXPECT_EQ(sentence(c.stop), "behind lead");
   r.req.actors = {vehicle("p0", ActorKind::kParked, 50.0, 0.0, 0.0)};
   c = build_corridor(r.req);
-  EXPECT_EQ(stop_reason_of(c.stop_reason), StopReason::kBlocked) << c.stop_reason;
+  EXPECT_EQ(c.stop.reason, StopReason::kBlocked) << sentence(c.stop);
+  // The front bumper stops 0.3 m before where the corridor narrows.
+  EXPECT_NEAR(c.stop.distance, c.max_travel + 0.3, 1e-9);
+  EXPECT_EQ(sentence(c.stop), "corridor blocked " + std::to_string(c.stop.distance) + " m ahead");
   Road end = road(40.0, 20.0);
   c = build_corridor(end.req);
-  EXPECT_EQ(stop_reason_of(c.stop_reason), StopReason::kEndOfRoute) << c.stop_reason;
+  EXPECT_EQ(c.stop.reason, StopReason::kEndOfRoute) << sentence(c.stop);
+  EXPECT_EQ(sentence(c.stop), "end of the route");
 }
 
-TEST(StopReasons, OncomingTrafficAndUnknownSentences) {
-  EXPECT_EQ(stop_reason_of("corridor blocked 12.500000 m ahead by oncoming traffic"),
-            StopReason::kBlockedByOncoming);
-  EXPECT_EQ(stop_reason_of("corridor blocked 12.500000 m ahead"), StopReason::kBlocked);
-  EXPECT_EQ(stop_reason_of("turn of radius 3 m 10 m ahead, tighter than the car's turning "
-                           "radius 5 m"),
-            StopReason::kTightTurn);
-  EXPECT_EQ(stop_reason_of("corridor folds 8 m ahead"), StopReason::kCorridorFolds);
-  EXPECT_EQ(stop_reason_of("something new"), StopReason::kOther);
-  EXPECT_EQ(stop_reason_of(""), StopReason::kNone);
-  // Each name is the start of the sentences it stands for.
-  for (StopReason s : {StopReason::kBlocked, StopReason::kTightTurn, StopReason::kEndOfRoute,
-                       StopReason::kBehindLead, StopReason::kRedLight, StopReason::kYellowLight,
-                       StopReason::kCorridorFolds})
-    EXPECT_EQ(stop_reason_of(std::string(to_string(s)) + " 1 m"), s) << to_string(s);
+TEST(StopReasons, SentencesCarryTheDetails) {
+  EXPECT_EQ(sentence(TravelStop::ahead(StopReason::kBlockedByOncoming, 12.5)),
+            "corridor blocked 12.500000 m ahead by oncoming traffic");
+  EXPECT_EQ(sentence(TravelStop::ahead(StopReason::kBlocked, 12.5)),
+            "corridor blocked 12.500000 m ahead");
+  EXPECT_EQ(sentence(TravelStop::tight_turn(10.25, 3.5, 5.0)),
+            "turn of radius 3.5 m 10.25 m ahead, tighter than the car's turning radius 5 m");
+  EXPECT_EQ(sentence(TravelStop::ahead(StopReason::kCorridorFolds, 8.0)),
+            "corridor folds 8.000000 m ahead");
+  EXPECT_EQ(sentence(TravelStop::of(StopReason::kEndOfRoute)), "end of the route");
+  EXPECT_EQ(sentence(TravelStop::named(StopReason::kBehindLead, "veh3")), "behind veh3");
+  EXPECT_EQ(sentence(TravelStop::named(StopReason::kRedLight, "J3")), "red light J3");
+  EXPECT_EQ(sentence(TravelStop::named(StopReason::kYellowLight, "J3")), "yellow light J3");
+  EXPECT_EQ(sentence(TravelStop{}), "");
+}
+
+TEST(StopReasons, NamesRoundTrip) {
+  const std::vector<std::pair<StopReason, std::string>> all = {
+      {StopReason::kNone, "none"},
+      {StopReason::kBlocked, "blocked"},
+      {StopReason::kBlockedByOncoming, "blocked_by_oncoming"},
+      {StopReason::kTightTurn, "tight_turn"},
+      {StopReason::kEndOfRoute, "end_of_route"},
+      {StopReason::kBehindLead, "behind_lead"},
+      {StopReason::kRedLight, "red_light"},
+      {StopReason::kYellowLight, "yellow_light"},
+      {StopReason::kCorridorFolds, "corridor_folds"}};
+  for (const auto& [r, name] : all) {
+    EXPECT_EQ(to_string(r), name);
+    EXPECT_EQ(stop_reason_from_string(name), r);
+  }
+  EXPECT_FALSE(stop_reason_from_string("red light"));
+  EXPECT_FALSE(stop_reason_from_string(""));
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "sim/io/geometry.hpp"
 #include "sim/loop/actor.hpp"
 #include "sim/loop/road_reach.hpp"
+#include "sim/loop/stop_reason.hpp"
 #include "sim/scenario/road_network.hpp"
 #include "sim/scenario/route_path.hpp"
 #include "sim/scenario/scenario.hpp"
@@ -38,8 +39,8 @@ struct CorridorRequest {
   double s_hint = 0.0;  ///< the ego's arc length on the path last cycle
   CorridorMode mode = CorridorMode::kSameDirection;
   double target_speed = 10.0;
-  double horizon = 6.0;  ///< [s]
-  double dt = 0.1;       ///< the planner's step, for the predicted obstacles [s]
+  double horizon = planner::kDefaultHorizon;  ///< [s]
+  double dt = planner::kDefaultDt;  ///< the planner's step, for the predicted obstacles [s]
   /// Oncoming traffic as predicted boxes per state (the planner avoids them in time) instead of
   /// a box swept over the horizon and cut out of the corridor.
   bool predict_oncoming = true;
@@ -64,7 +65,7 @@ struct CorridorBuild {
   double ego_s = 0.0;  ///< rear axle's arc length on the path [m]
   double window_s0 = 0.0, window_s1 = 0.0;
   double max_travel = -1.0;      ///< front bumper limit from the ego's projection [m]; < 0: none
-  std::string stop_reason;       ///< why there is a travel limit
+  TravelStop stop;               ///< why there is a travel limit (kNone: none)
   double target_speed = 0.0;     ///< after the IDM cap
   std::string lead_id;           ///< the vehicle ahead in the ego's lane, if any
   double lead_gap = -1.0;        ///< [m]
