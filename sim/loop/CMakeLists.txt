@@ -3,7 +3,11 @@
 add_library(sim_loop
   src/actor.cpp
   src/closed_loop.cpp
+  src/corridor_actors.cpp
   src/corridor_builder.cpp
+  src/corridor_extents.cpp
+  src/corridor_limits.cpp
+  src/corridor_sides.cpp
   src/prediction.cpp
   src/ego.cpp
   src/fallback.cpp

@@ -1,0 +1,81 @@
+// The limits on the ego's travel: where the corridor is blocked, before a turn too tight for the
+// car, at the route's end, behind the lead vehicle and at a red or yellow light.
+
+#include <algorithm>
+#include <cmath>
+
+#include "corridor_parts.hpp"
+
+namespace sim::corridor {
+
+void limit_at_block(const CorridorRequest& r, Window& w, const Extents& iv,
+                    const std::vector<std::pair<double, double>>& oncoming_cuts,
+                    TravelLimit& limit) {
+  // Where the corridor is too narrow for the car, it ends; the front bumper stops before.
+  const double ego_rel = w.ego_s - w.s0;
+  for (const Interval& x : iv) {
+    if (x.b <= ego_rel) continue;
+    if (x.min_left() - x.max_right() >= r.min_width) continue;
+    const double block = std::max(x.a, ego_rel);  // where it narrows
+    limit.limit = std::max(0.0, block + w.s0 - w.ego_s - 0.3);
+    limit.stop = TravelStop::ahead(StopReason::kBlocked, block + w.s0 - w.ego_s);
+    // Narrowed there by oncoming traffic: the car waits for it to pass (not stuck).
+    for (const auto& [a, b] : oncoming_cuts) {
+      if (x.a < b && x.b > a) {
+        limit.stop.reason = StopReason::kBlockedByOncoming;
+        break;
+      }
+    }
+    // The corridor must still reach past the car's front.
+    w.s1 = std::min(w.s1, w.s0 + std::max(block, ego_rel + w.front + 1.0));
+    return;
+  }
+}
+
+void limit_at_tight_turn(const CorridorRequest& r, const Window& w, TravelLimit& limit) {
+  // A turn tighter than the car can drive: stop before it (issue 8, class 5).
+  if (r.min_turn_radius <= 0.0) return;
+  for (const PathTurn& t : r.path->turns()) {
+    if (t.s0 < w.ego_s + w.front || t.s0 > w.s1) continue;
+    if (t.radius >= r.min_turn_radius) continue;
+    limit.lower(std::max(0.0, t.s0 - w.ego_s - 0.3),
+                TravelStop::tight_turn(t.s0 - w.ego_s, t.radius, r.min_turn_radius));
+    return;
+  }
+}
+
+void limit_at_route_end(const CorridorRequest& r, const Window& w, TravelLimit& limit) {
+  const double length = r.path->length();
+  if (w.s1 >= length - 1e-6 && length - w.ego_s < limit.limit) {
+    limit.limit = std::max(0.0, length - w.ego_s - 0.5);
+    limit.stop = TravelStop::of(StopReason::kEndOfRoute);
+  }
+}
+
+void limit_behind_lead(const CorridorRequest& r, const Window& w, const Lead& lead,
+                       CorridorBuild& out, TravelLimit& limit) {
+  if (!std::isfinite(lead.s)) return;
+  out.lead_gap = lead.s - (w.ego_s + w.front);
+  const double a_idm = idm_acceleration(r.ego.v, r.target_speed, out.lead_gap, lead.speed, r.idm);
+  out.target_speed = std::clamp(r.ego.v + a_idm * r.idm.horizon, 0.0, r.target_speed);
+  const double lead_limit =
+      std::max(0.0, lead.s + lead.speed * r.idm.horizon - r.idm.min_gap - w.ego_s);
+  limit.lower(lead_limit, TravelStop::named(StopReason::kBehindLead, lead.id));
+}
+
+void limit_at_light(const CorridorRequest& r, const Window& w, TravelLimit& limit) {
+  // Red (and yellow, where the car can still stop comfortably) means stop at the line.
+  if (r.signal_distance < 0.0) return;
+  const char st = r.signal_state;
+  const bool red = st == 'r' || st == 'R' || st == 'u';
+  const bool yellow = st == 'y' || st == 'Y';
+  const double comfortable = r.ego.v * r.ego.v / (2.0 * 2.5) + 1.0;
+  if ((red && r.signal_distance > 0.3 * comfortable) ||
+      (yellow && r.signal_distance > comfortable)) {
+    limit.lower(
+        std::max(0.0, w.front + r.signal_distance - 1.0),
+        TravelStop::named(red ? StopReason::kRedLight : StopReason::kYellowLight, r.signal_id));
+  }
+}
+
+}  // namespace sim::corridor

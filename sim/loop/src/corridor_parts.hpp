@@ -1,0 +1,108 @@
+#pragma once
+/// @file corridor_parts.hpp
+/// The corridor builder's parts (private to sim_loop): the lateral extents along the window
+/// (corridor_extents.cpp), the actors cut out of them, predicted or followed
+/// (corridor_actors.cpp), the travel limits (corridor_limits.cpp) and the sides offset from the
+/// reference (corridor_sides.cpp). corridor_builder.cpp assembles them.
+
+#include <algorithm>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "planner/polyline.hpp"
+#include "sim/loop/corridor_builder.hpp"
+
+namespace sim::corridor {
+
+// Piecewise-linear lateral extents along the window, in window arc length: left/right at a,
+// left_b/right_b at b (equal on lanes; varying inside junctions).
+struct Interval {
+  double a, b, left, right, left_b, right_b;
+  double left_at(double s) const {
+    return b > a ? left + (s - a) / (b - a) * (left_b - left) : left;
+  }
+  double right_at(double s) const {
+    return b > a ? right + (s - a) / (b - a) * (right_b - right) : right;
+  }
+  double min_left() const { return std::min(left, left_b); }
+  double max_right() const { return std::max(right, right_b); }
+  Interval cut(double s0, double s1) const {
+    return {s0, s1, left_at(s0), right_at(s0), left_at(s1), right_at(s1)};
+  }
+};
+using Extents = std::vector<Interval>;
+
+/// Moves one side over [s0, s1) of the window to `level` where it reaches further.
+void apply_notch(Extents& iv, double s0, double s1, bool right_side, double level);
+/// How far out a side reaches anywhere over [a, b] of the window (left: highest, right: lowest).
+double outermost(const Extents& iv, double a, double b, bool right_side);
+/// How far from the reference the corridor reaches anywhere in the window [m].
+double lateral_reach(const Extents& iv);
+
+/// The window along the path and the ego's place in it, fixed for one build.
+struct Window {
+  double ego_s = 0.0;  ///< the ego's rear axle on the path [m]
+  double front = 0.0;  ///< rear axle to front bumper [m]
+  double s0 = 0.0, s1 = 0.0;
+};
+
+/// The window: from behind the ego to as far as it can drive in the horizon, and more.
+Window window_of(const CorridorRequest& r, double ego_s);
+/// The extents along the window: per lane of the path, per junction its outline, clipped to the
+/// road surface.
+Extents path_extents(const CorridorRequest& r, const Window& w);
+
+/// The nearest vehicle ahead in the ego's lane (s: its rear on the path, infinite for none).
+struct Lead {
+  double s = std::numeric_limits<double>::infinity();
+  double speed = 0.0;
+  std::string id;
+};
+
+/// What the actors make of the corridor besides the cut-outs in the extents.
+struct ActorsPlaced {
+  std::vector<std::string> cut;                          ///< actors cut into the corridor
+  std::vector<std::pair<double, double>> oncoming_cuts;  ///< along the window [m]
+  std::vector<planner::MovingObstacle> moving;           ///< predicted, nearest first
+  Lead lead;
+};
+
+/// Cuts parked cars (and swept oncoming traffic) out of `iv`, predicts the nearest moving
+/// vehicles over the horizon and finds the lead.
+ActorsPlaced place_actors(const CorridorRequest& r, const Window& w, Extents& iv);
+
+/// A limit on the front bumper's travel from the ego's projection [m] and why.
+struct TravelLimit {
+  double limit = std::numeric_limits<double>::infinity();
+  TravelStop stop;
+  /// Takes `limit` with `stop` if it is lower than the one so far.
+  void lower(double l, const TravelStop& s) {
+    if (l < limit) {
+      limit = l;
+      stop = s;
+    }
+  }
+};
+
+/// Where the corridor is too narrow for the car; shortens the window past the block.
+void limit_at_block(const CorridorRequest& r, Window& w, const Extents& iv,
+                    const std::vector<std::pair<double, double>>& oncoming_cuts,
+                    TravelLimit& limit);
+/// Before a turn tighter than the car can drive.
+void limit_at_tight_turn(const CorridorRequest& r, const Window& w, TravelLimit& limit);
+/// Before the route's end, where the window reaches it.
+void limit_at_route_end(const CorridorRequest& r, const Window& w, TravelLimit& limit);
+/// Behind the lead (IDM); sets out's target speed and lead gap.
+void limit_behind_lead(const CorridorRequest& r, const Window& w, const Lead& lead,
+                       CorridorBuild& out, TravelLimit& limit);
+/// At a red light's stop line, or a yellow one's where the car can still stop comfortably.
+void limit_at_light(const CorridorRequest& r, const Window& w, TravelLimit& limit);
+
+/// The reference over the window and the sides offset from it (out.reference, left, right,
+/// window_s0/s1); where the sides still cross, the corridor ends before and out.max_travel
+/// says so.
+void offset_sides(const CorridorRequest& r, const Window& w, const Extents& iv, CorridorBuild& out);
+
+}  // namespace sim::corridor
