@@ -6,6 +6,10 @@ add_library(sim_scenario
   src/road_surface.cpp
   src/route_path.cpp
   src/scenario.cpp
+  src/scenario_actors.cpp
+  src/scenario_ego.cpp
+  src/scenario_planner.cpp
+  src/scenario_validate.cpp
 )
 target_include_directories(sim_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(sim_scenario PUBLIC sim_io PRIVATE yaml-cpp pugixml::pugixml Boost::headers)
