@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -488,136 +489,227 @@ bool stands_on_road(const RoadSurface& road, const Lane& lane, double pos,
 
 }  // namespace
 
+namespace {
+
+// The goal `length` along the path from s_start (moved out of a junction to the start of the
+// next lane) and the route cut kPastGoal beyond it.
+struct Goal {
+  double s = 0.0;  // on the path [m]
+  const PathPiece* piece = nullptr;
+  double pos = 0.0;  // on its lane [m]
+  std::vector<std::string> route;
+};
+
+// Places the goal; why it cannot be placed (empty if it can).
+std::string place_goal(const RoadNetwork& net, const RoutePath& path, const RouteDraw& rd,
+                       double s_start, double length, Goal& g) {
+  g.s = s_start + length;
+  int gi = path.piece_at(g.s);
+  while (gi + 1 < static_cast<int>(path.pieces().size()) && path.pieces()[gi].lane->internal) ++gi;
+  const PathPiece& gp = path.pieces()[gi];
+  g.piece = &gp;
+  g.s = std::max(g.s, gp.s0 + 1.0);
+  const double goal_len = std::min(gp.lane->length, net.lane(gp.lane->edge, 0)->length);
+  g.pos = quantised(
+      std::min(gp.lane->length / std::max(gp.length, 1e-9) * (g.s - gp.s0), goal_len - 0.5));
+  if (g.pos < 0.5) return "goal lane too short";
+  // The route goes on past the goal (kPastGoal), so that reaching the goal does not mean
+  // stopping at the end of the route.
+  size_t last = gp.route_index;
+  for (const PathPiece& p : path.pieces()) {
+    if (p.route_index >= 0 && p.s0 + p.length < g.s + kPastGoal) last = p.route_index;
+  }
+  last = std::min(rd.edges.size() - 1, last + 1);
+  if (path.pieces().back().s0 + path.pieces().back().length < g.s + kPastGoal)
+    return "the route ends at the goal";
+  g.route.assign(rd.edges.begin(), rd.edges.begin() + last + 1);
+  return "";
+}
+
+// The smallest radius of the path's turns before s_end (infinite for none) [m].
+double sharpest_turn(const RoutePath& path, double s_end) {
+  double sharpest = std::numeric_limits<double>::infinity();
+  for (const PathTurn& t : path.turns()) {
+    if (t.s0 < s_end) sharpest = std::min(sharpest, t.radius);
+  }
+  return sharpest;
+}
+
+// The speeds and traffic drawn for one scenario (behind: [0], oncoming: [1]).
+struct Speeds {
+  double start = 0.0, target = 0.0;
+  double period[2] = {0.0, 0.0}, speed[2] = {0.0, 0.0};
+};
+
+Speeds draw_speeds(const RandomFamily& f, Draw& d) {
+  Speeds v;
+  v.start = d.uniform(f.start_speed);
+  v.target = d.uniform(f.target_speed);
+  const TrafficDraw td[2] = {f.behind, f.oncoming};
+  for (int k = 0; k < 2; ++k) {
+    v.period[k] = d.uniform(td[k].period);
+    v.speed[k] = d.uniform(td[k].speed);
+  }
+  return v;
+}
+
+// Everything one attempt drew, for the scenario's text.
+struct Drawing {
+  const RouteDraw& rd;
+  const Goal& goal;
+  const Placed& parked;
+  const Speeds& v;
+  std::vector<std::string> oncoming;  // the oncoming flow's route
+  double duration = 0.0, s_start = 0.0, sharpest = 0.0, r_min = 0.0;
+};
+
+// One line on what was drawn.
+std::string draw_note(const Drawing& w) {
+  std::ostringstream note;
+  note << "route " << num(w.goal.s - w.s_start) << " m over " << w.goal.route.size() << " edges, "
+       << w.parked.cars.size() << " parked cars";
+  if (!w.parked.cars.empty()) note << " (narrowest gap " << num(w.parked.min_gap) << " m)";
+  note << ", sharpest turn "
+       << (std::isfinite(w.sharpest) ? num(w.sharpest) + " m" : std::string("none")) << " (car "
+       << num(w.r_min) << " m)";
+  return note.str();
+}
+
+// The ego's section and the corridor mode.
+void write_ego(std::ostream& y, const RandomFamily& f, const Drawing& w) {
+  y << "ego:\n  route: " << route_text(w.goal.route) << "\n  start: {lane: " << w.rd.start_lane
+    << ", pos: " << num(w.rd.start_pos) << ", speed: " << num(w.v.start) << "}\n"
+    << "  goal: {edge: " << quoted(w.goal.piece->lane->edge) << ", pos: " << num(w.goal.pos)
+    << "}\n"
+    << "  target_speed: " << num(w.v.target) << "\n"
+    << "  vehicle: {length: " << num(f.vehicle.length) << ", width: " << num(f.vehicle.width)
+    << ", wheelbase: " << num(f.vehicle.wheelbase)
+    << ", rear_overhang: " << num(f.vehicle.rear_overhang) << "}\n";
+  y << "corridor: {lanes: " << to_string(f.corridor) << "}\n";
+}
+
+// The parked cars and the flows behind and oncoming.
+void write_others(std::ostream& y, const RandomFamily& f, const RoadNetwork& net,
+                  const Drawing& w) {
+  if (!w.parked.cars.empty()) {
+    y << "parked:\n";
+    for (const ParkedCar& c : w.parked.cars) {
+      y << "  - {edge: " << quoted(c.edge) << ", lane: " << c.lane << ", pos: " << num(c.pos)
+        << ", lat: " << num(c.lat) << ", length: " << num(c.length) << ", width: " << num(c.width)
+        << ", angle: " << num(c.angle_deg) << "}\n";
+    }
+  }
+  std::ostringstream flows;
+  if (f.behind.enabled) {
+    flows << "    - {route: " << route_text(w.goal.route) << ", lane: " << w.rd.start_lane
+          << ", period: " << num(w.v.period[0]) << ", speed: " << num(w.v.speed[0])
+          << ", begin: 2.0}\n";
+  }
+  if (f.oncoming.enabled && !w.oncoming.empty()) {
+    flows << "    - {route: " << route_text(w.oncoming)
+          << ", lane: " << curb_lane(net, w.oncoming[0])->index
+          << ", period: " << num(w.v.period[1]) << ", speed: " << num(w.v.speed[1]) << "}\n";
+  }
+  if (!flows.str().empty()) y << "traffic:\n  flows:\n" << flows.str();
+}
+
+// The scenario file's text.
+std::string scenario_text(const RandomFamily& f, const RoadNetwork& net, const Drawing& w,
+                          std::uint64_t seed, int attempt, const std::string& map_ref,
+                          const std::string& name, const std::string& note) {
+  std::ostringstream y;
+  y << "# Drawn by `testbed draw` from family " << f.name << ", seed " << seed << " (attempt "
+    << attempt << "): " << note << ".\n";
+  y << "name: " << name << "\nmap: " << map_ref << "\nduration: " << num(w.duration)
+    << "\nseed: " << (seed % 1000000007ULL) << "\n";
+  write_ego(y, f, w);
+  write_others(y, f, net, w);
+  if (f.steer_max != planner::Limits{}.steer_max)
+    y << "planner: {limits: {steer_max: " << num(f.steer_max) << "}}\n";
+  y << "loop: {obstacle_margin: " << num(f.obstacle_margin) << "}\n";
+  y << "expect: success\n";
+  return y.str();
+}
+
+// What one draw keeps fixed over its attempts.
+struct DrawSetup {
+  const RandomFamily& f;
+  const RoadNetwork& net;
+  RoadSurface road;
+  double r_min, front, min_width;
+  std::uint64_t seed;
+  const std::string& map_ref;
+  const std::string& name;
+};
+
+// One attempt: the scenario, or why it was rejected (in `reject`).
+std::optional<DrawnScenario> draw_once(const DrawSetup& c, Draw& d, int attempt,
+                                       std::string& reject) {
+  const RandomFamily& f = c.f;
+  const RoadNetwork& net = c.net;
+  const auto rejected = [&](std::string why) {
+    reject = std::move(why);
+    return std::nullopt;
+  };
+  const double length = d.uniform(f.route_length);
+  RouteDraw rd = walk_route(net, d, length + kPastGoal + 5.0);
+  if (!rd.reject.empty()) return rejected(rd.reject);
+  if (!stands_on_road(c.road, *net.lane(rd.edges[0], rd.start_lane), rd.start_pos, f.vehicle))
+    return rejected("the car would not stand on the road at the start");
+  const RoutePath path = RoutePath::build(net, rd.edges, rd.start_lane, net.path());
+  const double s_start = path.s_of(rd.edges[0], rd.start_pos);
+  Goal goal;
+  if (std::string why = place_goal(net, path, rd, s_start, length, goal); !why.empty())
+    return rejected(why);
+  const double sharpest = sharpest_turn(path, goal.s + kPastGoal);
+  if (sharpest < c.r_min) {
+    std::ostringstream os;
+    os << "a turn of radius " << num(sharpest) << " m < " << num(c.r_min) << " m";
+    return rejected(os.str());
+  }
+  const RoadReach reach(path, c.road);
+  if (narrowest_corridor(net, path, f.corridor, reach, goal.s + c.front) < c.min_width)
+    return rejected("a lane narrower than " + num(c.min_width) + " m");
+  const Placed parked = park_cars(f, net, path, reach, d, s_start + 12.0, goal.s - 3.0);
+  if (f.gap == GapClass::kNarrow && parked.cars.empty())
+    return rejected("no narrow gap could be placed");
+  const Speeds v = draw_speeds(f, d);
+  const Drawing w{
+      rd,
+      goal,
+      parked,
+      v,
+      oncoming_route(net, goal.route),
+      std::ceil(f.duration_plus_s + f.duration_factor * length / std::max(v.target, 0.5)),
+      s_start,
+      sharpest,
+      c.r_min};
+  const std::string note = draw_note(w);
+  const std::string text = scenario_text(f, net, w, c.seed, attempt, c.map_ref, c.name, note);
+  // What testbed run will refuse (a start footprint off the road, say) is redrawn here.
+  if (std::string refused = refusal(text, c.map_ref, net); !refused.empty())
+    return rejected(refused);
+  return DrawnScenario{text, "success", note, attempt};
+}
+
+}  // namespace
+
 DrawnScenario draw_scenario(const RandomFamily& f, const RoadNetwork& net, std::uint64_t seed,
                             const std::string& map_ref, const std::string& name) {
   Draw d{std::mt19937_64(seed)};
-  const double r_min = min_turning_radius(f.vehicle, f.steer_max);
-  const double front = f.vehicle.length - f.vehicle.rear_overhang;
   // The builder's rule (closed_loop.cpp): a corridor narrower than this is blocked.
-  const double min_width = 2.0 * planner::default_circles(f.vehicle).radius + 0.2;
-  const RoadSurface road(net);
+  const DrawSetup c{f,
+                    net,
+                    RoadSurface(net),
+                    min_turning_radius(f.vehicle, f.steer_max),
+                    f.vehicle.length - f.vehicle.rear_overhang,
+                    2.0 * planner::default_circles(f.vehicle).radius + 0.2,
+                    seed,
+                    map_ref,
+                    name};
   std::string last_reject;
   for (int attempt = 1; attempt <= f.max_attempts; ++attempt) {
-    const double length = d.uniform(f.route_length);
-    RouteDraw rd = walk_route(net, d, length + kPastGoal + 5.0);
-    if (!rd.reject.empty()) {
-      last_reject = rd.reject;
-      continue;
-    }
-    if (!stands_on_road(road, *net.lane(rd.edges[0], rd.start_lane), rd.start_pos, f.vehicle)) {
-      last_reject = "the car would not stand on the road at the start";
-      continue;
-    }
-    const RoutePath path = RoutePath::build(net, rd.edges, rd.start_lane, net.path());
-    const double s_start = path.s_of(rd.edges[0], rd.start_pos);
-    double s_goal = s_start + length;
-    // A goal inside a junction moves to the start of the next lane.
-    int gi = path.piece_at(s_goal);
-    while (gi + 1 < static_cast<int>(path.pieces().size()) && path.pieces()[gi].lane->internal)
-      ++gi;
-    const PathPiece& gp = path.pieces()[gi];
-    s_goal = std::max(s_goal, gp.s0 + 1.0);
-    const double goal_len = std::min(gp.lane->length, net.lane(gp.lane->edge, 0)->length);
-    const double goal_pos = quantised(
-        std::min(gp.lane->length / std::max(gp.length, 1e-9) * (s_goal - gp.s0), goal_len - 0.5));
-    if (goal_pos < 0.5) {
-      last_reject = "goal lane too short";
-      continue;
-    }
-    // The route goes on past the goal (kPastGoal), so that reaching the goal does not mean
-    // stopping at the end of the route.
-    size_t last = gp.route_index;
-    for (const PathPiece& p : path.pieces()) {
-      if (p.route_index >= 0 && p.s0 + p.length < s_goal + kPastGoal) last = p.route_index;
-    }
-    last = std::min(rd.edges.size() - 1, last + 1);
-    if (path.pieces().back().s0 + path.pieces().back().length < s_goal + kPastGoal) {
-      last_reject = "the route ends at the goal";
-      continue;
-    }
-    std::vector<std::string> route(rd.edges.begin(), rd.edges.begin() + last + 1);
-    double sharpest = std::numeric_limits<double>::infinity();
-    for (const PathTurn& t : path.turns()) {
-      if (t.s0 < s_goal + kPastGoal) sharpest = std::min(sharpest, t.radius);
-    }
-    if (sharpest < r_min) {
-      std::ostringstream os;
-      os << "a turn of radius " << num(sharpest) << " m < " << num(r_min) << " m";
-      last_reject = os.str();
-      continue;
-    }
-    const RoadReach reach(path, road);
-    const double narrowest = narrowest_corridor(net, path, f.corridor, reach, s_goal + front);
-    if (narrowest < min_width) {
-      last_reject = "a lane narrower than " + num(min_width) + " m";
-      continue;
-    }
-    Placed parked = park_cars(f, net, path, reach, d, s_start + 12.0, s_goal - 3.0);
-    if (f.gap == GapClass::kNarrow && parked.cars.empty()) {
-      last_reject = "no narrow gap could be placed";
-      continue;
-    }
-    const double start_speed = d.uniform(f.start_speed);
-    const double target_speed = d.uniform(f.target_speed);
-    TrafficDraw td[2] = {f.behind, f.oncoming};
-    double period[2], speed[2];
-    for (int k = 0; k < 2; ++k) {
-      period[k] = d.uniform(td[k].period);
-      speed[k] = d.uniform(td[k].speed);
-    }
-    const std::vector<std::string> onc = oncoming_route(net, route);
-    const double duration =
-        std::ceil(f.duration_plus_s + f.duration_factor * length / std::max(target_speed, 0.5));
-
-    std::ostringstream note;
-    note << "route " << num(s_goal - s_start) << " m over " << route.size() << " edges, "
-         << parked.cars.size() << " parked cars";
-    if (!parked.cars.empty()) note << " (narrowest gap " << num(parked.min_gap) << " m)";
-    note << ", sharpest turn "
-         << (std::isfinite(sharpest) ? num(sharpest) + " m" : std::string("none")) << " (car "
-         << num(r_min) << " m)";
-    std::ostringstream y;
-    y << "# Drawn by `testbed draw` from family " << f.name << ", seed " << seed << " (attempt "
-      << attempt << "): " << note.str() << ".\n";
-    y << "name: " << name << "\nmap: " << map_ref << "\nduration: " << num(duration)
-      << "\nseed: " << (seed % 1000000007ULL) << "\n";
-    y << "ego:\n  route: " << route_text(route) << "\n  start: {lane: " << rd.start_lane
-      << ", pos: " << num(rd.start_pos) << ", speed: " << num(start_speed) << "}\n"
-      << "  goal: {edge: " << quoted(gp.lane->edge) << ", pos: " << num(goal_pos) << "}\n"
-      << "  target_speed: " << num(target_speed) << "\n"
-      << "  vehicle: {length: " << num(f.vehicle.length) << ", width: " << num(f.vehicle.width)
-      << ", wheelbase: " << num(f.vehicle.wheelbase)
-      << ", rear_overhang: " << num(f.vehicle.rear_overhang) << "}\n";
-    y << "corridor: {lanes: " << to_string(f.corridor) << "}\n";
-    if (!parked.cars.empty()) {
-      y << "parked:\n";
-      for (const ParkedCar& c : parked.cars) {
-        y << "  - {edge: " << quoted(c.edge) << ", lane: " << c.lane << ", pos: " << num(c.pos)
-          << ", lat: " << num(c.lat) << ", length: " << num(c.length) << ", width: " << num(c.width)
-          << ", angle: " << num(c.angle_deg) << "}\n";
-      }
-    }
-    std::ostringstream flows;
-    if (f.behind.enabled) {
-      flows << "    - {route: " << route_text(route) << ", lane: " << rd.start_lane
-            << ", period: " << num(period[0]) << ", speed: " << num(speed[0]) << ", begin: 2.0}\n";
-    }
-    if (f.oncoming.enabled && !onc.empty()) {
-      flows << "    - {route: " << route_text(onc) << ", lane: " << curb_lane(net, onc[0])->index
-            << ", period: " << num(period[1]) << ", speed: " << num(speed[1]) << "}\n";
-    }
-    if (!flows.str().empty()) y << "traffic:\n  flows:\n" << flows.str();
-    if (f.steer_max != planner::Limits{}.steer_max)
-      y << "planner: {limits: {steer_max: " << num(f.steer_max) << "}}\n";
-    y << "loop: {obstacle_margin: " << num(f.obstacle_margin) << "}\n";
-    y << "expect: success\n";
-    // What testbed run will refuse (a start footprint off the road, say) is redrawn here.
-    const std::string refused = refusal(y.str(), map_ref, net);
-    if (!refused.empty()) {
-      last_reject = refused;
-      continue;
-    }
-    return {y.str(), "success", note.str(), attempt};
+    if (std::optional<DrawnScenario> drawn = draw_once(c, d, attempt, last_reject)) return *drawn;
   }
   throw std::runtime_error("family " + f.name + ": no acceptable draw in " +
                            std::to_string(f.max_attempts) + " attempts (last: " + last_reject +
