@@ -113,29 +113,8 @@ void read_corridors(const Csv& co, std::map<int, CorridorRecord>* out) {
   }
 }
 
-}  // namespace
-
-const std::vector<ActorSample>& RunData::actors_at(double t) const {
-  static const std::vector<ActorSample> none;
-  if (actor_times.empty()) return none;
-  const auto it = std::lower_bound(actor_times.begin(), actor_times.end(), t - 1e-9);
-  size_t k = std::min<size_t>(it - actor_times.begin(), actor_times.size() - 1);
-  if (k > 0 && std::abs(actor_times[k - 1] - t) < std::abs(actor_times[k] - t)) --k;
-  return actors[k];
-}
-
-planner::State RunData::ego_at(double t) const {
-  if (trajectory.empty()) return {};
-  const auto it = std::lower_bound(trajectory.begin(), trajectory.end(), t - 1e-9,
-                                   [](const TimedState& a, double v) { return a.t < v; });
-  size_t k = std::min<size_t>(it - trajectory.begin(), trajectory.size() - 1);
-  return trajectory[k].s;
-}
-
-RunData load_run(const std::string& dir, bool with_plans) {
-  if (!fs::is_directory(dir)) throw InputError(dir, "", "not a folder");
-  RunData d;
-  d.dir = dir;
+// summary.json and run.json: the vehicle, its collision circles and the planner's settings.
+void read_run_json(const std::string& dir, RunData& d) {
   d.summary = read_json(dir + "/summary.json");
   const std::string run_file = dir + "/run.json";
   d.run = read_json(run_file);
@@ -160,101 +139,137 @@ RunData load_run(const std::string& dir, bool with_plans) {
     read_settings_json(d.run["weights"], {SettingGroup::kWeight}, run_file, "weights.", false, {},
                        &d.settings);
   }
+}
 
-  const Csv tr = read_csv(dir + "/trajectory.csv", true);
-  {
-    const int t = tr.col("t"), x = tr.col("x"), y = tr.col("y"), th = tr.col("theta"),
-              k = tr.col("kappa"), v = tr.col("v"), a = tr.col("a");
-    for (size_t r = 0; r < tr.rows.size(); ++r) {
-      d.trajectory.push_back(
-          {tr.num(r, t),
-           {tr.num(r, x), tr.num(r, y), tr.num(r, th), tr.num(r, k), tr.num(r, v), tr.num(r, a)}});
+// trajectory.csv: the ego's state over time.
+void read_trajectory(const Csv& tr, RunData& d) {
+  const int t = tr.col("t"), x = tr.col("x"), y = tr.col("y"), th = tr.col("theta"),
+            k = tr.col("kappa"), v = tr.col("v"), a = tr.col("a");
+  for (size_t r = 0; r < tr.rows.size(); ++r) {
+    d.trajectory.push_back(
+        {tr.num(r, t),
+         {tr.num(r, x), tr.num(r, y), tr.num(r, th), tr.num(r, k), tr.num(r, v), tr.num(r, a)}});
+  }
+}
+
+// actors.csv: the other road users, grouped by time.
+void read_actors(const Csv& ac, RunData& d) {
+  const int t = ac.col("t"), id = ac.col("id"), kind = ac.col("kind"), x = ac.col("x"),
+            y = ac.col("y"), th = ac.col("theta"), L = ac.col("length"), W = ac.col("width"),
+            sp = ac.col("speed");
+  for (size_t r = 0; r < ac.rows.size(); ++r) {
+    const double tt = ac.num(r, t);
+    if (d.actor_times.empty() || std::abs(d.actor_times.back() - tt) > 1e-9) {
+      d.actor_times.push_back(tt);
+      d.actors.emplace_back();
+    }
+    d.actors.back().push_back(
+        {ac.rows[r][id],
+         ac.rows[r][kind],
+         {ac.num(r, x), ac.num(r, y), ac.num(r, th), ac.num(r, L), ac.num(r, W)},
+         ac.num(r, sp)});
+  }
+}
+
+// cycles.csv: one row per planning cycle, numbered from 0, as many as summary.json says.
+void read_cycles(const Csv& cy, RunData& d) {
+  const int c = cy.col("cycle"), t = cy.col("t"), st = cy.col("status"), it = cy.col("iterations"),
+            ms = cy.col("solve_ms"), w = cy.col("warm_start"), f = cy.col("fallback");
+  for (size_t r = 0; r < cy.rows.size(); ++r) {
+    d.cycles.push_back({static_cast<int>(cy.num(r, c)), cy.num(r, t), cy.rows[r][st],
+                        static_cast<int>(cy.num(r, it)), cy.num(r, ms), cy.num(r, w) != 0,
+                        cy.num(r, f) != 0});
+    if (d.cycles.back().cycle != static_cast<int>(r)) {
+      throw InputError(
+          cy.file, "line " + std::to_string(r + 2) + ", cycle",
+          "expected cycle " + std::to_string(r) + ", got " + std::to_string(d.cycles.back().cycle));
     }
   }
-  const Csv ac = read_csv(dir + "/actors.csv", true);
-  {
-    const int t = ac.col("t"), id = ac.col("id"), kind = ac.col("kind"), x = ac.col("x"),
-              y = ac.col("y"), th = ac.col("theta"), L = ac.col("length"), W = ac.col("width"),
-              sp = ac.col("speed");
-    for (size_t r = 0; r < ac.rows.size(); ++r) {
-      const double tt = ac.num(r, t);
-      if (d.actor_times.empty() || std::abs(d.actor_times.back() - tt) > 1e-9) {
-        d.actor_times.push_back(tt);
-        d.actors.emplace_back();
-      }
-      d.actors.back().push_back(
-          {ac.rows[r][id],
-           ac.rows[r][kind],
-           {ac.num(r, x), ac.num(r, y), ac.num(r, th), ac.num(r, L), ac.num(r, W)},
-           ac.num(r, sp)});
+  // A file cut at a line boundary reads as a shorter run: the summary says how many there are.
+  if (d.summary.contains("cycles") && d.summary["cycles"].is_number_integer() &&
+      d.summary["cycles"].get<long long>() != static_cast<long long>(d.cycles.size())) {
+    throw InputError(cy.file, "",
+                     "has " + std::to_string(d.cycles.size()) + " cycles, summary.json says " +
+                         std::to_string(d.summary["cycles"].get<long long>()) + " (truncated?)");
+  }
+}
+
+// plans.csv: each cycle's plan (states and controls) and initial guess.
+void read_plans(const Csv& pl, RunData& d) {
+  if (pl.header.empty()) return;
+  const int c = pl.col("cycle"), kind = pl.col("kind"), x = pl.col("x"), y = pl.col("y"),
+            th = pl.col("theta"), k = pl.col("kappa"), v = pl.col("v"), a = pl.col("a"),
+            j = pl.col("j"), dk = pl.col("dkappa");
+  for (size_t r = 0; r < pl.rows.size(); ++r) {
+    PlanRecord& p = d.plans[static_cast<int>(pl.num(r, c))];
+    const planner::State s{pl.num(r, x), pl.num(r, y), pl.num(r, th),
+                           pl.num(r, k), pl.num(r, v), pl.num(r, a)};
+    if (pl.rows[r][kind] == "plan") {
+      p.states.push_back(s);
+      p.controls.push_back({pl.num(r, j), pl.num(r, dk)});
+    } else if (pl.rows[r][kind] == "guess") {
+      p.guess.push_back(s);
+    } else {
+      throw InputError(pl.file, "line " + std::to_string(r + 2) + ", kind",
+                       "expected plan or guess");
     }
   }
-  const Csv cy = read_csv(dir + "/cycles.csv", true);
-  {
-    const int c = cy.col("cycle"), t = cy.col("t"), st = cy.col("status"),
-              it = cy.col("iterations"), ms = cy.col("solve_ms"), w = cy.col("warm_start"),
-              f = cy.col("fallback");
-    for (size_t r = 0; r < cy.rows.size(); ++r) {
-      d.cycles.push_back({static_cast<int>(cy.num(r, c)), cy.num(r, t), cy.rows[r][st],
-                          static_cast<int>(cy.num(r, it)), cy.num(r, ms), cy.num(r, w) != 0,
-                          cy.num(r, f) != 0});
-      if (d.cycles.back().cycle != static_cast<int>(r)) {
-        throw InputError(cy.file, "line " + std::to_string(r + 2) + ", cycle",
-                         "expected cycle " + std::to_string(r) + ", got " +
-                             std::to_string(d.cycles.back().cycle));
-      }
+}
+
+// road.csv: the lanes' and junctions' outlines, point by point.
+void read_road(const Csv& rd, RunData& d) {
+  if (rd.header.empty()) return;
+  const int kind = rd.col("kind"), id = rd.col("id"), w = rd.col("width"), x = rd.col("x"),
+            y = rd.col("y");
+  std::string last;
+  for (size_t r = 0; r < rd.rows.size(); ++r) {
+    const std::string& k = rd.rows[r][kind];
+    const std::string key = k + "/" + rd.rows[r][id];
+    const planner::Point2 p{rd.num(r, x), rd.num(r, y)};
+    if (k == "junction") {
+      if (key != last) d.road.junctions.emplace_back();
+      d.road.junctions.back().push_back(p);
+    } else {
+      if (key != last) d.road.lanes.push_back({rd.rows[r][id], k == "lane", rd.num(r, w), {}});
+      d.road.lanes.back().shape.push_back(p);
     }
-    // A file cut at a line boundary reads as a shorter run: the summary says how many there are.
-    if (d.summary.contains("cycles") && d.summary["cycles"].is_number_integer() &&
-        d.summary["cycles"].get<long long>() != static_cast<long long>(d.cycles.size())) {
-      throw InputError(cy.file, "",
-                       "has " + std::to_string(d.cycles.size()) + " cycles, summary.json says " +
-                           std::to_string(d.summary["cycles"].get<long long>()) + " (truncated?)");
-    }
+    last = key;
   }
-  const Csv pl = with_plans ? read_csv(dir + "/plans.csv", false) : Csv{};
-  if (!pl.header.empty()) {
-    const int c = pl.col("cycle"), kind = pl.col("kind"), x = pl.col("x"), y = pl.col("y"),
-              th = pl.col("theta"), k = pl.col("kappa"), v = pl.col("v"), a = pl.col("a"),
-              j = pl.col("j"), dk = pl.col("dkappa");
-    for (size_t r = 0; r < pl.rows.size(); ++r) {
-      PlanRecord& p = d.plans[static_cast<int>(pl.num(r, c))];
-      const planner::State s{pl.num(r, x), pl.num(r, y), pl.num(r, th),
-                             pl.num(r, k), pl.num(r, v), pl.num(r, a)};
-      if (pl.rows[r][kind] == "plan") {
-        p.states.push_back(s);
-        p.controls.push_back({pl.num(r, j), pl.num(r, dk)});
-      } else if (pl.rows[r][kind] == "guess") {
-        p.guess.push_back(s);
-      } else {
-        throw InputError(pl.file, "line " + std::to_string(r + 2) + ", kind",
-                         "expected plan or guess");
-      }
-    }
-  }
+}
+
+}  // namespace
+
+const std::vector<ActorSample>& RunData::actors_at(double t) const {
+  static const std::vector<ActorSample> none;
+  if (actor_times.empty()) return none;
+  const auto it = std::lower_bound(actor_times.begin(), actor_times.end(), t - 1e-9);
+  size_t k = std::min<size_t>(it - actor_times.begin(), actor_times.size() - 1);
+  if (k > 0 && std::abs(actor_times[k - 1] - t) < std::abs(actor_times[k] - t)) --k;
+  return actors[k];
+}
+
+planner::State RunData::ego_at(double t) const {
+  if (trajectory.empty()) return {};
+  const auto it = std::lower_bound(trajectory.begin(), trajectory.end(), t - 1e-9,
+                                   [](const TimedState& a, double v) { return a.t < v; });
+  size_t k = std::min<size_t>(it - trajectory.begin(), trajectory.size() - 1);
+  return trajectory[k].s;
+}
+
+RunData load_run(const std::string& dir, bool with_plans) {
+  if (!fs::is_directory(dir)) throw InputError(dir, "", "not a folder");
+  RunData d;
+  d.dir = dir;
+  read_run_json(dir, d);
+  read_trajectory(read_csv(dir + "/trajectory.csv", true), d);
+  read_actors(read_csv(dir + "/actors.csv", true), d);
+  read_cycles(read_csv(dir + "/cycles.csv", true), d);
   if (with_plans) {
+    read_plans(read_csv(dir + "/plans.csv", false), d);
     read_corridors(read_csv(dir + "/corridors.csv", false), &d.corridors);
     read_corridors(read_csv(dir + "/corridors_used.csv", false), &d.used_corridors);
   }
-  const Csv rd = read_csv(dir + "/road.csv", true);
-  if (!rd.header.empty()) {
-    const int kind = rd.col("kind"), id = rd.col("id"), w = rd.col("width"), x = rd.col("x"),
-              y = rd.col("y");
-    std::string last;
-    for (size_t r = 0; r < rd.rows.size(); ++r) {
-      const std::string& k = rd.rows[r][kind];
-      const std::string key = k + "/" + rd.rows[r][id];
-      const planner::Point2 p{rd.num(r, x), rd.num(r, y)};
-      if (k == "junction") {
-        if (key != last) d.road.junctions.emplace_back();
-        d.road.junctions.back().push_back(p);
-      } else {
-        if (key != last) d.road.lanes.push_back({rd.rows[r][id], k == "lane", rd.num(r, w), {}});
-        d.road.lanes.back().shape.push_back(p);
-      }
-      last = key;
-    }
-  }
+  read_road(read_csv(dir + "/road.csv", true), d);
   return d;
 }
 

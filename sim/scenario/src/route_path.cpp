@@ -80,11 +80,52 @@ Polyline2 fillet_corners(const Polyline2& in, std::vector<size_t>* index,
   return out;
 }
 
-}  // namespace
+// The connection from edge route[i] to route[i + 1] for passenger cars nearest to lane
+// `current`.
+const Connection* next_connection(const RoadNetwork& net, const std::vector<std::string>& route,
+                                  size_t i, int current, const std::string& file) {
+  // Prefer the current lane if it continues; else the connecting lane nearest to it.
+  const auto cons = net.connections(route[i], -1, route[i + 1]);
+  if (cons.empty()) {
+    throw InputError(file, "ego.route",
+                     "edge '" + route[i + 1] + "' does not connect to '" + route[i] + "'");
+  }
+  const Connection* next = nullptr;
+  int best = 1 << 30;
+  for (const Connection* c : cons) {
+    const int d = std::abs(c->from_lane - current);
+    const Lane* fl = net.lane(route[i], c->from_lane);
+    if (fl && fl->passenger && d < best) {
+      best = d;
+      next = c;
+    }
+  }
+  if (next == nullptr)
+    throw InputError(file, "ego.route", "no passenger connection from '" + route[i] + "'");
+  return next;
+}
 
-RoutePath RoutePath::build(const RoadNetwork& net, const std::vector<std::string>& route,
-                           int start_lane, const std::string& file, int lane_from, int lane) {
-  RoutePath path;
+// The passenger lane of `e` nearest to index `current` (the edge has fewer lanes than the index
+// we came with).
+const Lane& nearest_passenger_lane(const RoadNetwork& net, const Edge& e, int current,
+                                   const std::string& file) {
+  const Lane* l = nullptr;
+  for (int k : e.lanes) {
+    const Lane& c = net.lanes()[k];
+    if (c.passenger && (l == nullptr || std::abs(c.index - current) < std::abs(l->index - current)))
+      l = &c;
+  }
+  if (l == nullptr)
+    throw InputError(file, "ego.route", "edge '" + e.id + "' has no passenger lane");
+  return *l;
+}
+
+// The lanes the route drives, in order: on each edge the lane that connects to the next edge
+// (nearest to the one it came on), and the junctions' internal lanes between (s0 still 0).
+std::vector<PathPiece> route_pieces(const RoadNetwork& net, const std::vector<std::string>& route,
+                                    int start_lane, const std::string& file, int lane_from,
+                                    int lane) {
+  std::vector<PathPiece> pieces;
   int current = start_lane;
   for (size_t i = 0; i < route.size(); ++i) {
     const Edge* e = net.edge(route[i]);
@@ -96,105 +137,105 @@ RoutePath RoutePath::build(const RoadNetwork& net, const std::vector<std::string
     const Lane* l = net.lane(route[i], current);
     const Connection* next = nullptr;
     if (i + 1 < route.size()) {
-      // Prefer the current lane if it continues; else the connecting lane nearest to it.
-      const auto cons = net.connections(route[i], -1, route[i + 1]);
-      if (cons.empty()) {
-        throw InputError(file, "ego.route",
-                         "edge '" + route[i + 1] + "' does not connect to '" + route[i] + "'");
-      }
-      int best = 1 << 30;
-      for (const Connection* c : cons) {
-        const int d = std::abs(c->from_lane - current);
-        const Lane* fl = net.lane(route[i], c->from_lane);
-        if (fl && fl->passenger && d < best) {
-          best = d;
-          next = c;
-        }
-      }
-      if (next == nullptr)
-        throw InputError(file, "ego.route", "no passenger connection from '" + route[i] + "'");
+      next = next_connection(net, route, i, current, file);
       l = net.lane(route[i], next->from_lane);
     }
-    if (l == nullptr) {
-      // The edge has fewer lanes than the index we came with: its nearest passenger lane.
-      for (int k : e->lanes) {
-        const Lane& c = net.lanes()[k];
-        if (c.passenger &&
-            (l == nullptr || std::abs(c.index - current) < std::abs(l->index - current)))
-          l = &c;
-      }
-      if (l == nullptr)
-        throw InputError(file, "ego.route", "edge '" + route[i] + "' has no passenger lane");
-    }
-    path.pieces_.push_back({l, 0.0, shape_length(l->shape), static_cast<int>(i)});
+    if (l == nullptr) l = &nearest_passenger_lane(net, *e, current, file);
+    pieces.push_back({l, 0.0, shape_length(l->shape), static_cast<int>(i)});
     if (next != nullptr) {
       for (const Lane* v : net.via_lanes(*next))
-        path.pieces_.push_back({v, 0.0, shape_length(v->shape), -1});
+        pieces.push_back({v, 0.0, shape_length(v->shape), -1});
       current = next->to_lane;
     }
   }
-  // Join the shapes, sanitised: real maps have internal lanes of a few cm that point backwards
-  // and end segments of a few dm at a sharp angle, which offsetting the line by metres turns
-  // into spikes across the corridor. Points closer than kMinSegment to the last kept one are
-  // skipped (the path's end point replaces the last kept one), and a kept point at which the line
-  // turns back by more than 90 degrees is dropped.
+  return pieces;
+}
+
+// A polyline and the arc length at each of its points.
+struct Line {
+  Polyline2 points;
+  std::vector<double> s;
+};
+
+// Appends p to the line, sanitised: real maps have internal lanes of a few cm that point
+// backwards and end segments of a few dm at a sharp angle, which offsetting the line by metres
+// turns into spikes across the corridor. Points closer than kMinSegment to the last kept one are
+// skipped (the path's end point, `last`, replaces the last kept one), and a kept point at which
+// the line turns back by more than 90 degrees is dropped.
+void add_point(Line& line, Point2 p, bool last) {
   constexpr double kMinSegment = 0.2;  // [m]
   constexpr double kShortPiece = 1.0;  // [m] a backward turn next to a piece this short is a glitch
-  auto add = [&path](Point2 p, bool last) {
-    auto& L = path.line_;
-    while (L.size() >= 2) {
-      const Point2 a = L[L.size() - 2], b = L.back();
-      if ((b.x - a.x) * (p.x - b.x) + (b.y - a.y) * (p.y - b.y) >= 0.0) break;
-      // A real corner between long segments stays (and is rounded below).
-      if (std::min(std::hypot(b.x - a.x, b.y - a.y), std::hypot(p.x - b.x, p.y - b.y)) >=
-          kShortPiece)
-        break;
-      L.pop_back();
-      path.line_s_.pop_back();
-    }
-    if (!L.empty() && std::hypot(p.x - L.back().x, p.y - L.back().y) < kMinSegment) {
-      if (!last || L.size() < 2) return;
-      L.pop_back();  // the path's last point is its end: keep it instead
-      path.line_s_.pop_back();
-    }
-    const double d = L.empty() ? 0.0 : std::hypot(p.x - L.back().x, p.y - L.back().y);
-    path.line_s_.push_back(path.line_s_.empty() ? 0.0 : path.line_s_.back() + d);
-    L.push_back(p);
-  };
-  // A piece starts at the line's point that its first point became (or the kept point it was
-  // too close to).
-  std::vector<size_t> first(path.pieces_.size());
-  for (size_t k = 0; k < path.pieces_.size(); ++k) {
-    const Polyline2& shape = path.pieces_[k].lane->shape;
+  auto& L = line.points;
+  while (L.size() >= 2) {
+    const Point2 a = L[L.size() - 2], b = L.back();
+    if ((b.x - a.x) * (p.x - b.x) + (b.y - a.y) * (p.y - b.y) >= 0.0) break;
+    // A real corner between long segments stays (and is rounded below).
+    if (std::min(std::hypot(b.x - a.x, b.y - a.y), std::hypot(p.x - b.x, p.y - b.y)) >= kShortPiece)
+      break;
+    L.pop_back();
+    line.s.pop_back();
+  }
+  if (!L.empty() && std::hypot(p.x - L.back().x, p.y - L.back().y) < kMinSegment) {
+    if (!last || L.size() < 2) return;
+    L.pop_back();  // the path's last point is its end: keep it instead
+    line.s.pop_back();
+  }
+  const double d = L.empty() ? 0.0 : std::hypot(p.x - L.back().x, p.y - L.back().y);
+  line.s.push_back(line.s.empty() ? 0.0 : line.s.back() + d);
+  L.push_back(p);
+}
+
+// Joins the pieces' shapes into `line`; returns the index of each piece's first point in it (the
+// line's point that its first point became, or the kept point it was too close to).
+std::vector<size_t> join_shapes(const std::vector<PathPiece>& pieces, Line& line) {
+  std::vector<size_t> first(pieces.size());
+  for (size_t k = 0; k < pieces.size(); ++k) {
+    const Polyline2& shape = pieces[k].lane->shape;
     for (size_t q = 0; q < shape.size(); ++q) {
-      add(shape[q], k + 1 == path.pieces_.size() && q + 1 == shape.size());
-      if (q == 0) first[k] = path.line_.size() - 1;  // its point, or the one it was close to
+      add_point(line, shape[q], k + 1 == pieces.size() && q + 1 == shape.size());
+      if (q == 0) first[k] = line.points.size() - 1;  // its point, or the one it was close to
     }
-    first[k] = std::min(first[k], path.line_.size() - 1);
-    path.id_ += (path.id_.empty() ? "" : ">") + path.pieces_[k].lane->id;
+    first[k] = std::min(first[k], line.points.size() - 1);
   }
-  {
-    std::vector<size_t> index;
-    std::vector<Fillet> fillets;
-    path.line_ = fillet_corners(path.line_, &index, &fillets);
-    for (size_t& f : first) f = index[std::min(f, index.size() - 1)];
-    path.line_s_.assign(1, 0.0);
-    for (size_t k = 1; k < path.line_.size(); ++k) {
-      path.line_s_.push_back(
-          path.line_s_.back() +
-          std::hypot(path.line_[k].x - path.line_[k - 1].x, path.line_[k].y - path.line_[k - 1].y));
-    }
-    for (const Fillet& f : fillets) {
-      path.corners_.push_back({path.line_s_[f.first], path.line_s_[f.last], f.angle, f.radius});
-    }
+  return first;
+}
+
+// Rounds the line's sharp corners (fillet_corners), moves the pieces' first points along and
+// recomputes the arc lengths; returns the rounded corners.
+std::vector<PathTurn> round_corners(Line& line, std::vector<size_t>& first) {
+  std::vector<size_t> index;
+  std::vector<Fillet> fillets;
+  line.points = fillet_corners(line.points, &index, &fillets);
+  for (size_t& f : first) f = index[std::min(f, index.size() - 1)];
+  line.s.assign(1, 0.0);
+  for (size_t k = 1; k < line.points.size(); ++k) {
+    line.s.push_back(line.s.back() + std::hypot(line.points[k].x - line.points[k - 1].x,
+                                                line.points[k].y - line.points[k - 1].y));
   }
+  std::vector<PathTurn> corners;
+  for (const Fillet& f : fillets)
+    corners.push_back({line.s[f.first], line.s[f.last], f.angle, f.radius});
+  return corners;
+}
+
+}  // namespace
+
+RoutePath RoutePath::build(const RoadNetwork& net, const std::vector<std::string>& route,
+                           int start_lane, const std::string& file, int lane_from, int lane) {
+  RoutePath path;
+  path.pieces_ = route_pieces(net, route, start_lane, file, lane_from, lane);
+  for (const PathPiece& p : path.pieces_) path.id_ += (path.id_.empty() ? "" : ">") + p.lane->id;
+  Line line;
+  std::vector<size_t> first = join_shapes(path.pieces_, line);
+  path.corners_ = round_corners(line, first);
+  path.line_ = std::move(line.points);
+  path.line_s_ = std::move(line.s);
   double s = 0.0;
   for (size_t k = 0; k < path.pieces_.size(); ++k) {
     s = std::max(s, path.line_s_[std::min(first[k], path.line_.size() - 1)]);
     path.pieces_[k].s0 = s;
   }
-  s = path.line_s_.back();
-  path.length_ = s;
+  path.length_ = path.line_s_.back();
   if (path.line_.size() < 2)
     throw InputError(file, "ego.route", "the route's lanes have no length");
   return path;
