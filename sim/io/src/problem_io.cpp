@@ -118,6 +118,91 @@ std::vector<planner::MovingObstacle> moving_obstacles(const json& j, const std::
   return out;
 }
 
+// The problem's name: it names the output folder.
+std::string problem_name(const json& j, const std::string& file) {
+  if (!j.contains("name") || !j["name"].is_string())
+    throw InputError(file, "name", "expected a string");
+  std::string name = j["name"].get<std::string>();
+  if (name.empty() || name.size() > 100 ||
+      name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_-") != std::string::npos) {
+    throw InputError(file, "name",
+                     "expected [a-z0-9_-]{1,100} (it names the output folder), got '" +
+                         name.substr(0, 120) + "'");
+  }
+  return name;
+}
+
+planner::State start_state(const json& j, const std::string& file) {
+  if (!j.contains("start")) throw InputError(file, "start", "missing (expected an object)");
+  const json& s = j["start"];
+  check_keys(s, {"x", "y", "theta", "kappa", "v", "a"}, file, "start.");
+  planner::State st;
+  st.x = number(s, "x", file, "start.");
+  st.y = number(s, "y", file, "start.");
+  st.theta = number(s, "theta", file, "start.");
+  st.v = number(s, "v", file, "start.");
+  optional_number(s, "kappa", &st.kappa, file, "start.");
+  optional_number(s, "a", &st.a, file, "start.");
+  return st;
+}
+
+planner::VehicleParams vehicle_params(const json& j, const std::string& file) {
+  if (!j.contains("vehicle")) throw InputError(file, "vehicle", "missing (expected an object)");
+  const json& v = j["vehicle"];
+  check_keys(v, {"length", "width", "wheelbase", "rear_overhang"}, file, "vehicle.");
+  planner::VehicleParams vp;
+  vp.length = number(v, "length", file, "vehicle.");
+  vp.width = number(v, "width", file, "vehicle.");
+  vp.wheelbase = number(v, "wheelbase", file, "vehicle.");
+  vp.rear_overhang = planner::default_rear_overhang(vp.length, vp.wheelbase);
+  optional_number(v, "rear_overhang", &vp.rear_overhang, file, "vehicle.");
+  return vp;
+}
+
+// The settings a problem file holds: horizon and dt, limits, weights and the circle count.
+void read_problem_settings(const json& j, const std::string& file, PlannerSettings* settings) {
+  if (j.contains("limits"))
+    read_settings_json(j["limits"], {SettingGroup::kLimit}, file, "limits.", false, {}, settings);
+  if (j.contains("weights")) {
+    read_settings_json(j["weights"], {SettingGroup::kWeight}, file, "weights.", false, {},
+                       settings);
+  }
+  if (j.contains("num_circles")) {
+    read_setting(*find_setting("num_circles"), j["num_circles"], file, "num_circles", settings);
+    const std::string err = planner::validate_options(settings->options);
+    if (!err.empty()) throw InputError(file, "num_circles", err.substr(err.find(':') + 2));
+  }
+}
+
+// Whether a derived key's value in the file agrees with the one derived from the problem.
+bool agrees(const json& a, const json& b) {
+  bool same = a.type() == b.type() || (a.is_number() && b.is_number());
+  if (same && a.is_number())
+    same = std::abs(a.get<double>() - b.get<double>()) <= 1e-9 * (1.0 + std::abs(b.get<double>()));
+  if (same && a.is_array()) {
+    same = a.size() == b.size();
+    for (size_t i = 0; same && i < a.size(); ++i) {
+      same = a[i].is_number() && std::abs(a[i].get<double>() - b[i].get<double>()) <= 1e-9;
+    }
+  }
+  return same;
+}
+
+// Derived keys must agree with what they are derived from: a reader may have edited one.
+void check_derived(const json& j, const NamedProblem& out, const std::string& file) {
+  const json derived = problem_to_json(out.name, out.problem, out.num_circles);
+  for (const auto& key : kDerived) {
+    if (!j.contains(key)) continue;
+    const json& b = derived.at(key);
+    if (!agrees(j.at(key), b)) {
+      throw InputError(file, key,
+                       "is derived (" + b.dump() +
+                           ") and disagrees with the problem; "
+                           "edit the source field instead");
+    }
+  }
+}
+
 }  // namespace
 
 NamedProblem problem_from_json(const json& j, const std::string& file) {
@@ -133,15 +218,7 @@ NamedProblem problem_from_json(const json& j, const std::string& file) {
   check_keys(j, top, file, "");
   NamedProblem out;
   planner::PlanningProblem& p = out.problem;
-  if (!j.contains("name") || !j["name"].is_string())
-    throw InputError(file, "name", "expected a string");
-  out.name = j["name"].get<std::string>();
-  if (out.name.empty() || out.name.size() > 100 ||
-      out.name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_-") != std::string::npos) {
-    throw InputError(file, "name",
-                     "expected [a-z0-9_-]{1,100} (it names the output folder), got '" +
-                         out.name.substr(0, 120) + "'");
-  }
+  out.name = problem_name(j, file);
   PlannerSettings settings;
   for (const SettingField& f : setting_fields()) {
     if (f.group != SettingGroup::kProblem) continue;
@@ -149,23 +226,8 @@ NamedProblem problem_from_json(const json& j, const std::string& file) {
     read_setting(f, j.at(f.key), file, f.key, &settings);
   }
   p.target_speed = number(j, "target_speed", file, "");
-  if (!j.contains("start")) throw InputError(file, "start", "missing (expected an object)");
-  const json& s = j["start"];
-  check_keys(s, {"x", "y", "theta", "kappa", "v", "a"}, file, "start.");
-  p.start.x = number(s, "x", file, "start.");
-  p.start.y = number(s, "y", file, "start.");
-  p.start.theta = number(s, "theta", file, "start.");
-  p.start.v = number(s, "v", file, "start.");
-  optional_number(s, "kappa", &p.start.kappa, file, "start.");
-  optional_number(s, "a", &p.start.a, file, "start.");
-  if (!j.contains("vehicle")) throw InputError(file, "vehicle", "missing (expected an object)");
-  const json& v = j["vehicle"];
-  check_keys(v, {"length", "width", "wheelbase", "rear_overhang"}, file, "vehicle.");
-  p.vehicle.length = number(v, "length", file, "vehicle.");
-  p.vehicle.width = number(v, "width", file, "vehicle.");
-  p.vehicle.wheelbase = number(v, "wheelbase", file, "vehicle.");
-  p.vehicle.rear_overhang = planner::default_rear_overhang(p.vehicle.length, p.vehicle.wheelbase);
-  optional_number(v, "rear_overhang", &p.vehicle.rear_overhang, file, "vehicle.");
+  p.start = start_state(j, file);
+  p.vehicle = vehicle_params(j, file);
   p.reference = polyline(j, "reference", file);
   p.left = polyline(j, "left", file);
   p.right = polyline(j, "right", file);
@@ -175,17 +237,7 @@ NamedProblem problem_from_json(const json& j, const std::string& file) {
   }
   optional_number(j, "max_travel", &p.max_travel, file, "");
   if (j.contains("moving_obstacles")) p.moving_obstacles = moving_obstacles(j, file);
-  if (j.contains("limits"))
-    read_settings_json(j["limits"], {SettingGroup::kLimit}, file, "limits.", false, {}, &settings);
-  if (j.contains("weights")) {
-    read_settings_json(j["weights"], {SettingGroup::kWeight}, file, "weights.", false, {},
-                       &settings);
-  }
-  if (j.contains("num_circles")) {
-    read_setting(*find_setting("num_circles"), j["num_circles"], file, "num_circles", &settings);
-    const std::string err = planner::validate_options(settings.options);
-    if (!err.empty()) throw InputError(file, "num_circles", err.substr(err.find(':') + 2));
-  }
+  read_problem_settings(j, file, &settings);
   out.num_circles = settings.options.num_circles;
   p.horizon = settings.horizon;
   p.dt = settings.dt;
@@ -196,29 +248,7 @@ NamedProblem problem_from_json(const json& j, const std::string& file) {
     throw InputError(file, err.substr(0, colon),
                      err.substr(colon == std::string::npos ? 0 : colon + 2));
   }
-  // Derived keys must agree with what they are derived from: a reader may have edited one.
-  const json derived = problem_to_json(out.name, p, out.num_circles);
-  for (const auto& key : kDerived) {
-    if (!j.contains(key)) continue;
-    const json& a = j.at(key);
-    const json& b = derived.at(key);
-    bool same = a.type() == b.type() || (a.is_number() && b.is_number());
-    if (same && a.is_number())
-      same =
-          std::abs(a.get<double>() - b.get<double>()) <= 1e-9 * (1.0 + std::abs(b.get<double>()));
-    if (same && a.is_array()) {
-      same = a.size() == b.size();
-      for (size_t i = 0; same && i < a.size(); ++i) {
-        same = a[i].is_number() && std::abs(a[i].get<double>() - b[i].get<double>()) <= 1e-9;
-      }
-    }
-    if (!same) {
-      throw InputError(file, key,
-                       "is derived (" + b.dump() +
-                           ") and disagrees with the problem; "
-                           "edit the source field instead");
-    }
-  }
+  check_derived(j, out, file);
   return out;
 }
 

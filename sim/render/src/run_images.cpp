@@ -129,10 +129,10 @@ cv::Mat render_overview(const RunData& run, const View& v) {
   return img;
 }
 
-std::vector<std::string> render_run(const RunData& run, const RenderOptions& o) {
-  namespace fs = std::filesystem;
-  std::vector<std::string> files;
-  // Asked cycles must exist: checked before anything is written.
+namespace {
+
+// Asked cycles must exist: checked before anything is written.
+void check_cycles(const RunData& run, const RenderOptions& o) {
   for (int c : o.cycles) {
     const bool known = std::any_of(run.cycles.begin(), run.cycles.end(),
                                    [c](const CycleRecord& r) { return r.cycle == c; });
@@ -142,6 +142,121 @@ std::vector<std::string> render_run(const RunData& run, const RenderOptions& o) 
                            std::to_string(run.cycles.size()) + " cycles)");
     }
   }
+}
+
+// The bounding box of the drive (the unit square for an empty trajectory).
+struct Bounds {
+  double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+};
+
+Bounds drive_bounds(const RunData& run) {
+  Bounds b;
+  for (const auto& s : run.trajectory) {
+    b.x0 = std::min(b.x0, s.s.x);
+    b.y0 = std::min(b.y0, s.s.y);
+    b.x1 = std::max(b.x1, s.s.x);
+    b.y1 = std::max(b.y1, s.s.y);
+  }
+  if (!std::isfinite(b.x0)) b.x0 = b.y0 = 0, b.x1 = b.y1 = 1;
+  return b;
+}
+
+View fit(const Bounds& b, const RenderOptions& o) {
+  return View::fit(b.x0, b.y0, b.x1, b.y1, o.width, o.height, 30.0);
+}
+
+// A scene's view: around the ego at the asked scale, or the whole drive.
+View scene_view(const RenderOptions& o, const Bounds& b, const planner::State& e) {
+  const double ppm = o.px_per_m > 0 ? o.px_per_m : o.width / std::max(o.window_m, 1.0);
+  return o.window_m > 0 || o.px_per_m > 0
+             ? View::around({e.x, e.y}, o.width / ppm, o.width, o.height)
+             : fit(b, o);
+}
+
+// Profiles of the executed trajectory (jerk and curvature rate by differences).
+cv::Mat run_profile(const RunData& run, const RenderOptions& o) {
+  std::vector<double> t;
+  std::vector<planner::State> st;
+  std::vector<planner::Control> u;
+  for (size_t k = 0; k < run.trajectory.size(); ++k) {
+    t.push_back(run.trajectory[k].t);
+    st.push_back(run.trajectory[k].s);
+    if (k + 1 < run.trajectory.size()) {
+      const double dt = std::max(1e-9, run.trajectory[k + 1].t - run.trajectory[k].t);
+      u.push_back({(run.trajectory[k + 1].s.a - run.trajectory[k].s.a) / dt,
+                   (run.trajectory[k + 1].s.kappa - run.trajectory[k].s.kappa) / dt});
+    }
+  }
+  return render_profile(trajectory_series(t, st, u, run.settings.limits, run.vehicle),
+                        run.summary.value("scenario", std::string("run")) + ": executed trajectory",
+                        o.width, static_cast<int>(o.width * 0.9));
+}
+
+// The planner's solve times and iterations per cycle.
+cv::Mat latency_histograms(const RunData& run, const RenderOptions& o) {
+  std::vector<double> ms, it;
+  for (const CycleRecord& c : run.cycles) {
+    ms.push_back(c.solve_ms);
+    it.push_back(c.iterations);
+  }
+  const std::optional<double> cutoff = run.settings.options.time_budget_ms;
+  return render_histograms(
+      ms, it, cutoff, run.summary.value("scenario", std::string("run")) + ": planner per cycle",
+      o.width, o.width / 2);
+}
+
+// The cycles to draw: the asked ones, or the first, the hardest and the last.
+std::vector<int> scene_cycles(const RunData& run, const RenderOptions& o) {
+  if (!o.cycles.empty() || run.cycles.empty()) return o.cycles;
+  int hardest = run.cycles.front().cycle, most = -1;
+  for (const CycleRecord& c : run.cycles) {
+    if (c.iterations > most) {
+      most = c.iterations;
+      hardest = c.cycle;
+    }
+  }
+  return {run.cycles.front().cycle, hardest, run.cycles.back().cycle};
+}
+
+// The plan of cycle `c` against its initial guess, if the run recorded one.
+std::optional<cv::Mat> plan_profile(const RunData& run, int c, const std::string& caption,
+                                    const RenderOptions& o) {
+  const auto pl = run.plans.find(c);
+  if (pl == run.plans.end() || pl->second.states.empty()) return std::nullopt;
+  const double dt = run.settings.dt;
+  std::vector<double> t(pl->second.states.size());
+  for (size_t k = 0; k < t.size(); ++k) t[k] = k * dt;
+  const planner::Limits& lim = run.settings.limits;
+  auto series = trajectory_series(t, pl->second.states, pl->second.controls, lim, run.vehicle);
+  const auto guess = trajectory_series(t, pl->second.guess, {}, lim, run.vehicle);
+  for (size_t q = 0; q < series.size(); ++q) {
+    if (q == 2 || q == 5 || q == 7) continue;  // rates of the guess are not recorded
+    series[q].t2 = guess[q].t;
+    series[q].values2 = guess[q].values;
+  }
+  return render_profile(series, caption + ": plan (dark) and initial guess (light)", o.width,
+                        static_cast<int>(o.width * 0.9));
+}
+
+// Every cycle's scene as a frame of video.avi (10 frames a second); returns the file.
+std::string write_video(const RunData& run, const RenderOptions& o, const Bounds& b) {
+  const std::string f = run.dir + "/video.avi";
+  cv::VideoWriter vw(f, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10.0,
+                     cv::Size(o.width, o.height));
+  if (!vw.isOpened()) throw std::runtime_error(f + ": cannot open a video writer (MJPG)");
+  for (const CycleRecord& c : run.cycles) {
+    const SceneInput s = cycle_scene(run, c.cycle);
+    vw.write(render_scene(s, scene_view(o, b, s.ego)));
+  }
+  vw.release();
+  return f;
+}
+
+}  // namespace
+
+std::vector<std::string> render_run(const RunData& run, const RenderOptions& o) {
+  check_cycles(run, o);
+  std::vector<std::string> files;
   const std::string dir = run.dir + "/images";
   make_dirs(dir);
   auto save = [&](const std::string& name, const cv::Mat& img) {
@@ -149,100 +264,18 @@ std::vector<std::string> render_run(const RunData& run, const RenderOptions& o) 
     if (!cv::imwrite(f, img)) throw std::runtime_error(f + ": cannot write the image");
     files.push_back(f);
   };
-  // Bounds of the drive.
-  double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
-  for (const auto& s : run.trajectory) {
-    x0 = std::min(x0, s.s.x);
-    y0 = std::min(y0, s.s.y);
-    x1 = std::max(x1, s.s.x);
-    y1 = std::max(y1, s.s.y);
-  }
-  if (!std::isfinite(x0)) x0 = y0 = 0, x1 = y1 = 1;
-  save("overview.png", render_overview(run, View::fit(x0, y0, x1, y1, o.width, o.height, 30.0)));
-  // Profiles of the executed trajectory (jerk and curvature rate by differences).
-  {
-    std::vector<double> t;
-    std::vector<planner::State> st;
-    std::vector<planner::Control> u;
-    for (size_t k = 0; k < run.trajectory.size(); ++k) {
-      t.push_back(run.trajectory[k].t);
-      st.push_back(run.trajectory[k].s);
-      if (k + 1 < run.trajectory.size()) {
-        const double dt = std::max(1e-9, run.trajectory[k + 1].t - run.trajectory[k].t);
-        u.push_back({(run.trajectory[k + 1].s.a - run.trajectory[k].s.a) / dt,
-                     (run.trajectory[k + 1].s.kappa - run.trajectory[k].s.kappa) / dt});
-      }
-    }
-    save("profile_run.png",
-         render_profile(trajectory_series(t, st, u, run.settings.limits, run.vehicle),
-                        run.summary.value("scenario", std::string("run")) + ": executed trajectory",
-                        o.width, static_cast<int>(o.width * 0.9)));
-  }
-  {
-    std::vector<double> ms, it;
-    for (const CycleRecord& c : run.cycles) {
-      ms.push_back(c.solve_ms);
-      it.push_back(c.iterations);
-    }
-    const std::optional<double> cutoff = run.settings.options.time_budget_ms;
-    save("latency_hist.png", render_histograms(ms, it, cutoff,
-                                               run.summary.value("scenario", std::string("run")) +
-                                                   ": planner per cycle",
-                                               o.width, o.width / 2));
-  }
-  // Scene images: the asked cycles, or the first, the hardest and the last.
-  std::vector<int> cycles = o.cycles;
-  if (cycles.empty() && !run.cycles.empty()) {
-    int hardest = run.cycles.front().cycle, most = -1;
-    for (const CycleRecord& c : run.cycles) {
-      if (c.iterations > most) {
-        most = c.iterations;
-        hardest = c.cycle;
-      }
-    }
-    cycles = {run.cycles.front().cycle, hardest, run.cycles.back().cycle};
-  }
-  const double ppm = o.px_per_m > 0 ? o.px_per_m : o.width / std::max(o.window_m, 1.0);
-  auto scene_view = [&](const planner::State& e) {
-    View v = o.window_m > 0 || o.px_per_m > 0
-                 ? View::around({e.x, e.y}, o.width / ppm, o.width, o.height)
-                 : View::fit(x0, y0, x1, y1, o.width, o.height, 30.0);
-    return v;
-  };
-  for (int c : cycles) {
+  const Bounds b = drive_bounds(run);
+  save("overview.png", render_overview(run, fit(b, o)));
+  save("profile_run.png", run_profile(run, o));
+  save("latency_hist.png", latency_histograms(run, o));
+  for (int c : scene_cycles(run, o)) {
     const SceneInput s = cycle_scene(run, c);
     const std::string name = cycle_name(c);
-    save(name + ".png", render_scene(s, scene_view(s.ego)));
-    const auto pl = run.plans.find(c);
-    if (pl != run.plans.end() && !pl->second.states.empty()) {
-      const double dt = run.settings.dt;
-      std::vector<double> t(pl->second.states.size());
-      for (size_t k = 0; k < t.size(); ++k) t[k] = k * dt;
-      const planner::Limits& lim = run.settings.limits;
-      auto series = trajectory_series(t, pl->second.states, pl->second.controls, lim, run.vehicle);
-      const auto guess = trajectory_series(t, pl->second.guess, {}, lim, run.vehicle);
-      for (size_t q = 0; q < series.size(); ++q) {
-        if (q == 2 || q == 5 || q == 7) continue;  // rates of the guess are not recorded
-        series[q].t2 = guess[q].t;
-        series[q].values2 = guess[q].values;
-      }
-      save("profile_" + name + ".png",
-           render_profile(series, s.caption.front() + ": plan (dark) and initial guess (light)",
-                          o.width, static_cast<int>(o.width * 0.9)));
-    }
+    save(name + ".png", render_scene(s, scene_view(o, b, s.ego)));
+    if (const std::optional<cv::Mat> p = plan_profile(run, c, s.caption.front(), o))
+      save("profile_" + name + ".png", *p);
   }
-  if (o.video) {
-    const std::string f = run.dir + "/video.avi";
-    cv::VideoWriter vw(f, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10.0,
-                       cv::Size(o.width, o.height));
-    if (!vw.isOpened()) throw std::runtime_error(f + ": cannot open a video writer (MJPG)");
-    for (const CycleRecord& c : run.cycles) {
-      const SceneInput s = cycle_scene(run, c.cycle);
-      vw.write(render_scene(s, scene_view(s.ego)));
-    }
-    vw.release();
-    files.push_back(f);
-  }
+  if (o.video) files.push_back(write_video(run, o, b));
   return files;
 }
 
