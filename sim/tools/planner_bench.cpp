@@ -331,124 +331,154 @@ void run_replay(const std::string& run_dir, const std::vector<Config>& configs, 
   }
 }
 
+// The command line.
+struct BenchArgs {
+  std::string out_dir, problem_file, only, configs_arg;
+  int cold_runs = 20, warm_cycles = 50;
+  bool quick = false, render = false;
+  double budget_ms = -1.0;
+  std::vector<std::string> replay_dirs;
+};
+
+void add_options(CLI::App& app, BenchArgs& a) {
+  app.add_option("--out", a.out_dir, "output folder")->required();
+  app.add_option("--problem", a.problem_file, "solve one problem file (JSON) instead");
+  app.add_option("--only", a.only, "comma-separated problem names");
+  app.add_option("--configs", a.configs_arg, "comma-separated configs (default: all)");
+  app.add_option("--cold-runs", a.cold_runs, "repetitions of each cold solve")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--warm-cycles", a.warm_cycles, "warm replanning cycles")
+      ->check(CLI::PositiveNumber);
+  app.add_flag("--quick", a.quick, "5 cold runs, 20 warm cycles");
+  app.add_option("--budget-ms", a.budget_ms,
+                 "the wall-clock cutoff instead of 50 ms (0: none; with --replay instead of the "
+                 "run's)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_flag("--render", a.render, "draw each problem's cold solution (scene.png, profile.png)");
+  app.add_option("--replay", a.replay_dirs,
+                 "re-solve the recorded cycles of these closed-loop runs (testbed run "
+                 "--record-problems) in order, warm, instead of the built-in problems");
+}
+
+bool listed(const std::string& list, const std::string& name) {
+  return ("," + list + ",").find("," + name + ",") != std::string::npos;
+}
+
+// --problem: solves one problem file with the options of the named configs; exit status 0 if
+// it has a trajectory.
+int solve_problem_file(const BenchArgs& a) {
+  const sim::NamedProblem np = sim::load_problem_json(a.problem_file);
+  Case c{np.name, np.problem, true, {}};
+  PlanResult r;
+  const std::string dir = a.out_dir + "/" + c.name;
+  SolverOptions o;
+  o.num_circles = np.num_circles;
+  if (!a.configs_arg.empty()) {
+    bool found = false;
+    for (auto& cfg : all_configs()) {
+      if (listed(a.configs_arg, cfg.name)) {
+        cfg.apply(o);
+        found = true;
+      }
+    }
+    if (!found) throw std::runtime_error("--configs: no config named " + a.configs_arg);
+  }
+  apply_budget(a.budget_ms, &o);
+  check_options(o, "--configs/--budget-ms");
+  claim_out_dir(a.out_dir);
+  write_problem_outputs(dir, c, o, &r);
+  if (a.render) render_problem(dir, c, r, {}, o.num_circles);
+  nlohmann::json res = {{"status", planner::to_string(r.status)},
+                        {"message", r.message},
+                        {"iterations", r.iterations},
+                        {"solve_ms", r.timing.total_ms},
+                        {"max_violation", r.max_violation},
+                        {"objective", r.objective},
+                        {"start_outside_corridor", r.start_outside_corridor}};
+  sim::write_json_file(dir + "/result.json", res);
+  std::cout << c.name << ": " << planner::to_string(r.status) << " in " << r.iterations
+            << " iterations, " << fmt(r.timing.total_ms, 2) << " ms"
+            << (r.message.empty() ? "" : " (" + r.message + ")") << "\n";
+  return planner::has_trajectory(r.status) ? 0 : 1;
+}
+
+// The configs named by --configs (all without it).
+std::vector<Config> selected_configs(const BenchArgs& a) {
+  std::vector<Config> configs;
+  for (auto& c : all_configs()) {
+    if (!a.configs_arg.empty() && !listed(a.configs_arg, c.name)) continue;
+    configs.push_back(c);
+  }
+  if (configs.empty()) throw std::runtime_error("--configs: no config named " + a.configs_arg);
+  return configs;
+}
+
+// --replay: re-solves the recorded cycles of the runs.
+void replay_runs(const BenchArgs& a, const std::vector<Config>& configs) {
+  std::vector<Row> rows;
+  for (const std::string& d : a.replay_dirs) run_replay(d, configs, a.budget_ms, a.out_dir, &rows);
+  std::cerr << "\n";
+  write_summary(a.out_dir + "/summary.csv", rows);
+  nlohmann::json meta = sim::provenance();
+  meta["replay"] = a.replay_dirs;
+  sim::write_json_file(a.out_dir + "/meta.json", meta);
+}
+
+// The built-in problems (those --only names), cold and warm under each config.
+void bench_builtins(const BenchArgs& a, const std::vector<Config>& configs) {
+  std::vector<Case> cases;
+  for (auto& b : planner::builtin_problems()) {
+    if (!a.only.empty() && !listed(a.only, b.name)) continue;
+    cases.push_back({b.name, b.problem, b.feasible, b.obstacles});
+  }
+  std::vector<Row> rows;
+  for (const Case& c : cases) {
+    PlanResult r;
+    SolverOptions base;
+    apply_budget(a.budget_ms, &base);
+    write_problem_outputs(a.out_dir + "/" + c.name, c, base, &r);
+    if (a.render) render_problem(a.out_dir + "/" + c.name, c, r, c.obstacles, base.num_circles);
+    for (const Config& cfg : configs) {
+      SolverOptions o;
+      cfg.apply(o);
+      apply_budget(a.budget_ms, &o);
+      rows.push_back({c.name, cfg.name, "cold", run_cold(c, o, a.cold_runs)});
+      rows.push_back({c.name, cfg.name, "self_replay", run_warm(c, o, a.warm_cycles)});
+      std::cerr << "." << std::flush;
+    }
+  }
+  std::cerr << "\n";
+  write_summary(a.out_dir + "/summary.csv", rows);
+  nlohmann::json meta = sim::provenance();
+  meta["cold_runs"] = a.cold_runs;
+  meta["warm_cycles"] = a.warm_cycles;
+  SolverOptions budget;
+  apply_budget(a.budget_ms, &budget);
+  meta["budget_ms"] = budget.time_budget_ms ? nlohmann::json(*budget.time_budget_ms)
+                                            : nlohmann::json(nullptr);  // null: no cutoff
+  sim::write_json_file(a.out_dir + "/meta.json", meta);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"Benchmark the trajectory planner on its built-in problems (cold, warm, ablations)"};
-  std::string out_dir, problem_file, only;
-  int cold_runs = 20, warm_cycles = 50;
-  bool quick = false, render = false;
-  std::string configs_arg;
-  app.add_option("--out", out_dir, "output folder")->required();
-  app.add_option("--problem", problem_file, "solve one problem file (JSON) instead");
-  app.add_option("--only", only, "comma-separated problem names");
-  app.add_option("--configs", configs_arg, "comma-separated configs (default: all)");
-  app.add_option("--cold-runs", cold_runs, "repetitions of each cold solve")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--warm-cycles", warm_cycles, "warm replanning cycles")
-      ->check(CLI::PositiveNumber);
-  app.add_flag("--quick", quick, "5 cold runs, 20 warm cycles");
-  double budget_ms = -1.0;
-  app.add_option("--budget-ms", budget_ms,
-                 "the wall-clock cutoff instead of 50 ms (0: none; with --replay instead of the "
-                 "run's)")
-      ->check(CLI::NonNegativeNumber);
-  app.add_flag("--render", render, "draw each problem's cold solution (scene.png, profile.png)");
-  std::vector<std::string> replay_dirs;
-  app.add_option("--replay", replay_dirs,
-                 "re-solve the recorded cycles of these closed-loop runs (testbed run "
-                 "--record-problems) in order, warm, instead of the built-in problems");
+  BenchArgs a;
+  add_options(app, a);
   CLI11_PARSE(app, argc, argv);
-  if (quick) {
-    cold_runs = 5;
-    warm_cycles = 20;
+  if (a.quick) {
+    a.cold_runs = 5;
+    a.warm_cycles = 20;
   }
   try {
-    if (!problem_file.empty()) {
-      const sim::NamedProblem np = sim::load_problem_json(problem_file);
-      Case c{np.name, np.problem, true, {}};
-      PlanResult r;
-      const std::string dir = out_dir + "/" + c.name;
-      SolverOptions o;
-      o.num_circles = np.num_circles;
-      if (!configs_arg.empty()) {
-        bool found = false;
-        for (auto& cfg : all_configs()) {
-          if (("," + configs_arg + ",").find("," + cfg.name + ",") != std::string::npos) {
-            cfg.apply(o);
-            found = true;
-          }
-        }
-        if (!found) throw std::runtime_error("--configs: no config named " + configs_arg);
-      }
-      apply_budget(budget_ms, &o);
-      check_options(o, "--configs/--budget-ms");
-      claim_out_dir(out_dir);
-      write_problem_outputs(dir, c, o, &r);
-      if (render) render_problem(dir, c, r, {}, o.num_circles);
-      nlohmann::json res = {{"status", planner::to_string(r.status)},
-                            {"message", r.message},
-                            {"iterations", r.iterations},
-                            {"solve_ms", r.timing.total_ms},
-                            {"max_violation", r.max_violation},
-                            {"objective", r.objective},
-                            {"start_outside_corridor", r.start_outside_corridor}};
-      sim::write_json_file(dir + "/result.json", res);
-      std::cout << c.name << ": " << planner::to_string(r.status) << " in " << r.iterations
-                << " iterations, " << fmt(r.timing.total_ms, 2) << " ms"
-                << (r.message.empty() ? "" : " (" + r.message + ")") << "\n";
-      return planner::has_trajectory(r.status) ? 0 : 1;
+    if (!a.problem_file.empty()) return solve_problem_file(a);
+    claim_out_dir(a.out_dir);
+    const std::vector<Config> configs = selected_configs(a);
+    if (!a.replay_dirs.empty()) {
+      replay_runs(a, configs);
+    } else {
+      bench_builtins(a, configs);
     }
-    claim_out_dir(out_dir);
-    std::vector<Config> configs;
-    for (auto& c : all_configs()) {
-      if (!configs_arg.empty() &&
-          ("," + configs_arg + ",").find("," + c.name + ",") == std::string::npos)
-        continue;
-      configs.push_back(c);
-    }
-    if (configs.empty()) throw std::runtime_error("--configs: no config named " + configs_arg);
-    std::vector<Row> rows;
-    if (!replay_dirs.empty()) {
-      for (const std::string& d : replay_dirs) run_replay(d, configs, budget_ms, out_dir, &rows);
-      std::cerr << "\n";
-      write_summary(out_dir + "/summary.csv", rows);
-      nlohmann::json meta = sim::provenance();
-      meta["replay"] = replay_dirs;
-      sim::write_json_file(out_dir + "/meta.json", meta);
-      return 0;
-    }
-    std::vector<Case> cases;
-    for (auto& b : planner::builtin_problems()) {
-      if (!only.empty() && ("," + only + ",").find("," + b.name + ",") == std::string::npos)
-        continue;
-      cases.push_back({b.name, b.problem, b.feasible, b.obstacles});
-    }
-    for (const Case& c : cases) {
-      PlanResult r;
-      SolverOptions base;
-      apply_budget(budget_ms, &base);
-      write_problem_outputs(out_dir + "/" + c.name, c, base, &r);
-      if (render) render_problem(out_dir + "/" + c.name, c, r, c.obstacles, base.num_circles);
-      for (const Config& cfg : configs) {
-        SolverOptions o;
-        cfg.apply(o);
-        apply_budget(budget_ms, &o);
-        rows.push_back({c.name, cfg.name, "cold", run_cold(c, o, cold_runs)});
-        rows.push_back({c.name, cfg.name, "self_replay", run_warm(c, o, warm_cycles)});
-        std::cerr << "." << std::flush;
-      }
-    }
-    std::cerr << "\n";
-    write_summary(out_dir + "/summary.csv", rows);
-    nlohmann::json meta = sim::provenance();
-    meta["cold_runs"] = cold_runs;
-    meta["warm_cycles"] = warm_cycles;
-    SolverOptions budget;
-    apply_budget(budget_ms, &budget);
-    meta["budget_ms"] = budget.time_budget_ms ? nlohmann::json(*budget.time_budget_ms)
-                                              : nlohmann::json(nullptr);  // null: no cutoff
-    sim::write_json_file(out_dir + "/meta.json", meta);
   } catch (const sim::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
