@@ -183,13 +183,10 @@ int cmd_render(const std::string& dir, const sim::RenderOptions& o) {
   return 0;
 }
 
-int cmd_run(const std::string& scenario_file, const std::string& out, bool traci, bool gui,
-            bool no_plans, const std::vector<int>& dump, int iteration_budget, bool record_problems,
-            const std::string& cmdline, const sim::RenderOptions* render,
-            const std::string& fault) {
-  sim::install_stop_signals();
-  sim::Scenario sc;
-  sim::RoadNetwork net;
+// Loads the scenario and its map, checks them and claims the output folder; an exit status if
+// the run cannot start (nothing written), else nothing.
+std::optional<int> prepare_run(const std::string& scenario_file, const std::string& out,
+                               sim::Scenario& sc, sim::RoadNetwork& net) {
   try {
     sc = sim::load_scenario(scenario_file);
     try {
@@ -207,22 +204,14 @@ int cmd_run(const std::string& scenario_file, const std::string& out, bool traci
     std::cerr << "error: " << e.what() << "\n";
     return 2;
   }
-  if (fault == "crash") std::raise(SIGSEGV);  // tests of the campaign driver only
-  if (fault == "hang")
-    for (;;) ::pause();
-  sim::SumoOptions so;
-  so.traci = traci || gui;
-  so.gui = gui;
-  so.step = sc.loop.plan_period;
+  return std::nullopt;
+}
+
+// Runs the scenario against SUMO into `out`; an exit status if the run failed, else nothing.
+std::optional<int> run_in_sumo(const sim::Scenario& sc, const sim::RoadNetwork& net,
+                               const sim::SumoOptions& so, const sim::RunOptions& ro,
+                               sim::RunResult& r) {
   auto world = sim::make_sumo_world(so);
-  sim::RunOptions ro;
-  ro.out_dir = out;
-  ro.command_line = cmdline;
-  ro.write_plans = !no_plans;
-  ro.dump_cycles = dump;
-  ro.iteration_budget = iteration_budget;
-  ro.record_problems = record_problems;
-  sim::RunResult r;
   try {
     r = sim::run_scenario(sc, net, *world, ro);
   } catch (const sim::OutputError& e) {
@@ -232,7 +221,7 @@ int cmd_run(const std::string& scenario_file, const std::string& out, bool traci
     // Found once SUMO had started (traffic from a routes file): the folder was new or empty and
     // claimed by this run, so nothing of it is left.
     std::error_code ec;
-    for (const auto& e : std::filesystem::directory_iterator(out, ec))
+    for (const auto& e : std::filesystem::directory_iterator(ro.out_dir, ec))
       std::filesystem::remove_all(e.path(), ec);
     std::cerr << "error: " << e.what() << "\n";
     return 2;
@@ -240,6 +229,45 @@ int cmd_run(const std::string& scenario_file, const std::string& out, bool traci
     std::cerr << "error: " << e.what() << "\n";
     return 2;
   }
+  return std::nullopt;
+}
+
+// The run's outcome, reason and numbers on stdout (an error's reason on stderr too).
+void print_result(const sim::Scenario& sc, const sim::RunResult& r) {
+  if (r.outcome == sim::Outcome::kError)
+    std::cerr << "error: " << sc.name << ": " << r.reason << "\n";
+  const auto& s = r.summary;
+  std::cout << sc.name << ": " << sim::to_string(r.outcome) << " (expected " << sc.expect << ") - "
+            << r.reason << "\n  " << s["cycles"] << " cycles, " << s["planner_failed_cycles"]
+            << " failed; latency p50 " << s["latency_ms"]["p50"] << " ms, p99 "
+            << s["latency_ms"]["p99"] << " ms; iterations p50 " << s["iterations"]["p50"] << "; "
+            << s["realtime_factor"] << "x real time\n";
+}
+
+int cmd_run(const std::string& scenario_file, const std::string& out, bool traci, bool gui,
+            bool no_plans, const std::vector<int>& dump, int iteration_budget, bool record_problems,
+            const std::string& cmdline, const sim::RenderOptions* render,
+            const std::string& fault) {
+  sim::install_stop_signals();
+  sim::Scenario sc;
+  sim::RoadNetwork net;
+  if (const std::optional<int> rc = prepare_run(scenario_file, out, sc, net)) return *rc;
+  if (fault == "crash") std::raise(SIGSEGV);  // tests of the campaign driver only
+  if (fault == "hang")
+    for (;;) ::pause();
+  sim::SumoOptions so;
+  so.traci = traci || gui;
+  so.gui = gui;
+  so.step = sc.loop.plan_period;
+  sim::RunOptions ro;
+  ro.out_dir = out;
+  ro.command_line = cmdline;
+  ro.write_plans = !no_plans;
+  ro.dump_cycles = dump;
+  ro.iteration_budget = iteration_budget;
+  ro.record_problems = record_problems;
+  sim::RunResult r;
+  if (const std::optional<int> rc = run_in_sumo(sc, net, so, ro, r)) return *rc;
   if (sim::stop_signal() != 0) {
     std::cerr << sc.name << ": interrupted by "
               << (sim::stop_signal() == SIGINT ? "SIGINT" : "SIGTERM") << " after "
@@ -253,14 +281,7 @@ int cmd_run(const std::string& scenario_file, const std::string& out, bool traci
     const int rc = cmd_render(out, *render);
     if (rc != 0) return rc;
   }
-  if (r.outcome == sim::Outcome::kError)
-    std::cerr << "error: " << sc.name << ": " << r.reason << "\n";
-  const auto& s = r.summary;
-  std::cout << sc.name << ": " << sim::to_string(r.outcome) << " (expected " << sc.expect << ") - "
-            << r.reason << "\n  " << s["cycles"] << " cycles, " << s["planner_failed_cycles"]
-            << " failed; latency p50 " << s["latency_ms"]["p50"] << " ms, p99 "
-            << s["latency_ms"]["p99"] << " ms; iterations p50 " << s["iterations"]["p50"] << "; "
-            << s["realtime_factor"] << "x real time\n";
+  print_result(sc, r);
   return sim::exit_code(sc, r);
 }
 
