@@ -18,8 +18,8 @@ target_link_libraries(planner_tests PRIVATE planner Eigen3::Eigen GTest::gtest_m
 target_include_directories(planner_tests PRIVATE ${CMAKE_SOURCE_DIR}/planner/src)
 gtest_discover_tests(planner_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(sim_io_tests sim/io/test_geometry.cpp sim/io/test_planner_settings.cpp
-                            sim/io/test_problem_io.cpp)
+add_executable(sim_io_tests sim/io/test_geometry.cpp sim/io/test_loop_settings.cpp
+                            sim/io/test_planner_settings.cpp sim/io/test_problem_io.cpp)
 target_link_libraries(sim_io_tests PRIVATE sim_io GTest::gtest_main)
 target_compile_definitions(sim_io_tests PRIVATE PLANNER_BENCH="$<TARGET_FILE:planner_bench>"
                                                 TESTBED_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -2,6 +2,7 @@
 # plan outputs and provenance: no SUMO, no OpenCV, no YAML.
 add_library(sim_io
   src/geometry.cpp
+  src/loop_settings.cpp
   src/plan_io.cpp
   src/planner_settings.cpp
   src/problem_io.cpp

@@ -32,6 +32,7 @@ nlohmann::json run_json(const Scenario& sc, const RunOptions& opt, const Planner
   run["command_line"] = opt.command_line;
   run["plan_period_s"] = sc.loop.plan_period;
   run["ego_step_s"] = sc.loop.ego_step;
+  run["loop"] = loop_settings_json(sc.loop);
   run["linear_solver"] = p.options.linear_solver;
   // Enough for a renderer to redraw the run from its files alone.
   run["vehicle"] = {{"length", veh.length},

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <set>
 
 #include "planner/planner.hpp"
 #include "scenario_parts.hpp"
@@ -84,26 +85,19 @@ std::string read_expect(const Reader& r, const YAML::Node& root) {
   return expect;
 }
 
+// loop: each field of the table in loop_settings.hpp, in its order, checked against its range.
 void read_loop(const Reader& r, const YAML::Node& lp, LoopSettings& L) {
-  r.keys(lp,
-         {"plan_period", "ego_step", "obstacle_margin", "stuck_time", "max_failed_cycles",
-          "goal_tolerance"},
-         "loop");
-  L.plan_period = r.number(lp, "plan_period", "loop.plan_period", L.plan_period, false);
-  r.in_range(L.plan_period, 0.02, 1.0, "loop.plan_period", " s");
-  L.ego_step = r.number(lp, "ego_step", "loop.ego_step", L.ego_step, false);
-  r.in_range(L.ego_step, 0.001, std::min(0.1, L.plan_period), "loop.ego_step",
-             " s (at most loop.plan_period)");
-  L.obstacle_margin =
-      r.number(lp, "obstacle_margin", "loop.obstacle_margin", L.obstacle_margin, false);
-  r.in_range(L.obstacle_margin, 0.0, 2.0, "loop.obstacle_margin", " m");
-  L.stuck_time = r.number(lp, "stuck_time", "loop.stuck_time", L.stuck_time, false);
-  r.in_range(L.stuck_time, 0.0, scenario_yaml::kMaxDuration, "loop.stuck_time", " s", true);
-  L.max_failed_cycles =
-      r.integer(lp, "max_failed_cycles", "loop.max_failed_cycles", L.max_failed_cycles, false);
-  r.in_range(L.max_failed_cycles, 1, 100000, "loop.max_failed_cycles");
-  L.goal_tolerance = r.number(lp, "goal_tolerance", "loop.goal_tolerance", L.goal_tolerance, false);
-  r.in_range(L.goal_tolerance, 0.0, 50.0, "loop.goal_tolerance", " m");
+  std::set<std::string> keys;
+  for (const LoopField& f : loop_fields()) keys.insert(f.key);
+  r.keys(lp, keys, "loop");
+  for (const LoopField& f : loop_fields()) {
+    const std::string field = f.name();
+    const double v = f.kind == SettingKind::kInteger
+                         ? r.integer(lp, f.key, field, L.*f.integer, false)
+                         : r.number(lp, f.key, field, L.*f.number, false);
+    r.in_range(v, f.lo, f.upper(L), field, f.unit, f.lo_open);
+    f.set(L, v);
+  }
 }
 
 }  // namespace

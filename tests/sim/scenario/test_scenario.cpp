@@ -45,6 +45,35 @@ std::string base(const std::string& ego_extra = "", const std::string& top_extra
 
 TEST(Scenario, ValidFileLoads) { EXPECT_EQ(scenario_error(base()), ""); }
 
+// The loop section is read through the field table of loop_settings.hpp: every field, each
+// checked against its range with an error naming `loop.<field>`.
+TEST(Scenario, LoopSectionReadsEveryFieldOfTheTable) {
+  const std::string file = testing::TempDir() + "/loop.yaml";
+  std::ofstream(file) << base("",
+                              "loop: {plan_period: 0.2, ego_step: 0.005, obstacle_margin: "
+                              "0.45, stuck_time: 7.5, max_failed_cycles: 3, "
+                              "goal_tolerance: 2.25}\n");
+  const Scenario s = load_scenario(file);
+  EXPECT_EQ(s.loop.plan_period, 0.2);
+  EXPECT_EQ(s.loop.ego_step, 0.005);
+  EXPECT_EQ(s.loop.obstacle_margin, 0.45);
+  EXPECT_EQ(s.loop.stuck_time, 7.5);
+  EXPECT_EQ(s.loop.max_failed_cycles, 3);
+  EXPECT_EQ(s.loop.goal_tolerance, 2.25);
+  EXPECT_NE(scenario_error(base("", "loop: {max_failed_cycles: 0}\n"))
+                .find("loop.max_failed_cycles: expected a number in [1, 100000], got 0"),
+            std::string::npos);
+  EXPECT_NE(scenario_error(base("", "loop: {plan_period: 0.05, ego_step: 0.06}\n"))
+                .find("loop.ego_step: expected a number in [0.001, 0.05] s (at most "
+                      "loop.plan_period), got 0.06"),
+            std::string::npos);
+  EXPECT_NE(scenario_error(base("", "loop: {stuck_time: 0}\n"))
+                .find("loop.stuck_time: expected a number in (0, 3600] s, got 0"),
+            std::string::npos);
+  EXPECT_NE(scenario_error(base("", "loop: {ego: 1}\n")).find("loop.ego: unknown key"),
+            std::string::npos);
+}
+
 TEST(Scenario, ErrorsNameTheFileAndField) {
   struct Case {
     std::string yaml, expect;

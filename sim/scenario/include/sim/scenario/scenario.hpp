@@ -12,6 +12,7 @@
 
 #include "planner/types.hpp"
 #include "sim/io/geometry.hpp"
+#include "sim/io/loop_settings.hpp"
 #include "sim/io/planner_settings.hpp"
 #include "sim/scenario/road_network.hpp"
 
@@ -56,16 +57,6 @@ struct EgoSpec {
   double target_speed = 10.0;  ///< [m/s]
   planner::VehicleParams vehicle;
   LaneChange lane_change;
-};
-
-/// Settings of the closed loop itself (not in the minimal form; all optional).
-struct LoopSettings {
-  double plan_period = 0.1;      ///< [s] between planner calls (and SUMO steps)
-  double ego_step = 0.01;        ///< [s] integration step of the ego
-  double obstacle_margin = 0.3;  ///< parked cars' footprints are inflated by this [m]
-  double stuck_time = 10.0;      ///< no progress for this long ends the run as stuck [s]
-  int max_failed_cycles = 10;    ///< this many planner failures in a row: planner_failure
-  double goal_tolerance = 1.0;   ///< the goal counts as reached this close before it [m]
 };
 
 struct Scenario {
