@@ -13,5 +13,5 @@ families:
   - {file: ../families/berlin_narrow.yaml, seeds: 20}
   - {file: ../families/hersfeld_narrow.yaml, seeds: 20}
 configurations:
-  circles2: {}
+  circles2: {num_circles: 2}
   circles4: {num_circles: 4}

@@ -147,6 +147,7 @@ bool in(const SettingGroups& groups, SettingGroup g) {
 PlannerSettings closed_loop_defaults() {
   PlannerSettings s;
   s.options.guess_follows_corridor = true;
+  s.options.num_circles = kClosedLoopCircles;
   return s;
 }
 

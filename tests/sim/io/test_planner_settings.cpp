@@ -141,12 +141,15 @@ TEST(PlannerSettings, GroupsRejectUnknownKeysAndMayRequireAll) {
   EXPECT_EQ(error(json::array(), false), "r.json: limits: expected an object");
 }
 
-TEST(PlannerSettings, ClosedLoopDefaultsDifferOnlyInTheGuess) {
+TEST(PlannerSettings, ClosedLoopDefaultsDifferOnlyInTheGuessAndTheCircles) {
   const PlannerSettings c = closed_loop_defaults(), d;
   for (const SettingField& f : setting_fields()) {
     if (std::string(f.key) == "guess_follows_corridor") {
       EXPECT_EQ(f.get(c), true);
       EXPECT_EQ(f.get(d), false);
+    } else if (std::string(f.key) == "num_circles") {
+      EXPECT_EQ(f.get(c), 4);
+      EXPECT_EQ(f.get(d), 2);  // the paper's
     } else {
       EXPECT_EQ(f.get(c), f.get(d)) << f.name();
     }

@@ -22,9 +22,15 @@ struct PlannerSettings {
   double dt = planner::kDefaultDt;            ///< [s]
 };
 
+/// The closed loop covers the car with four circles instead of the paper's two: the smallest gap
+/// they pass is 0.5 m narrower (2.47 against 2.96 m, scripts/circles_gap.py), which decides
+/// one-lane streets and junctions whose lanes jog sideways; see the README, "Collision circles".
+inline constexpr int kClosedLoopCircles = 4;
+
 /// The planner settings of the closed loop before a scenario's overrides: the planner's defaults,
 /// except that the cold guess tracks the reference clamped into the corridor (it moves over
-/// before a parked car instead of driving into it, as the paper's guess does).
+/// before a parked car instead of driving into it, as the paper's guess does), and the car is
+/// covered by kClosedLoopCircles circles.
 PlannerSettings closed_loop_defaults();
 
 /// Which part of PlannerSettings a field belongs to. Limits and weights are nested in files
