@@ -268,7 +268,7 @@ double unit_uniform(std::mt19937_64& g) {
 }
 
 double passable_gap(const planner::VehicleParams& veh, double margin) {
-  return 2.0 * planner::default_circles(veh).radius + 2.0 * margin;
+  return 2.0 * planner::collision_circles(veh, kFamilyCircles).radius + 2.0 * margin;
 }
 
 double narrow_gap(const planner::VehicleParams& veh, double margin) {
@@ -697,13 +697,14 @@ std::optional<DrawnScenario> draw_once(const DrawSetup& c, Draw& d, int attempt,
 DrawnScenario draw_scenario(const RandomFamily& f, const RoadNetwork& net, std::uint64_t seed,
                             const std::string& map_ref, const std::string& name) {
   Draw d{std::mt19937_64(seed)};
-  // The builder's rule (closed_loop.cpp): a corridor narrower than this is blocked.
+  // The builder's rule (closed_loop.cpp) for kFamilyCircles: a corridor narrower than this is
+  // blocked (for four circles it is narrower still).
   const DrawSetup c{f,
                     net,
                     RoadSurface(net),
                     min_turning_radius(f.vehicle, f.steer_max),
                     f.vehicle.length - f.vehicle.rear_overhang,
-                    2.0 * planner::default_circles(f.vehicle).radius + 0.2,
+                    2.0 * planner::collision_circles(f.vehicle, kFamilyCircles).radius + 0.2,
                     seed,
                     map_ref,
                     name};

@@ -5,8 +5,9 @@
 /// and target speeds). A draw is the text of an ordinary scenario file (sim::load_scenario), so
 /// it can be re-run and debugged alone. Its expected outcome follows from the geometry (see the
 /// README, "Random scenario families"): `passable` families keep only parked cars that leave a
-/// gap the default collision circles can pass and routes whose turns the car can make; `narrow`
-/// families draw gaps between the car's width and that, which a careful driver still passes.
+/// gap the paper's two collision circles can pass (kFamilyCircles; the closed loop runs with four,
+/// which pass narrower gaps still) and routes whose turns the car can make; `narrow` families draw
+/// gaps between the car's width and that, which a careful driver still passes.
 
 #include <yaml-cpp/yaml.h>
 
@@ -75,9 +76,13 @@ struct DrawnScenario {
   int attempts = 0;    ///< draws tried (1 = the first was kept)
 };
 
-/// The width a parked car must leave free for the default collision circles (families run with
-/// the default planner options) to pass: the circles'
-/// diameter plus twice the obstacle margin [m].
+/// The circles the families' thresholds are drawn for: the paper's two. Kept at two when the closed
+/// loop moved to four, so that a seed draws the same scenario as before and campaigns compare run
+/// by run across revisions; four circles pass every gap two pass.
+inline constexpr int kFamilyCircles = 2;
+
+/// The width a parked car must leave free for kFamilyCircles collision circles to pass: the
+/// circles' diameter plus twice the obstacle margin [m].
 double passable_gap(const planner::VehicleParams& veh, double obstacle_margin);
 /// The narrowest gap of a `narrow` family: the car's width plus twice the margin [m].
 double narrow_gap(const planner::VehicleParams& veh, double obstacle_margin);
