@@ -32,7 +32,7 @@ target_link_libraries(sim_fake PUBLIC sim_loop)
 
 add_executable(sim_tests sim/scenario/test_road_network.cpp sim/scenario/test_route_path.cpp
                          sim/scenario/test_scenario.cpp sim/loop/test_corridor_builder.cpp
-                         sim/loop/test_road_reach.cpp
+                         sim/loop/test_road_reach.cpp sim/loop/test_lane_steps.cpp
                          sim/loop/test_corridor_sides.cpp sim/loop/test_ego.cpp
                          sim/loop/test_stall.cpp)
 target_link_libraries(sim_tests PRIVATE sim_loop sim_fake GTest::gtest_main)

@@ -4,6 +4,7 @@ add_library(sim_scenario
   src/outcome.cpp
   src/road_network.cpp
   src/road_surface.cpp
+  src/route_jogs.cpp
   src/route_path.cpp
   src/scenario.cpp
   src/scenario_actors.cpp

@@ -86,6 +86,36 @@ void tile_window(Extents& iv, const Window& w) {
   for (size_t k = 1; k < iv.size(); ++k) iv[k].a = iv[k - 1].b;
 }
 
+// A lane's extents over [a, b] on the path, relative to the centre line. Where the line eases a
+// step between lanes it runs beside its lane's centre (RoutePath::offset_at): the lane stays
+// where it is, and a lane's width around the line is added (the car moves over into the next
+// lane's place; clip_to_road cuts what is off the road).
+void lane_interval(const RoutePath& path, const PathPiece& p, double a, double b, double s0,
+                   double left, double right, Extents& iv) {
+  // Cuts every metre along the ramps (the offset is a smoothstep; linear between the cuts).
+  std::vector<double> cuts{a, b};
+  for (double u = 0.0; u <= p.ramp_start; u += 1.0) cuts.push_back(p.s0 + u);
+  for (double u = 0.0; u <= p.ramp_end; u += 1.0) cuts.push_back(p.s0 + p.length - u);
+  cuts.erase(std::remove_if(cuts.begin(), cuts.end(), [&](double c) { return c < a || c > b; }),
+             cuts.end());
+  std::sort(cuts.begin(), cuts.end());
+  cuts.erase(std::unique(cuts.begin(), cuts.end(),
+                         [](double x, double y) { return std::abs(x - y) < 1e-9; }),
+             cuts.end());
+  const double half = 0.5 * p.lane->width;
+  const int piece = static_cast<int>(&p - path.pieces().data());
+  for (size_t k = 0; k + 1 < cuts.size(); ++k) {
+    const double da = path.offset_at(cuts[k], piece), db = path.offset_at(cuts[k + 1], piece);
+    if (da == 0.0 && db == 0.0) {
+      iv.push_back({cuts[k] - s0, cuts[k + 1] - s0, left, right, left, right});
+      continue;
+    }
+    iv.push_back({cuts[k] - s0, cuts[k + 1] - s0, std::max(left - da, half),
+                  std::min(right - da, -half), std::max(left - db, half),
+                  std::min(right - db, -half)});
+  }
+}
+
 }  // namespace
 
 void apply_notch(Extents& iv, double s0, double s1, bool right_side, double level) {
@@ -151,7 +181,7 @@ Extents path_extents(const CorridorRequest& r, const Window& w) {
                             ? net.junction_of(p.lane->id)
                             : nullptr;
     if (j == nullptr || j->shape.size() < 3) {
-      iv.push_back({a - w.s0, b - w.s0, left, right, left, right});
+      lane_interval(path, p, a, b, w.s0, left, right, iv);
       continue;
     }
     junction_extents(path, *j, a, b, w.s0, left, right, iv);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "route_jogs.hpp"
 #include "sim/io/errors.hpp"
 
 namespace sim {
@@ -190,7 +191,11 @@ void add_point(Line& line, Point2 p, bool last) {
 std::vector<size_t> join_shapes(const std::vector<PathPiece>& pieces, Line& line) {
   std::vector<size_t> first(pieces.size());
   for (size_t k = 0; k < pieces.size(); ++k) {
-    const Polyline2& shape = pieces[k].lane->shape;
+    if (pieces[k].skipped) {
+      first[k] = line.points.size() - 1;
+      continue;
+    }
+    const Polyline2 shape = jogs::eased_shape(pieces[k]);
     for (size_t q = 0; q < shape.size(); ++q) {
       add_point(line, shape[q], k + 1 == pieces.size() && q + 1 == shape.size());
       if (q == 0) first[k] = line.points.size() - 1;  // its point, or the one it was close to
@@ -224,6 +229,7 @@ RoutePath RoutePath::build(const RoadNetwork& net, const std::vector<std::string
                            int start_lane, const std::string& file, int lane_from, int lane) {
   RoutePath path;
   path.pieces_ = route_pieces(net, route, start_lane, file, lane_from, lane);
+  jogs::ease_steps(net, path.pieces_);
   for (const PathPiece& p : path.pieces_) path.id_ += (path.id_.empty() ? "" : ">") + p.lane->id;
   Line line;
   std::vector<size_t> first = join_shapes(path.pieces_, line);
@@ -249,6 +255,14 @@ double RoutePath::s_of(const std::string& edge, double pos) const {
     }
   }
   return -1.0;
+}
+
+double RoutePath::offset_at(double s, int piece) const {
+  const size_t k = static_cast<size_t>(std::clamp(piece, 0, static_cast<int>(pieces_.size()) - 1));
+  const PathPiece& p = pieces_[k];
+  if (p.ramp_start <= 0.0 && p.ramp_end <= 0.0) return 0.0;
+  const double end = k + 1 < pieces_.size() ? pieces_[k + 1].s0 : length_;
+  return jogs::piece_offset(p, std::clamp(s - p.s0, 0.0, end - p.s0), end - p.s0);
 }
 
 int RoutePath::piece_at(double s) const {

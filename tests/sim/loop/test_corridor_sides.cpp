@@ -165,7 +165,8 @@ void check_map(const std::string& map, CorridorMode mode, Tally* t) {
 // (they were dropped, which cut across real corners such as a living street's 96-degree one):
 // 308 + 23 and 33 + 2 of 8648 corridors; after: 321 + 33 and 36 + 2 of 8658 (an arc of 5-8 m
 // folds the side offset farther than that, like the sharp corner did).
-constexpr int kKnownWholeRoad = 354;
+// After the sideways steps between lanes are eased (route_jogs.hpp): 314 + 33 and 36 + 2 of 8662.
+constexpr int kKnownWholeRoad = 347;
 constexpr int kKnownOwnLane = 38;
 
 TEST(CorridorSides, RealMapsNeverFoldCrossOrNarrowBelowTheCircles) {

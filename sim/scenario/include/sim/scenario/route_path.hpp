@@ -29,6 +29,12 @@ struct PathPiece {
   double s0 = 0.0;       ///< arc length of the piece's start on the path [m]
   double length = 0.0;   ///< geometric length of the lane's shape [m]
   int route_index = -1;  ///< index in the route for normal lanes, -1 for internal lanes
+  /// Where the centre line eases a sideways step between two lanes (route_jogs.hpp), its offset
+  /// from the lane's centre at the piece's start, fading to 0 over `ramp_start` metres, and at
+  /// its end over `ramp_end` [m], left positive.
+  double shift_start = 0.0, ramp_start = 0.0, shift_end = 0.0, ramp_end = 0.0;
+  /// An internal lane across such a step: the line does not follow it (its length is then 0).
+  bool skipped = false;
 };
 
 class RoutePath {
@@ -56,6 +62,12 @@ class RoutePath {
   /// Point on the centre line at s (clamped).
   Point2 point_at(double s) const;
   double heading_at(double s) const;
+  /// The centre line's sideways offset at s from the centre of the lane it runs along: 0 except
+  /// where it eases a step between lanes (PathPiece::shift_start, shift_end) [m], left positive.
+  double offset_at(double s) const { return offset_at(s, piece_at(s)); }
+  /// The same along piece `piece` (s clamped to it; at the boundary between two pieces each has
+  /// its own offset).
+  double offset_at(double s, int piece) const;
   /// The junction passages and the rounded sharp corners inside lanes, with their radius, in
   /// order.
   std::vector<PathTurn> turns() const;
