@@ -10,27 +10,18 @@
 #include <stdexcept>
 
 #include "sim/io/errors.hpp"
+#include "sim/io/yaml_reader.hpp"
 
 namespace sim::campaign {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Reader {
-  std::string file;
-
-  [[noreturn]] void fail(const std::string& field, const std::string& what) const {
-    throw InputError(file, field, what);
-  }
-
-  void keys(const YAML::Node& n, const std::set<std::string>& allowed,
-            const std::string& field) const {
-    if (!n.IsMap()) fail(field, "expected a mapping");
-    for (auto it = n.begin(); it != n.end(); ++it) {
-      const std::string k = it->first.as<std::string>();
-      if (!allowed.count(k)) fail(field.empty() ? k : field + "." + k, "unknown key");
-    }
-  }
+// The shared reader (sim/io/yaml_reader.hpp) with the campaign file's numbers in a range, seeds
+// and names.
+struct Reader : YamlReader {
+  using YamlReader::number;
+  using YamlReader::text;
 
   double number(const YAML::Node& n, const std::string& field, double lo, double hi) const {
     double v = 0;
@@ -117,6 +108,7 @@ std::vector<YAML::Node> range_values(const Reader& r, const YAML::Node& n, const
 
 std::vector<Sweep> read_sweeps(const Reader& r, const YAML::Node& n, const std::string& f) {
   if (!n.IsMap() || n.size() == 0) r.fail(f, "expected a mapping of field paths to values");
+  r.unique_keys(n, f);
   std::vector<Sweep> out;
   for (auto it = n.begin(); it != n.end(); ++it) {
     Sweep s;
@@ -246,12 +238,7 @@ void read_settings(const Reader& r, const YAML::Node& root, CampaignSpec* s) {
 CampaignSpec load_campaign(const std::string& path) {
   Reader r{path};
   if (!fs::is_regular_file(path)) r.fail("", "cannot open the campaign file");
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    r.fail("", std::string("malformed YAML: ") + e.what());
-  }
+  const YAML::Node root = load_yaml_file(path);
   r.keys(root,
          {"name", "timing", "iteration_budget", "run_timeout_s", "render", "scenarios", "families",
           "configurations"},
@@ -278,6 +265,7 @@ CampaignSpec load_campaign(const std::string& path) {
   if (root["configurations"]) {
     const YAML::Node c = root["configurations"];
     if (!c.IsMap() || c.size() == 0) r.fail("configurations", "expected a non-empty mapping");
+    r.unique_keys(c, "configurations");
     for (auto it = c.begin(); it != c.end(); ++it) {
       const std::string name = it->first.as<std::string>();
       if (!valid_name(name)) r.fail("configurations." + name, "expected a name of [a-z0-9_-]");

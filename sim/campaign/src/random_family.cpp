@@ -15,6 +15,7 @@
 
 #include "curb_gap.hpp"
 #include "sim/io/errors.hpp"
+#include "sim/io/yaml_reader.hpp"
 #include "sim/loop/corridor_builder.hpp"
 #include "sim/scenario/road_surface.hpp"
 #include "sim/scenario/route_path.hpp"
@@ -29,31 +30,9 @@ constexpr double kPastGoal = 20.0;  // route beyond the goal [m]
 // ---------------------------------------------------------------------------------------------
 // Parsing
 
-struct FamilyReader {
-  std::string file, where;
-
-  std::string field(const std::string& f) const { return where.empty() ? f : where + "." + f; }
-  [[noreturn]] void fail(const std::string& f, const std::string& what) const {
-    throw InputError(file, field(f), what);
-  }
-  void keys(const YAML::Node& n, const std::set<std::string>& allowed, const std::string& f) const {
-    if (!n.IsMap()) fail(f, "expected a mapping");
-    for (auto it = n.begin(); it != n.end(); ++it) {
-      const std::string k = it->first.as<std::string>();
-      if (!allowed.count(k)) fail(f.empty() ? k : f + "." + k, "unknown key");
-    }
-  }
-  double number(const YAML::Node& n, const std::string& f) const {
-    if (!n.IsScalar()) fail(f, "expected a number");
-    double v;
-    try {
-      v = n.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(f, "expected a number, got '" + n.Scalar() + "'");
-    }
-    if (!std::isfinite(v)) fail(f, "expected a finite number, got '" + n.Scalar() + "'");
-    return v;
-  }
+// The shared reader (sim/io/yaml_reader.hpp), `where` the family's place in a campaign file,
+// with the family's ranges, traffic and vehicle.
+struct FamilyReader : YamlReader {
   void bounded(double v, double lo, double hi, const std::string& f) const {
     if (v < lo || v > hi) {
       std::ostringstream os;
@@ -279,14 +258,11 @@ double min_turning_radius(const planner::VehicleParams& veh, double steer_max) {
   return veh.wheelbase / std::tan(steer_max);
 }
 
-RandomFamily parse_random_family(const YAML::Node& node, const std::string& file,
-                                 const std::string& where, const std::string& base_dir) {
-  FamilyReader r{file, where};
-  r.keys(node,
-         {"name", "map", "route_length", "parked", "gap", "corridor", "traffic", "start_speed",
-          "target_speed", "duration", "obstacle_margin", "vehicle", "steer_max", "max_attempts"},
-         "");
-  RandomFamily f;
+namespace {
+
+// name and map (relative to `base_dir`).
+void read_family_header(const FamilyReader& r, const YAML::Node& node, const std::string& base_dir,
+                        RandomFamily& f) {
   if (const YAML::Node n = node["name"]) {
     if (!n.IsScalar() || !valid_name(n.Scalar())) r.fail("name", "expected [a-z0-9_-]+");
     f.name = n.Scalar();
@@ -297,15 +273,19 @@ RandomFamily parse_random_family(const YAML::Node& node, const std::string& file
   const fs::path mp(m.Scalar());
   f.map = (mp.is_absolute() ? mp : fs::path(base_dir) / mp).lexically_normal().string();
   if (!fs::exists(f.map)) r.fail("map", "file not found: " + f.map);
-  r.range(node, "route_length", "route_length", 10.0, 5000.0, &f.route_length);
-  if (const YAML::Node p = node["parked"]) {
-    r.keys(p, {"density", "length", "width", "lateral_offset", "angle"}, "parked");
-    r.range(p, "density", "parked.density", 0.0, 20.0, &f.parked_density);
-    r.range(p, "length", "parked.length", 2.0, 20.0, &f.parked_length);
-    r.range(p, "width", "parked.width", 1.0, 3.0, &f.parked_width);
-    r.range(p, "lateral_offset", "parked.lateral_offset", -1.0, 2.0, &f.parked_lateral_offset);
-    r.range(p, "angle", "parked.angle", -45.0, 45.0, &f.parked_angle_deg);
-  }
+}
+
+void read_parked_draw(const FamilyReader& r, const YAML::Node& p, RandomFamily& f) {
+  r.keys(p, {"density", "length", "width", "lateral_offset", "angle"}, "parked");
+  r.range(p, "density", "parked.density", 0.0, 20.0, &f.parked_density);
+  r.range(p, "length", "parked.length", 2.0, 20.0, &f.parked_length);
+  r.range(p, "width", "parked.width", 1.0, 3.0, &f.parked_width);
+  r.range(p, "lateral_offset", "parked.lateral_offset", -1.0, 2.0, &f.parked_lateral_offset);
+  r.range(p, "angle", "parked.angle", -45.0, 45.0, &f.parked_angle_deg);
+}
+
+// gap and corridor, each one of its names.
+void read_family_modes(const FamilyReader& r, const YAML::Node& node, RandomFamily& f) {
   if (const YAML::Node g = node["gap"]) {
     const std::string v = g.IsScalar() ? g.Scalar() : "";
     if (v == "passable")
@@ -326,6 +306,10 @@ RandomFamily parse_random_family(const YAML::Node& node, const std::string& file
     else
       r.fail("corridor", "expected own_lane, same_direction or whole_road, got '" + v + "'");
   }
+}
+
+// traffic, speeds and duration.
+void read_family_traffic(const FamilyReader& r, const YAML::Node& node, RandomFamily& f) {
   if (const YAML::Node t = node["traffic"]) {
     r.keys(t, {"behind", "oncoming"}, "traffic");
     r.traffic(t, "behind", "traffic.behind", &f.behind);
@@ -338,6 +322,10 @@ RandomFamily parse_random_family(const YAML::Node& node, const std::string& file
     r.scalar(d, "factor", "duration.factor", 1.0, 100.0, &f.duration_factor);
     r.scalar(d, "plus", "duration.plus", 0.0, 3600.0, &f.duration_plus_s);
   }
+}
+
+// obstacle_margin, vehicle, steer_max and max_attempts.
+void read_family_vehicle(const FamilyReader& r, const YAML::Node& node, RandomFamily& f) {
   r.scalar(node, "obstacle_margin", "obstacle_margin", 0.0, 2.0, &f.obstacle_margin);
   if (const YAML::Node v = node["vehicle"]) r.vehicle(v, &f.vehicle);
   r.scalar(node, "steer_max", "steer_max", 0.05, 1.2, &f.steer_max);
@@ -345,17 +333,30 @@ RandomFamily parse_random_family(const YAML::Node& node, const std::string& file
   r.scalar(node, "max_attempts", "max_attempts", 1.0, 100000.0, &attempts);
   if (attempts != std::floor(attempts)) r.fail("max_attempts", "expected an integer");
   f.max_attempts = static_cast<int>(attempts);
+}
+
+}  // namespace
+
+RandomFamily parse_random_family(const YAML::Node& node, const std::string& file,
+                                 const std::string& where, const std::string& base_dir) {
+  FamilyReader r{{file, where}};
+  r.keys(node,
+         {"name", "map", "route_length", "parked", "gap", "corridor", "traffic", "start_speed",
+          "target_speed", "duration", "obstacle_margin", "vehicle", "steer_max", "max_attempts"},
+         "");
+  RandomFamily f;
+  read_family_header(r, node, base_dir, f);
+  r.range(node, "route_length", "route_length", 10.0, 5000.0, &f.route_length);
+  if (const YAML::Node p = node["parked"]) read_parked_draw(r, p, f);
+  read_family_modes(r, node, f);
+  read_family_traffic(r, node, f);
+  read_family_vehicle(r, node, f);
   return f;
 }
 
 RandomFamily load_random_family(const std::string& path) {
   if (!fs::exists(path)) throw InputError(path, "", "cannot open the family file");
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw InputError(path, "", std::string("malformed YAML: ") + e.what());
-  }
+  const YAML::Node root = load_yaml_file(path);
   if (!root || !root.IsMap()) throw InputError(path, "", "expected a mapping at the top level");
   return parse_random_family(root, path, "", fs::path(path).parent_path().string());
 }

@@ -33,14 +33,7 @@ YAML::Node load_root(const Reader& r) {
   const std::string& path = r.file;
   if (!fs::exists(path)) r.fail("", "cannot open the scenario file");
   if (fs::is_directory(path)) r.fail("", "is a folder, expected a scenario file (YAML)");
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::ParserException& e) {
-    r.fail("", std::string("malformed YAML: ") + e.what());
-  } catch (const YAML::Exception& e) {
-    r.fail("", std::string("cannot read: ") + e.what());
-  }
+  const YAML::Node root = load_yaml_file(path);
   if (!root || !root.IsMap()) r.fail("", "expected a mapping at the top level");
   r.keys(root,
          {"name", "map", "duration", "seed", "ego", "corridor", "parked", "traffic", "planner",

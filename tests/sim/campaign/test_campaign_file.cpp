@@ -165,3 +165,38 @@ TEST(CampaignFile, BadEntriesNameTheFileAndEntry) {
   e = error_of("scenarios:\n  - files: short_pass.yaml\n  - files: short_pass.yaml\n");
   EXPECT_TRUE(has(e, "duplicate")) << e;
 }
+
+// The campaign file is read by the scenario files' reader (sim/io/yaml_reader.hpp): a key given
+// twice is an error naming the file and the key, at the top level, inside an entry, among the
+// sweep paths, the configurations and a family given inline.
+TEST(CampaignFile, DuplicateKeysNameTheFileAndKey) {
+  const std::string head = "scenarios:\n  - files: short_pass.yaml\n";
+  auto rejected = [](const std::string& text, const std::string& field) {
+    const std::string f = write_campaign("dup", text);
+    Removed r{f};
+    try {
+      sc::load_campaign(f);
+    } catch (const sim::InputError& e) {
+      EXPECT_EQ(e.file(), f);
+      EXPECT_EQ(e.field(), field);
+      EXPECT_EQ(std::string(e.what()), f + ": " + field + ": duplicate key");
+      return;
+    }
+    ADD_FAILURE() << "accepted a duplicate " << field << ":\n" << text;
+  };
+  rejected(head + "run_timeout_s: 60\nrun_timeout_s: 120\n", "run_timeout_s");
+  rejected("scenarios:\n  - files: short_pass.yaml\n    seeds: 2\n    seeds: 3\n",
+           "scenarios[0].seeds");
+  rejected(head + "    sweep:\n      ego.target_speed: [8]\n      ego.target_speed: [9]\n",
+           "scenarios[0].sweep.ego.target_speed");
+  rejected(head + "configurations:\n  fast: {}\n  fast: {warm_start: false}\n",
+           "configurations.fast");
+  rejected(
+      "families:\n  - seeds: 1\n    family:\n      map: ../../../maps/straight_2lane.net.xml\n"
+      "      route_length: 100\n      route_length: 200\n",
+      "families[0].family.route_length");
+  // The same file without the second key is accepted.
+  const std::string ok = write_campaign("dup_ok", head + "run_timeout_s: 60\n");
+  Removed r{ok};
+  EXPECT_EQ(sc::load_campaign(ok).run_timeout_s, 60);
+}
