@@ -26,25 +26,30 @@ target_compile_definitions(sim_io_tests PRIVATE PLANNER_BENCH="$<TARGET_FILE:pla
 add_dependencies(sim_io_tests planner_bench)
 gtest_discover_tests(sim_io_tests DISCOVERY_TIMEOUT 60)
 
-# Roads and a world in memory (no SUMO) for the loop's tests and the route path's.
-add_library(sim_fake STATIC sim/loop/fake/fake_roads.cpp sim/loop/fake/fake_world.cpp)
-target_link_libraries(sim_fake PUBLIC sim_loop)
+# Roads in memory (no SUMO) for the route path's tests and the loop's, and a world in memory for
+# the loop's.
+add_library(sim_fake_roads STATIC sim/loop/fake/fake_roads.cpp)
+target_link_libraries(sim_fake_roads PUBLIC sim_scenario)
+add_library(sim_fake STATIC sim/loop/fake/fake_world.cpp)
+target_link_libraries(sim_fake PUBLIC sim_loop sim_fake_roads)
 
-add_executable(sim_tests sim/scenario/test_road_network.cpp sim/scenario/test_route_path.cpp
-                         sim/scenario/test_scenario.cpp sim/loop/test_corridor_builder.cpp
-                         sim/loop/test_road_reach.cpp
-                         sim/loop/test_corridor_sides.cpp sim/loop/test_ego.cpp
-                         sim/loop/test_stall.cpp)
-target_link_libraries(sim_tests PRIVATE sim_loop sim_fake GTest::gtest_main)
-target_compile_definitions(sim_tests PRIVATE TESTBED_MAPS="${CMAKE_SOURCE_DIR}/maps"
-                                            TESTBED_README="${CMAKE_SOURCE_DIR}/README.md")
-gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)
+# Maps, road surfaces, route paths and scenario files (tests/sim/scenario).
+add_executable(scenario_tests sim/scenario/test_road_network.cpp sim/scenario/test_route_path.cpp
+                              sim/scenario/test_scenario.cpp)
+target_link_libraries(scenario_tests PRIVATE sim_scenario sim_fake_roads GTest::gtest_main)
+target_compile_definitions(scenario_tests PRIVATE TESTBED_MAPS="${CMAKE_SOURCE_DIR}/maps"
+                                                  TESTBED_README="${CMAKE_SOURCE_DIR}/README.md")
+gtest_discover_tests(scenario_tests DISCOVERY_TIMEOUT 60)
 
-# The closed loop's parts and the loop itself against a fake world (roads in memory, no SUMO).
-add_executable(loop_tests sim/loop/test_monitor.cpp sim/loop/test_policies.cpp
-                          sim/loop/test_tables.cpp sim/loop/test_loop_reactions.cpp
-                          sim/loop/fake/test_fake_world.cpp)
-target_link_libraries(loop_tests PRIVATE sim_fake GTest::gtest_main)
+# The closed loop's parts (tests/sim/loop): the corridor builder, the ego, the stall rule, the
+# monitors and policies, and the loop itself against a fake world (roads in memory, no SUMO).
+add_executable(loop_tests sim/loop/test_corridor_builder.cpp sim/loop/test_corridor_sides.cpp
+                          sim/loop/test_ego.cpp sim/loop/test_road_reach.cpp
+                          sim/loop/test_stall.cpp sim/loop/test_monitor.cpp
+                          sim/loop/test_policies.cpp sim/loop/test_tables.cpp
+                          sim/loop/test_loop_reactions.cpp sim/loop/fake/test_fake_world.cpp)
+target_link_libraries(loop_tests PRIVATE sim_loop sim_fake GTest::gtest_main)
+target_compile_definitions(loop_tests PRIVATE TESTBED_MAPS="${CMAKE_SOURCE_DIR}/maps")
 gtest_discover_tests(loop_tests DISCOVERY_TIMEOUT 60)
 
 # End-to-end: each test runs the testbed executable (SUMO in its own process).
@@ -62,7 +67,7 @@ gtest_discover_tests(closed_loop_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 3
 
 # Rendering: known scenes pixel by pixel, and run folders drawn by the testbed executable.
 add_executable(render_tests sim/render/test_render.cpp sim/render/test_run_data.cpp)
-target_link_libraries(render_tests PRIVATE sim_render GTest::gtest_main)
+target_link_libraries(render_tests PRIVATE sim_render sim_loop GTest::gtest_main)  # loop: run_json
 target_compile_definitions(render_tests PRIVATE TESTBED_EXE="$<TARGET_FILE:testbed>"
                                                 TESTBED_SCENARIOS="${CMAKE_SOURCE_DIR}/scenarios"
                                                 PLANNER_BENCH="$<TARGET_FILE:planner_bench>")

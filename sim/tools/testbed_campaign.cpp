@@ -63,6 +63,44 @@ int outcome_code(const nlohmann::json& summary, int shard_runs) {
   return ok == finished ? 0 : 1;
 }
 
+// The driver's options for shard k of n of `testbed campaign`.
+sc::DriverOptions driver_options(const CampaignArgs& a, int k, int n) {
+  sc::DriverOptions o;
+  o.out_dir = a.out;
+  o.jobs = a.jobs;
+  o.shard_index = k - 1;
+  o.shard_count = n;
+  o.progress_in_place = ::isatty(1);
+  if (const char* f = std::getenv("TESTBED_CAMPAIGN_FAULT")) {  // tests only: "ID_PART:KIND"
+    const std::string s = f;
+    o.fault_match = s.substr(0, s.rfind(':'));
+    o.fault_kind = s.substr(s.rfind(':') + 1);
+  }
+  return o;
+}
+
+// The campaign's report on stdout, with the driver's numbers, which also go to driver.json.
+// Throws if the runs cannot be read or driver.json cannot be written.
+void report_campaign(const nlohmann::json& summary, const sc::DriverStats& st, int jobs,
+                     const std::string& out) {
+  nlohmann::json plan;
+  std::cout << sc::report_markdown(summary, sc::collect_runs(out, &plan), true);
+  std::cout << st.started << " runs started, " << st.skipped << " already done, " << st.killed
+            << " killed at their time limit, " << st.crashed << " crashed; " << st.wall_s
+            << " s of wall time for " << st.run_proc_s << " s of run processes\n";
+  sc::write_atomic(out + "/driver.json", nlohmann::json{{"started", st.started},
+                                                        {"skipped", st.skipped},
+                                                        {"finished", st.finished},
+                                                        {"killed", st.killed},
+                                                        {"crashed", st.crashed},
+                                                        {"jobs", jobs},
+                                                        {"wall_s", st.wall_s},
+                                                        {"run_process_s", st.run_proc_s},
+                                                        {"aggregate_s", st.aggregate_s}}
+                                                 .dump(2) +
+                                             "\n");
+}
+
 int cmd_campaign(const CampaignArgs& a) {
   int k = 1, n = 1;
   if (!parse_shard(a.shard, &k, &n)) {
@@ -83,17 +121,7 @@ int cmd_campaign(const CampaignArgs& a) {
     std::cerr << spec.file << ": " << runs.size() << " runs, valid\n";
     return 0;
   }
-  sc::DriverOptions o;
-  o.out_dir = a.out;
-  o.jobs = a.jobs;
-  o.shard_index = k - 1;
-  o.shard_count = n;
-  o.progress_in_place = ::isatty(1);
-  if (const char* f = std::getenv("TESTBED_CAMPAIGN_FAULT")) {  // tests only: "ID_PART:KIND"
-    const std::string s = f;
-    o.fault_match = s.substr(0, s.rfind(':'));
-    o.fault_kind = s.substr(s.rfind(':') + 1);
-  }
+  sc::DriverOptions o = driver_options(a, k, n);
   signal(SIGINT, on_signal);
   signal(SIGTERM, on_signal);
   nlohmann::json summary;
@@ -113,22 +141,7 @@ int cmd_campaign(const CampaignArgs& a) {
     return 2;
   }
   try {
-    nlohmann::json plan;
-    std::cout << sc::report_markdown(summary, sc::collect_runs(a.out, &plan), true);
-    std::cout << st.started << " runs started, " << st.skipped << " already done, " << st.killed
-              << " killed at their time limit, " << st.crashed << " crashed; " << st.wall_s
-              << " s of wall time for " << st.run_proc_s << " s of run processes\n";
-    sc::write_atomic(a.out + "/driver.json", nlohmann::json{{"started", st.started},
-                                                            {"skipped", st.skipped},
-                                                            {"finished", st.finished},
-                                                            {"killed", st.killed},
-                                                            {"crashed", st.crashed},
-                                                            {"jobs", o.jobs},
-                                                            {"wall_s", st.wall_s},
-                                                            {"run_process_s", st.run_proc_s},
-                                                            {"aggregate_s", st.aggregate_s}}
-                                                     .dump(2) +
-                                                 "\n");
+    report_campaign(summary, st, o.jobs, a.out);
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;

@@ -55,10 +55,12 @@ struct VehicleParams {
 };
 
 /// The rear overhang of a vehicle given by its length and wheelbase alone (scenario, family and
-/// problem files that leave rear_overhang out): 45 % of the two overhangs, the front one longer
-/// as on front-engined cars. (The default car above is a measured one, 0.9 m of its 1.9 m.)
+/// problem files that leave rear_overhang out): the default car's share of the two overhangs
+/// (0.9 m of 1.9 m, a measured car), so that the default car's length and wheelbase give exactly
+/// its rear_overhang. The default car above is the one source of these numbers.
 inline double default_rear_overhang(double length, double wheelbase) {
-  return 0.45 * (length - wheelbase);
+  const VehicleParams car;
+  return car.rear_overhang * ((length - wheelbase) / (car.length - car.wheelbase));
 }
 
 /// Kinematic bounds.

@@ -20,6 +20,8 @@ namespace fs = std::filesystem;
 // The shared reader (sim/io/yaml_reader.hpp) with the campaign file's numbers in a range, seeds
 // and names.
 struct Reader : YamlReader {
+  using YamlReader::YamlReader;
+
   using YamlReader::number;
   using YamlReader::text;
 

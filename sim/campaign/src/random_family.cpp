@@ -33,6 +33,8 @@ constexpr double kPastGoal = 20.0;  // route beyond the goal [m]
 // The shared reader (sim/io/yaml_reader.hpp), `where` the family's place in a campaign file,
 // with the family's ranges, traffic and vehicle.
 struct FamilyReader : YamlReader {
+  using YamlReader::YamlReader;
+
   void bounded(double v, double lo, double hi, const std::string& f) const {
     if (v < lo || v > hi) {
       std::ostringstream os;
@@ -339,7 +341,7 @@ void read_family_vehicle(const FamilyReader& r, const YAML::Node& node, RandomFa
 
 RandomFamily parse_random_family(const YAML::Node& node, const std::string& file,
                                  const std::string& where, const std::string& base_dir) {
-  FamilyReader r{{file, where}};
+  FamilyReader r{file, where};
   r.keys(node,
          {"name", "map", "route_length", "parked", "gap", "corridor", "traffic", "start_speed",
           "target_speed", "duration", "obstacle_margin", "vehicle", "steer_max", "max_attempts"},

@@ -113,7 +113,8 @@ void read_corridors(const Csv& co, std::map<int, CorridorRecord>* out) {
   }
 }
 
-// summary.json and run.json: the vehicle, its collision circles and the planner's settings.
+// summary.json and run.json: the vehicle, its collision circles, the planner's settings and the
+// loop's.
 void read_run_json(const std::string& dir, RunData& d) {
   d.summary = read_json(dir + "/summary.json");
   const std::string run_file = dir + "/run.json";
@@ -139,6 +140,7 @@ void read_run_json(const std::string& dir, RunData& d) {
     read_settings_json(d.run["weights"], {SettingGroup::kWeight}, run_file, "weights.", false, {},
                        &d.settings);
   }
+  if (d.run.contains("loop")) d.loop = loop_settings_from_json(d.run["loop"], run_file);
 }
 
 // trajectory.csv: the ego's state over time.

@@ -65,33 +65,21 @@ SceneInput cycle_scene(const RunData& run, int cycle) {
   return s;
 }
 
-cv::Mat render_overview(const RunData& run, const View& v) {
-  cv::Mat img(v.height, v.width, CV_8UC3, colors::kBackground);
-  draw_road(img, run.road, v);
-  if (!run.actors.empty()) {
-    for (const ActorSample& a : run.actors.front()) {
-      if (a.kind == "parked") box(img, a.box, v, colors::kParked, cv::Scalar(60, 60, 60));
-    }
-  }
-  double vmax = 0.1;
-  for (const auto& s : run.trajectory) vmax = std::max(vmax, s.s.v);
-  auto color_of = [&](double speed) {
-    cv::Mat one(
-        1, 1, CV_8UC1,
-        cv::Scalar(static_cast<int>(std::lround(255.0 * std::clamp(speed / vmax, 0.0, 1.0)))));
-    cv::Mat c;
-    cv::applyColorMap(one, c, cv::COLORMAP_JET);
-    const cv::Vec3b b = c.at<cv::Vec3b>(0, 0);
-    return cv::Scalar(b[0], b[1], b[2]);
-  };
-  for (size_t k = 1; k < run.trajectory.size(); ++k) {
-    const cv::Point2d a = v.px({run.trajectory[k - 1].s.x, run.trajectory[k - 1].s.y});
-    const cv::Point2d b = v.px({run.trajectory[k].s.x, run.trajectory[k].s.y});
-    cv::line(img, cv::Point(std::lround(a.x), std::lround(a.y)),
-             cv::Point(std::lround(b.x), std::lround(b.y)), color_of(run.trajectory[k].s.v), 3,
-             cv::LINE_AA);
-  }
-  // Where the planner fell back, and the collision spot.
+namespace {
+
+// The colour of `speed` on the overview's scale (jet, 0 to vmax).
+cv::Scalar speed_color(double speed, double vmax) {
+  cv::Mat one(
+      1, 1, CV_8UC1,
+      cv::Scalar(static_cast<int>(std::lround(255.0 * std::clamp(speed / vmax, 0.0, 1.0)))));
+  cv::Mat c;
+  cv::applyColorMap(one, c, cv::COLORMAP_JET);
+  const cv::Vec3b b = c.at<cv::Vec3b>(0, 0);
+  return cv::Scalar(b[0], b[1], b[2]);
+}
+
+// Where the planner fell back (x), and the collision spots (o).
+void draw_fallbacks_and_collisions(cv::Mat& img, const RunData& run, const View& v) {
   for (const CycleRecord& c : run.cycles) {
     if (!c.fallback) continue;
     const planner::State e = run.ego_at(c.t);
@@ -108,16 +96,42 @@ cv::Mat render_overview(const RunData& run, const View& v) {
                  cv::LINE_AA);
     }
   }
-  // Colour bar.
+}
+
+// The speed scale at the right edge, 0 to vmax.
+void draw_speed_bar(cv::Mat& img, const View& v, double vmax) {
   const cv::Rect bar(v.width - 60, 100, 18, std::max(60, v.height - 220));
   for (int y = 0; y < bar.height; ++y) {
     cv::line(img, cv::Point(bar.x, bar.y + y), cv::Point(bar.x + bar.width, bar.y + y),
-             color_of(vmax * (1.0 - static_cast<double>(y) / bar.height)), 1);
+             speed_color(vmax * (1.0 - static_cast<double>(y) / bar.height), vmax), 1);
   }
   cv::rectangle(img, bar, cv::Scalar(0, 0, 0), 1);
   text(img, fmt(vmax, 1), cv::Point(bar.x - 6, bar.y - 6), 0.45, cv::Scalar(0, 0, 0), false);
   text(img, "0", cv::Point(bar.x + 4, bar.y + bar.height + 16), 0.45, cv::Scalar(0, 0, 0), false);
   text(img, "m/s", cv::Point(bar.x - 4, bar.y + bar.height + 34), 0.45, cv::Scalar(0, 0, 0), false);
+}
+
+}  // namespace
+
+cv::Mat render_overview(const RunData& run, const View& v) {
+  cv::Mat img(v.height, v.width, CV_8UC3, colors::kBackground);
+  draw_road(img, run.road, v);
+  if (!run.actors.empty()) {
+    for (const ActorSample& a : run.actors.front()) {
+      if (a.kind == "parked") box(img, a.box, v, colors::kParked, cv::Scalar(60, 60, 60));
+    }
+  }
+  double vmax = 0.1;
+  for (const auto& s : run.trajectory) vmax = std::max(vmax, s.s.v);
+  for (size_t k = 1; k < run.trajectory.size(); ++k) {
+    const cv::Point2d a = v.px({run.trajectory[k - 1].s.x, run.trajectory[k - 1].s.y});
+    const cv::Point2d b = v.px({run.trajectory[k].s.x, run.trajectory[k].s.y});
+    cv::line(img, cv::Point(std::lround(a.x), std::lround(a.y)),
+             cv::Point(std::lround(b.x), std::lround(b.y)),
+             speed_color(run.trajectory[k].s.v, vmax), 3, cv::LINE_AA);
+  }
+  draw_fallbacks_and_collisions(img, run, v);
+  draw_speed_bar(img, v, vmax);
   scale_bar_and_north(img, v);
   std::ostringstream cap;
   cap << run.summary.value("scenario", std::string("run")) << ": "

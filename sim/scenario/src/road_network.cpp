@@ -73,6 +73,9 @@ Point2 lane_point(const Lane& lane, double pos, double lat, double* heading) {
 
 struct RoadNetwork::Reader {
   static RoadNetwork read(const pugi::xml_document& doc, const std::string& path);
+  static void read_edge(const pugi::xml_node& e, const std::string& path, RoadNetwork& n);
+  static void read_connections(const pugi::xml_node& net, RoadNetwork& n);
+  static void read_junctions(const pugi::xml_node& net, RoadNetwork& n);
 };
 
 RoadNetwork RoadNetwork::load(const std::string& path) {
@@ -111,40 +114,52 @@ RoadNetwork RoadNetwork::Reader::read(const pugi::xml_document& doc, const std::
   if (!net) throw InputError(path, "net", "not a SUMO network (no <net> element)");
   RoadNetwork n;
   n.path_ = path;
-  for (pugi::xml_node e : net.children("edge")) {
-    Edge edge;
-    edge.id = e.attribute("id").as_string();
-    const std::string function = e.attribute("function").as_string();
-    if (function == "crossing" || function == "walkingarea") continue;
-    edge.internal = function == "internal";
-    edge.from = e.attribute("from").as_string();
-    edge.to = e.attribute("to").as_string();
-    for (pugi::xml_node l : e.children("lane")) {
-      Lane lane;
-      lane.id = l.attribute("id").as_string();
-      lane.edge = edge.id;
-      lane.index = l.attribute("index").as_int();
-      lane.width = l.attribute("width").as_double(3.2);
-      lane.speed = l.attribute("speed").as_double(13.89);
-      lane.length = l.attribute("length").as_double(0.0);
-      lane.internal = edge.internal;
-      lane.passenger =
-          allows_passenger(l.attribute("allow").as_string(), l.attribute("disallow").as_string());
-      if (!parse_shape(l.attribute("shape").as_string(), &lane.shape) || lane.shape.size() < 2) {
-        throw InputError(path, "lane " + lane.id + ".shape", "expected at least two x,y points");
-      }
-      n.lane_index_[lane.id] = static_cast<int>(n.lanes_.size());
-      n.lanes_.push_back(lane);
+  for (pugi::xml_node e : net.children("edge")) read_edge(e, path, n);
+  read_connections(net, n);
+  read_junctions(net, n);
+  if (n.lanes_.empty()) throw InputError(path, "edge", "the network has no lanes");
+  return n;
+}
+
+// One <edge> with its lanes (crossings and walking areas left out).
+void RoadNetwork::Reader::read_edge(const pugi::xml_node& e, const std::string& path,
+                                    RoadNetwork& n) {
+  Edge edge;
+  edge.id = e.attribute("id").as_string();
+  const std::string function = e.attribute("function").as_string();
+  if (function == "crossing" || function == "walkingarea") return;
+  edge.internal = function == "internal";
+  edge.from = e.attribute("from").as_string();
+  edge.to = e.attribute("to").as_string();
+  for (pugi::xml_node l : e.children("lane")) {
+    Lane lane;
+    lane.id = l.attribute("id").as_string();
+    lane.edge = edge.id;
+    lane.index = l.attribute("index").as_int();
+    lane.width = l.attribute("width").as_double(3.2);
+    lane.speed = l.attribute("speed").as_double(13.89);
+    lane.length = l.attribute("length").as_double(0.0);
+    lane.internal = edge.internal;
+    lane.passenger =
+        allows_passenger(l.attribute("allow").as_string(), l.attribute("disallow").as_string());
+    if (!parse_shape(l.attribute("shape").as_string(), &lane.shape) || lane.shape.size() < 2) {
+      throw InputError(path, "lane " + lane.id + ".shape", "expected at least two x,y points");
     }
-    std::vector<int> idx;
-    for (size_t k = n.lanes_.size(); k-- > 0 && n.lanes_[k].edge == edge.id;)
-      idx.push_back(static_cast<int>(k));
-    std::sort(idx.begin(), idx.end(),
-              [&n](int a, int b) { return n.lanes_[a].index < n.lanes_[b].index; });
-    edge.lanes = idx;
-    n.edge_index_[edge.id] = static_cast<int>(n.edges_.size());
-    n.edges_.push_back(edge);
+    n.lane_index_[lane.id] = static_cast<int>(n.lanes_.size());
+    n.lanes_.push_back(lane);
   }
+  std::vector<int> idx;
+  for (size_t k = n.lanes_.size(); k-- > 0 && n.lanes_[k].edge == edge.id;)
+    idx.push_back(static_cast<int>(k));
+  std::sort(idx.begin(), idx.end(),
+            [&n](int a, int b) { return n.lanes_[a].index < n.lanes_[b].index; });
+  edge.lanes = idx;
+  n.edge_index_[edge.id] = static_cast<int>(n.edges_.size());
+  n.edges_.push_back(edge);
+}
+
+// The <connection>s between normal edges, and the internal lanes that continue through others.
+void RoadNetwork::Reader::read_connections(const pugi::xml_node& net, RoadNetwork& n) {
   for (pugi::xml_node c : net.children("connection")) {
     Connection con;
     con.from_edge = c.attribute("from").as_string();
@@ -161,6 +176,10 @@ RoadNetwork RoadNetwork::Reader::read(const pugi::xml_document& doc, const std::
     }
     n.connections_.push_back(con);
   }
+}
+
+// The <junction>s (internal ones left out) with their outlines and internal lanes.
+void RoadNetwork::Reader::read_junctions(const pugi::xml_node& net, RoadNetwork& n) {
   for (pugi::xml_node j : net.children("junction")) {
     Junction jn;
     jn.id = j.attribute("id").as_string();
@@ -175,8 +194,6 @@ RoadNetwork RoadNetwork::Reader::read(const pugi::xml_document& doc, const std::
     }
     n.junctions_.push_back(jn);
   }
-  if (n.lanes_.empty()) throw InputError(path, "edge", "the network has no lanes");
-  return n;
 }
 
 const Edge* RoadNetwork::edge(const std::string& id) const {

@@ -20,6 +20,8 @@ inline constexpr int kMaxLane = 15;
 
 // The shared reader (sim/io/yaml_reader.hpp) with the scenario's lists of edge ids.
 struct Reader : YamlReader {
+  using YamlReader::YamlReader;
+
   std::vector<std::string> strings(const YAML::Node& parent, const std::string& key,
                                    const std::string& field, bool required) const {
     const YAML::Node n = parent[key];

@@ -43,74 +43,12 @@ class SumoWorldT final : public World {
 
   void start(const Scenario& s, const RoadNetwork& net, const EgoPlacement& ego) override {
     ensure_sumo_home();
-    std::vector<std::string> cmd = {opt_.gui ? "sumo-gui" : "sumo",
-                                    "-n",
-                                    s.map,
-                                    "--step-length",
-                                    num(opt_.step),
-                                    "--seed",
-                                    std::to_string(s.seed),
-                                    "--no-step-log",
-                                    "true",
-                                    "--no-warnings",
-                                    "true",
-                                    "--xml-validation",
-                                    "never",
-                                    "--collision.action",
-                                    "none",
-                                    "--time-to-teleport",
-                                    "-1",
-                                    "--begin",
-                                    "0"};
-    if (!s.route_file.empty()) {
-      cmd.push_back("-r");
-      cmd.push_back(s.route_file);
-    }
-    if (opt_.gui) {
-      cmd.push_back("--start");
-      cmd.push_back("--quit-on-end");
-    }
     try {
-      Simulation::start(cmd);
+      Simulation::start(command(s));
       started_ = true;
-      // The ego: its own type, and SUMO does not steer or brake it.
-      VehicleType::copy("DEFAULT_VEHTYPE", "ego_type");
-      VehicleType::setLength("ego_type", s.ego.vehicle.length);
-      VehicleType::setWidth("ego_type", s.ego.vehicle.width);
-      VehicleType::setColor("ego_type", libsumo::TraCIColor(40, 90, 220, 255));
-      // Every speed a scenario may give (SUMO's default type stops at 55.6 m/s and refuses a
-      // faster departure as an error).
-      VehicleType::setMaxSpeed("ego_type", planner::kMaxSpeed);
-      VehicleType::copy("DEFAULT_VEHTYPE", "flow_type");
-      VehicleType::setMaxSpeed("flow_type", planner::kMaxSpeed);
-      Route::add("ego_route", s.ego.route);
-      Vehicle::add(kEgo, "ego_route", "ego_type", "now", std::to_string(s.ego.start_lane),
-                   num(std::max(0.0, s.ego.start_pos)), num(s.ego.start_speed));
-      Vehicle::setSpeedMode(kEgo, 0);
-      Vehicle::setLaneChangeMode(kEgo, 0);
-      // Parked cars stand where the scenario puts them, as stopped vehicles on their lanes.
-      for (const ParkedCar& c : s.parked) {
-        const std::string type = c.id + "_type";
-        VehicleType::copy("DEFAULT_VEHTYPE", type);
-        VehicleType::setLength(type, c.length);
-        VehicleType::setWidth(type, c.width);
-        VehicleType::setColor(type, libsumo::TraCIColor(120, 120, 120, 255));
-        Route::add(c.id + "_route", {c.edge});
-        Vehicle::add(c.id, c.id + "_route", type, "now", std::to_string(c.lane),
-                     num(std::max(0.0, c.pos)), "0");
-        Vehicle::setSpeedMode(c.id, 0);
-        Vehicle::setLaneChangeMode(c.id, 0);
-        parked_.push_back({c, parked_box(net, c)});
-      }
-      for (size_t i = 0; i < s.flows.size(); ++i) {
-        Route::add("flow_route_" + std::to_string(i), s.flows[i].route);
-        const Flow& fl = s.flows[i];
-        const Lane* entry = net.lane(fl.route.front(), fl.lane);
-        double h = 0.0;
-        flows_.push_back({fl, fl.begin, 0,
-                          entry != nullptr ? lane_point(*entry, std::max(0.0, fl.pos), 0.0, &h)
-                                           : Point2{INFINITY, INFINITY}});
-      }
+      add_ego(s);
+      add_parked(s, net);
+      add_flow_routes(s, net);
       duration_ = s.duration;
       ego_front_ = s.ego.vehicle.wheelbase + s.ego.vehicle.front_overhang();
       set_ego(ego);
@@ -231,6 +169,87 @@ class SumoWorldT final : public World {
   }
 
  private:
+  // SUMO's command line for the scenario (its map, step, seed, routes file).
+  std::vector<std::string> command(const Scenario& s) const {
+    std::vector<std::string> cmd = {opt_.gui ? "sumo-gui" : "sumo",
+                                    "-n",
+                                    s.map,
+                                    "--step-length",
+                                    num(opt_.step),
+                                    "--seed",
+                                    std::to_string(s.seed),
+                                    "--no-step-log",
+                                    "true",
+                                    "--no-warnings",
+                                    "true",
+                                    "--xml-validation",
+                                    "never",
+                                    "--collision.action",
+                                    "none",
+                                    "--time-to-teleport",
+                                    "-1",
+                                    "--begin",
+                                    "0"};
+    if (!s.route_file.empty()) {
+      cmd.push_back("-r");
+      cmd.push_back(s.route_file);
+    }
+    if (opt_.gui) {
+      cmd.push_back("--start");
+      cmd.push_back("--quit-on-end");
+    }
+    return cmd;
+  }
+
+  // The ego: its own type, and SUMO does not steer or brake it; and the flows' type.
+  void add_ego(const Scenario& s) {
+    VehicleType::copy("DEFAULT_VEHTYPE", "ego_type");
+    VehicleType::setLength("ego_type", s.ego.vehicle.length);
+    VehicleType::setWidth("ego_type", s.ego.vehicle.width);
+    VehicleType::setColor("ego_type", libsumo::TraCIColor(40, 90, 220, 255));
+    // Every speed a scenario may give (SUMO's default type stops at 55.6 m/s and refuses a
+    // faster departure as an error).
+    VehicleType::setMaxSpeed("ego_type", planner::kMaxSpeed);
+    VehicleType::copy("DEFAULT_VEHTYPE", "flow_type");
+    VehicleType::setMaxSpeed("flow_type", planner::kMaxSpeed);
+    Route::add("ego_route", s.ego.route);
+    Vehicle::add(kEgo, "ego_route", "ego_type", "now", std::to_string(s.ego.start_lane),
+                 num(std::max(0.0, s.ego.start_pos)), num(s.ego.start_speed));
+    Vehicle::setSpeedMode(kEgo, 0);
+    Vehicle::setLaneChangeMode(kEgo, 0);
+  }
+
+  // Parked cars stand where the scenario puts them, as stopped vehicles on their lanes.
+  void add_parked(const Scenario& s, const RoadNetwork& net) {
+    for (const ParkedCar& c : s.parked) {
+      const std::string type = c.id + "_type";
+      VehicleType::copy("DEFAULT_VEHTYPE", type);
+      VehicleType::setLength(type, c.length);
+      VehicleType::setWidth(type, c.width);
+      VehicleType::setColor(type, libsumo::TraCIColor(120, 120, 120, 255));
+      Route::add(c.id + "_route", {c.edge});
+      Vehicle::add(c.id, c.id + "_route", type, "now", std::to_string(c.lane),
+                   num(std::max(0.0, c.pos)), "0");
+      Vehicle::setSpeedMode(c.id, 0);
+      Vehicle::setLaneChangeMode(c.id, 0);
+      parked_.push_back({c, parked_box(net, c)});
+    }
+  }
+
+  // The flows' routes, and their state (first departure, entry point); vehicles are added as
+  // they depart (insert_flows).
+  void add_flow_routes(const Scenario& s, const RoadNetwork& net) {
+    for (size_t i = 0; i < s.flows.size(); ++i) {
+      Route::add("flow_route_" + std::to_string(i), s.flows[i].route);
+      const Flow& fl = s.flows[i];
+      const Lane* entry = net.lane(fl.route.front(), fl.lane);
+      double h = 0.0;
+      flows_.push_back({fl, fl.begin, 0,
+                        entry != nullptr ? lane_point(*entry, std::max(0.0, fl.pos), 0.0, &h)
+                                         : Point2{INFINITY, INFINITY}});
+    }
+  }
+
   struct Parked {
     ParkedCar car;
     OrientedBox box;

@@ -181,7 +181,18 @@ TEST(PlannerSettings, ProblemFileWithoutRearOverhangUsesTheOneRule) {
   j.erase("circle_radius");
   const NamedProblem q = problem_from_json(j, "u.json");
   const double L = j["vehicle"]["length"], wb = j["vehicle"]["wheelbase"];
-  EXPECT_DOUBLE_EQ(q.problem.vehicle.rear_overhang, 0.45 * (L - wb));
+  // The default car's share of its overhangs: 0.9 m of 4.9 - 3.0 m.
+  EXPECT_NEAR(q.problem.vehicle.rear_overhang, 0.9 / 1.9 * (L - wb), 1e-12);
+  // A vehicle of other dimensions: the same share (without the derived copies of the old one).
+  for (const char* k : {"length", "wheelbase", "kappa_max", "dkappa_max"}) j.erase(k);
+  j["vehicle"]["length"] = 4.0;
+  j["vehicle"]["wheelbase"] = 2.5;
+  EXPECT_NEAR(problem_from_json(j, "u.json").problem.vehicle.rear_overhang, 0.9 / 1.9 * 1.5, 1e-12);
+  // The default car's length and wheelbase give exactly its rear overhang: one default.
+  j["vehicle"]["length"] = 4.9;
+  j["vehicle"]["wheelbase"] = 3.0;
+  EXPECT_EQ(problem_from_json(j, "u.json").problem.vehicle.rear_overhang, 0.9);
+  EXPECT_EQ(planner::VehicleParams{}.rear_overhang, 0.9);
 }
 
 TEST(PlannerSettings, SolverOptionsRoundTripThroughTheProblemLogsJson) {

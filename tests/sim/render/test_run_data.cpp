@@ -5,8 +5,12 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include "sim/io/errors.hpp"
+#include "sim/io/loop_settings.hpp"
+#include "sim/loop/run_scenario.hpp"
+#include "sim/loop/run_settings.hpp"
 #include "sim/render/run_data.hpp"
 
 namespace sim {
@@ -90,6 +94,40 @@ TEST(RunData, ReadsEveryFileOfAHandWrittenRun) {
   const RunData lean = load_run(write_run("run_data_lean", kRunJson).string(), false);
   EXPECT_TRUE(lean.plans.empty());
   EXPECT_TRUE(lean.used_corridors.empty());
+  // A run.json without "loop" (before it was recorded): the defaults.
+  for (const LoopField& f : loop_fields()) EXPECT_EQ(f.get(r.loop), f.get(LoopSettings{})) << f.key;
+}
+
+// A run's loop settings written by the loop (run_json, as run_scenario writes run.json) and read
+// back by load_run, every field of the table compared, each set to a value other than its
+// default so that a field the reader skipped would show.
+TEST(RunData, LoopSettingsRoundTripThroughRunJson) {
+  const std::map<std::string, double> values = {
+      {"plan_period", 0.05}, {"ego_step", 0.005},        {"obstacle_margin", 0.45},
+      {"stuck_time", 7.5},   {"max_failed_cycles", 4.0}, {"goal_tolerance", 2.5}};
+  Scenario sc;
+  sc.name = "loop_round_trip";
+  for (const LoopField& f : loop_fields()) {
+    ASSERT_TRUE(values.count(f.key)) << "no test value for loop." << f.key;
+    const double v = values.at(f.key);
+    ASSERT_NE(v, f.get(LoopSettings{})) << f.key;
+    f.set(sc.loop, v);
+  }
+  ASSERT_EQ(values.size(), loop_fields().size());
+  for (const LoopField& f : loop_fields()) ASSERT_EQ(f.check(sc.loop, f.get(sc.loop)), "") << f.key;
+  RunOptions opt;
+  const nlohmann::json written = run_json(sc, opt, planner_setup(sc, 0));
+  const RunData r = load_run(write_run("run_data_loop", written.dump(1)).string());
+  for (const LoopField& f : loop_fields()) EXPECT_EQ(f.get(r.loop), values.at(f.key)) << f.key;
+  // Bad values in run.json's loop are named as in a scenario file.
+  nlohmann::json bad = written;
+  bad["loop"]["ego_step"] = 0.5;
+  try {
+    load_run(write_run("run_data_loop_bad", bad.dump(1)).string());
+    ADD_FAILURE() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "loop.ego_step") << e.what();
+  }
 }
 
 TEST(RunData, BadSettingsInRunJsonAreNamed) {

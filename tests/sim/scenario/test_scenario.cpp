@@ -2,6 +2,7 @@
 // example.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -16,9 +17,11 @@ namespace {
 
 const std::string kMaps = TESTBED_MAPS;
 
+// Each test (and each process: ctest runs them in parallel) writes a file of its own.
 std::string scenario_error(const std::string& yaml) {
-  const std::string dir = testing::TempDir();
-  const std::string file = dir + "/s.yaml";
+  const std::string file = testing::TempDir() + "/" +
+                           testing::UnitTest::GetInstance()->current_test_info()->name() + "_" +
+                           std::to_string(::getpid()) + ".yaml";
   std::ofstream(file) << yaml;
   try {
     const Scenario s = load_scenario(file);
@@ -126,6 +129,26 @@ TEST(Scenario, PlannerOverridesApply) {
   // The closed loop's own default, and the planner's for what the scenario leaves alone.
   EXPECT_TRUE(s.planner.options.guess_follows_corridor);
   EXPECT_EQ(s.planner.options.tol, planner::SolverOptions{}.tol);
+}
+
+// One default car: a scenario without a vehicle, and one that gives the default car's length and
+// wheelbase without a rear overhang, both drive the car of planner::VehicleParams (0.9 m rear
+// overhang); another length and wheelbase get the same share (0.9 of 1.9 m) of the overhangs.
+TEST(Scenario, VehicleDefaultsAreTheOneDefaultCar) {
+  const std::string file = testing::TempDir() + "/vehicle_" + std::to_string(::getpid()) + ".yaml";
+  std::ofstream(file) << base();
+  const planner::VehicleParams none = load_scenario(file).ego.vehicle;
+  EXPECT_EQ(none.length, 4.9);
+  EXPECT_EQ(none.width, 1.9);
+  EXPECT_EQ(none.wheelbase, 3.0);
+  EXPECT_EQ(none.rear_overhang, 0.9);
+  std::ofstream(file) << base("  vehicle: {length: 4.9, wheelbase: 3.0}\n");
+  EXPECT_EQ(load_scenario(file).ego.vehicle.rear_overhang, 0.9);
+  std::ofstream(file) << base("  vehicle: {length: 4.4, width: 1.8, wheelbase: 2.5}\n");
+  EXPECT_NEAR(load_scenario(file).ego.vehicle.rear_overhang, 0.9 / 1.9 * 1.9, 1e-12);
+  std::ofstream(file) << base("  vehicle: {length: 4.0, width: 1.8, wheelbase: 2.5}\n");
+  EXPECT_NEAR(load_scenario(file).ego.vehicle.rear_overhang, 0.9 / 1.9 * 1.5, 1e-12);
+  std::filesystem::remove(file);
 }
 
 // A YAML null (null, ~ or nothing) lifts the wall-clock cutoff; other fields need a value.

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "planner/types.hpp"
+#include "sim/io/loop_settings.hpp"
 #include "sim/scenario/road_network.hpp"
 #include "sim/scenario/scenario.hpp"
 
@@ -52,7 +53,7 @@ struct RandomFamily {
   /// duration = duration_plus_s + duration_factor * route length / target speed [s]
   double duration_factor = 2.5;
   double duration_plus_s = 20.0;
-  double obstacle_margin = 0.3;                    ///< written as loop.obstacle_margin [m]
+  double obstacle_margin = LoopSettings{}.obstacle_margin;  ///< written as loop.obstacle_margin [m]
   planner::VehicleParams vehicle;                  ///< the planner's default vehicle unless given
   double steer_max = planner::Limits{}.steer_max;  ///< [rad]; sets the minimum turning radius
   int max_attempts = 200;                          ///< draws tried before giving up

@@ -8,6 +8,7 @@
 
 #include <set>
 #include <string>
+#include <utility>
 
 #include "sim/io/errors.hpp"
 
@@ -16,6 +17,9 @@ namespace sim {
 /// Reads the nodes of one YAML file. Every failure throws InputError(file, field, what), the
 /// field prefixed by `where` (a document inside another file: "families[0].family").
 struct YamlReader {
+  explicit YamlReader(std::string file_, std::string where_ = "")
+      : file(std::move(file_)), where(std::move(where_)) {}
+
   std::string file;
   std::string where;  ///< prefix of every field ("" at the top level of `file`)
 

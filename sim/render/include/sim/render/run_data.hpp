@@ -11,6 +11,7 @@
 
 #include "planner/types.hpp"
 #include "sim/io/geometry.hpp"
+#include "sim/io/loop_settings.hpp"
 #include "sim/io/planner_settings.hpp"
 
 namespace sim {
@@ -72,6 +73,9 @@ struct RunData {
   /// run.json's planner, limits and weights (a field an older run did not record keeps its
   /// default).
   PlannerSettings settings;
+  /// run.json's loop, through the table of loop_settings.hpp (a run before it was recorded
+  /// keeps the defaults).
+  LoopSettings loop;
 
   /// The actors at the sample time closest to t (empty if none).
   const std::vector<ActorSample>& actors_at(double t) const;
