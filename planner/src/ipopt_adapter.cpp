@@ -1,5 +1,8 @@
 #include "ipopt_adapter.hpp"
 
+#include <IpDenseVector.hpp>
+#include <IpIpoptCalculatedQuantities.hpp>
+#include <IpIpoptData.hpp>
 #include <algorithm>
 #include <cmath>
 
@@ -42,6 +45,7 @@ void IpoptAdapter::prepare(TrajectoryNlp* nlp, const std::vector<double>* x0,
   iterations = 0;
   cut_off = false;
   eval_ms = 0.0;
+  trace.clear();
   nlp_->reset_projection_time();
 }
 
@@ -159,12 +163,55 @@ void IpoptAdapter::finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const 
   lambda.assign(lam, lam + m);
 }
 
+// Ipopt's optimality error scaling (IpIpoptCalculatedQuantities.cpp, s_max = 100): s_d from the
+// mean of all multipliers, s_c from the mean of the bound multipliers.
+void IpoptAdapter::record_trace(Ipopt::Index iter, Ipopt::Number mu, Ipopt::Number alpha_du,
+                                Ipopt::Number alpha_pr, const Ipopt::IpoptData* ip_data,
+                                Ipopt::IpoptCalculatedQuantities* ip_cq) {
+  if (ip_data == nullptr || ip_cq == nullptr) return;
+  const Ipopt::IteratesVector& it = *ip_data->curr();
+  const double z_sum = it.z_L()->Asum() + it.z_U()->Asum() + it.v_L()->Asum() + it.v_U()->Asum();
+  const int nz = it.z_L()->Dim() + it.z_U()->Dim() + it.v_L()->Dim() + it.v_U()->Dim();
+  const double y_sum = it.y_c()->Asum() + it.y_d()->Asum();
+  const int ny = it.y_c()->Dim() + it.y_d()->Dim();
+  const double s_max = 100.0;
+  const double s_d = std::max(s_max, (y_sum + z_sum) / std::max(1, ny + nz)) / s_max;
+  const double s_c = std::max(s_max, z_sum / std::max(1, nz)) / s_max;
+  IterationTrace t;
+  t.iter = iter;
+  t.mu = mu;
+  t.nlp_error = ip_cq->curr_nlp_error();
+  t.dual_inf = ip_cq->curr_dual_infeasibility(Ipopt::NORM_MAX) / s_d;
+  t.constr_viol = ip_cq->curr_primal_infeasibility(Ipopt::NORM_MAX);
+  t.compl_inf = ip_cq->curr_complementarity(0.0, Ipopt::NORM_MAX) / s_c;
+  t.barrier_error = ip_cq->curr_barrier_error();
+  const Ipopt::SmartPtr<const Ipopt::Vector> gx = ip_cq->curr_grad_lag_x();
+  t.dual_inf_x = gx->Amax() / s_d;
+  const auto* dx = dynamic_cast<const Ipopt::DenseVector*>(Ipopt::GetRawPtr(gx));
+  if (dx != nullptr && !dx->IsHomogeneous()) {
+    const Ipopt::Number* v = dx->Values();
+    int at = 0;
+    for (int i = 1; i < dx->Dim(); ++i)
+      if (std::abs(v[i]) > std::abs(v[at])) at = i;
+    t.dual_inf_at = at;
+  }
+  t.compl_x = std::max(ip_cq->curr_compl_x_L()->Amax(), ip_cq->curr_compl_x_U()->Amax()) / s_c;
+  t.alpha_pr = iter == 0 ? 0.0 : alpha_pr;
+  t.alpha_du = iter == 0 ? 0.0 : alpha_du;
+  if (iter == 0 && have_x_ && x0_ != nullptr && x0_->size() == xbuf_.size())
+    for (size_t i = 0; i < xbuf_.size(); ++i)
+      t.x_push = std::max(t.x_push, std::abs(xbuf_[i] - (*x0_)[i]));
+  trace.push_back(t);
+}
+
 bool IpoptAdapter::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter, Ipopt::Number,
-                                         Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number,
-                                         Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Index,
-                                         const Ipopt::IpoptData*,
-                                         Ipopt::IpoptCalculatedQuantities*) {
+                                         Ipopt::Number, Ipopt::Number, Ipopt::Number mu,
+                                         Ipopt::Number, Ipopt::Number, Ipopt::Number alpha_du,
+                                         Ipopt::Number alpha_pr, Ipopt::Index,
+                                         const Ipopt::IpoptData* ip_data,
+                                         Ipopt::IpoptCalculatedQuantities* ip_cq) {
   iterations = iter;
+  if (tracing) record_trace(iter, mu, alpha_du, alpha_pr, ip_data, ip_cq);
   if (have_x_) {
     // The last point evaluated is the iterate Ipopt just accepted; keep it if it is feasible
     // for the original problem and better than what we have.

@@ -28,6 +28,8 @@ class IpoptAdapter : public Ipopt::TNLP {
   int iterations = 0;
   bool cut_off = false;
   double eval_ms = 0.0;
+  bool tracing = false;  ///< fill trace in intermediate_callback
+  std::vector<IterationTrace> trace;
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
                     Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) override;
@@ -62,6 +64,9 @@ class IpoptAdapter : public Ipopt::TNLP {
 
  private:
   void use(const Ipopt::Number* x, bool new_x);
+  void record_trace(Ipopt::Index iter, Ipopt::Number mu, Ipopt::Number alpha_du,
+                    Ipopt::Number alpha_pr, const Ipopt::IpoptData* ip_data,
+                    Ipopt::IpoptCalculatedQuantities* ip_cq);
   TrajectoryNlp* nlp_ = nullptr;
   const std::vector<double>* x0_ = nullptr;
   const std::vector<double>* z_l0_ = nullptr;

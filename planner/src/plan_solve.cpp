@@ -137,6 +137,7 @@ SolveRun SolverSession::solve(const SolverOptions& opt, bool dual_warm,
   }
   set_start_options(opt, dual_warm);
   TrajectoryNlp& nlp = *nlp_;
+  adapter_->tracing = opt.trace_iterations;
   adapter_->prepare(&nlp, &x0_, dual_warm ? &zl0_ : nullptr, dual_warm ? &zu0_ : nullptr,
                     dual_warm ? &lam0_ : nullptr, deadline, opt.constr_viol_tol);
   // The KKT matrix's primal/dual split for our LDL^T: Ipopt's equality rows are those with equal

@@ -202,6 +202,7 @@ PlanResult Planner::plan(const PlanningProblem& p, const WarmStart* warm, double
   r.timing.eval_ms = a.eval_ms;
   r.timing.projection_ms = nlp.projection_ms();
   r.iterations = a.iterations;
+  r.trace = a.trace;
   r.cut_off_by_time = a.cut_off;
   const PlanStatus status = interpret_result(run.status, a, nlp, p, &r);
   return call.finish(status, r.message);

@@ -21,6 +21,7 @@
 #include "planner/planner.hpp"
 #include "sim/io/errors.hpp"
 #include "sim/io/plan_io.hpp"
+#include "sim/io/planner_settings.hpp"
 #include "sim/io/problem_io.hpp"
 #include "sim/io/problem_log.hpp"
 #include "sim/io/stats.hpp"
@@ -62,6 +63,9 @@ std::vector<Config> all_configs() {
       {"circles2", [](SolverOptions& o) { o.num_circles = 2; }},
       {"circles3", [](SolverOptions& o) { o.num_circles = 3; }},
       {"circles4", [](SolverOptions& o) { o.num_circles = 4; }},
+      // The default with planner_bench --set's options (with --replay): a candidate next to
+      // "default" on the same cycles.
+      {"set", [](SolverOptions&) {}},
   };
 }
 
@@ -293,36 +297,107 @@ bool warm_usable(const sim::LoggedCycle& c) {
          c.warm.n == planner::num_states(c.problem) && std::abs(c.warm.dt - c.problem.dt) < 1e-12;
 }
 
+// --set NAME=VALUE: a planner option by its settings name (tol=1e-4, mu_strategy=adaptive), or
+// ipopt.NAME=VALUE for a further Ipopt option; applied after the config.
+void apply_sets(const std::vector<std::string>& sets, SolverOptions* o) {
+  for (const std::string& kv : sets) {
+    const size_t eq = kv.find('=');
+    if (eq == std::string::npos) throw sim::InputError("--set", kv, "expected NAME=VALUE");
+    const std::string name = kv.substr(0, eq), value = kv.substr(eq + 1);
+    if (name.rfind("ipopt.", 0) == 0) {
+      o->ipopt_options.emplace_back(name.substr(6), value);
+      continue;
+    }
+    const sim::SettingField* f = sim::find_setting(name);
+    if (f == nullptr || f->group != sim::SettingGroup::kOption)
+      throw sim::InputError("--set", name, "not a planner option");
+    nlohmann::json v = nlohmann::json::parse(value, nullptr, false);
+    if (v.is_discarded()) v = value;  // text
+    sim::PlannerSettings s;
+    s.options = *o;
+    sim::read_setting(*f, v, "--set", name, &s);
+    *o = s.options;
+  }
+}
+
+struct ReplayArgs {
+  double budget_ms = -1.0;
+  std::vector<std::string> sets;
+  bool trace = false;
+};
+
+// The largest distance between the positions of two plans' states (NaN if either has none).
+double max_position_difference(const std::vector<planner::State>& a,
+                               const std::vector<planner::State>& b) {
+  if (a.empty() || a.size() != b.size()) return NAN;
+  double d = 0.0;
+  for (size_t i = 0; i < a.size(); ++i)
+    d = std::max(d, std::hypot(a[i].x - b[i].x, a[i].y - b[i].y));
+  return d;
+}
+
+void write_trace(std::ofstream& f, int cycle, const PlanResult& r) {
+  for (const planner::IterationTrace& t : r.trace)
+    f << cycle << ',' << t.iter << ',' << std::setprecision(6) << t.mu << ',' << t.nlp_error << ','
+      << t.dual_inf << ',' << t.constr_viol << ',' << t.compl_inf << ',' << t.barrier_error << ','
+      << t.alpha_pr << ',' << t.alpha_du << ',' << t.x_push << ',' << t.dual_inf_x << ','
+      << t.dual_inf_at << ',' << t.compl_x << '\n';
+}
+
 // Re-solves a closed-loop run's recorded cycles in order with one Planner, each from the
 // warm-start data the closed loop offered it (the stall retries' cold solves are not repeated).
-// Adds a replay_warm and a replay_cold row per config and writes each cycle's figures.
-void run_replay(const std::string& run_dir, const std::vector<Config>& configs, double budget_ms,
-                const std::string& out_dir, std::vector<Row>* rows) {
+// Adds a replay_warm and a replay_cold row per config and writes each cycle's figures, with the
+// plan's largest position difference and objective difference to the first config's plan of
+// the same cycle (the quality of an ablation), and with --trace each iteration's measures.
+void run_replay(const std::string& run_dir, const std::vector<Config>& configs,
+                const ReplayArgs& ra, const std::string& out_dir, std::vector<Row>* rows) {
   const std::string file = run_dir + "/problems.bin";
   const sim::ProblemLog log = sim::read_problem_log(file);
   if (!log.header.contains("options")) throw sim::InputError(file, "header", "missing options");
   const std::string name = log.header.value("scenario", std::string("run"));
   const std::string dir = out_dir + "/replay/" + name;
   sim::make_dirs(dir);
-  for (const Config& cfg : configs) {
+  std::vector<std::vector<planner::State>> ref_states(log.cycles.size());
+  std::vector<double> ref_objective(log.cycles.size(), NAN);
+  for (size_t k = 0; k < configs.size(); ++k) {
+    const Config& cfg = configs[k];
     SolverOptions o = sim::options_from_json(log.header["options"], file);
     cfg.apply(o);
-    apply_budget(budget_ms, &o);
+    apply_budget(ra.budget_ms, &o);
+    if (cfg.name == "set") apply_sets(ra.sets, &o);
+    o.trace_iterations = ra.trace;
+    check_options(o, "--configs/--set");
     planner::Planner pl(o);
     Row warm{name, cfg.name, "replay_warm", {}}, cold{name, cfg.name, "replay_cold", {}};
     std::ofstream csv(dir + "/cycles_" + cfg.name + ".csv");
     if (!csv) throw std::runtime_error(dir + ": cannot write");
     csv << "cycle,warm_offered,warm_started,status,iterations,ms,prepare_ms,guess_ms,solve_ms,"
-           "eval_ms,proj_ms,cut_off,retried,objective\n";
-    for (const sim::LoggedCycle& c : log.cycles) {
+           "eval_ms,proj_ms,cut_off,retried,objective,dpos_m,dobj\n";
+    std::ofstream trace;
+    if (ra.trace) {
+      trace.open(dir + "/trace_" + cfg.name + ".csv");
+      trace << "cycle,iter,mu,nlp_error,dual_inf,constr_viol,compl_inf,barrier_error,alpha_pr,"
+               "alpha_du,x_push,dual_inf_x,dual_inf_at,compl_x\n";
+    }
+    for (size_t ci = 0; ci < log.cycles.size(); ++ci) {
+      const sim::LoggedCycle& c = log.cycles[ci];
       const PlanResult r = pl.plan(c.problem, c.has_warm ? &c.warm : nullptr, c.elapsed_s);
+      if (ra.trace) write_trace(trace, c.cycle, r);
+      const bool has = planner::has_trajectory(r.status);
+      if (k == 0 && has) {
+        ref_states[ci] = r.states;
+        ref_objective[ci] = r.objective;
+      }
+      const double dpos = has ? max_position_difference(r.states, ref_states[ci]) : NAN;
+      const double dobj = has ? r.objective - ref_objective[ci] : NAN;
       const Sample s = sample_of(r, true);
       (warm_usable(c) ? warm : cold).samples.push_back(s);
       csv << c.cycle << ',' << warm_usable(c) << ',' << r.warm_started << ','
           << planner::to_string(r.status) << ',' << r.iterations << ',' << fmt(s.ms, 4) << ','
           << fmt(s.prepare_ms, 4) << ',' << fmt(s.guess_ms, 4) << ',' << fmt(s.solve_ms, 4) << ','
           << fmt(s.eval_ms, 4) << ',' << fmt(s.proj_ms, 4) << ',' << r.cut_off_by_time << ','
-          << c.retried << ',' << std::setprecision(17) << r.objective << std::setprecision(6)
+          << c.retried << ',' << std::setprecision(17) << r.objective << std::setprecision(6) << ','
+          << (std::isnan(dpos) ? "" : fmt(dpos, 6)) << ',' << (std::isnan(dobj) ? "" : fmt(dobj, 9))
           << '\n';
     }
     rows->push_back(std::move(warm));
@@ -338,6 +413,8 @@ struct BenchArgs {
   bool quick = false, render = false;
   double budget_ms = -1.0;
   std::vector<std::string> replay_dirs;
+  std::vector<std::string> sets;
+  bool trace = false;
 };
 
 void add_options(CLI::App& app, BenchArgs& a) {
@@ -358,6 +435,12 @@ void add_options(CLI::App& app, BenchArgs& a) {
   app.add_option("--replay", a.replay_dirs,
                  "re-solve the recorded cycles of these closed-loop runs (testbed run "
                  "--record-problems) in order, warm, instead of the built-in problems");
+  app.add_option("--set", a.sets,
+                 "with --replay: NAME=VALUE, a planner option by its settings name "
+                 "(warm_mu_init=1e-4) or ipopt.NAME=VALUE, for the config \"set\"");
+  app.add_flag("--trace", a.trace,
+               "with --replay: write each Ipopt iteration's termination measures "
+               "(replay/<run>/trace_<config>.csv)");
 }
 
 bool listed(const std::string& list, const std::string& name) {
@@ -416,11 +499,13 @@ std::vector<Config> selected_configs(const BenchArgs& a) {
 // --replay: re-solves the recorded cycles of the runs.
 void replay_runs(const BenchArgs& a, const std::vector<Config>& configs) {
   std::vector<Row> rows;
-  for (const std::string& d : a.replay_dirs) run_replay(d, configs, a.budget_ms, a.out_dir, &rows);
+  const ReplayArgs ra{a.budget_ms, a.sets, a.trace};
+  for (const std::string& d : a.replay_dirs) run_replay(d, configs, ra, a.out_dir, &rows);
   std::cerr << "\n";
   write_summary(a.out_dir + "/summary.csv", rows);
   nlohmann::json meta = sim::provenance();
   meta["replay"] = a.replay_dirs;
+  meta["set"] = a.sets;
   sim::write_json_file(a.out_dir + "/meta.json", meta);
 }
 

@@ -141,6 +141,8 @@ struct SolverOptions {
   double p_preview_time = 1.2;  ///< preview = max(min, v * time) [s]
   double recovery_rate = 0.5;   ///< start outside corridor: relax at [m/s]
   int print_level = 0;          ///< Ipopt print_level
+  /// Record each Ipopt iteration's termination measures in PlanResult::trace (diagnosis).
+  bool trace_iterations = false;
   /// Further Ipopt options by name, applied last (integers, numbers or strings by their text).
   std::vector<std::pair<std::string, std::string>> ipopt_options;
 };
@@ -276,6 +278,26 @@ struct PlanTiming {
   double projection_ms = 0.0;  ///< projections, part of eval_ms
 };
 
+/// One Ipopt iteration's termination measures, as Ipopt tests them (in its scaled problem;
+/// SolverOptions::trace_iterations). The solve ends when nlp_error <= tol (and the unscaled
+/// measures are within their tolerances).
+struct IterationTrace {
+  int iter = 0;
+  double mu = 0.0;
+  double nlp_error = 0.0;      ///< max(dual_inf, constr_viol, compl_inf)
+  double dual_inf = 0.0;       ///< max-norm dual infeasibility, divided by Ipopt's s_d
+  double constr_viol = 0.0;    ///< max-norm primal infeasibility (slacks included)
+  double compl_inf = 0.0;      ///< max-norm complementarity (to mu = 0), divided by s_c
+  double dual_inf_x = 0.0;     ///< dual_inf's part in x (the rest: in the slacks)
+  int dual_inf_at = -1;        ///< the x index (NLP layout) of dual_inf_x
+  double compl_x = 0.0;        ///< compl_inf's part of the variable bounds (the rest: slacks)
+  double barrier_error = 0.0;  ///< the barrier problem's error at mu
+  double alpha_pr = 0.0;       ///< the step sizes that led here (0 at iteration 0)
+  double alpha_du = 0.0;
+  /// Iteration 0: how far Ipopt moved the offered start into the bounds, max |x - x0| [1]
+  double x_push = 0.0;
+};
+
 /// Outcome of one plan() call.
 struct PlanResult {
   PlanStatus status = PlanStatus::kSolverError;
@@ -296,7 +318,8 @@ struct PlanResult {
   double objective = 0.0;
   double max_violation = 0.0;  ///< max constraint violation of the returned trajectory
   PlanTiming timing;
-  WarmStart warm_start;  ///< valid when has_trajectory(status)
+  WarmStart warm_start;               ///< valid when has_trajectory(status)
+  std::vector<IterationTrace> trace;  ///< with SolverOptions::trace_iterations
   /// The polylines as the optimizer used them (after smoothing and resampling), empty if the
   /// corridor was not prepared (invalid input), and the options it was prepared with.
   Polyline2 used_reference, used_left, used_right;
