@@ -55,6 +55,8 @@ std::vector<Config> all_configs() {
       {"exact_huber", [](SolverOptions& o) { o.smooth_huber = false; }},
       {"lbfgs", [](SolverOptions& o) { o.exact_hessian = false; }},
       {"no_warm_start", [](SolverOptions& o) { o.warm_start = false; }},
+      // Ipopt's tol before issue 10 (see SolverOptions::tol).
+      {"tol_1e-5", [](SolverOptions& o) { o.tol = 1e-5; }},
       {"mumps", [](SolverOptions& o) { o.linear_solver = "mumps"; }},
       {"no_solver_reuse", [](SolverOptions& o) { o.reuse_solver = false; }},
       {"corridor_guess", [](SolverOptions& o) { o.guess_follows_corridor = true; }},

@@ -608,7 +608,9 @@ TEST(Planner, LimitedMemoryHessianNeedsMoreIterations) {
   const PlanResult exact = Planner(unhurried()).plan(builtin_problem("cruise_6s").problem);
   ASSERT_TRUE(has_trajectory(cruise.status)) << cruise.message;
   ASSERT_TRUE(has_trajectory(exact.status)) << exact.message;
-  EXPECT_GE(2 * cruise.iterations, 3 * exact.iterations);  // measured 6 against 4
+  // Measured 5 against 4 (tol 1e-4; 6 against 4 at the former tol 1e-5).
+  EXPECT_EQ(exact.iterations, 4);
+  EXPECT_EQ(cruise.iterations, 5);
   const PlanResult s = Planner(o).plan(builtin_problem("s_curve").problem);
   EXPECT_FALSE(s.status == PlanStatus::kOptimal || s.status == PlanStatus::kAcceptable);
   EXPECT_EQ(s.iterations, o.max_iterations);

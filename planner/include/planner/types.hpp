@@ -119,7 +119,10 @@ struct SolverOptions {
   /// solve, so that a run is reproducible on any machine).
   std::optional<double> time_budget_ms = 50.0;
   int max_iterations = 300;
-  double tol = 1e-5;              ///< Ipopt tol
+  /// Ipopt tol (its scaled overall error). 1e-4: on the closed-loop replay the plans differ
+  /// from those at 1e-5 by at most a few mm, and a warm cycle needs fewer iterations (README
+  /// "Warm starts"); constr_viol_tol keeps the returned trajectory's feasibility.
+  double tol = 1e-4;
   double constr_viol_tol = 1e-5;  ///< feasibility of the returned trajectory
   bool warm_start = true;         ///< use WarmStart data when offered
   bool reuse_solver = true;       ///< ReOptimizeTNLP on a kept application
