@@ -1,13 +1,14 @@
 #!/usr/bin/env python3
 """Warm-cycle iterations and plan quality of planner_bench --replay configs against the first.
 
-Usage: scripts/warm_iterations.py BENCH_OUT [CONFIG...]
+Usage: scripts/warm_iterations.py [--per-run] BENCH_OUT [CONFIG...]
 Reads BENCH_OUT/replay/<run>/cycles_<config>.csv (planner_bench --replay RUN... --configs
 default,X --out BENCH_OUT). Per config, over the warm cycles (warm_offered = 1) of all runs: the
 share solved in <= 3 iterations, iterations p50 / p90 / max, cycles without a trajectory
 (failures) and not optimal, and against the first config's plan of the same cycle (dpos_m,
 dobj columns): the largest position difference of the states [m] (max and p99 over the cycles)
-and the objective difference (max |dobj| and max |dobj| / |objective|). Prints a Markdown table.
+and the objective difference (max |dobj| and max |dobj| / |objective|). Prints a Markdown table;
+with --per-run also each run's share in <= 3 iterations and iterations p50 / max per config.
 """
 import csv
 import glob
@@ -30,9 +31,26 @@ def load(out, cfg):
     return rows
 
 
+def per_run(out, cfgs):
+    print("\n| run | warm cycles | " + " | ".join(f"{c}: ≤ 3 it, p50 / max" for c in cfgs) + " |")
+    print("|---" * (2 + len(cfgs)) + "|")
+    for f in sorted(glob.glob(f"{out}/replay/*/cycles_{cfgs[0]}.csv")):
+        run = os.path.basename(os.path.dirname(f))
+        cells = []
+        for cfg in cfgs:
+            with open(f"{out}/replay/{run}/cycles_{cfg}.csv") as fh:
+                it = [int(r["iterations"]) for r in csv.DictReader(fh) if r["warm_offered"] == "1"]
+            cells.append(f"{100 * sum(i <= 3 for i in it) / max(1, len(it)):.0f} %, "
+                         f"{pct(it, 0.5)} / {max(it, default=0)}")
+        print(f"| {run} | {len(it)} | " + " | ".join(cells) + " |")
+
+
 def main():
-    out = sys.argv[1]
-    cfgs = sys.argv[2:]
+    args = sys.argv[1:]
+    runs_too = "--per-run" in args
+    args = [a for a in args if a != "--per-run"]
+    out = args[0]
+    cfgs = args[1:]
     if not cfgs:
         names = {os.path.basename(f)[7:-4] for f in glob.glob(f"{out}/replay/*/cycles_*.csv")}
         cfgs = sorted(names, key=lambda c: (c != "default", c))
@@ -56,6 +74,8 @@ def main():
               f"{max(it)} | {sum(it)} | {fail} | {nonopt} | {q} | {o} |")
     print(f"\n(over the warm cycles of {runs} recorded runs in {out}; differences against "
           f"{cfgs[0]}'s plan of the same cycle)")
+    if runs_too:
+        per_run(out, cfgs)
 
 
 if __name__ == "__main__":
