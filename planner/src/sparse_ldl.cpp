@@ -12,6 +12,138 @@
 
 namespace planner {
 
+namespace {
+
+// The pattern of A + A^T without the diagonal, by column, each column sorted and without
+// duplicates (what AMD needs), from the triplets of one triangle (or both).
+void amd_input_pattern(int n, const std::vector<int>& trow, const std::vector<int>& tcol,
+                       std::vector<int>& bp, std::vector<int>& bi) {
+  const size_t nz = trow.size();
+  std::vector<int> cnt(n + 1, 0);
+  for (size_t q = 0; q < nz; ++q) {
+    if (trow[q] != tcol[q]) {
+      ++cnt[trow[q]];
+      ++cnt[tcol[q]];
+    }
+  }
+  std::vector<int> ap(n + 1, 0);
+  for (int i = 0; i < n; ++i) ap[i + 1] = ap[i] + cnt[i];
+  std::vector<int> ai(ap[n]);
+  std::vector<int> fill(ap.begin(), ap.end() - 1);
+  for (size_t q = 0; q < nz; ++q) {
+    const int i = trow[q], j = tcol[q];
+    if (i == j) continue;
+    ai[fill[i]++] = j;
+    ai[fill[j]++] = i;
+  }
+  // Sort and deduplicate each column for AMD.
+  bp.assign(n + 1, 0);
+  bi.reserve(ai.size());
+  for (int i = 0; i < n; ++i) {
+    std::sort(ai.begin() + ap[i], ai.begin() + ap[i + 1]);
+    const auto end = std::unique(ai.begin() + ap[i], ai.begin() + ap[i + 1]);
+    bi.insert(bi.end(), ai.begin() + ap[i], end);
+    bp[i + 1] = static_cast<int>(bi.size());
+  }
+}
+
+// AMD's fill-reducing ordering of the pattern (bp, bi): new index k <- old perm[k]; the
+// identity if AMD fails.
+void amd_ordering(int n, const std::vector<int>& bp, const std::vector<int>& bi,
+                  std::vector<int>& perm) {
+  perm.assign(n, 0);
+  double control[AMD_CONTROL], info[AMD_INFO];
+  amd_defaults(control);
+  if (n > 0 && amd_order(n, bp.data(), bi.empty() ? nullptr : bi.data(), perm.data(), control,
+                         info) < AMD_OK) {
+    for (int i = 0; i < n; ++i) perm[i] = i;
+  }
+}
+
+// Upper triangle of the permuted matrix by column (cp, ci), one slot per distinct entry,
+// diagonal always present; tmap: the slot of each triplet, diag_slot: of each diagonal.
+void permuted_upper_pattern(int n, const std::vector<int>& trow, const std::vector<int>& tcol,
+                            const std::vector<int>& pinv, std::vector<int>& cp,
+                            std::vector<int>& ci, std::vector<int>& tmap,
+                            std::vector<int>& diag_slot) {
+  const size_t nz = trow.size();
+  std::vector<std::pair<int, int>> entries;  // (column, row) in permuted indices
+  entries.reserve(nz + n);
+  for (size_t q = 0; q < nz; ++q) {
+    const int a = pinv[trow[q]], b = pinv[tcol[q]];
+    entries.push_back({std::max(a, b), std::min(a, b)});
+  }
+  for (int k = 0; k < n; ++k) entries.push_back({k, k});
+  std::vector<int> order(entries.size());
+  for (size_t q = 0; q < order.size(); ++q) order[q] = static_cast<int>(q);
+  std::sort(order.begin(), order.end(), [&](int x, int y) { return entries[x] < entries[y]; });
+  cp.assign(n + 1, 0);
+  ci.clear();
+  std::vector<int> slot_of(entries.size());
+  for (size_t q = 0; q < order.size(); ++q) {
+    const auto& e = entries[order[q]];
+    if (q == 0 || e != entries[order[q - 1]]) {
+      ci.push_back(e.second);
+      ++cp[e.first + 1];
+    }
+    slot_of[order[q]] = static_cast<int>(ci.size()) - 1;
+  }
+  for (int k = 0; k < n; ++k) cp[k + 1] += cp[k];
+  tmap.assign(slot_of.begin(), slot_of.begin() + nz);
+  diag_slot.assign(n, 0);
+  for (int k = 0; k < n; ++k) diag_slot[k] = slot_of[nz + k];
+}
+
+// Elimination tree (parent) and column counts of L (lnz) of the upper pattern (cp, ci); flag is
+// workspace of size n.
+void elimination_tree(int n, const std::vector<int>& cp, const std::vector<int>& ci,
+                      std::vector<int>& parent, std::vector<int>& lnz, std::vector<int>& flag) {
+  parent.assign(n, -1);
+  lnz.assign(n, 0);
+  flag.assign(n, -1);
+  for (int k = 0; k < n; ++k) {
+    flag[k] = k;
+    for (int p = cp[k]; p < cp[k + 1]; ++p) {
+      for (int i = ci[p]; flag[i] != k; i = parent[i]) {
+        if (parent[i] == -1) parent[i] = k;
+        ++lnz[i];
+        flag[i] = k;
+      }
+    }
+  }
+}
+
+// The nonzero pattern of each row of L (row_p, row_i), in the order the numeric factorization
+// eliminates it (the reach of the row's entries along the elimination tree): it depends on the
+// structure only, so it is found once in the analysis instead of in every factorization. flag
+// and pattern are workspace of size n; nnz_l (the entries of L) sizes row_i.
+void row_patterns(int n, const std::vector<int>& cp, const std::vector<int>& ci,
+                  const std::vector<int>& parent, int nnz_l, std::vector<int>& flag,
+                  std::vector<int>& pattern, std::vector<int>& row_p, std::vector<int>& row_i) {
+  pattern.assign(n, 0);
+  row_p.assign(n + 1, 0);
+  row_i.clear();
+  row_i.reserve(nnz_l);
+  std::fill(flag.begin(), flag.end(), -1);
+  for (int k = 0; k < n; ++k) {
+    int top = n;
+    flag[k] = k;
+    for (int p = cp[k]; p < cp[k + 1]; ++p) {
+      int i = ci[p];
+      int len = 0;
+      for (; flag[i] != k; i = parent[i]) {
+        pattern[len++] = i;
+        flag[i] = k;
+      }
+      while (len > 0) pattern[--top] = pattern[--len];
+    }
+    row_i.insert(row_i.end(), pattern.begin() + top, pattern.end());
+    row_p[k + 1] = static_cast<int>(row_i.size());
+  }
+}
+
+}  // namespace
+
 // ---------------------------------------------------------------------------------------------
 // Factorization.
 
@@ -20,42 +152,11 @@ void SparseLdl::analyse(const SymmetricTriplets& t, const std::vector<int>& sign
   const int n = n_;
   trow_ = t.rows;
   tcol_ = t.cols;
-  const size_t nz = trow_.size();
 
   // AMD on the pattern of A + A^T without the diagonal.
-  std::vector<int> cnt(n + 1, 0);
-  for (size_t q = 0; q < nz; ++q) {
-    if (trow_[q] != tcol_[q]) {
-      ++cnt[trow_[q]];
-      ++cnt[tcol_[q]];
-    }
-  }
-  std::vector<int> ap(n + 1, 0);
-  for (int i = 0; i < n; ++i) ap[i + 1] = ap[i] + cnt[i];
-  std::vector<int> ai(ap[n]);
-  std::vector<int> fill(ap.begin(), ap.end() - 1);
-  for (size_t q = 0; q < nz; ++q) {
-    const int i = trow_[q], j = tcol_[q];
-    if (i == j) continue;
-    ai[fill[i]++] = j;
-    ai[fill[j]++] = i;
-  }
-  // Sort and deduplicate each column for AMD.
-  std::vector<int> bp(n + 1, 0), bi;
-  bi.reserve(ai.size());
-  for (int i = 0; i < n; ++i) {
-    std::sort(ai.begin() + ap[i], ai.begin() + ap[i + 1]);
-    const auto end = std::unique(ai.begin() + ap[i], ai.begin() + ap[i + 1]);
-    bi.insert(bi.end(), ai.begin() + ap[i], end);
-    bp[i + 1] = static_cast<int>(bi.size());
-  }
-  perm_.assign(n, 0);
-  double control[AMD_CONTROL], info[AMD_INFO];
-  amd_defaults(control);
-  if (n > 0 && amd_order(n, bp.data(), bi.empty() ? nullptr : bi.data(), perm_.data(), control,
-                         info) < AMD_OK) {
-    for (int i = 0; i < n; ++i) perm_[i] = i;
-  }
+  std::vector<int> bp, bi;
+  amd_input_pattern(n, trow_, tcol_, bp, bi);
+  amd_ordering(n, bp, bi, perm_);
   pinv_.assign(n, 0);
   for (int k = 0; k < n; ++k) pinv_[perm_[k]] = k;
   sign_.assign(n, 0);
@@ -63,73 +164,13 @@ void SparseLdl::analyse(const SymmetricTriplets& t, const std::vector<int>& sign
     for (int k = 0; k < n; ++k) sign_[k] = sign[perm_[k]];
   }
 
-  // Upper triangle of the permuted matrix by column, one slot per distinct entry, diagonal
-  // always present.
-  std::vector<std::pair<int, int>> entries;  // (column, row) in permuted indices
-  entries.reserve(nz + n);
-  for (size_t q = 0; q < nz; ++q) {
-    const int a = pinv_[trow_[q]], b = pinv_[tcol_[q]];
-    entries.push_back({std::max(a, b), std::min(a, b)});
-  }
-  for (int k = 0; k < n; ++k) entries.push_back({k, k});
-  std::vector<int> order(entries.size());
-  for (size_t q = 0; q < order.size(); ++q) order[q] = static_cast<int>(q);
-  std::sort(order.begin(), order.end(), [&](int x, int y) { return entries[x] < entries[y]; });
-  cp_.assign(n + 1, 0);
-  ci_.clear();
-  std::vector<int> slot_of(entries.size());
-  for (size_t q = 0; q < order.size(); ++q) {
-    const auto& e = entries[order[q]];
-    if (q == 0 || e != entries[order[q - 1]]) {
-      ci_.push_back(e.second);
-      ++cp_[e.first + 1];
-    }
-    slot_of[order[q]] = static_cast<int>(ci_.size()) - 1;
-  }
-  for (int k = 0; k < n; ++k) cp_[k + 1] += cp_[k];
-  tmap_.assign(slot_of.begin(), slot_of.begin() + nz);
-  diag_slot_.assign(n, 0);
-  for (int k = 0; k < n; ++k) diag_slot_[k] = slot_of[nz + k];
-
-  // Elimination tree and column counts of L.
-  parent_.assign(n, -1);
-  lnz_.assign(n, 0);
-  flag_.assign(n, -1);
-  for (int k = 0; k < n; ++k) {
-    flag_[k] = k;
-    for (int p = cp_[k]; p < cp_[k + 1]; ++p) {
-      for (int i = ci_[p]; flag_[i] != k; i = parent_[i]) {
-        if (parent_[i] == -1) parent_[i] = k;
-        ++lnz_[i];
-        flag_[i] = k;
-      }
-    }
-  }
+  permuted_upper_pattern(n, trow_, tcol_, pinv_, cp_, ci_, tmap_, diag_slot_);
+  elimination_tree(n, cp_, ci_, parent_, lnz_, flag_);
   lp_.assign(n + 1, 0);
   for (int k = 0; k < n; ++k) lp_[k + 1] = lp_[k] + lnz_[k];
-  // The nonzero pattern of each row of L, in the order the numeric factorization eliminates it
-  // (the reach of the row's entries along the elimination tree): it depends on the structure
-  // only, so it is found once here instead of in every factorization.
-  pattern_.assign(n, 0);
-  row_p_.assign(n + 1, 0);
-  row_i_.clear();
-  row_i_.reserve(lp_[n]);
-  std::fill(flag_.begin(), flag_.end(), -1);
-  for (int k = 0; k < n; ++k) {
-    int top = n;
-    flag_[k] = k;
-    for (int p = cp_[k]; p < cp_[k + 1]; ++p) {
-      int i = ci_[p];
-      int len = 0;
-      for (; flag_[i] != k; i = parent_[i]) {
-        pattern_[len++] = i;
-        flag_[i] = k;
-      }
-      while (len > 0) pattern_[--top] = pattern_[--len];
-    }
-    row_i_.insert(row_i_.end(), pattern_.begin() + top, pattern_.end());
-    row_p_[k + 1] = static_cast<int>(row_i_.size());
-  }
+  row_patterns(n, cp_, ci_, parent_, lp_[n], flag_, pattern_, row_p_, row_i_);
+
+  // Numeric storage and workspace, sized once.
   li_.assign(lp_[n], 0);
   lx_.assign(lp_[n], 0.0);
   d_.assign(n, 0.0);
