@@ -48,6 +48,155 @@ double arc_angle(const PathElement& e, Point2 c, Point2 p, Point2* u) {
   return std::atan2(ax * v.y - ay * v.x, ax * v.x + ay * v.y);
 }
 
+double squared_distance_to_sample(const Polyline2& pts, Point2 p, int k) {
+  return squared_distance_to_segment(p, pts[k], pts[k + 1]);
+}
+
+// From segment `best` (at squared distance best_d2), walk downhill along the samples in each
+// direction, at most max_steps segments per direction.
+void walk_downhill(const Polyline2& pts, Point2 p, int max_steps, int& best, double& best_d2) {
+  const int ns = static_cast<int>(pts.size()) - 1;
+  for (int dir : {1, -1}) {
+    for (int k = best + dir, steps = 0; k >= 0 && k < ns && steps < max_steps; k += dir) {
+      const double d = squared_distance_to_sample(pts, p, k);
+      if (!(d < best_d2)) break;
+      best = k;
+      best_d2 = d;
+      ++steps;
+    }
+  }
+}
+
+// The paper's naive search: every sample segment (ties: the first).
+int nearest_segment_by_scan(const Polyline2& pts, Point2 p) {
+  const int ns = static_cast<int>(pts.size()) - 1;
+  int best = 0;
+  double best_d2 = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < ns; ++k) {
+    const double d = squared_distance_to_sample(pts, p, k);
+    if (d < best_d2) {
+      best_d2 = d;
+      best = k;
+    }
+  }
+  return best;
+}
+
+double heading_at_end(const PathElement& e) { return e.heading_a + e.kappa * e.length; }
+
+// Whether each joint of an element is a sharp corner, and its mean heading.
+struct ElementJoints {
+  bool sharp_a, sharp_b;
+  double heading_a, heading_b;
+};
+
+// The foot on straight element e (unit direction (ux, uy), arc length s0 at its start; an
+// element that starts (first) or ends (last) the path is extended beyond that end): fills r and
+// returns -1, or returns the sharp corner the foot sits on (0: e's start, 1: its end).
+int project_on_line(Point2 p, const PathElement& e, bool first, bool last, double ux, double uy,
+                    double s0, const ElementJoints& joints, Projection& r) {
+  const double wx = p.x - e.a.x, wy = p.y - e.a.y;
+  const double sigma = wx * ux + wy * uy;
+  const bool before = sigma <= 0.0, after = sigma >= e.length;
+  const bool extended = (before && first) || (after && last);
+  if (before && !extended && joints.sharp_a) return 0;
+  if (after && !extended && joints.sharp_b) return 1;
+  // Distance to the element's line: affine in p, zero Hessian.
+  const double sc = extended ? sigma : std::clamp(sigma, 0.0, e.length);
+  r.foot = {e.a.x + sc * ux, e.a.y + sc * uy};
+  r.dist = ux * wy - uy * wx;
+  r.grad[0] = -uy;
+  r.grad[1] = ux;
+  r.s = s0 + sc;
+  if (extended || (!before && !after)) {
+    r.s = s0 + sigma;
+    r.s_grad[0] = ux;
+    r.s_grad[1] = uy;
+  }
+  // Between sharp corners the heading is interpolated between their mean headings.
+  const double hs = joints.sharp_a ? joints.heading_a : e.heading_a;
+  const double he = joints.sharp_b ? joints.heading_b : e.heading_a;
+  const double f = std::clamp(sigma / e.length, 0.0, 1.0);
+  r.heading = hs + f * (he - hs);
+  if (sigma > 0.0 && sigma < e.length) {
+    r.heading_grad[0] = (he - hs) / e.length * ux;
+    r.heading_grad[1] = (he - hs) / e.length * uy;
+  }
+  r.curvature = (he - hs) / e.length;
+  return -1;
+}
+
+// The foot on arc e (centre c, p's angle phi on it, arc length s0 at its start) when it lies
+// within the arc: fills r and returns -1; else returns the nearer end (0: e.a, 1: e.b).
+int project_on_arc(Point2 p, const PathElement& e, Point2 c, double phi, double s0,
+                   Projection& r) {
+  const Point2 u{p.x - c.x, p.y - c.y};
+  const double sigma = phi / e.kappa;
+  if (!(sigma >= 0.0 && sigma <= e.length)) {
+    const double da = std::hypot(p.x - e.a.x, p.y - e.a.y),
+                 db = std::hypot(p.x - e.b.x, p.y - e.b.y);
+    return da <= db ? 0 : 1;
+  }
+  const double rho = std::hypot(u.x, u.y);
+  const double sg = e.kappa > 0.0 ? 1.0 : -1.0;
+  const double radius = 1.0 / std::abs(e.kappa);
+  const double ex = u.x / rho, ey = u.y / rho;
+  r.foot = {p.x - (rho - radius) * ex, p.y - (rho - radius) * ey};
+  r.dist = sg * (radius - rho);
+  r.grad[0] = -sg * ex;
+  r.grad[1] = -sg * ey;
+  r.hess[0] = -sg * (1.0 - ex * ex) / rho;
+  r.hess[1] = -sg * (-ex * ey) / rho;
+  r.hess[2] = -sg * (1.0 - ey * ey) / rho;
+  // heading = heading_a + phi; phi is the polar angle of u (plus a constant).
+  const double r2 = rho * rho, r4 = r2 * r2;
+  const double hg[2] = {-u.y / r2, u.x / r2};
+  const double hh[3] = {2.0 * u.x * u.y / r4, (u.y * u.y - u.x * u.x) / r4,
+                        -2.0 * u.x * u.y / r4};
+  r.heading = e.heading_a + phi;
+  r.s = s0 + sigma;
+  for (int q = 0; q < 2; ++q) {
+    r.heading_grad[q] = hg[q];
+    r.s_grad[q] = hg[q] / e.kappa;
+  }
+  for (int q = 0; q < 3; ++q) {
+    r.heading_hess[q] = hh[q];
+    r.s_hess[q] = hh[q] / e.kappa;
+  }
+  r.curvature = e.kappa;
+  return -1;
+}
+
+// The foot is the corner v (or an end of the path) between headings h_in and h_out: Euclidean
+// distance to it, signed by the side of the corner's pseudo-normal (the sum of the two
+// normals). The distance is C1 across the element/corner regions. Sets foot, dist and its
+// derivatives.
+void project_on_corner(Point2 p, Point2 v, double h_in, double h_out, Projection& r) {
+  r.at_vertex = true;
+  r.foot = v;
+  const double dx = p.x - v.x, dy = p.y - v.y;
+  const double rr = std::hypot(dx, dy);
+  double nx = -std::sin(h_in) - std::sin(h_out), ny = std::cos(h_in) + std::cos(h_out);
+  if (std::hypot(nx, ny) < 1e-12) {  // a cusp: the incoming normal
+    nx = -std::sin(h_in);
+    ny = std::cos(h_in);
+  }
+  const double sign = (dx * nx + dy * ny) >= 0.0 ? 1.0 : -1.0;
+  r.dist = sign * rr;
+  if (rr > 1e-12) {
+    const double ex = dx / rr, ey = dy / rr;
+    r.grad[0] = sign * ex;
+    r.grad[1] = sign * ey;
+    r.hess[0] = sign * (1.0 - ex * ex) / rr;
+    r.hess[1] = sign * (-ex * ey) / rr;
+    r.hess[2] = sign * (1.0 - ey * ey) / rr;
+  } else {
+    const double nn = std::hypot(nx, ny);
+    r.grad[0] = nx / nn;
+    r.grad[1] = ny / nn;
+  }
+}
+
 }  // namespace
 
 // A bounding-volume tree over runs of consecutive sample segments, in path order: leaves hold
@@ -100,6 +249,47 @@ struct Polyline::Index {
       nodes[q] = nodes[2 * q];
       nodes[q].add(nodes[2 * q + 1]);
     }
+  }
+
+  // Depth-first branch and bound below node q0, nearer child first (the depth is at most
+  // log2(leaves)): lowers (best, best_d2) to any of its segments nearer to p.
+  void search(const Polyline2& pts, Point2 p, int q0, int& best, double& best_d2) const {
+    const int ns = static_cast<int>(pts.size()) - 1;
+    int stack[2 * 64];
+    int top = 0;
+    stack[top++] = q0;
+    while (top > 0) {
+      const int q = stack[--top];
+      if (!(nodes[q].distance2(p) < best_d2)) continue;
+      if (q >= first_leaf) {
+        const int k0 = (q - first_leaf) * kLeaf, k1 = std::min(ns, k0 + kLeaf);
+        for (int k = k0; k < k1; ++k) {
+          const double d = squared_distance_to_sample(pts, p, k);
+          if (d < best_d2) {
+            best_d2 = d;
+            best = k;
+          }
+        }
+        continue;
+      }
+      const double da = nodes[2 * q].distance2(p), db = nodes[2 * q + 1].distance2(p);
+      stack[top++] = da <= db ? 2 * q + 1 : 2 * q;
+      stack[top++] = da <= db ? 2 * q : 2 * q + 1;
+    }
+  }
+
+  // The nearest segment to p, given a candidate `best` at squared distance best_d2 (-1: none).
+  int nearest(const Polyline2& pts, Point2 p, int best, double best_d2) const {
+    if (best < 0) {
+      search(pts, p, 1, best, best_d2);
+      return best;
+    }
+    // From the candidate's leaf up to the root: each ancestor's other child is searched unless
+    // its box is already farther than the best, so every leaf is either searched or pruned.
+    int q = first_leaf + best / kLeaf;
+    search(pts, p, q, best, best_d2);
+    for (; q > 1; q /= 2) search(pts, p, q ^ 1, best, best_d2);
+    return best;
   }
 };
 
@@ -194,75 +384,17 @@ void Polyline::build(double step, bool build_index) {
 }
 
 int Polyline::nearest_segment(Point2 p, ProjectionMethod method, int hint) const {
-  const int ns = num_segments();
-  auto d2 = [&](int k) { return squared_distance_to_segment(p, pts_[k], pts_[k + 1]); };
-  if (method == ProjectionMethod::kIndex && index_) {
-    constexpr int kLeaf = Index::kLeaf;
-    int best = -1;
-    double best_d2 = std::numeric_limits<double>::infinity();
-    if (hint >= 0 && hint < ns) {
-      // A nearby point's segment: walk downhill along the path; the tree search below then
-      // prunes everything farther than this and only confirms it.
-      best = hint;
-      best_d2 = d2(hint);
-      for (int dir : {1, -1}) {
-        for (int k = best + dir, steps = 0; k >= 0 && k < ns && steps < 2 * kLeaf; k += dir) {
-          const double d = d2(k);
-          if (!(d < best_d2)) break;
-          best = k;
-          best_d2 = d;
-          ++steps;
-        }
-      }
-    }
-    const auto& nodes = index_->nodes;
-    const int first_leaf = index_->first_leaf;
-    // Depth-first branch and bound below node q, nearer child first; the depth is at most
-    // log2(leaves).
-    auto search = [&](int q0) {
-      int stack[2 * 64];
-      int top = 0;
-      stack[top++] = q0;
-      while (top > 0) {
-        const int q = stack[--top];
-        if (!(nodes[q].distance2(p) < best_d2)) continue;
-        if (q >= first_leaf) {
-          const int k0 = (q - first_leaf) * kLeaf, k1 = std::min(ns, k0 + kLeaf);
-          for (int k = k0; k < k1; ++k) {
-            const double d = d2(k);
-            if (d < best_d2) {
-              best_d2 = d;
-              best = k;
-            }
-          }
-          continue;
-        }
-        const double da = nodes[2 * q].distance2(p), db = nodes[2 * q + 1].distance2(p);
-        stack[top++] = da <= db ? 2 * q + 1 : 2 * q;
-        stack[top++] = da <= db ? 2 * q : 2 * q + 1;
-      }
-    };
-    if (best < 0) {
-      search(1);
-      return best;
-    }
-    // From the walk's leaf up to the root: each ancestor's other child is searched unless its
-    // box is already farther than the best, so every leaf is either searched or pruned.
-    int q = first_leaf + best / kLeaf;
-    search(q);
-    for (; q > 1; q /= 2) search(q ^ 1);
-    return best;
-  }
-  int best = 0;
+  if (method != ProjectionMethod::kIndex || !index_) return nearest_segment_by_scan(pts_, p);
+  int best = -1;
   double best_d2 = std::numeric_limits<double>::infinity();
-  for (int k = 0; k < ns; ++k) {
-    const double d = d2(k);
-    if (d < best_d2) {
-      best_d2 = d;
-      best = k;
-    }
+  if (hint >= 0 && hint < num_segments()) {
+    // A nearby point's segment: walk downhill along the path; the tree search then prunes
+    // everything farther than this and only confirms it.
+    best = hint;
+    best_d2 = squared_distance_to_sample(pts_, p, hint);
+    walk_downhill(pts_, p, 2 * Index::kLeaf, best, best_d2);
   }
-  return best;
+  return index_->nearest(pts_, p, best, best_d2);
 }
 
 double Polyline::element_distance(Point2 p, int k, double* phi) const {
@@ -316,109 +448,22 @@ Projection Polyline::project_on_element(Point2 p, int k, const double* arc_phi) 
   const int ne = static_cast<int>(elems_.size());
   Projection r;
   r.element = k;
-  int joint = -1;  // the corner the foot sits on, if any
+  int end;  // -1: the foot is on the element (r is complete); 0 or 1: on its start or end corner
   if (e.kappa == 0.0) {
-    const double ux = frames_[k].ux, uy = frames_[k].uy;
-    const double wx = p.x - e.a.x, wy = p.y - e.a.y;
-    const double sigma = wx * ux + wy * uy;
-    const bool before = sigma <= 0.0, after = sigma >= e.length;
-    const bool extended = (before && k == 0) || (after && k == ne - 1);
-    if (before && !extended && joint_sharp_[k]) joint = k;
-    if (after && !extended && joint_sharp_[k + 1]) joint = k + 1;
-    if (joint < 0) {
-      // Distance to the element's line: affine in p, zero Hessian.
-      const double sc = extended ? sigma : std::clamp(sigma, 0.0, e.length);
-      r.foot = {e.a.x + sc * ux, e.a.y + sc * uy};
-      r.dist = ux * wy - uy * wx;
-      r.grad[0] = -uy;
-      r.grad[1] = ux;
-      r.s = elem_s_[k] + sc;
-      if (extended || (!before && !after)) {
-        r.s = elem_s_[k] + sigma;
-        r.s_grad[0] = ux;
-        r.s_grad[1] = uy;
-      }
-      // Between sharp corners the heading is interpolated between their mean headings.
-      const double hs = joint_sharp_[k] ? joint_heading_[k] : e.heading_a;
-      const double he = joint_sharp_[k + 1] ? joint_heading_[k + 1] : e.heading_a;
-      const double f = std::clamp(sigma / e.length, 0.0, 1.0);
-      r.heading = hs + f * (he - hs);
-      if (sigma > 0.0 && sigma < e.length) {
-        r.heading_grad[0] = (he - hs) / e.length * ux;
-        r.heading_grad[1] = (he - hs) / e.length * uy;
-      }
-      r.curvature = (he - hs) / e.length;
-      return r;
-    }
+    const ElementJoints joints{joint_sharp_[k], joint_sharp_[k + 1], joint_heading_[k],
+                               joint_heading_[k + 1]};
+    end = project_on_line(p, e, k == 0, k == ne - 1, frames_[k].ux, frames_[k].uy, elem_s_[k],
+                          joints, r);
   } else {
     const Point2 c = frames_[k].centre;
-    const Point2 u{p.x - c.x, p.y - c.y};
     const double phi = arc_phi != nullptr ? *arc_phi : arc_angle(e, c, p, nullptr);
-    const double sigma = phi / e.kappa;
-    if (sigma >= 0.0 && sigma <= e.length) {
-      const double rho = std::hypot(u.x, u.y);
-      const double sg = e.kappa > 0.0 ? 1.0 : -1.0;
-      const double radius = 1.0 / std::abs(e.kappa);
-      const double ex = u.x / rho, ey = u.y / rho;
-      r.foot = {p.x - (rho - radius) * ex, p.y - (rho - radius) * ey};
-      r.dist = sg * (radius - rho);
-      r.grad[0] = -sg * ex;
-      r.grad[1] = -sg * ey;
-      r.hess[0] = -sg * (1.0 - ex * ex) / rho;
-      r.hess[1] = -sg * (-ex * ey) / rho;
-      r.hess[2] = -sg * (1.0 - ey * ey) / rho;
-      // heading = heading_a + phi; phi is the polar angle of u (plus a constant).
-      const double r2 = rho * rho, r4 = r2 * r2;
-      const double hg[2] = {-u.y / r2, u.x / r2};
-      const double hh[3] = {2.0 * u.x * u.y / r4, (u.y * u.y - u.x * u.x) / r4,
-                            -2.0 * u.x * u.y / r4};
-      r.heading = e.heading_a + phi;
-      r.s = elem_s_[k] + sigma;
-      for (int q = 0; q < 2; ++q) {
-        r.heading_grad[q] = hg[q];
-        r.s_grad[q] = hg[q] / e.kappa;
-      }
-      for (int q = 0; q < 3; ++q) {
-        r.heading_hess[q] = hh[q];
-        r.s_hess[q] = hh[q] / e.kappa;
-      }
-      r.curvature = e.kappa;
-      return r;
-    }
-    const double da = std::hypot(p.x - e.a.x, p.y - e.a.y),
-                 db = std::hypot(p.x - e.b.x, p.y - e.b.y);
-    joint = da <= db ? k : k + 1;
+    end = project_on_arc(p, e, c, phi, elem_s_[k], r);
   }
-  // The foot is a corner (or an end of the path): Euclidean distance to it, signed by the side
-  // of the corner's pseudo-normal. The distance is C1 across the element/corner regions.
-  const Point2 v = joint == k ? e.a : e.b;
-  r.at_vertex = true;
-  r.foot = v;
-  const double dx = p.x - v.x, dy = p.y - v.y;
-  const double rr = std::hypot(dx, dy);
-  const double h_in =
-      joint > 0 ? elems_[joint - 1].heading_a + elems_[joint - 1].kappa * elems_[joint - 1].length
-                : elems_[0].heading_a;
+  if (end < 0) return r;
+  const int joint = k + end;
+  const double h_in = joint > 0 ? heading_at_end(elems_[joint - 1]) : elems_[0].heading_a;
   const double h_out = joint < ne ? elems_[joint].heading_a : h_in;
-  double nx = -std::sin(h_in) - std::sin(h_out), ny = std::cos(h_in) + std::cos(h_out);
-  if (std::hypot(nx, ny) < 1e-12) {  // a cusp: the incoming normal
-    nx = -std::sin(h_in);
-    ny = std::cos(h_in);
-  }
-  const double sign = (dx * nx + dy * ny) >= 0.0 ? 1.0 : -1.0;
-  r.dist = sign * rr;
-  if (rr > 1e-12) {
-    const double ex = dx / rr, ey = dy / rr;
-    r.grad[0] = sign * ex;
-    r.grad[1] = sign * ey;
-    r.hess[0] = sign * (1.0 - ex * ex) / rr;
-    r.hess[1] = sign * (-ex * ey) / rr;
-    r.hess[2] = sign * (1.0 - ey * ey) / rr;
-  } else {
-    const double nn = std::hypot(nx, ny);
-    r.grad[0] = nx / nn;
-    r.grad[1] = ny / nn;
-  }
+  project_on_corner(p, end == 0 ? e.a : e.b, h_in, h_out, r);
   r.s = elem_s_[joint];
   r.heading = joint_heading_[joint];
   return r;
