@@ -37,19 +37,13 @@ namespace {
 // Tangent length of the fillet at a corner, given its signed turn and the available half edge.
 using FilletRule = std::function<double(double turn, double half, double* bulge)>;
 
-// Replaces corners by circular arcs tangent to both edges; returns lines and arcs.
-std::vector<PathElement> fillet_path(const Polyline2& raw, const FilletRule& rule, double min_angle,
-                                     double sharp_angle, double* bulge) {
-  // Consecutive duplicates would have no direction.
-  const std::vector<PathElement> lines = line_elements(raw);
-  const size_t ne = lines.size();
-  std::vector<double> tangent(ne + 1, 0.0), turn(ne + 1, 0.0);
-  // Sharp corners (an obstacle's face meeting a road edge) are filleted first and may take all of
-  // an edge whose other corner is gentle (half of one shared with another sharp corner); gentle
-  // corners (polygonal bends) then use what is left, half of an edge shared with a gentle one.
-  std::vector<double> want(ne + 1, 0.0);
-  std::vector<char> sharp(ne + 1, 0);
-  for (size_t i = 1; i < ne; ++i) {
+// The corners of a chain of lines (corner i between lines i - 1 and i, 0 < i < lines.size()):
+// the signed turn, the tangent length the rule wants with unlimited room (0: a corner below
+// min_angle or a reversal, not filleted) and whether the turn is sharper than sharp_angle.
+void measure_corners(const std::vector<PathElement>& lines, const FilletRule& rule,
+                     double min_angle, double sharp_angle, std::vector<double>& turn,
+                     std::vector<double>& want, std::vector<char>& sharp) {
+  for (size_t i = 1; i < lines.size(); ++i) {
     turn[i] = std::remainder(lines[i].heading_a - lines[i - 1].heading_a, 2.0 * kPi);
     const double a = std::abs(turn[i]);
     if (a < min_angle || a >= 3.0) continue;
@@ -57,6 +51,18 @@ std::vector<PathElement> fillet_path(const Polyline2& raw, const FilletRule& rul
     want[i] = rule(turn[i], std::numeric_limits<double>::infinity(), &unused);
     sharp[i] = a > sharp_angle;
   }
+}
+
+// The tangent length of each corner's fillet, within the room its edges leave. Sharp corners (an
+// obstacle's face meeting a road edge) are filleted first and may take all of an edge whose
+// other corner is gentle (half of one shared with another sharp corner); gentle corners
+// (polygonal bends) then use what is left, half of an edge shared with a gentle one.
+std::vector<double> fillet_tangents(const std::vector<PathElement>& lines, const FilletRule& rule,
+                                    const std::vector<double>& turn,
+                                    const std::vector<double>& want,
+                                    const std::vector<char>& sharp, double* bulge) {
+  const size_t ne = lines.size();
+  std::vector<double> tangent(ne + 1, 0.0);
   auto wants = [&](size_t i) { return i > 0 && i < ne && want[i] > 1e-9; };
   for (int pass = 0; pass < 2; ++pass) {
     for (size_t i = 1; i < ne; ++i) {
@@ -70,6 +76,15 @@ std::vector<PathElement> fillet_path(const Polyline2& raw, const FilletRule& rul
           turn[i], std::min(room(lines[i - 1].length, i - 1), room(lines[i].length, i + 1)), bulge);
     }
   }
+  return tangent;
+}
+
+// The lines with each corner of tangent length t > 0 replaced by the arc tangent to both edges
+// t before and after the corner.
+std::vector<PathElement> lines_and_arcs(const std::vector<PathElement>& lines,
+                                        const std::vector<double>& turn,
+                                        const std::vector<double>& tangent) {
+  const size_t ne = lines.size();
   std::vector<PathElement> out;
   Point2 cur = lines[0].a;
   auto add_line = [&out](Point2 a, Point2 b) {
@@ -102,6 +117,19 @@ std::vector<PathElement> fillet_path(const Polyline2& raw, const FilletRule& rul
   }
   add_line(cur, lines[ne - 1].b);
   return out;
+}
+
+// Replaces corners by circular arcs tangent to both edges; returns lines and arcs.
+std::vector<PathElement> fillet_path(const Polyline2& raw, const FilletRule& rule, double min_angle,
+                                     double sharp_angle, double* bulge) {
+  // Consecutive duplicates would have no direction.
+  const std::vector<PathElement> lines = line_elements(raw);
+  const size_t ne = lines.size();
+  std::vector<double> turn(ne + 1, 0.0), want(ne + 1, 0.0);
+  std::vector<char> sharp(ne + 1, 0);
+  measure_corners(lines, rule, min_angle, sharp_angle, turn, want, sharp);
+  const std::vector<double> tangent = fillet_tangents(lines, rule, turn, want, sharp, bulge);
+  return lines_and_arcs(lines, turn, tangent);
 }
 
 // True when p[i+1 .. j-1] all lie on the obstacle's side of the chord p[i] -> p[j] (or on it) and

@@ -80,52 +80,65 @@ Control Evaluation::control(int i) const {
 }
 
 // ---------------------------------------------------------------------------------------------
-TrajectoryNlp::TrajectoryNlp(NlpData data)
-    : data_(std::move(data)),
-      costs_(make_cost_terms()),
-      cons_(make_constraint_sets()),
-      eval_(data_) {
-  if (data_.n < 2) throw std::invalid_argument("n: needs at least two states");
-  if (data_.reference == nullptr || data_.left == nullptr || data_.right == nullptr) {
-    throw std::invalid_argument("corridor: polylines missing");
-  }
-  // Constraint rows and Jacobian.
+namespace {
+
+using CostTerms = std::vector<std::unique_ptr<CostTerm>>;
+using ConstraintSets = std::vector<std::unique_ptr<ConstraintSet>>;
+
+// The constraint sets' rows one after the other (blocks) and their Jacobian pattern in global
+// rows, with the offset of each set's first entry in it: the number of constraint rows.
+int lay_out_constraints(const NlpData& data, const ConstraintSets& sets,
+                        std::vector<ConstraintBlock>& blocks, std::vector<int>& jac_offset,
+                        std::vector<int>& jac_rows, std::vector<int>& jac_cols) {
+  int m = 0;
   std::vector<JacEntry> jac;
-  for (const auto& c : cons_) {
-    blocks_.push_back({c.get(), m_, c->rows(data_)});
-    con_jac_offset_.push_back(static_cast<int>(jac_rows_.size()));
+  for (const auto& c : sets) {
+    blocks.push_back({c.get(), m, c->rows(data)});
+    jac_offset.push_back(static_cast<int>(jac_rows.size()));
     jac.clear();
-    c->jacobian_pattern(data_, jac);
+    c->jacobian_pattern(data, jac);
     for (const auto& e : jac) {
-      jac_rows_.push_back(m_ + e.row);
-      jac_cols_.push_back(e.col);
+      jac_rows.push_back(m + e.row);
+      jac_cols.push_back(e.col);
     }
-    m_ += blocks_.back().rows;
+    m += blocks.back().rows;
   }
-  if (static_cast<int>(data_.corridor_lower.size()) != (data_.n - 1) * 2 * data_.num_circles()) {
-    throw std::invalid_argument("corridor_lower: wrong size");
-  }
-  // Hessian: union of all declared entries; each block keeps a map to the global slots.
+  return m;
+}
+
+// The Hessian entries each term declares: the cost terms', then the constraint sets'.
+std::vector<std::vector<HessEntry>> hessian_patterns(const NlpData& data, const CostTerms& costs,
+                                                     const ConstraintSets& sets) {
   std::vector<std::vector<HessEntry>> pats;
-  for (const auto& c : costs_) {
+  for (const auto& c : costs) {
     pats.emplace_back();
-    c->hessian_pattern(data_, pats.back());
+    c->hessian_pattern(data, pats.back());
   }
-  for (const auto& c : cons_) {
+  for (const auto& c : sets) {
     pats.emplace_back();
-    c->hessian_pattern(data_, pats.back());
+    c->hessian_pattern(data, pats.back());
   }
-  // Slots in (row, col) order; a sorted vector rather than a map (a new NLP per cold start).
+  return pats;
+}
+
+// The union of the patterns, one slot per entry in (row, col) order; a sorted vector rather
+// than a map (a new NLP per cold start).
+std::vector<std::pair<int, int>> hessian_slots(const std::vector<std::vector<HessEntry>>& pats) {
   std::vector<std::pair<int, int>> slot;
   for (const auto& p : pats) {
     for (const auto& e : p) slot.emplace_back(e.row, e.col);
   }
   std::sort(slot.begin(), slot.end());
   slot.erase(std::unique(slot.begin(), slot.end()), slot.end());
-  for (const auto& [row, col] : slot) {
-    hess_rows_.push_back(row);
-    hess_cols_.push_back(col);
-  }
+  return slot;
+}
+
+// Each pattern's map to its global slots: the first num_costs patterns' into cost_maps, the
+// rest into con_maps. Returns the largest pattern's size.
+size_t map_to_slots(const std::vector<std::vector<HessEntry>>& pats,
+                    const std::vector<std::pair<int, int>>& slot, size_t num_costs,
+                    std::vector<std::vector<int>>& cost_maps,
+                    std::vector<std::vector<int>>& con_maps) {
   size_t max_block = 0;
   for (size_t b = 0; b < pats.size(); ++b) {
     std::vector<int> map;
@@ -135,12 +148,37 @@ TrajectoryNlp::TrajectoryNlp(NlpData data)
       map.push_back(static_cast<int>(it - slot.begin()));
     }
     max_block = std::max(max_block, map.size());
-    if (b < costs_.size())
-      cost_hess_map_.push_back(std::move(map));
+    if (b < num_costs)
+      cost_maps.push_back(std::move(map));
     else
-      con_hess_map_.push_back(std::move(map));
+      con_maps.push_back(std::move(map));
   }
-  scratch_.resize(max_block);
+  return max_block;
+}
+
+}  // namespace
+
+TrajectoryNlp::TrajectoryNlp(NlpData data)
+    : data_(std::move(data)),
+      costs_(make_cost_terms()),
+      cons_(make_constraint_sets()),
+      eval_(data_) {
+  if (data_.n < 2) throw std::invalid_argument("n: needs at least two states");
+  if (data_.reference == nullptr || data_.left == nullptr || data_.right == nullptr) {
+    throw std::invalid_argument("corridor: polylines missing");
+  }
+  m_ = lay_out_constraints(data_, cons_, blocks_, con_jac_offset_, jac_rows_, jac_cols_);
+  if (static_cast<int>(data_.corridor_lower.size()) != (data_.n - 1) * 2 * data_.num_circles()) {
+    throw std::invalid_argument("corridor_lower: wrong size");
+  }
+  // Hessian: union of all declared entries; each block keeps a map to the global slots.
+  const std::vector<std::vector<HessEntry>> pats = hessian_patterns(data_, costs_, cons_);
+  const std::vector<std::pair<int, int>> slot = hessian_slots(pats);
+  for (const auto& [row, col] : slot) {
+    hess_rows_.push_back(row);
+    hess_cols_.push_back(col);
+  }
+  scratch_.resize(map_to_slots(pats, slot, costs_.size(), cost_hess_map_, con_hess_map_));
   g_tmp_.resize(m_);
   glo_.resize(m_);
   ghi_.resize(m_);
