@@ -9,6 +9,7 @@
 #include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "corridor_cache.hpp"
 #include "plan_guess.hpp"
@@ -142,6 +143,44 @@ std::string validate(const PlanningProblem& p, const SolverOptions& opt) {
   return "";
 }
 
+// The checks between the set-up and the initial guess: the travel limit's note, the start band's
+// record, the corridor width pre-check and standing at the travel limit. The call's result if the
+// plan ends here.
+std::optional<PlanResult> precheck(PlanCall& call, const ProblemSetup& setup,
+                                   const PlanningProblem& p, const PreparedCorridor& cor) {
+  PlanResult& r = call.r;
+  if (setup.travel.moved)
+    r.message = "travel limit closer than the stopping distance; stopping as soon as possible";
+  if (setup.start_outside()) {
+    r.start_outside_corridor = true;
+    r.start_violation_m = setup.start_deficit;
+  } else {
+    const WidthCheck width = check_corridor_width(setup, p, cor, call.budget);
+    if (width.outcome == WidthCheck::Outcome::kCutOff)
+      return call.cut_off("in the corridor width check");
+    if (width.outcome == WidthCheck::Outcome::kTooNarrow) {
+      r.timing.guess_ms = 0.0;
+      return call.finish(PlanStatus::kInfeasible, width.message);
+    }
+  }
+  if (standing_at_travel_limit(setup, p)) {
+    set_standing_plan(setup.nlp, &r);
+    return call.finish(PlanStatus::kOptimal, "standing at the travel limit");
+  }
+  return std::nullopt;
+}
+
+// What the solve cost and did, for the record.
+void record_solve(const SolveRun& run, const IpoptAdapter& a, const TrajectoryNlp& nlp,
+                  PlanResult& r) {
+  r.timing.solve_ms = run.solve_ms;
+  r.timing.eval_ms = a.eval_ms;
+  r.timing.projection_ms = nlp.projection_ms();
+  r.iterations = a.iterations;
+  r.trace = a.trace;
+  r.cut_off_by_time = a.cut_off;
+}
+
 }  // namespace
 
 PlanResult Planner::plan(const PlanningProblem& p, const WarmStart* warm, double elapsed_s) {
@@ -163,24 +202,7 @@ PlanResult Planner::plan(const PlanningProblem& p, const WarmStart* warm, double
   call.record_corridor(cor, I.corridors.options());
 
   ProblemSetup setup = set_up_problem(p, opt, cor);
-  if (setup.travel.moved)
-    r.message = "travel limit closer than the stopping distance; stopping as soon as possible";
-  if (setup.start_outside()) {
-    r.start_outside_corridor = true;
-    r.start_violation_m = setup.start_deficit;
-  } else {
-    const WidthCheck width = check_corridor_width(setup, p, cor, call.budget);
-    if (width.outcome == WidthCheck::Outcome::kCutOff)
-      return call.cut_off("in the corridor width check");
-    if (width.outcome == WidthCheck::Outcome::kTooNarrow) {
-      r.timing.guess_ms = 0.0;
-      return call.finish(PlanStatus::kInfeasible, width.message);
-    }
-  }
-  if (standing_at_travel_limit(setup, p)) {
-    set_standing_plan(setup.nlp, &r);
-    return call.finish(PlanStatus::kOptimal, "standing at the travel limit");
-  }
+  if (std::optional<PlanResult> done = precheck(call, setup, p, cor)) return std::move(*done);
 
   const auto t_guess = Clock::now();
   if (I.gl.nodes.size() != static_cast<size_t>(opt.quadrature_order))
@@ -198,12 +220,7 @@ PlanResult Planner::plan(const PlanningProblem& p, const WarmStart* warm, double
   const SolveRun run = I.session.solve(opt, dual_warm, call.budget.at);
   if (!run.error.empty()) return call.finish(PlanStatus::kSolverError, run.error);
   const IpoptAdapter& a = I.session.adapter();
-  r.timing.solve_ms = run.solve_ms;
-  r.timing.eval_ms = a.eval_ms;
-  r.timing.projection_ms = nlp.projection_ms();
-  r.iterations = a.iterations;
-  r.trace = a.trace;
-  r.cut_off_by_time = a.cut_off;
+  record_solve(run, a, nlp, r);
   const PlanStatus status = interpret_result(run.status, a, nlp, p, &r);
   return call.finish(status, r.message);
 }
