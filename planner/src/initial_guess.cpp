@@ -4,7 +4,6 @@
 #include <cmath>
 
 namespace planner {
-namespace {}
 
 double LateralTarget::at(double s) const {
   if (offset.empty()) return 0.0;
@@ -15,6 +14,73 @@ double LateralTarget::at(double s) const {
   const double f = u - k;
   return (1.0 - f) * offset[k] + f * offset[k + 1];
 }
+
+namespace {
+
+// The speed the controller aims for at state s (projected onto the reference at p): the target,
+// lowered for the bends ahead when slow_for_bends, and capped by a stop before the travel limit
+// (lf: from the rear axle to the front bumper).
+double commanded_speed(const State& s, const Projection& p, const Polyline& reference,
+                       const Limits& limits, double target_speed,
+                       const PControllerParams& params, double travel_limit_s, double lf,
+                       bool slow_for_bends) {
+  double v_cmd = target_speed;
+  if (slow_for_bends) {
+    // Slow down for the bends ahead (within a braking distance): |v^2 kappa| <= 80 % of the
+    // limit at the sharpest point.
+    const double reach = s.v * s.v / (2.0 * params.stop_decel) + 10.0;
+    double kmax_ahead = 0.0;
+    double h_prev = reference.heading_at(p.s);
+    for (double ds = 1.0; ds <= reach; ds += 1.0) {
+      const double h = reference.heading_at(p.s + ds);
+      kmax_ahead = std::max(kmax_ahead, std::abs(h - h_prev));
+      h_prev = h;
+    }
+    if (kmax_ahead > 1e-6)
+      v_cmd = std::min(v_cmd, std::sqrt(0.8 * limits.centri_acc_max / kmax_ahead));
+  }
+  if (std::isfinite(travel_limit_s)) {
+    const double remaining = std::max(0.0, travel_limit_s - p.s - lf - 0.5);
+    v_cmd = std::min(v_cmd, std::sqrt(2.0 * params.stop_decel * remaining));
+  }
+  return v_cmd;
+}
+
+// Longitudinal: the jerk of the proportional control of the speed error, never planning a
+// negative speed (then the jerk that ends the step at standstill).
+double speed_jerk(const State& s, double v_cmd, double dt, const Limits& limits,
+                  const PControllerParams& params) {
+  double a_cmd = std::clamp(params.speed_gain * (v_cmd - s.v), limits.a_min, limits.a_max);
+  double j = std::clamp((a_cmd - s.a) / dt, limits.j_min, limits.j_max);
+  if (s.v + s.a * dt + 0.5 * j * dt * dt < 0.0) {
+    j = std::clamp(-2.0 * (s.v + s.a * dt) / (dt * dt), limits.j_min, limits.j_max);
+  }
+  return j;
+}
+
+// Lateral: the curvature rate of a second-order response to the lateral offset from lat_target
+// over a speed-dependent preview, kept within the centripetal limits where it can: |v^2 kappa|
+// and |2 v a kappa + v^2 dkappa| bound the curvature and its rate at speed.
+double steering_rate(const State& s, const Projection& p, double lat_target, double dt,
+                     const Limits& limits, double kmax, double dkmax,
+                     const PControllerParams& params) {
+  const double preview = std::max(params.preview_min, s.v * params.preview_time);
+  const double w = 1.0 / preview;
+  double heading_err = s.theta - p.heading;
+  heading_err = std::remainder(heading_err, 2.0 * kPi);
+  const double v2 = std::max(s.v * s.v, 1e-6);
+  const double k_lim = std::min(kmax, limits.centri_acc_max / v2);
+  const double lat_err = p.dist - lat_target;
+  const double k_cmd =
+      std::clamp(p.curvature - w * w * lat_err - 2.0 * w * std::sin(heading_err), -k_lim, k_lim);
+  const double cj = 2.0 * s.v * s.a * s.kappa;
+  const double dk_lo = std::max(-dkmax, (-limits.centri_jerk_max - cj) / v2);
+  const double dk_hi = std::min(dkmax, (limits.centri_jerk_max - cj) / v2);
+  return dk_lo <= dk_hi ? std::clamp((k_cmd - s.kappa) / dt, dk_lo, dk_hi)
+                        : std::clamp((k_cmd - s.kappa) / dt, -dkmax, dkmax);
+}
+
+}  // namespace
 
 Trajectory p_controller_rollout(const State& start, const Polyline& reference,
                                 const VehicleParams& vehicle, const Limits& limits,
@@ -33,49 +99,11 @@ Trajectory p_controller_rollout(const State& start, const Polyline& reference,
   for (int k = 1; k < n; ++k) {
     if (deadline != nullptr && deadline->passed()) break;
     const Projection p = reference.project({s.x, s.y}, projection);
-    // Longitudinal: proportional on the speed error, capped by a stop before the travel limit.
-    double v_cmd = target_speed;
-    if (target != nullptr) {
-      // Slow down for the bends ahead (within a braking distance): |v^2 kappa| <= 80 % of the
-      // limit at the sharpest point.
-      const double reach = s.v * s.v / (2.0 * params.stop_decel) + 10.0;
-      double kmax_ahead = 0.0;
-      double h_prev = reference.heading_at(p.s);
-      for (double ds = 1.0; ds <= reach; ds += 1.0) {
-        const double h = reference.heading_at(p.s + ds);
-        kmax_ahead = std::max(kmax_ahead, std::abs(h - h_prev));
-        h_prev = h;
-      }
-      if (kmax_ahead > 1e-6)
-        v_cmd = std::min(v_cmd, std::sqrt(0.8 * limits.centri_acc_max / kmax_ahead));
-    }
-    if (std::isfinite(travel_limit_s)) {
-      const double remaining = std::max(0.0, travel_limit_s - p.s - lf - 0.5);
-      v_cmd = std::min(v_cmd, std::sqrt(2.0 * params.stop_decel * remaining));
-    }
-    double a_cmd = std::clamp(params.speed_gain * (v_cmd - s.v), limits.a_min, limits.a_max);
-    double j = std::clamp((a_cmd - s.a) / dt, limits.j_min, limits.j_max);
-    // Never plan a negative speed: find the jerk that ends the step at standstill.
-    if (s.v + s.a * dt + 0.5 * j * dt * dt < 0.0) {
-      j = std::clamp(-2.0 * (s.v + s.a * dt) / (dt * dt), limits.j_min, limits.j_max);
-    }
-    // Lateral: second-order response to the lateral offset over a speed-dependent preview.
-    const double preview = std::max(params.preview_min, s.v * params.preview_time);
-    const double w = 1.0 / preview;
-    double heading_err = s.theta - p.heading;
-    heading_err = std::remainder(heading_err, 2.0 * kPi);
-    // Keep the guess within the centripetal limits where it can: |v^2 kappa| and
-    // |2 v a kappa + v^2 dkappa| bound the curvature and its rate at speed.
-    const double v2 = std::max(s.v * s.v, 1e-6);
-    const double k_lim = std::min(kmax, limits.centri_acc_max / v2);
-    const double lat_err = p.dist - (target ? target->at(p.s) : 0.0);
-    const double k_cmd =
-        std::clamp(p.curvature - w * w * lat_err - 2.0 * w * std::sin(heading_err), -k_lim, k_lim);
-    const double cj = 2.0 * s.v * s.a * s.kappa;
-    const double dk_lo = std::max(-dkmax, (-limits.centri_jerk_max - cj) / v2);
-    const double dk_hi = std::min(dkmax, (limits.centri_jerk_max - cj) / v2);
-    const double dk = dk_lo <= dk_hi ? std::clamp((k_cmd - s.kappa) / dt, dk_lo, dk_hi)
-                                     : std::clamp((k_cmd - s.kappa) / dt, -dkmax, dkmax);
+    const double v_cmd = commanded_speed(s, p, reference, limits, target_speed, params,
+                                         travel_limit_s, lf, target != nullptr);
+    const double j = speed_jerk(s, v_cmd, dt, limits, params);
+    const double lat_target = target ? target->at(p.s) : 0.0;
+    const double dk = steering_rate(s, p, lat_target, dt, limits, kmax, dkmax, params);
     const Control u{j, dk};
     State next = step.integrate(s, u);
     out.controls.push_back(u);
