@@ -251,8 +251,9 @@ BuiltinProblem infeasible_narrow() {
   b.name = "infeasible_narrow";
   b.description = "corridor narrows to 2.2 m five metres ahead at 10 m/s";
   const double L = 120.0;
-  b.problem = base_problem(straight_reference(L), notched(L, kHalfLane, {{8.0, L - 2.0, 1.1}}, true),
-                           notched(L, -kHalfLane, {{8.0, L - 2.0, -1.1}}, false), 10.0, 10.0);
+  b.problem =
+      base_problem(straight_reference(L), notched(L, kHalfLane, {{8.0, L - 2.0, 1.1}}, true),
+                   notched(L, -kHalfLane, {{8.0, L - 2.0, -1.1}}, false), 10.0, 10.0);
   b.feasible = false;
   return b;
 }

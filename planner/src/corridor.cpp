@@ -59,8 +59,8 @@ void measure_corners(const std::vector<PathElement>& lines, const FilletRule& ru
 // (polygonal bends) then use what is left, half of an edge shared with a gentle one.
 std::vector<double> fillet_tangents(const std::vector<PathElement>& lines, const FilletRule& rule,
                                     const std::vector<double>& turn,
-                                    const std::vector<double>& want,
-                                    const std::vector<char>& sharp, double* bulge) {
+                                    const std::vector<double>& want, const std::vector<char>& sharp,
+                                    double* bulge) {
   const size_t ne = lines.size();
   std::vector<double> tangent(ne + 1, 0.0);
   auto wants = [&](size_t i) { return i > 0 && i < ne && want[i] > 1e-9; };

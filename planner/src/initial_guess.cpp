@@ -21,9 +21,8 @@ namespace {
 // lowered for the bends ahead when slow_for_bends, and capped by a stop before the travel limit
 // (lf: from the rear axle to the front bumper).
 double commanded_speed(const State& s, const Projection& p, const Polyline& reference,
-                       const Limits& limits, double target_speed,
-                       const PControllerParams& params, double travel_limit_s, double lf,
-                       bool slow_for_bends) {
+                       const Limits& limits, double target_speed, const PControllerParams& params,
+                       double travel_limit_s, double lf, bool slow_for_bends) {
   double v_cmd = target_speed;
   if (slow_for_bends) {
     // Slow down for the bends ahead (within a braking distance): |v^2 kappa| <= 80 % of the

@@ -128,8 +128,7 @@ int project_on_line(Point2 p, const PathElement& e, bool first, bool last, doubl
 
 // The foot on arc e (centre c, p's angle phi on it, arc length s0 at its start) when it lies
 // within the arc: fills r and returns -1; else returns the nearer end (0: e.a, 1: e.b).
-int project_on_arc(Point2 p, const PathElement& e, Point2 c, double phi, double s0,
-                   Projection& r) {
+int project_on_arc(Point2 p, const PathElement& e, Point2 c, double phi, double s0, Projection& r) {
   const Point2 u{p.x - c.x, p.y - c.y};
   const double sigma = phi / e.kappa;
   if (!(sigma >= 0.0 && sigma <= e.length)) {
@@ -151,8 +150,7 @@ int project_on_arc(Point2 p, const PathElement& e, Point2 c, double phi, double 
   // heading = heading_a + phi; phi is the polar angle of u (plus a constant).
   const double r2 = rho * rho, r4 = r2 * r2;
   const double hg[2] = {-u.y / r2, u.x / r2};
-  const double hh[3] = {2.0 * u.x * u.y / r4, (u.y * u.y - u.x * u.x) / r4,
-                        -2.0 * u.x * u.y / r4};
+  const double hh[3] = {2.0 * u.x * u.y / r4, (u.y * u.y - u.x * u.x) / r4, -2.0 * u.x * u.y / r4};
   r.heading = e.heading_a + phi;
   r.s = s0 + sigma;
   for (int q = 0; q < 2; ++q) {
