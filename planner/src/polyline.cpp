@@ -48,6 +48,7 @@ double arc_angle(const PathElement& e, Point2 c, Point2 p, Point2* u) {
   return std::atan2(ax * v.y - ay * v.x, ax * v.x + ay * v.y);
 }
 
+// Squared distance from p to sample segment k (pts[k] to pts[k + 1]).
 double squared_distance_to_sample(const Polyline2& pts, Point2 p, int k) {
   return squared_distance_to_segment(p, pts[k], pts[k + 1]);
 }
@@ -82,6 +83,7 @@ int nearest_segment_by_scan(const Polyline2& pts, Point2 p) {
   return best;
 }
 
+// The tangent direction at an element's end point b.
 double heading_at_end(const PathElement& e) { return e.heading_a + e.kappa * e.length; }
 
 // Whether each joint of an element is a sharp corner, and its mean heading.
