@@ -90,8 +90,9 @@ void tile_window(Extents& iv, const Window& w) {
 // step between lanes it runs beside its lane's centre (RoutePath::offset_at): the lane stays
 // where it is, and a lane's width around the line is added (the car moves over into the next
 // lane's place; clip_to_road cuts what is off the road).
-void lane_interval(const RoutePath& path, const PathPiece& p, double a, double b, double s0,
-                   double left, double right, Extents& iv) {
+void lane_interval(const RoutePath& path, int piece, double a, double b, double s0, double left,
+                   double right, Extents& iv) {
+  const PathPiece& p = path.pieces()[piece];
   // Cuts every metre along the ramps (the offset is a smoothstep; linear between the cuts).
   std::vector<double> cuts{a, b};
   for (double u = 0.0; u <= p.ramp_start; u += 1.0) cuts.push_back(p.s0 + u);
@@ -103,7 +104,6 @@ void lane_interval(const RoutePath& path, const PathPiece& p, double a, double b
                          [](double x, double y) { return std::abs(x - y) < 1e-9; }),
              cuts.end());
   const double half = 0.5 * p.lane->width;
-  const int piece = static_cast<int>(&p - path.pieces().data());
   for (size_t k = 0; k + 1 < cuts.size(); ++k) {
     const double da = path.offset_at(cuts[k], piece), db = path.offset_at(cuts[k + 1], piece);
     if (da == 0.0 && db == 0.0) {
@@ -173,7 +173,8 @@ Extents path_extents(const CorridorRequest& r, const Window& w) {
   const RoutePath& path = *r.path;
   const RoadNetwork& net = *r.net;
   Extents iv;
-  for (const PathPiece& p : path.pieces()) {
+  for (size_t k = 0; k < path.pieces().size(); ++k) {
+    const PathPiece& p = path.pieces()[k];
     const double a = std::max(p.s0, w.s0), b = std::min(p.s0 + p.length, w.s1);
     if (b <= a) continue;
     const auto [left, right] = lane_extent(net, *p.lane, r.mode);
@@ -181,7 +182,7 @@ Extents path_extents(const CorridorRequest& r, const Window& w) {
                             ? net.junction_of(p.lane->id)
                             : nullptr;
     if (j == nullptr || j->shape.size() < 3) {
-      lane_interval(path, p, a, b, w.s0, left, right, iv);
+      lane_interval(path, static_cast<int>(k), a, b, w.s0, left, right, iv);
       continue;
     }
     junction_extents(path, *j, a, b, w.s0, left, right, iv);
