@@ -71,6 +71,42 @@ TEST(RoadReach, CrossesASeamButNotAnIsland) {
   EXPECT_TRUE(std::isinf(RoadReach(island.path, island.road, 0.5, 0.1, 1.0).least(50, 150, 1)));
 }
 
+// Eastbound E0 as above and a westbound lane W0 that forks off beside it: its centre runs from
+// y = 3 at x = 0 (touching E0) to y = 7 at x = 40, so the island between them is a wedge whose
+// off-road width (the gap less the 0.1 m tolerance on each side) grows by 0.1 m per metre.
+RoadNetwork forking_street() {
+  return RoadNetwork::parse(R"(<net version="1.9">
+  <location netOffset="0,0" convBoundary="0,-2,200,9" origBoundary="0,-2,200,9" projParameter="!"/>
+  <edge id="E0" from="A" to="B" priority="1">
+    <lane id="E0_0" index="0" speed="13.89" length="200.00" width="3.00" shape="0.00,0.00 200.00,0.00"/>
+  </edge>
+  <edge id="W0" from="C" to="A" priority="1">
+    <lane id="W0_0" index="0" speed="13.89" length="40.20" width="3.00" shape="40.00,7.00 0.00,3.00"/>
+  </edge>
+  <junction id="A" type="dead_end" x="0.00" y="0.00" incLanes="W0_0" intLanes="" shape="0.00,-1.50 0.00,4.50"/>
+  <junction id="B" type="dead_end" x="200.00" y="0.00" incLanes="E0_0" intLanes="" shape="200.00,1.50 200.00,-1.50"/>
+  <junction id="C" type="dead_end" x="40.00" y="7.00" incLanes="" intLanes="" shape="40.00,5.50 40.00,8.50"/>
+</net>
+)",
+                            "forking_street");
+}
+
+TEST(RoadReach, StopsAtTheThinTipOfAnIslandWhereTwoRoadsFork) {
+  const RoadNetwork net = forking_street();
+  const RoutePath path = RoutePath::build(net, {"E0"}, 0, "test");
+  const RoadSurface road(net);
+  const RoadReach reach(path, road);
+  // From x = 4 m on, the wedge is off the road (0.2-0.5 m along a ray up to x = 7 m: each ray alone
+  // would cross it as a seam). It joins the island's wide part (from x = 7 m), so it is the
+  // road's edge: the reach is E0's half width plus the tolerance, not W0's far edge (4.6 m on).
+  for (double x = 4.0; x < 30.0; x += 0.5) {
+    EXPECT_GE(reach.least(x, x, 1), 1.5 - 1e-9) << x;
+    EXPECT_LE(reach.least(x, x, 1), 1.6 + 1e-9) << x;
+  }
+  // Where the lanes still touch (under 0.2 m apart), the road goes on across W0.
+  EXPECT_GT(reach.least(0.5, 0.5, 1), 4.5);
+}
+
 TEST(CorridorBuilder, ClipsTheSidesToTheRoadSurface) {
   const Street s(2.0);
   CorridorRequest req;
