@@ -34,7 +34,7 @@ planner::MovingObstacle predict_along(const RoutePath& path, const Actor& a, dou
 
 planner::MovingObstacle predict_on_own_path(const RoutePath& own, const Actor& a, int n, double dt,
                                             const PredictionMargins& m) {
-  const planner::Projection p = own.project_near({a.box.x, a.box.y}, 0.0, 0.0, 100.0);
+  const planner::Projection p = own.project_near({a.box.x, a.box.y}, 0.0, 0.0, own.length());
   // Its offset from its lane's centre, at most a metre (a car swinging wide in a turn).
   const double lateral = std::clamp(p.dist, -1.0, 1.0);
   return follow(own, a, p.s, lateral, +1, n, dt, m, INFINITY);

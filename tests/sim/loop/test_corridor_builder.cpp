@@ -319,6 +319,24 @@ TEST(Prediction, FollowsTheActorsOwnLanesThroughItsTurn) {
   EXPECT_NEAR(std::remainder(o.boxes[60].heading - 0.5 * kPi, 2 * kPi), 0.0, 1e-6);
 }
 
+TEST(Prediction, FindsAnActorFarAlongItsOwnPath) {
+  // The adapter's path of a car starts at its current edge's start; on a long edge it can be
+  // far along it, past a bend. A car that has turned left onto J20toJ21 (lane centre
+  // x = 201.75, northwards), over 200 m along its path, is predicted from where it is: a
+  // projection onto only the path's first 100 m (straight east) put it where that line's
+  // extension passes, and hersfeld_passable-42's oncoming car 3.9 m behind and 1 m beside where
+  // it was: the ego, planning around the prediction, drove into it.
+  const RoadNetwork net = RoadNetwork::load(kMaps + "/urban_grid.net.xml");
+  const RoutePath own = RoutePath::build(net, {"J00toJ10", "J10toJ20", "J20toJ21"}, 0, "test");
+  const Actor a = traffic("far", {201.75, 30.0, 0.5 * kPi, 5.0, 1.8}, 8.0);
+  const planner::MovingObstacle o = predict_on_own_path(own, a, 61, 0.1, PredictionMargins{});
+  ASSERT_EQ(o.boxes.size(), 61u);
+  EXPECT_NEAR(o.boxes[0].x, 201.75, 1e-6);
+  EXPECT_NEAR(o.boxes[0].y, 30.0, 1e-6);
+  EXPECT_NEAR(o.boxes[10].x, 201.75, 1e-6);
+  EXPECT_NEAR(o.boxes[10].y, 38.0, 1e-6);
+}
+
 TEST(CorridorBuilder, PredictsCrossingTrafficStraightOn) {
   Fixture f =
       make("urban_grid.net.xml", {"J00toJ10", "J10toJ20"}, 0, 5.0, CorridorMode::kWholeRoad);
