@@ -266,6 +266,10 @@ void ClosedLoop::advance_world() {
   const auto tw = Clock::now();
   const planner::Projection pr = path_.project_near({ego_.state().x, ego_.state().y}, s_ego_);
   s_ego_ = std::clamp(pr.s, 0.0, path_.length());
+  // SUMO 1.15's own assertions abort the process inside these calls (hersfeld_passable-75):
+  // what the run wrote so far is on disk first.
+  rec_.flush();
+  if (problem_log_) problem_log_->flush();
   world_.set_ego(placement());
   world_.step();
   t_ = world_.time();

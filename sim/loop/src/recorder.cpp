@@ -112,11 +112,15 @@ void Recorder::check() const {
   }
 }
 
-void Recorder::close() {
+void Recorder::flush() {
   for (std::ofstream* f : {&traj_, &actors_, &cycles_, &plans_, &corridors_, &used_corridors_}) {
     if (f->is_open()) f->flush();
   }
   check();
+}
+
+void Recorder::close() {
+  flush();
   for (std::ofstream* f : {&traj_, &actors_, &cycles_, &plans_, &corridors_, &used_corridors_}) {
     if (f->is_open()) f->close();
   }

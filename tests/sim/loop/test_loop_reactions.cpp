@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -198,6 +199,34 @@ TEST(LoopReactions, DrivesTheRestOfThePreviousPlanAfterAFailedPlan) {
     const double j = (traj.num(10 * (c + 1), "a") - traj.num(10 * c, "a")) / 0.1;
     EXPECT_NEAR(j, failed ? 0.1 * (c - 4 + 1) : 0.1, 1e-9) << c;
   }
+}
+
+// A world that aborts the process in its 30th step, as SUMO 1.15's own assertions do inside
+// Simulation::step (hersfeld_passable-75).
+class AbortingWorld : public fake::FakeWorld {
+ public:
+  void step() override {
+    if (steps() + 1 == 30) std::abort();
+    FakeWorld::step();
+  }
+};
+
+TEST(LoopReactionsDeathTest, AnAbortInsideTheWorldLosesNoCycleBeforeIt) {
+  FakeRun s = setup("abort", 5.0, 250.0, 10.0);
+  const RoadNetwork net = fake::straight_road(300.0);
+  EXPECT_DEATH(
+      {
+        AbortingWorld world;
+        ScriptedPlanner planner;
+        ClosedLoop loop(s.sc, net, world, s.opt, planner.planners());
+        run(loop);
+      },
+      "");
+  // 29 steps done: cycles 0-29 planned (the 30th step is cycle 29's), and the ego's states up
+  // to the 30th step's start (its first state and 10 per period), each already on disk.
+  EXPECT_EQ(read_csv(s.dir / "out/cycles.csv").rows.size(), 30u);
+  EXPECT_EQ(read_csv(s.dir / "out/trajectory.csv").rows.size(), 1u + 30u * 10u);
+  EXPECT_GT(read_csv(s.dir / "out/actors.csv").head.size(), 0u);
 }
 
 TEST(LoopReactions, BrakesToAStandWhenTheFallbackRunsOut) {

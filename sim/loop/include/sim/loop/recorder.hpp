@@ -51,6 +51,8 @@ class Recorder {
   void used_corridor_rows(int cycle, const planner::PlanResult& r);
   /// Throws OutputError naming the first stream whose write failed.
   void check() const;
+  /// Hands every row written so far to the files (a process that aborts loses nothing before).
+  void flush();
   void close();
   int cycle_rows() const { return cycle_rows_; }
 
