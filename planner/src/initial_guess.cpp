@@ -114,15 +114,20 @@ Trajectory p_controller_rollout(const State& start, const Polyline& reference,
 
 namespace {
 
-// The controls that continue a trajectory beyond its end for h seconds.
-Control tail_control(const Trajectory& traj, double h, const TailBounds& b) {
-  if (traj.controls.empty() || h <= 0.0) return {0.0, 0.0};
-  const State& s = traj.states.back();
-  Control u = traj.controls.back();
+// Controls u from state s for h seconds, reduced where they would take the acceleration or the
+// curvature past b (never below holding them).
+Control bounded_control(const State& s, Control u, double h, const TailBounds& b) {
+  if (h <= 0.0) return {0.0, 0.0};
   u.j = std::clamp(u.j, std::min(0.0, (b.a_min - s.a) / h), std::max(0.0, (b.a_max - s.a) / h));
   u.dkappa = std::clamp(u.dkappa, std::min(0.0, (-b.kappa_max - s.kappa) / h),
                         std::max(0.0, (b.kappa_max - s.kappa) / h));
   return u;
+}
+
+// The controls that continue a trajectory beyond its end for h seconds.
+Control tail_control(const Trajectory& traj, double h, const TailBounds& b) {
+  if (traj.controls.empty()) return {0.0, 0.0};
+  return bounded_control(traj.states.back(), traj.controls.back(), h, b);
 }
 
 }  // namespace
@@ -150,8 +155,40 @@ State trajectory_state_at(const Trajectory& traj, double dt, double t, const Gau
   return integrate_step(traj.states[m], traj.controls[m], t - m * dt, q);
 }
 
+int kept_tail_start(int n, int tail_steps) {
+  return tail_steps > 0 && tail_steps < n - 1 ? n - 1 - tail_steps : n - 1;
+}
+
+namespace {
+
+// Rolls out states j+1..n-1 of out from its state j with prev's controls of the same steps, each
+// reduced as tail_control reduces the continuation's (acceleration and curvature kept within b),
+// standing still from where the speed would reach zero.
+void roll_out_kept_tail(const Trajectory& prev, double dt, int j, const GaussLegendre& q,
+                        const TailBounds& b, Trajectory* out) {
+  const int n = static_cast<int>(out->states.size());
+  for (int k = j; k + 1 < n; ++k) {
+    const State& s = out->states[k];
+    const Control u = bounded_control(s, prev.controls[k], dt, b);
+    if (s.v + s.a * dt + 0.5 * u.j * dt * dt < 0.0) {
+      const double ts = s.a < 0.0 ? std::min(dt, -s.v / s.a) : 0.0;
+      State next = integrate_step(s, {0.0, 0.0}, ts, q);
+      next.v = 0.0;
+      next.a = 0.0;
+      out->states[k + 1] = next;
+      out->controls[k] = {0.0, 0.0};
+      continue;
+    }
+    out->states[k + 1] = integrate_step(s, u, dt, q);
+    out->controls[k] = u;
+  }
+}
+
+}  // namespace
+
 Trajectory shift_trajectory(const Trajectory& prev, double dt, double elapsed, const State& start,
-                            int n, const GaussLegendre& q, const TailBounds& bounds) {
+                            int n, const GaussLegendre& q, const TailBounds& bounds,
+                            int tail_steps) {
   Trajectory out;
   out.states.resize(n);
   out.controls.resize(n - 1);
@@ -175,6 +212,9 @@ Trajectory shift_trajectory(const Trajectory& prev, double dt, double elapsed, c
       out.controls[k] = standing ? Control{0.0, 0.0} : tail_control(prev, h, bounds);
     }
   }
+  const int j = kept_tail_start(n, tail_steps);
+  if (j < n - 1 && elapsed >= 0.5 * dt && static_cast<int>(prev.controls.size()) == n - 1)
+    roll_out_kept_tail(prev, dt, j, q, bounds, &out);
   return out;
 }
 

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <string>
 
+#include "planner/initial_guess.hpp"
+
 namespace planner {
 namespace {
 
@@ -36,11 +38,17 @@ std::vector<int> previous_offsets(const TrajectoryNlp& nlp, int prev_obstacles) 
   return out;
 }
 
-// The bound multipliers of block i take those of block i + shift (the last one beyond).
-void shift_bound_multipliers(const WarmStart& warm, int n, int shift, std::vector<double>* zl,
-                             std::vector<double>* zu) {
+// The old block that block i takes: i + shift (the last one beyond the old horizon), or i in
+// the kept tail (blocks after state j).
+int source_block(int i, int shift, int n, int j) {
+  return shift >= 1 && i > j ? i : std::min(i + shift, n - 1);
+}
+
+// The bound multipliers of block i take those of block source_block(i).
+void shift_bound_multipliers(const WarmStart& warm, int n, int shift, int j,
+                             std::vector<double>* zl, std::vector<double>* zu) {
   for (int i = 1; i < n; ++i) {
-    const int src = std::min(i + shift, n - 1);
+    const int src = source_block(i, shift, n, j);
     for (int c = 0; c < kBlockSize; ++c) {
       (*zl)[var_index(i, c)] = warm.z_lower[var_index(src, c)];
       (*zu)[var_index(i, c)] = warm.z_upper[var_index(src, c)];
@@ -51,7 +59,7 @@ void shift_bound_multipliers(const WarmStart& warm, int n, int shift, std::vecto
 }  // namespace
 
 bool shift_multipliers(const TrajectoryNlp& nlp, const WarmStart& warm, double elapsed_s,
-                       std::vector<double>* zl, std::vector<double>* zu,
+                       int tail_steps, std::vector<double>* zl, std::vector<double>* zu,
                        std::vector<double>* lambda) {
   const NlpData& d = nlp.data();
   const int n = d.n, nv = nlp.num_vars(), m = nlp.num_constraints(), nc = d.num_circles();
@@ -64,7 +72,8 @@ bool shift_multipliers(const TrajectoryNlp& nlp, const WarmStart& warm, double e
   zl->resize(nv);
   zu->resize(nv);
   lambda->resize(m);
-  shift_bound_multipliers(warm, n, shift, zl, zu);
+  const int j = kept_tail_start(n, tail_steps);
+  shift_bound_multipliers(warm, n, shift, j, zl, zu);
   // A step beyond the previous horizon gets zero dynamics multipliers: the previous last
   // step's costates balanced its end state alone, and copying them would count them twice.
   const std::vector<int> prev_index = previous_index(d, warm);
@@ -76,8 +85,8 @@ bool shift_multipliers(const TrajectoryNlp& nlp, const WarmStart& warm, double e
     const bool obstacles = name == kMovingObstacleSet;
     const int k = blocks[b].rows / (n - 1);
     for (int i = 1; i < n; ++i) {
-      const int src = std::min(i + shift, n - 1);
-      const bool beyond = i + shift > n - 1;
+      const int src = source_block(i, shift, n, j);
+      const bool beyond = i + shift > n - 1 && !(shift >= 1 && i > j);
       for (int q = 0; q < k; ++q) {
         double value = 0.0;
         if (obstacles) {

@@ -56,7 +56,8 @@ InitialGuess initial_guess(const ProblemSetup& s, const PlanningProblem& p,
   if (g.warm) {
     Trajectory prev{warm->states, warm->controls};
     const TailBounds tail{p.limits.a_min, p.limits.a_max, p.limits.kappa_max(p.vehicle)};
-    g.trajectory = shift_trajectory(prev, d.dt, elapsed_s, d.start, d.n, gl, tail);
+    g.trajectory =
+        shift_trajectory(prev, d.dt, elapsed_s, d.start, d.n, gl, tail, opt.warm_tail_steps);
     // A previous plan that runs into a vehicle it did not know of (or not there) is no start:
     // the cold guess yields to it.
     constexpr double kWarmConflict = 0.5;  // [m]

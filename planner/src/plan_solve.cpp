@@ -90,8 +90,8 @@ TrajectoryNlp& SolverSession::bind(NlpData d, const Trajectory& guess) {
   return *nlp_;
 }
 
-bool SolverSession::shift_duals(const WarmStart& warm, double elapsed_s) {
-  return shift_multipliers(*nlp_, warm, elapsed_s, &zl0_, &zu0_, &lam0_);
+bool SolverSession::shift_duals(const WarmStart& warm, double elapsed_s, int tail_steps) {
+  return shift_multipliers(*nlp_, warm, elapsed_s, tail_steps, &zl0_, &zu0_, &lam0_);
 }
 
 std::string SolverSession::make_app(const SolverOptions& opt) {

@@ -32,7 +32,7 @@ class SolverSession {
   TrajectoryNlp& bind(NlpData d, const Trajectory& guess);
   /// The bound and constraint multipliers of `warm` shifted by `elapsed_s` onto the bound NLP
   /// (shift_multipliers); false if warm's layout does not fit it.
-  bool shift_duals(const WarmStart& warm, double elapsed_s);
+  bool shift_duals(const WarmStart& warm, double elapsed_s, int tail_steps);
   /// Ipopt on the bound NLP from its starting point (and the shifted multipliers if
   /// `dual_warm`) with opt's options, cut off at `deadline` (max: never). Makes the Ipopt
   /// application first if there is none (or !opt.reuse_solver).

@@ -213,7 +213,7 @@ PlanResult Planner::plan(const PlanningProblem& p, const WarmStart* warm, double
   r.guess_states = guess.trajectory.states;
   r.guess_controls = guess.trajectory.controls;
   TrajectoryNlp& nlp = I.session.bind(std::move(setup.nlp), guess.trajectory);
-  const bool dual_warm = guess.warm && I.session.shift_duals(*warm, elapsed_s);
+  const bool dual_warm = guess.warm && I.session.shift_duals(*warm, elapsed_s, opt.warm_tail_steps);
   r.warm_started = dual_warm;
   r.timing.guess_ms = ms_since(t_guess);
 

@@ -202,6 +202,7 @@ std::string validate_options(const SolverOptions& o) {
   c.range("warm_bound_push", o.warm_bound_push, 0.0, 0.5, true);
   c.range("warm_slack_push", o.warm_slack_push, 0.0, 0.5, true);
   c.range("warm_mult_push", o.warm_mult_push, 0.0, 0.5, true);
+  c.range("warm_tail_steps", o.warm_tail_steps, 0, 100000);
   c.range("mumps_mem_percent", o.mumps_mem_percent, 0, 10000);
   c.range("p_gain_speed", o.p_gain_speed, 0.0, 10.0, true, false, " 1/s");
   c.range("p_preview_min", o.p_preview_min, 0.0, 100.0, true, false, " m");

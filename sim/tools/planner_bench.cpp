@@ -5,6 +5,7 @@
 // corridor.csv, problem.json.
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -57,6 +58,13 @@ std::vector<Config> all_configs() {
       {"no_warm_start", [](SolverOptions& o) { o.warm_start = false; }},
       // Ipopt's tol before issue 10 (see SolverOptions::tol).
       {"tol_1e-5", [](SolverOptions& o) { o.tol = 1e-5; }},
+      // A reference for the plans' quality (first in --configs, it is what dpos_m and dobj
+      // measure against): the same start solved to tol 1e-8 with up to 500 iterations.
+      {"tight",
+       [](SolverOptions& o) {
+         o.tol = 1e-8;
+         o.max_iterations = 500;
+       }},
       {"mumps", [](SolverOptions& o) { o.linear_solver = "mumps"; }},
       {"no_solver_reuse", [](SolverOptions& o) { o.reuse_solver = false; }},
       {"corridor_guess", [](SolverOptions& o) { o.guess_follows_corridor = true; }},
@@ -68,6 +76,12 @@ std::vector<Config> all_configs() {
       // The default with planner_bench --set's options (with --replay): a candidate next to
       // "default" on the same cycles.
       {"set", [](SolverOptions&) {}},
+      // "tight" with the --set options: the reference for "set"'s plans from set's own start.
+      {"tight_set",
+       [](SolverOptions& o) {
+         o.tol = 1e-8;
+         o.max_iterations = 500;
+       }},
   };
 }
 
@@ -366,7 +380,7 @@ void run_replay(const std::string& run_dir, const std::vector<Config>& configs,
     SolverOptions o = sim::options_from_json(log.header["options"], file);
     cfg.apply(o);
     apply_budget(ra.budget_ms, &o);
-    if (cfg.name == "set") apply_sets(ra.sets, &o);
+    if (cfg.name == "set" || cfg.name == "tight_set") apply_sets(ra.sets, &o);
     o.trace_iterations = ra.trace;
     check_options(o, "--configs/--set");
     planner::Planner pl(o);
@@ -487,14 +501,19 @@ int solve_problem_file(const BenchArgs& a) {
   return planner::has_trajectory(r.status) ? 0 : 1;
 }
 
-// The configs named by --configs (all without it).
+// The configs named by --configs in its order (the first is the replay's reference for dpos_m
+// and dobj), all without it.
 std::vector<Config> selected_configs(const BenchArgs& a) {
+  const std::vector<Config> all = all_configs();
+  if (a.configs_arg.empty()) return all;
   std::vector<Config> configs;
-  for (auto& c : all_configs()) {
-    if (!a.configs_arg.empty() && !listed(a.configs_arg, c.name)) continue;
-    configs.push_back(c);
+  std::stringstream list(a.configs_arg);
+  for (std::string name; std::getline(list, name, ',');) {
+    const auto it =
+        std::find_if(all.begin(), all.end(), [&](const Config& c) { return c.name == name; });
+    if (it == all.end()) throw std::runtime_error("--configs: no config named " + name);
+    configs.push_back(*it);
   }
-  if (configs.empty()) throw std::runtime_error("--configs: no config named " + a.configs_arg);
   return configs;
 }
 

@@ -67,7 +67,20 @@ State trajectory_state_at(const Trajectory& traj, double dt, double t, const Gau
 
 /// The previous solution shifted by `elapsed` seconds, re-anchored at `start` (heading brought to
 /// the start's branch of 2 pi); beyond the previous end as trajectory_state_at continues it.
+///
+/// With tail_steps = L > 0 the shift happens L steps before the end instead: states 0..n-1-L
+/// are the previous plan's at elapsed + k dt, and the last L steps repeat the previous plan's
+/// last L controls at the same steps before the end (the same time to go), rolled out from
+/// there with the bounds kept as trajectory_state_at keeps them. Without a terminal cost the
+/// optimum's last second depends on the time to go (its "leaving arc"), not on the time since
+/// the start: this keeps that arc where the new optimum has it, and puts the extension where
+/// the plan is steady. L >= n - 1 (or elapsed below dt / 2) is the plain shift.
 Trajectory shift_trajectory(const Trajectory& prev, double dt, double elapsed, const State& start,
-                            int n, const GaussLegendre& q, const TailBounds& bounds = {});
+                            int n, const GaussLegendre& q, const TailBounds& bounds = {},
+                            int tail_steps = 0);
+
+/// The first state of shift_trajectory's kept tail (n - 1 - tail_steps), or n - 1 when it keeps
+/// none (tail_steps <= 0 or too long for n).
+int kept_tail_start(int n, int tail_steps);
 
 }  // namespace planner

@@ -97,6 +97,7 @@ std::vector<SettingField> make_fields() {
       TB_OPTION(warm_bound_push, K::kNumber, false),
       TB_OPTION(warm_slack_push, K::kNumber, false),
       TB_OPTION(warm_mult_push, K::kNumber, false),
+      TB_OPTION(warm_tail_steps, K::kInteger, false),
       TB_OPTION(mumps_mem_percent, K::kInteger, false),
       TB_OPTION(guess_follows_corridor, K::kFlag, false),
       TB_OPTION(p_gain_speed, K::kNumber, false),

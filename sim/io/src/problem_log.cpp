@@ -181,7 +181,10 @@ json options_to_json(const SolverOptions& o) {
   return j;
 }
 
-SolverOptions options_from_json(const json& j, const std::string& file) {
+SolverOptions options_from_json(const json& recorded, const std::string& file) {
+  // Recordings made before an option existed ran with the behaviour its value here restores.
+  json j = recorded;
+  if (j.is_object() && !j.contains("warm_tail_steps")) j["warm_tail_steps"] = 0;
   PlannerSettings s;
   read_settings_json(j, {SettingGroup::kOption}, file, "options.", true, {"ipopt_options"}, &s);
   SolverOptions& o = s.options;
