@@ -300,5 +300,74 @@ TEST(ShiftTrajectory, ContinuationKeepsTheBounds) {
   EXPECT_NEAR(out.states[n - 6].kappa, end.kappa, 1e-12);  // the old end, unchanged
 }
 
+// A plan of varying controls, shifted one step with a kept tail of L steps: states 0..n-1-L are
+// the old plan's one step later, the last L controls are the old plan's last L (the same time
+// to go), the step before them repeats its successor's control, and every step satisfies the
+// step model exactly.
+TEST(ShiftTrajectory, KeptTailRepeatsTheLastControlsAtTheSameTimeToGo) {
+  const GaussLegendre q = GaussLegendre::make(10);
+  const double dt = 0.1;
+  const int n = 16, L = 5;
+  Trajectory prev{{State{1.0, 2.0, 0.3, 0.01, 6.0, 0.1}}, {}};
+  for (int k = 1; k < n; ++k) {
+    const Control u{0.4 * std::sin(0.7 * k), 0.03 * std::cos(0.5 * k)};
+    prev.states.push_back(integrate_step(prev.states.back(), u, dt, q));
+    prev.controls.push_back(u);
+  }
+  const Trajectory out = shift_trajectory(prev, dt, dt, prev.states[1], n, q, {}, L);
+  const int j = kept_tail_start(n, L);
+  ASSERT_EQ(j, n - 1 - L);
+  for (int k = 0; k <= j; ++k) {
+    EXPECT_NEAR(out.states[k].x, prev.states[k + 1].x, 1e-9) << k;
+    EXPECT_NEAR(out.states[k].kappa, prev.states[k + 1].kappa, 1e-12) << k;
+  }
+  for (int k = 0; k + 1 < n; ++k) {
+    const Control& want = k < j ? prev.controls[k + 1] : prev.controls[k];
+    EXPECT_EQ(out.controls[k].j, want.j) << k;
+    EXPECT_EQ(out.controls[k].dkappa, want.dkappa) << k;
+    const State next = integrate_step(out.states[k], out.controls[k], dt, q);
+    EXPECT_NEAR(out.states[k + 1].x, next.x, 1e-12) << k;
+    EXPECT_NEAR(out.states[k + 1].y, next.y, 1e-12) << k;
+    EXPECT_NEAR(out.states[k + 1].theta, next.theta, 1e-12) << k;
+    EXPECT_NEAR(out.states[k + 1].v, next.v, 1e-12) << k;
+  }
+  // The tail's curvature and acceleration are the old tail's plus the repeated step's change.
+  const double dk = prev.controls[j].dkappa * dt, da = prev.controls[j].j * dt;
+  for (int k = j + 1; k < n; ++k) {
+    EXPECT_NEAR(out.states[k].kappa, prev.states[k].kappa + dk, 1e-12) << k;
+    EXPECT_NEAR(out.states[k].a, prev.states[k].a + da, 1e-12) << k;
+  }
+  // No kept tail (0, or as long as the horizon) is the plain shift.
+  for (int none : {0, n - 1}) {
+    const Trajectory plain = shift_trajectory(prev, dt, dt, prev.states[1], n, q, {}, none);
+    const Trajectory ref = shift_trajectory(prev, dt, dt, prev.states[1], n, q);
+    for (int k = 0; k < n; ++k) EXPECT_EQ(plain.states[k].y, ref.states[k].y) << none << k;
+  }
+}
+
+// A kept tail of a plan that brakes to a stop never plans a negative speed: it stands still
+// from where the speed reaches zero.
+TEST(ShiftTrajectory, KeptTailStandsStillInsteadOfReversing) {
+  const GaussLegendre q = GaussLegendre::make(10);
+  const double dt = 0.1;
+  const int n = 21, L = 14;  // the stop at 1.2 s lies in the kept tail
+  Trajectory prev{{State{0.0, 0.0, 0.0, 0.0, 1.2, -1.0}}, {}};
+  for (int k = 1; k < n; ++k) {
+    const State& s = prev.states.back();
+    const Control u{0.0, 0.0};
+    State next = integrate_step(s, u, dt, q);
+    if (next.v < 0.0) {  // stopped within the step: stand from there
+      next = integrate_step(s, u, -s.v / s.a, q);
+      next.v = next.a = 0.0;
+    }
+    prev.states.push_back(next);
+    prev.controls.push_back(u);
+  }
+  const Trajectory out = shift_trajectory(prev, dt, dt, prev.states[1], n, q, {}, L);
+  for (int k = 0; k < n; ++k) EXPECT_GE(out.states[k].v, 0.0) << k;
+  EXPECT_EQ(out.states[n - 1].v, 0.0);
+  EXPECT_NEAR(out.states[n - 1].x, prev.states[n - 1].x, 1e-9);  // stands where it stopped
+}
+
 }  // namespace
 }  // namespace planner
