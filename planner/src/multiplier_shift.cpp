@@ -74,8 +74,11 @@ bool shift_multipliers(const TrajectoryNlp& nlp, const WarmStart& warm, double e
   lambda->resize(m);
   const int j = kept_tail_start(n, tail_steps);
   shift_bound_multipliers(warm, n, shift, j, zl, zu);
-  // A step beyond the previous horizon gets zero dynamics multipliers: the previous last
-  // step's costates balanced its end state alone, and copying them would count them twice.
+  // Without a kept tail, a step beyond the previous horizon gets zero dynamics multipliers: the
+  // previous last step's costates balanced its end state alone, and copying them would count
+  // them twice. With one, the end's blocks (rows active at the horizon's end: travel limit,
+  // corridor) keep their multipliers at the end instead of moving them one step inwards, where
+  // their rows are not active in the new optimum (a complementarity error Ipopt must remove).
   const std::vector<int> prev_index = previous_index(d, warm);
   const std::vector<ConstraintBlock>& blocks = nlp.constraint_blocks();
   for (size_t b = 0; b < blocks.size(); ++b) {

@@ -271,14 +271,15 @@ TEST(Planner, WarmStartOfTheCruiseTakesAtMostOneIteration) {
 }
 
 TEST(Planner, WarmStartsAcrossTheSuiteStayWithinTheirMeasuredIterations) {
-  // Most iterations of a warm cycle in the first 10 self-replay cycles, as measured (deterministic;
-  // + 1 for other compilers' rounding).
+  // Most iterations of a warm cycle in the first 10 self-replay cycles, as measured with
+  // warm_tail_steps 3 (deterministic; + 1 for other compilers' rounding; with the old shift:
+  // u_turn and coarse_bend 4, lane_change and high_speed_curve 3, yield_oncoming 8).
   const std::map<std::string, int> measured = {{"fig5_obstacle", 11},   {"obstacle_accelerate", 3},
                                                {"cruise_6s", 0},        {"narrow_passage", 1},
-                                               {"s_curve", 6},          {"u_turn", 4},
-                                               {"coarse_bend", 4},      {"lane_change", 3},
-                                               {"standstill_start", 3}, {"high_speed_curve", 3},
-                                               {"yield_oncoming", 8}};
+                                               {"s_curve", 6},          {"u_turn", 2},
+                                               {"coarse_bend", 2},      {"lane_change", 2},
+                                               {"standstill_start", 3}, {"high_speed_curve", 2},
+                                               {"yield_oncoming", 6}};
   for (const auto& b : builtin_problems()) {
     if (!b.feasible) continue;
     ASSERT_TRUE(measured.count(b.name)) << b.name;
@@ -297,6 +298,44 @@ TEST(Planner, WarmStartsAcrossTheSuiteStayWithinTheirMeasuredIterations) {
     }
     EXPECT_LE(most, measured.at(b.name) + 1) << b.name;
   }
+}
+
+// Closing in on a stop 40 m ahead (a travel limit fixed on the road, as behind a queue): the
+// limit's row is active at the horizon's end, and its multiplier must stay at the end of the
+// shifted warm start (warm_tail_steps) instead of moving one step inwards, where the new
+// optimum has the row inactive. Iterations per warm cycle, deterministic.
+int most_warm_iterations_before_a_stop(int warm_tail_steps, int* total) {
+  PlanningProblem p = builtin_problem("cruise_6s").problem;
+  const double stop_x = p.start.x + 40.0;  // straight road along +x
+  p.max_travel = stop_x - p.start.x;
+  SolverOptions o = unhurried();
+  o.warm_tail_steps = warm_tail_steps;
+  Planner planner(o);
+  PlanResult prev = planner.plan(p);
+  EXPECT_TRUE(has_trajectory(prev.status)) << prev.message;
+  int most = 0;
+  *total = 0;
+  for (int cycle = 0; cycle < 10 && has_trajectory(prev.status); ++cycle) {
+    p.start = prev.states[1];
+    p.max_travel = stop_x - p.start.x;
+    const PlanResult r = planner.plan(p, &prev.warm_start, 0.1);
+    EXPECT_TRUE(has_trajectory(r.status)) << "cycle " << cycle << ": " << r.message;
+    EXPECT_TRUE(r.warm_started) << "cycle " << cycle;
+    most = std::max(most, r.iterations);
+    *total += r.iterations;
+    prev = r;
+  }
+  return most;
+}
+
+TEST(Planner, WarmStartKeepsTheEndsMultipliersAtTheEnd) {
+  int kept = 0, moved = 0;
+  const int most_kept = most_warm_iterations_before_a_stop(3, &kept);
+  const int most_moved = most_warm_iterations_before_a_stop(0, &moved);
+  EXPECT_LE(most_kept, 5) << "total " << kept;    // measured: 5
+  EXPECT_LE(kept, 28);                            // measured: 26 in 10 cycles
+  EXPECT_GE(moved, 50) << "most " << most_moved;  // measured: 56 (most 7) with the old shift
+  EXPECT_LT(kept, moved);
 }
 
 TEST(Planner, HuberKeepsTheLaneChangeGentle) {

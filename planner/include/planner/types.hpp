@@ -137,9 +137,12 @@ struct SolverOptions {
   double warm_bound_push = 1e-9;         ///< warm start: Ipopt warm_start_bound_push/frac
   double warm_slack_push = 1e-2;         ///< ... warm_start_slack_bound_push/frac
   double warm_mult_push = 1e-9;          ///< ... warm_start_mult_bound_push
-  /// Warm start: the shifted plan keeps the previous plan's last warm_tail_steps steps at the
-  /// same time to go and is extended before them (see shift_trajectory); 0: extended at its end.
-  int warm_tail_steps = 0;
+  /// Warm start: the shifted plan and its multipliers keep the previous plan's last
+  /// warm_tail_steps steps at the same time to go and are extended before them (see
+  /// shift_trajectory, shift_multipliers); 0: extended at the end. 3: the end's multipliers
+  /// (inequality rows active at the horizon's end) stay at the end, where the new optimum has
+  /// them; closed-loop replay 45.5 -> 76.4 % of warm cycles in <= 3 iterations (README).
+  int warm_tail_steps = 3;
   int mumps_mem_percent = 10;
   /// Initial guess: the paper's P-controller tracks the reference line; with this set it tracks
   /// the reference clamped into the corridor (moving over before an obstacle).
