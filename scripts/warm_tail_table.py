@@ -10,8 +10,8 @@ trajectory; the plan's quality against the tight solve (tol 1e-8) from the same 
 (dpos_m: the largest position difference of the states, p50 / p99 / max; dobj: the objective
 above the tight solve's, p99 and max); and which local optimum the start leads to: the cycles
 whose tight objective is lower / higher than BASE's tight objective by more than 1e-6
-relative (a different start can end in another local optimum). Prints Markdown tables (with
---per-run also one row per run and candidate).
+relative (a different start can end in another local optimum). Prints a Markdown table (with
+--per-run also one row per run with each candidate's figures).
 """
 import csv
 import glob
@@ -93,9 +93,25 @@ def main():
     table(cands, None)
     print(f"\n(warm cycles of {len(cands[0][1])} recorded runs: {', '.join(cands[0][1])})")
     if per_run:
-        for run in cands[0][1]:
-            print(f"\n{run}\n\n{HEAD}")
-            table(cands, {run})
+        compact(cands)
+
+
+def compact(cands):
+    """One row per run: each candidate's share in <= 3 iterations, iterations p50 / p90, and
+    its plans' p99 position difference and objective excess against its own tight solve."""
+    names = " | ".join(f"{c[0]}: ≤ 3 it, p50 / p90, dpos p99 m, dobj p99" for c in cands)
+    print(f"\n| run | warm cycles | {names} |\n" + "|---" * (2 + len(cands)) + "|")
+    for run in cands[0][1]:
+        cells = []
+        for _, cfg_runs, _ in cands:
+            rows = list(cfg_runs.get(run, {}).values())
+            it = [int(r["iterations"]) for r in rows]
+            dpos = [float(r["dpos_m"]) for r in rows if r["dpos_m"]]
+            dobj = [float(r["dobj"]) for r in rows if r["dobj"]]
+            cells.append(f"{100 * sum(i <= 3 for i in it) / max(1, len(it)):.1f} %, "
+                         f"{pct(it, 0.5)} / {pct(it, 0.9)}, {pct(dpos, 0.99):.1e}, "
+                         f"{pct(dobj, 0.99):.1e}")
+        print(f"| {run} | {len(cands[0][1][run])} | " + " | ".join(cells) + " |")
 
 
 if __name__ == "__main__":
