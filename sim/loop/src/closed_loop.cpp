@@ -59,6 +59,7 @@ ClosedLoop::ClosedLoop(const Scenario& sc, const RoadNetwork& net, World& world,
       ego_(start_state(sc, net)),
       path_(RoutePath::build(net, sc.ego.route, sc.ego.start_lane, sc.file)),
       reach_(path_, road_),
+      drivable_(drivable_reference()),
       actor_paths_(net),
       s_goal_(path_.s_of(sc.ego.goal_edge, sc.ego.goal_pos)),
       s_ego_(path_.s_of(sc.ego.route[0], sc.ego.start_pos)),
@@ -137,6 +138,7 @@ void ClosedLoop::change_lane_if_due() {
   const int ri = std::max(0, path_.pieces()[path_.piece_at(s_ego_)].route_index);
   path_ = RoutePath::build(net_, sc_.ego.route, sc_.ego.start_lane, sc_.file, ri, lc.lane);
   reach_ = RoadReach(path_, road_);
+  drivable_ = drivable_reference();
   lane_epoch_ = 1;
 }
 
@@ -185,7 +187,34 @@ planner::PlanningProblem ClosedLoop::problem_for(const CorridorBuild& cb) const 
   prob.dt = setup_.dt;
   prob.max_travel = cb.max_travel;
   prob.moving_obstacles = cb.moving;
+  use_drivable_reference(cb, prob);
   return prob;
+}
+
+// The reference bends no sharper than 70 % of the car's tightest curvature (radius 7 m for the
+// default car), and moves inside a bend only where the road leaves half the car's width and the
+// obstacle margin beside it.
+DrivableReference ClosedLoop::drivable_reference() const {
+  DrivableReferenceOptions o;
+  o.kappa_max = 0.7 * setup_.limits.kappa_max(veh_);
+  o.clearance = 0.5 * veh_.width + sc_.loop.obstacle_margin;
+  return DrivableReference(path_, &reach_, o);
+}
+
+// Only where the window has a bent sample: elsewhere the problem is the corridor builder's. The
+// travel limit, measured along the centre line, is carried over to the bent line's arc length.
+void ClosedLoop::use_drivable_reference(const CorridorBuild& cb,
+                                        planner::PlanningProblem& prob) const {
+  if (!drivable_.moved_within(cb.window_s0, cb.window_s1)) return;
+  const bool extended = cb.window_s1 >= path_.length() - 1e-6;
+  prob.reference = drivable_.slice(cb.window_s0, cb.window_s1);
+  if (extended && !cb.reference.empty()) prob.reference.push_back(cb.reference.back());
+  if (cb.max_travel >= 0.0) {
+    const double limit_s = cb.ego_s + cb.max_travel;
+    prob.max_travel = std::max(0.0, drivable_.arc_at(limit_s) - drivable_.arc_at(cb.ego_s));
+    // Past the route's end the extension is straight on both lines.
+    if (limit_s > path_.length()) prob.max_travel += limit_s - std::max(cb.ego_s, path_.length());
+  }
 }
 
 PlannedCycle ClosedLoop::plan(const planner::PlanningProblem& prob, const CorridorBuild& cb) {

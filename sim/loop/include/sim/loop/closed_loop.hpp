@@ -14,6 +14,7 @@
 #include "sim/io/problem_log.hpp"
 #include "sim/loop/actor_paths.hpp"
 #include "sim/loop/corridor_builder.hpp"
+#include "sim/loop/drivable_reference.hpp"
 #include "sim/loop/ego.hpp"
 #include "sim/loop/fallback.hpp"
 #include "sim/loop/monitor.hpp"
@@ -64,6 +65,8 @@ class ClosedLoop {
   void change_lane_if_due();
   CorridorBuild build_corridor_now(double* ms);
   planner::PlanningProblem problem_for(const CorridorBuild& cb) const;
+  DrivableReference drivable_reference() const;
+  void use_drivable_reference(const CorridorBuild& cb, planner::PlanningProblem& prob) const;
   PlannedCycle plan(const planner::PlanningProblem& p, const CorridorBuild& cb);
   void record(const planner::PlanningProblem& p, const PlannedCycle& pc, const CorridorBuild& cb,
               double corridor_ms);
@@ -87,8 +90,9 @@ class ClosedLoop {
   RoadSurface road_;
   EgoVehicle ego_;
   RoutePath path_;
-  RoadReach reach_;         ///< of road_ beside path_, to clip the corridor to
-  ActorPaths actor_paths_;  ///< the lanes the traffic will drive along
+  RoadReach reach_;             ///< of road_ beside path_, to clip the corridor to
+  DrivableReference drivable_;  ///< path_'s centre line bent where the car cannot follow it
+  ActorPaths actor_paths_;      ///< the lanes the traffic will drive along
   int lane_epoch_ = 0;
   const double s_goal_;
   double s_ego_;

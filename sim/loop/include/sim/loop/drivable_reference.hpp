@@ -1,0 +1,72 @@
+#pragma once
+/// @file drivable_reference.hpp
+/// The planner's reference line at bends the car cannot follow (issue 8, stalls at sharp bends).
+/// The lane's centre line turns sharper than the car's turning radius at many junctions of the
+/// real maps (a corner of 60-100 degrees between two straight lanes, or a junction's internal
+/// lane bent to 3-4 m). The lateral cost pulls the car onto that centre line up to the corner;
+/// there it turns at its tightest, swings out, arrives pointing past the turn with its front at
+/// the outer side, and stands (no forward motion keeps it inside the corridor). A driver cuts
+/// such a bend: starts turning before it, is at the inner side at its apex. The drivable
+/// reference is the centre line bent to at most a curvature the car can drive (with a margin),
+/// moved towards the inside of the bend only as far as the road surface leaves the car room. It
+/// only places the lateral cost; the corridor (the constraints) and the road-departure check are
+/// unchanged.
+
+#include <vector>
+
+#include "planner/types.hpp"
+#include "sim/loop/road_reach.hpp"
+#include "sim/scenario/route_path.hpp"
+
+namespace sim {
+
+struct DrivableReferenceOptions {
+  double step = 0.5;          ///< samples along the centre line [m]
+  double kappa_max = 0.14;    ///< curvature the line may have at most [1/m]
+  double max_shift = 2.0;     ///< a sample moves at most this far sideways [m]
+  double clearance = 1.25;    ///< ... and stays this far inside the road's reach [m]
+  int max_iterations = 4000;  ///< smoothing sweeps at most
+  double moved_m = 1e-3;      ///< samples moved less than this count as unmoved [m]
+};
+
+/// Samples `points` (about `step` apart, the first and last fixed) bent so that the three-point
+/// curvature (over neighbours two samples apart) is at most kappa_max where the room allows:
+/// the samples around every sharper sample are moved towards the mean of their neighbours
+/// (Laplacian smoothing, which moves a corner towards its inside and spreads its turn), and each
+/// sample moves from where it was at most room_left[i] (a move to the left of the line's
+/// direction there) or room_right[i] (to the right). Pure function of its inputs.
+std::vector<Point2> bend_to_curvature(const std::vector<Point2>& points,
+                                      const std::vector<double>& room_left,
+                                      const std::vector<double>& room_right, double kappa_max,
+                                      int max_iterations);
+
+/// Largest three-point curvature (neighbours `span` samples apart) of a polyline [1/m].
+double max_curvature(const std::vector<Point2>& points, int span = 2);
+
+/// A route's centre line bent to a curvature the car can drive, sampled at the route's arc
+/// lengths (sample k at s = k step of the route), so that every cycle's window slices the same
+/// line (warm starts see the same reference from cycle to cycle).
+class DrivableReference {
+ public:
+  DrivableReference() = default;
+  /// `reach` may be null (no room: the line stays the centre line).
+  DrivableReference(const RoutePath& path, const RoadReach* reach,
+                    const DrivableReferenceOptions& o);
+
+  /// True if some sample between the route's arc lengths s0 and s1 was moved.
+  bool moved_within(double s0, double s1) const;
+  /// The bent line between the route's arc lengths s0 and s1 (clamped to the route).
+  Polyline2 slice(double s0, double s1) const;
+  /// Arc length along the bent line at the route's arc length s (clamped) [m].
+  double arc_at(double s) const;
+
+ private:
+  double step_ = 0.5, length_ = 0.0, moved_m_ = 1e-3;
+  std::vector<Point2> line_;   ///< at s = k step_, the last at length_
+  std::vector<double> s_;      ///< route arc length of each sample
+  std::vector<double> arc_;    ///< arc length along line_
+  std::vector<double> shift_;  ///< how far each sample moved [m]
+  Point2 at(double s) const;
+};
+
+}  // namespace sim
