@@ -3,6 +3,7 @@
 add_library(sim_loop
   src/actor.cpp
   src/actor_paths.cpp
+  src/bend_easing.cpp
   src/closed_loop.cpp
   src/corridor_actors.cpp
   src/corridor_builder.cpp

@@ -191,14 +191,19 @@ planner::PlanningProblem ClosedLoop::problem_for(const CorridorBuild& cb) const 
   return prob;
 }
 
-// The reference bends no sharper than 70 % of the car's tightest curvature (radius 7 m for the
-// default car), and moves inside a bend only where the road leaves half the car's width and the
-// obstacle margin beside it.
+// Bends sharper than 70 % of the car's tightest curvature (radius 7 m for the default car) are
+// eased, within the corridor's lanes and junction outlines (clipped to the road) less half the
+// car's width and the obstacle margin.
 DrivableReference ClosedLoop::drivable_reference() const {
   DrivableReferenceOptions o;
-  o.kappa_max = 0.7 * setup_.limits.kappa_max(veh_);
+  o.ease.kappa_max = 0.7 * setup_.limits.kappa_max(veh_);
   o.clearance = 0.5 * veh_.width + sc_.loop.obstacle_margin;
-  return DrivableReference(path_, &reach_, o);
+  CorridorRequest req;
+  req.net = &net_;
+  req.path = &path_;
+  req.mode = sc_.corridor;
+  req.road_reach = &reach_;
+  return DrivableReference(path_, road_extents(req, o.step), o);
 }
 
 // Only where the window has a bent sample: elsewhere the problem is the corridor builder's. The

@@ -73,4 +73,21 @@ CorridorBuild build_corridor(const CorridorRequest& r) {
   return out;
 }
 
+std::vector<std::pair<double, double>> road_extents(const CorridorRequest& r, double step) {
+  corridor::Window w;
+  w.s0 = 0.0;
+  w.s1 = r.path->length();
+  const corridor::Extents iv = corridor::path_extents(r, w);
+  const int m = std::max(1, static_cast<int>(std::ceil(w.s1 / step - 1e-9)));
+  std::vector<std::pair<double, double>> out(m + 1, {0.0, 0.0});
+  size_t piece = 0;
+  for (int k = 0; k <= m; ++k) {
+    const double s = std::min(k * step, w.s1);
+    while (piece + 1 < iv.size() && iv[piece].b < s) ++piece;
+    const corridor::Interval& x = iv[piece];
+    out[k] = {std::max(0.0, x.left_at(s)), std::max(0.0, -x.right_at(s))};
+  }
+  return out;
+}
+
 }  // namespace sim

@@ -1,6 +1,6 @@
-// The drivable reference (sim/loop/drivable_reference.hpp): a centre line bent at corners the car
-// cannot follow, within the room beside it; checked against independent geometry (curvature from
-// three points, distances to the original line, a mirrored corner).
+// The drivable reference (sim/loop/drivable_reference.hpp, bend_easing.hpp): a centre line eased
+// through corners the car cannot follow, within the room beside it; checked against independent
+// geometry (curvature from three points, distances to the original line, a mirrored corner).
 
 #include <gtest/gtest.h>
 
@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "sim/loop/corridor_builder.hpp"
 #include "sim/loop/drivable_reference.hpp"
 #include "sim/loop/road_reach.hpp"
 #include "sim/scenario/road_surface.hpp"
@@ -34,44 +35,65 @@ double off_corner(Point2 q, double turn) {
   return std::min(d0, d1);
 }
 
-TEST(DrivableReference, BendsASharpCornerToTheCurvatureWithinTheRoom) {
-  const double turn = 1.5, kappa = 0.14;
+TEST(DrivableReference, EasesASharpCornerWideInsideWideWithinTheRoom) {
+  const double turn = 1.5;  // 86 degrees to the left at the origin
   const std::vector<Point2> p = corner(turn);
-  const std::vector<double> room(p.size(), 4.0);
+  const std::vector<double> room(p.size(), 2.0);
   ASSERT_GT(max_curvature(p), 1.0);
-  const std::vector<Point2> b = bend_to_curvature(p, room, room, kappa, 20000);
+  const std::vector<Point2> b = ease_sharp_bends(p, room, room, EaseOptions{});
   ASSERT_EQ(b.size(), p.size());
-  EXPECT_LE(max_curvature(b), kappa * 1.001);
-  // The ends stay; samples far from the corner are not touched.
+  // Drivable by the default car (0.204 1/m at full lock), from a corner of 1.4 1/m.
+  EXPECT_LT(max_curvature(b), 0.18);
+  // The ends and the samples far from the corner stay.
   EXPECT_EQ(b.front().x, p.front().x);
   EXPECT_EQ(b.back().y, p.back().y);
   EXPECT_EQ(b[2].x, p[2].x);
   EXPECT_EQ(b[2].y, p[2].y);
-  // The apex moved to the inside of the left turn (towards the bisector's inner side) and
-  // nothing moved farther than the room from the original line.
-  const size_t apex = 60;  // the sample at the origin
-  ASSERT_NEAR(p[apex].x, 0.0, 1e-12);
-  EXPECT_GT(b[apex].y, 0.5);
-  EXPECT_LT(b[apex].x, 0.0);
-  for (const Point2& q : b) EXPECT_LE(off_corner(q, turn), 4.0 + 0.25 + 1e-9);
+  // Inside at the apex: the line passes the corner on its inner side, well clear of it ...
+  double closest = INFINITY;
+  Point2 at{};
+  for (const Point2& q : b) {
+    if (std::hypot(q.x, q.y) < closest) {
+      closest = std::hypot(q.x, q.y);
+      at = q;
+    }
+  }
+  EXPECT_GT(closest, 1.5);
+  EXPECT_GT(at.y, 0.0);
+  EXPECT_LT(at.x, 0.0);
+  // ... and wide before it (to the right of the first leg, y < 0) and after it.
+  double widest_before = 0.0, widest_after = 0.0;
+  for (const Point2& q : b) {
+    if (q.x < -3.0 && q.y < widest_before) widest_before = q.y;
+    const double u = q.x * std::cos(turn) + q.y * std::sin(turn);
+    const double side = -q.x * std::sin(turn) + q.y * std::cos(turn);
+    if (u > 3.0 && side > widest_after) widest_after = side;
+  }
+  EXPECT_LT(widest_before, -0.3);
+  EXPECT_GT(widest_after, 0.3);
+  // Nothing leaves the band.
+  for (const Point2& q : b) EXPECT_LE(off_corner(q, turn), 2.0 + 1e-6);
 }
 
 TEST(DrivableReference, NoRoomNoMove) {
   const std::vector<Point2> p = corner(1.2);
   const std::vector<double> none(p.size(), 0.0), some(p.size(), 0.6);
-  const std::vector<Point2> b = bend_to_curvature(p, none, none, 0.14, 4000);
-  for (size_t i = 0; i < p.size(); ++i) EXPECT_LE(off_corner(b[i], 1.2), 0.25 + 1e-9);
-  // With 0.6 m of room the curvature cannot get down to the bound; each sample stays within it.
-  const std::vector<Point2> c = bend_to_curvature(p, some, some, 0.14, 4000);
+  // Without room the samples only spread evenly along the line (which rounds the corner's
+  // vertex by less than half a step).
+  const std::vector<Point2> b = ease_sharp_bends(p, none, none, EaseOptions{});
+  for (size_t i = 0; i < p.size(); ++i) EXPECT_LE(off_corner(b[i], 1.2), 0.25);
+  // With 0.6 m of room the line cannot bend as gently as it would; it stays within the room.
+  const std::vector<Point2> c = ease_sharp_bends(p, some, some, EaseOptions{});
   EXPECT_GT(max_curvature(c), 0.14);
-  for (size_t i = 0; i < p.size(); ++i) EXPECT_LE(off_corner(c[i], 1.2), 0.6 + 0.25 + 1e-9);
+  EXPECT_LT(max_curvature(c), max_curvature(p));
+  for (size_t i = 0; i < p.size(); ++i) EXPECT_LE(off_corner(c[i], 1.2), 0.6 + 1e-6);
 }
 
 TEST(DrivableReference, StraightAndGentleLinesStay) {
   std::vector<Point2> straight;
   for (int k = 0; k <= 100; ++k) straight.push_back({0.5 * k, 0.1 * 0.5 * k});
   const std::vector<double> room(straight.size(), 3.0);
-  const std::vector<Point2> b = bend_to_curvature(straight, room, room, 0.14, 4000);
+  const std::vector<Point2> b = ease_sharp_bends(straight, room, room, EaseOptions{});
   for (size_t i = 0; i < b.size(); ++i) {
     EXPECT_EQ(b[i].x, straight[i].x);
     EXPECT_EQ(b[i].y, straight[i].y);
@@ -80,7 +102,7 @@ TEST(DrivableReference, StraightAndGentleLinesStay) {
   std::vector<Point2> arc;
   for (int k = 0; k <= 60; ++k)
     arc.push_back({10.0 * std::sin(0.05 * k), 10.0 - 10.0 * std::cos(0.05 * k)});
-  const std::vector<Point2> c = bend_to_curvature(arc, room, room, 0.14, 4000);
+  const std::vector<Point2> c = ease_sharp_bends(arc, room, room, EaseOptions{});
   for (size_t i = 0; i < c.size(); ++i) EXPECT_EQ(c[i].y, arc[i].y);
 }
 
@@ -90,8 +112,8 @@ TEST(DrivableReference, MirroredCornerGivesTheMirroredLine) {
   for (Point2& q : m) q.y = -q.y;
   const std::vector<double> wide(p.size(), 3.0), narrow(p.size(), 1.0);
   // Room on the inside: left for the left turn, right for the mirrored right turn.
-  const std::vector<Point2> b = bend_to_curvature(p, wide, narrow, 0.14, 8000);
-  const std::vector<Point2> c = bend_to_curvature(m, narrow, wide, 0.14, 8000);
+  const std::vector<Point2> b = ease_sharp_bends(p, wide, narrow, EaseOptions{});
+  const std::vector<Point2> c = ease_sharp_bends(m, narrow, wide, EaseOptions{});
   for (size_t i = 0; i < b.size(); ++i) {
     EXPECT_NEAR(c[i].x, b[i].x, 1e-9);
     EXPECT_NEAR(c[i].y, -b[i].y, 1e-9);
@@ -118,13 +140,18 @@ TEST(DrivableReference, RouteSliceCutsTheBendAndKeepsArcLengths) {
   const RoadSurface road(net);
   const RoadReach reach(path, road);
   DrivableReferenceOptions o;
-  const DrivableReference d(path, &reach, o);
+  CorridorRequest req;
+  req.net = &net;
+  req.path = &path;
+  req.mode = CorridorMode::kWholeRoad;
+  req.road_reach = &reach;
+  const DrivableReference d(path, road_extents(req, o.step), o);
   EXPECT_TRUE(d.moved_within(50.0, 70.0));
   EXPECT_FALSE(d.moved_within(0.0, 30.0));
-  const Polyline2 line = d.slice(40.0, 80.0);
-  EXPECT_LE(max_curvature(line), o.kappa_max * 1.01);
+  const Polyline2 line = d.slice(30.0, 95.0);
+  EXPECT_LE(max_curvature(line), o.ease.kappa_max);
   // The slice starts and ends on the centre line (the bend is inside it).
-  const Point2 a = path.point_at(40.0), b = path.point_at(80.0);
+  const Point2 a = path.point_at(30.0), b = path.point_at(95.0);
   EXPECT_NEAR(line.front().x, a.x, 1e-9);
   EXPECT_NEAR(line.back().y, b.y, 1e-9);
   // Arc lengths grow along the route, and cutting the corner makes the bent line shorter.
@@ -136,7 +163,7 @@ TEST(DrivableReference, RouteSliceCutsTheBendAndKeepsArcLengths) {
   EXPECT_LT(d.arc_at(path.length()), path.length() - 0.1);
   EXPECT_NEAR(d.arc_at(30.0), 30.0, 1e-9);
   // Without a road surface there is no room: nothing moves.
-  const DrivableReference none(path, nullptr, o);
+  const DrivableReference none(path, {}, o);
   EXPECT_FALSE(none.moved_within(0.0, path.length()));
 }
 

@@ -79,4 +79,9 @@ std::pair<double, double> lane_extent(const RoadNetwork& net, const Lane& lane, 
 
 CorridorBuild build_corridor(const CorridorRequest& r);
 
+/// How far the corridor reaches to each side of the route's centre line with no actor on the
+/// road (the lanes of r.mode and the junctions' outlines, clipped to r.road_reach), at s = k step
+/// for k = 0 .. ceil(length / step) (the last at the route's end): (left, right), both >= 0 [m].
+std::vector<std::pair<double, double>> road_extents(const CorridorRequest& r, double step);
+
 }  // namespace sim

@@ -12,45 +12,33 @@
 /// only places the lateral cost; the corridor (the constraints) and the road-departure check are
 /// unchanged.
 
+#include <utility>
 #include <vector>
 
 #include "planner/types.hpp"
-#include "sim/loop/road_reach.hpp"
+#include "sim/loop/bend_easing.hpp"
 #include "sim/scenario/route_path.hpp"
 
 namespace sim {
 
 struct DrivableReferenceOptions {
-  double step = 0.5;          ///< samples along the centre line [m]
-  double kappa_max = 0.14;    ///< curvature the line may have at most [1/m]
-  double max_shift = 2.0;     ///< a sample moves at most this far sideways [m]
-  double clearance = 1.25;    ///< ... and stays this far inside the road's reach [m]
-  int max_iterations = 4000;  ///< smoothing sweeps at most
-  double moved_m = 1e-3;      ///< samples moved less than this count as unmoved [m]
+  double step = 0.5;        ///< samples along the centre line [m]
+  double max_shift = 2.0;   ///< a sample moves at most this far sideways [m]
+  double clearance = 1.25;  ///< ... and stays this far inside the road's extents [m]
+  double moved_m = 1e-3;    ///< samples moved less than this count as unmoved [m]
+  EaseOptions ease;         ///< ease.kappa_max: the curvature the car drives comfortably
 };
 
-/// Samples `points` (about `step` apart, the first and last fixed) bent so that the three-point
-/// curvature (over neighbours two samples apart) is at most kappa_max where the room allows:
-/// the samples around every sharper sample are moved towards the mean of their neighbours
-/// (Laplacian smoothing, which moves a corner towards its inside and spreads its turn), and each
-/// sample moves from where it was at most room_left[i] (a move to the left of the line's
-/// direction there) or room_right[i] (to the right). Pure function of its inputs.
-std::vector<Point2> bend_to_curvature(const std::vector<Point2>& points,
-                                      const std::vector<double>& room_left,
-                                      const std::vector<double>& room_right, double kappa_max,
-                                      int max_iterations);
-
-/// Largest three-point curvature (neighbours `span` samples apart) of a polyline [1/m].
-double max_curvature(const std::vector<Point2>& points, int span = 2);
-
-/// A route's centre line bent to a curvature the car can drive, sampled at the route's arc
-/// lengths (sample k at s = k step of the route), so that every cycle's window slices the same
-/// line (warm starts see the same reference from cycle to cycle).
+/// A route's centre line eased through its sharp bends (ease_sharp_bends) within the room the
+/// road leaves beside it, once per route: every sample carries the route's arc length where it
+/// came from, so that every cycle's window slices the same line (warm starts see the same
+/// reference from cycle to cycle).
 class DrivableReference {
  public:
   DrivableReference() = default;
-  /// `reach` may be null (no room: the line stays the centre line).
-  DrivableReference(const RoutePath& path, const RoadReach* reach,
+  /// `extents`: how far the road reaches to the (left, right) of the centre line at s = k o.step
+  /// (road_extents); a sample missing there has no room (the line stays the centre line).
+  DrivableReference(const RoutePath& path, const std::vector<std::pair<double, double>>& extents,
                     const DrivableReferenceOptions& o);
 
   /// True if some sample between the route's arc lengths s0 and s1 was moved.
