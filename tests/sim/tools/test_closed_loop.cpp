@@ -218,11 +218,12 @@ TEST(ClosedLoop, IterationBudgetMakesRunsMachineIndependent) {
   EXPECT_EQ(slurp(a.dir / "trajectory.csv"), slurp(b.dir / "trajectory.csv"));
   EXPECT_EQ(a.summary["time_cutoff_cycles"], 0);
   EXPECT_EQ(a.summary["reproducible"], true);
-  // Each solve within the budget (a cycle's iterations count a stall retry's cold solve too).
+  // Each solve within its budget (a cycle's iterations count a stall retry's cold solve too,
+  // which has three times the cycle's: run_settings.cpp's rescue_options).
   for (const auto& row : read_csv(a.dir / "cycles.csv")) {
     const int all = std::stoi(row.at("iterations")), retry = std::stoi(row.at("retry_iterations"));
     EXPECT_LE(all - retry, 60) << "cycle " << row.at("cycle");
-    EXPECT_LE(retry, 60) << "cycle " << row.at("cycle");
+    EXPECT_LE(retry, 3 * 60) << "cycle " << row.at("cycle");
   }
   std::ifstream in(a.dir / "run.json");
   const nlohmann::json rj = nlohmann::json::parse(in);
