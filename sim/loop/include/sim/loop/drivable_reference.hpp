@@ -5,11 +5,11 @@
 /// real maps (a corner of 60-100 degrees between two straight lanes, or a junction's internal
 /// lane bent to 3-4 m). The lateral cost pulls the car onto that centre line up to the corner;
 /// there it turns at its tightest, swings out, arrives pointing past the turn with its front at
-/// the outer side, and stands (no forward motion keeps it inside the corridor). A driver cuts
-/// such a bend: starts turning before it, is at the inner side at its apex. The drivable
-/// reference is the centre line bent to at most a curvature the car can drive (with a margin),
-/// moved towards the inside of the bend only as far as the road surface leaves the car room. It
-/// only places the lateral cost; the corridor (the constraints) and the road-departure check are
+/// the outer side, and stands (no forward motion keeps it inside the corridor). A driver takes
+/// such a bend wide before it, at the inner side at its apex and wide after it. The drivable
+/// reference is the centre line eased so (ease_sharp_bends) within the corridor's actor-free
+/// extents less half the car's width and a margin. It only places the lateral cost; the corridor
+/// (the constraints), the travel limits and the collision and road-departure checks are
 /// unchanged.
 
 #include <utility>
