@@ -3,12 +3,14 @@
 add_library(sim_loop
   src/actor.cpp
   src/actor_paths.cpp
+  src/bend_easing.cpp
   src/closed_loop.cpp
   src/corridor_actors.cpp
   src/corridor_builder.cpp
   src/corridor_extents.cpp
   src/corridor_limits.cpp
   src/corridor_sides.cpp
+  src/drivable_reference.cpp
   src/prediction.cpp
   src/ego.cpp
   src/fallback.cpp
