@@ -259,8 +259,8 @@ void cut_out(const Scene& sc, const Actor& a, const OrientedBox& box, Extents& i
 }
 
 // The nearest oncoming and crossing vehicles, predicted over the horizon.
-std::vector<planner::MovingObstacle> predict_nearest(const CorridorRequest& r,
-                                                     std::vector<Moving> moving) {
+std::vector<planner::MovingObstacle> predict_nearest(const Scene& sc, std::vector<Moving> moving) {
+  const CorridorRequest& r = sc.r;
   const auto ego_distance = [&](const Moving& o) {
     return std::hypot(o.actor->box.x - r.ego.x, o.actor->box.y - r.ego.y);
   };
@@ -277,6 +277,8 @@ std::vector<planner::MovingObstacle> predict_nearest(const CorridorRequest& r,
     // lanes connect, at once and into the ego: hersfeld_passable-13).
     if (o.actor->path != nullptr && o.direction < 0) {
       out.push_back(predict_on_own_path(*o.actor->path, *o.actor, n_states, r.dt, margins));
+      hold_behind(*r.path, sc.w.ego_s, sc.w.ego_s - r.vehicle.rear_overhang, sc.lane_half,
+                  &out.back());
       continue;
     }
     out.push_back(o.along_path ? predict_along(*r.path, *o.actor, o.s, o.lateral, o.direction,
@@ -302,7 +304,7 @@ ActorsPlaced place_actors(const CorridorRequest& r, const Window& w, Extents& iv
       cut_out(sc, a, *box, iv, pl);
   }
   close_bays(iv, pl.parked_notches, *r.path, w.s0);
-  pl.out.moving = predict_nearest(r, std::move(pl.moving));
+  pl.out.moving = predict_nearest(sc, std::move(pl.moving));
   return std::move(pl.out);
 }
 

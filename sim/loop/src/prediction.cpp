@@ -11,12 +11,15 @@ namespace {
 
 // How far the route's heading may turn from where the vehicle is before it stops following it.
 constexpr double kRouteTurnsAway = 0.5;  // [rad]
+// A vehicle off its lane's centre (swinging wide in a turn) is back on it after this long [s].
+constexpr double kBackToCentre = 2.0;
 
 // Along the path from s at `lateral` in `direction` at the actor's speed; where the path's
 // heading turns more than `turns_away` from its heading at s (or ends), straight on.
+// The lateral offset fades linearly to 0 over `fade_s` (infinite: kept).
 planner::MovingObstacle follow(const RoutePath& path, const Actor& a, double s, double lateral,
                                int direction, int n, double dt, const PredictionMargins& m,
-                               double turns_away);
+                               double turns_away, double fade_s = INFINITY);
 
 }  // namespace
 
@@ -35,16 +38,19 @@ planner::MovingObstacle predict_along(const RoutePath& path, const Actor& a, dou
 planner::MovingObstacle predict_on_own_path(const RoutePath& own, const Actor& a, int n, double dt,
                                             const PredictionMargins& m) {
   const planner::Projection p = own.project_near({a.box.x, a.box.y}, 0.0, 0.0, 100.0);
-  // Its offset from its lane's centre, at most a metre (a car swinging wide in a turn).
+  // Its offset from its lane's centre, at most a metre (a car swinging wide in a turn), back to
+  // the centre over kBackToCentre: kept all along, the offset of a car seen cutting a bend moved
+  // its whole prediction a metre towards the ego's lane, onto a waiting ego
+  // (hersfeld_passable-3).
   const double lateral = std::clamp(p.dist, -1.0, 1.0);
-  return follow(own, a, p.s, lateral, +1, n, dt, m, INFINITY);
+  return follow(own, a, p.s, lateral, +1, n, dt, m, INFINITY, kBackToCentre);
 }
 
 namespace {
 
-planner::MovingObstacle follow(const RoutePath& path, const Actor& a, double s, double lateral,
+planner::MovingObstacle follow(const RoutePath& path, const Actor& a, double s, double lateral0,
                                int direction, int n, double dt, const PredictionMargins& m,
-                               double turns_away) {
+                               double turns_away, double fade_s) {
   planner::MovingObstacle o;
   o.id = a.id;
   o.boxes.reserve(n);
@@ -65,6 +71,7 @@ planner::MovingObstacle follow(const RoutePath& path, const Actor& a, double s, 
     const Point2 c = path.point_at(s_last);
     const double h = path.heading_at(s_last);
     const double along = si - s_last;  // beyond the followed part: straight on (signed)
+    const double lateral = lateral0 * std::max(0.0, 1.0 - t / fade_s);
     const double nx = -std::sin(h), ny = std::cos(h);
     o.boxes.push_back({c.x + along * std::cos(h) + lateral * nx,
                        c.y + along * std::sin(h) + lateral * ny,
@@ -89,6 +96,22 @@ planner::MovingObstacle predict_straight(const Actor& a, int n, double dt,
                        a.box.length + 2.0 * (m.side + m.growth * t), a.box.width + 2.0 * m.side});
   }
   return o;
+}
+
+void hold_behind(const RoutePath& route, double s_hint, double s_rear, double lane_half,
+                 planner::MovingObstacle* o) {
+  constexpr double kAligned = 0.5;  // [rad]
+  for (size_t i = 0; i < o->boxes.size(); ++i) {
+    const planner::PredictedBox& b = o->boxes[i];
+    const planner::Projection p = route.project_near({b.x, b.y}, s_hint, 60.0, 60.0);
+    const double on = std::clamp(p.s, 0.0, route.length());
+    const double rel = std::remainder(b.heading - route.heading_at(on), 2.0 * planner::kPi);
+    if (std::abs(p.dist) < lane_half && std::abs(rel) < kAligned && p.s + 0.5 * b.length < s_rear) {
+      const planner::PredictedBox held = o->boxes[i > 0 ? i - 1 : 0];
+      for (size_t j = i; j < o->boxes.size(); ++j) o->boxes[j] = held;
+      return;
+    }
+  }
 }
 
 }  // namespace sim

@@ -82,6 +82,11 @@ RescueTrigger RescuePolicy::trigger(const PlanResult& r, const planner::Planning
   // A warm start that fails (it timed out or converged to an infeasible point): the shifted plan
   // can sit in a basin the P-controller guess avoids.
   if (r.warm_started && !has_plan) return RescueTrigger::kWarmFailed;
+  // A cold solve cut off at the cycle's budget may converge with the rescue's: with a predicted
+  // vehicle the warm start is often dropped (it runs into the vehicle), and the cold solve then
+  // needed 83 iterations where the cycle has 60 (hersfeld_passable-56).
+  if (!r.warm_started && r.status == planner::PlanStatus::kTimeout)
+    return RescueTrigger::kColdTimedOut;
   if (!has_plan || !r.warm_started) return RescueTrigger::kNone;
   // A warm start can stay in the local optimum of stopping before an obstacle it could pass
   // (the previous plans approached it slowing down): the plan barely moves in its first seconds
@@ -110,7 +115,7 @@ KeptPlan RescuePolicy::merge(PlanResult* r, PlanResult cold, RescueTrigger why) 
   const bool any_cut = r->cut_off_by_time || cold.cut_off_by_time;
   KeptPlan kept = KeptPlan::kWarm;
   if (planner::has_trajectory(cold.status) &&
-      (why == RescueTrigger::kWarmFailed || cold.objective < r->objective)) {
+      (why != RescueTrigger::kStalled || cold.objective < r->objective)) {
     *r = std::move(cold);
     kept = KeptPlan::kCold;
     fruitless_ = 0;

@@ -264,8 +264,12 @@ class SumoWorldT final : public World {
   // A flow's vehicle enters at full speed at the start of its first lane; with the ego there
   // (in the middle of passing a parked car on that lane, which SUMO does not see it occupy),
   // it appeared 5 m from the ego at 8 m/s and hit it (issue 8: hersfeld_passable-62). It waits
-  // until the ego is this far from the entry [m].
-  static constexpr double kEntryClear = 20.0;
+  // until the ego is this far from the entry [m]: as far as the corridor builder looks for
+  // oncoming traffic beyond its window, so that no car appears where a real one would have been
+  // seen coming. At 20 m, oncoming cars appeared 22-36 m ahead of an ego passing a parked car
+  // in their lane, closing at 15-19 m/s, where no plan could avoid them (berlin_passable-46,
+  // hersfeld_passable-4, -28).
+  static constexpr double kEntryClear = 60.0;
 
   void insert_flows() {
     const double t = Simulation::getTime();

@@ -44,4 +44,14 @@ planner::MovingObstacle predict_on_own_path(const RoutePath& own, const Actor& a
 planner::MovingObstacle predict_straight(const Actor& a, int n, double dt,
                                          const PredictionMargins& m);
 
+/// A vehicle predicted into the ego's lane behind the ego, in the ego's direction, follows it
+/// (SUMO's car-following sees the ego on that lane): from the first box whose centre is within
+/// `lane_half` of `route` (projected near `s_hint`), heading within 0.5 rad of the route's, and
+/// whose front is behind `s_rear` (the ego's rear bumper now, which it never comes back behind),
+/// every box stays where the one before it was (all where the first is one). Predicted on through
+/// the ego, a car turning in behind it claimed the place of a ego slowing down to wait
+/// (hersfeld_passable-36).
+void hold_behind(const RoutePath& route, double s_hint, double s_rear, double lane_half,
+                 planner::MovingObstacle* o);
+
 }  // namespace sim

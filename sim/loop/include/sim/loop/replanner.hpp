@@ -18,8 +18,9 @@ namespace sim {
 using PlanFunction = std::function<planner::PlanResult(
     const planner::PlanningProblem&, const planner::WarmStart*, double elapsed_s)>;
 
-/// Why a cycle is re-solved cold.
-enum class RescueTrigger { kNone, kWarmFailed, kStalled };
+/// Why a cycle is re-solved cold: the warm solve failed, a cold solve ran out of iterations
+/// without a feasible iterate (the rescue's budget is larger), or the plan stalled.
+enum class RescueTrigger { kNone, kWarmFailed, kColdTimedOut, kStalled };
 /// Which plan a re-solved cycle kept ("", "warm", "cold": the `kept` column of cycles.csv).
 enum class KeptPlan { kNotRetried, kWarm, kCold };
 const char* to_string(KeptPlan k);
