@@ -190,7 +190,9 @@ planner::PlanningProblem ClosedLoop::problem_for(const CorridorBuild& cb) const 
 
 PlannedCycle ClosedLoop::plan(const planner::PlanningProblem& prob, const CorridorBuild& cb) {
   const auto tp = Clock::now();
-  PlannedCycle pc = replanner_.plan(prob, !cb.lead_id.empty(), t_, s_ego_);
+  planner::PlanningProblem tight = prob;
+  tight.moving_obstacles = cb.moving_tight;
+  PlannedCycle pc = replanner_.plan(prob, !cb.lead_id.empty(), t_, s_ego_, &tight);
   stats_.plan_ms += ms_since(tp);
   const PlanResult& r = pc.result;
   const bool ok = planner::has_trajectory(r.status);

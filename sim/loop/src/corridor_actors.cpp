@@ -258,34 +258,39 @@ void cut_out(const Scene& sc, const Actor& a, const OrientedBox& box, Extents& i
   if (a.kind == Actor::Kind::kParked) pl.parked_notches.push_back({smin, smax, right_side, level});
 }
 
-// The nearest oncoming and crossing vehicles, predicted over the horizon.
-std::vector<planner::MovingObstacle> predict_nearest(const Scene& sc, std::vector<Moving> moving) {
+// One vehicle over the horizon with margins m.
+planner::MovingObstacle predict_one(const Scene& sc, const Moving& o, const PredictionMargins& m) {
+  const CorridorRequest& r = sc.r;
+  const int n_states = static_cast<int>(std::lround(r.horizon / r.dt)) + 1;
+  // Oncoming and crossing traffic where it will drive, through its turns; traffic beside the
+  // ego in its direction keeps to its lane (its own path would change lanes where SUMO's
+  // lanes connect, at once and into the ego: hersfeld_passable-13).
+  if (o.actor->path != nullptr && o.direction < 0) {
+    planner::MovingObstacle out = predict_on_own_path(*o.actor->path, *o.actor, n_states, r.dt, m);
+    hold_behind(*r.path, sc.w.ego_s, sc.w.ego_s - r.vehicle.rear_overhang, sc.lane_half, &out);
+    return out;
+  }
+  return o.along_path
+             ? predict_along(*r.path, *o.actor, o.s, o.lateral, o.direction, n_states, r.dt, m)
+             : predict_straight(*o.actor, n_states, r.dt, m);
+}
+
+// The nearest oncoming and crossing vehicles, predicted over the horizon with the obstacle
+// margin and with the tight margins.
+void predict_nearest(const Scene& sc, std::vector<Moving> moving, ActorsPlaced* out) {
   const CorridorRequest& r = sc.r;
   const auto ego_distance = [&](const Moving& o) {
     return std::hypot(o.actor->box.x - r.ego.x, o.actor->box.y - r.ego.y);
   };
   std::sort(moving.begin(), moving.end(),
             [&](const Moving& a, const Moving& b) { return ego_distance(a) < ego_distance(b); });
-  const int n_states = static_cast<int>(std::lround(r.horizon / r.dt)) + 1;
   PredictionMargins margins;
   margins.side = r.obstacle_margin;
-  std::vector<planner::MovingObstacle> out;
+  const PredictionMargins tight = PredictionMargins::tight();
   for (size_t k = 0; k < moving.size() && k < kMaxPredicted; ++k) {
-    const Moving& o = moving[k];
-    // Oncoming and crossing traffic where it will drive, through its turns; traffic beside the
-    // ego in its direction keeps to its lane (its own path would change lanes where SUMO's
-    // lanes connect, at once and into the ego: hersfeld_passable-13).
-    if (o.actor->path != nullptr && o.direction < 0) {
-      out.push_back(predict_on_own_path(*o.actor->path, *o.actor, n_states, r.dt, margins));
-      hold_behind(*r.path, sc.w.ego_s, sc.w.ego_s - r.vehicle.rear_overhang, sc.lane_half,
-                  &out.back());
-      continue;
-    }
-    out.push_back(o.along_path ? predict_along(*r.path, *o.actor, o.s, o.lateral, o.direction,
-                                               n_states, r.dt, margins)
-                               : predict_straight(*o.actor, n_states, r.dt, margins));
+    out->moving.push_back(predict_one(sc, moving[k], margins));
+    out->moving_tight.push_back(predict_one(sc, moving[k], tight));
   }
-  return out;
 }
 
 }  // namespace
@@ -304,7 +309,7 @@ ActorsPlaced place_actors(const CorridorRequest& r, const Window& w, Extents& iv
       cut_out(sc, a, *box, iv, pl);
   }
   close_bays(iv, pl.parked_notches, *r.path, w.s0);
-  pl.out.moving = predict_nearest(sc, std::move(pl.moving));
+  predict_nearest(sc, std::move(pl.moving), &pl.out);
   return std::move(pl.out);
 }
 

@@ -58,6 +58,7 @@ CorridorBuild build_corridor(const CorridorRequest& r) {
   ActorsPlaced actors = place_actors(r, w, iv);
   out.cut = std::move(actors.cut);
   out.moving = std::move(actors.moving);
+  out.moving_tight = std::move(actors.moving_tight);
   out.lead_id = actors.lead.id;
 
   TravelLimit limit;

@@ -66,6 +66,7 @@ struct ActorsPlaced {
   std::vector<std::string> cut;                          ///< actors cut into the corridor
   std::vector<std::pair<double, double>> oncoming_cuts;  ///< along the window [m]
   std::vector<planner::MovingObstacle> moving;           ///< predicted, nearest first
+  std::vector<planner::MovingObstacle> moving_tight;     ///< the same, tight margins
   Lead lead;
 };
 

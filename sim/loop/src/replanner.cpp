@@ -15,6 +15,8 @@ const char* to_string(KeptPlan k) {
       return "warm";
     case KeptPlan::kCold:
       return "cold";
+    case KeptPlan::kTight:
+      return "tight";
   }
   return "?";
 }
@@ -135,7 +137,7 @@ void WarmStartMemory::keep(const PlanResult& r, double t) {
 }
 
 PlannedCycle Replanner::plan(const planner::PlanningProblem& p, bool has_lead, double t,
-                             double s_ego) {
+                             double s_ego, const planner::PlanningProblem* tight) {
   PlannedCycle out;
   // Shifted by the time since the last successful plan (one period normally, more after failed
   // cycles).
@@ -148,8 +150,28 @@ PlannedCycle Replanner::plan(const planner::PlanningProblem& p, bool has_lead, d
     out.kept = policy_.merge(&out.result, std::move(cold), why);
     ++retried_cycles_;
   }
+  if (tight != nullptr && !tight->moving_obstacles.empty() &&
+      !planner::has_trajectory(out.result.status))
+    yield_rescue(*tight, &out);
   policy_.record_progress(t, s_ego);
   return out;
+}
+
+void Replanner::yield_rescue(const planner::PlanningProblem& tight, PlannedCycle* out) {
+  PlanResult y = rescue_(tight, nullptr, 0.0);
+  PlanResult& r = out->result;
+  out->retry_iterations += y.iterations;
+  const double both_ms = r.timing.total_ms + y.timing.total_ms;
+  const int both_it = r.iterations + y.iterations;
+  const bool any_cut = r.cut_off_by_time || y.cut_off_by_time;
+  if (planner::has_trajectory(y.status)) {
+    r = std::move(y);
+    out->kept = KeptPlan::kTight;
+  }
+  r.timing.total_ms = both_ms;
+  r.iterations = both_it;
+  r.cut_off_by_time = any_cut;
+  ++retried_cycles_;
 }
 
 }  // namespace sim

@@ -319,6 +319,56 @@ TEST(Prediction, FollowsTheActorsOwnLanesThroughItsTurn) {
   EXPECT_NEAR(std::remainder(o.boxes[60].heading - 0.5 * kPi, 2 * kPi), 0.0, 1e-6);
 }
 
+TEST(Prediction, AnOffsetFromTheLaneCentreFadesBackToItInTwoSeconds) {
+  // The car of the test above, 0.8 m left of its lane's centre (y = -1.75).
+  const RoadNetwork net = RoadNetwork::load(kMaps + "/urban_grid.net.xml");
+  const RoutePath own = RoutePath::build(net, {"J00toJ10", "J10toJ11"}, 0, "test");
+  const Actor a = traffic("wide", {40.0, -0.95, 0.0, 5.0, 1.8}, 8.0);
+  const planner::MovingObstacle o = predict_on_own_path(own, a, 61, 0.1, {});
+  EXPECT_NEAR(o.boxes[0].y, -0.95, 1e-6);  // where it is
+  EXPECT_NEAR(o.boxes[10].y, -1.75 + 0.4, 1e-6);
+  EXPECT_NEAR(o.boxes[10].x, 48.0, 1e-6);
+  EXPECT_NEAR(o.boxes[20].y, -1.75, 1e-6);
+  EXPECT_NEAR(o.boxes[25].y, -1.75, 1e-6);
+  // More than a metre off counts as a metre.
+  const Actor far = traffic("far", {40.0, 0.25, 0.0, 5.0, 1.8}, 8.0);
+  EXPECT_NEAR(predict_on_own_path(own, far, 61, 0.1, {}).boxes[0].y, -0.75, 1e-6);
+}
+
+// The car above, at 12 m/s, turns from J00toJ10 into J10toJ11 (northbound, lane centre
+// x = 101.75), where the ego stands 20 m along the lane: predicted on, it would drive through it.
+TEST(Prediction, AVehicleTurningInBehindTheEgoIsHeldBehindIt) {
+  const RoadNetwork net = RoadNetwork::load(kMaps + "/urban_grid.net.xml");
+  const RoutePath own = RoutePath::build(net, {"J00toJ10", "J10toJ11"}, 0, "test");
+  const RoutePath route = RoutePath::build(net, {"J10toJ11", "J11toJ12"}, 0, "test");
+  const double ego_s = 20.0, rear = ego_s - 0.9, lane_half = 1.75;
+  const Actor a = traffic("turning", {70.0, -1.75, 0.0, 5.0, 1.8}, 12.0);
+  const planner::MovingObstacle free = predict_on_own_path(own, a, 61, 0.1, {});
+  planner::MovingObstacle held = free;
+  hold_behind(route, ego_s, rear, lane_half, &held);
+  // Free, its last box is past the ego (the test can fail); held, no box is in the lane
+  // beyond the ego's rear, and the boxes before it turned in are as predicted.
+  const auto along = [&](const planner::PredictedBox& b) {
+    return route.project_near({b.x, b.y}, ego_s, 60.0, 60.0);
+  };
+  EXPECT_GT(along(free.boxes[60]).s, rear);
+  int first_held = -1;
+  for (int i = 0; i < 61; ++i) {
+    const planner::PredictedBox &b = held.boxes[i], &f = free.boxes[i];
+    const planner::Projection p = along(b);
+    if (std::abs(p.dist) < lane_half) EXPECT_LT(p.s + 0.5 * b.length, rear + 1e-9) << i;
+    if (first_held < 0 && (b.x != f.x || b.y != f.y)) first_held = i;
+  }
+  ASSERT_GT(first_held, 10);  // it first drives on towards the junction
+  for (int i = first_held; i < 61; ++i) EXPECT_EQ(held.boxes[i].y, held.boxes[first_held].y);
+  // A car that goes straight on through the junction never joins the ego's lane: left alone.
+  const RoutePath on = RoutePath::build(net, {"J00toJ10", "J10toJ20"}, 0, "test");
+  const planner::MovingObstacle straight = predict_on_own_path(on, a, 61, 0.1, {});
+  planner::MovingObstacle kept = straight;
+  hold_behind(route, ego_s, rear, lane_half, &kept);
+  for (int i = 0; i < 61; ++i) EXPECT_EQ(kept.boxes[i].x, straight.boxes[i].x);
+}
+
 TEST(CorridorBuilder, PredictsCrossingTrafficStraightOn) {
   Fixture f =
       make("urban_grid.net.xml", {"J00toJ10", "J10toJ20"}, 0, 5.0, CorridorMode::kWholeRoad);

@@ -72,6 +72,8 @@ struct CorridorBuild {
   std::vector<std::string> cut;  ///< actors cut into the corridor
   /// Oncoming vehicles the planner checks state by state (predict_oncoming), nearest first.
   std::vector<planner::MovingObstacle> moving;
+  /// The same vehicles with PredictionMargins::tight(), for the yield rescue.
+  std::vector<planner::MovingObstacle> moving_tight;
 };
 
 /// Lateral extent of the corridor around a lane's centre line: (left, right) offsets [m].

@@ -18,6 +18,9 @@ struct PredictionMargins {
   double side = 0.3;  ///< on every side [m]
   /// Added before and behind the box per second of prediction (its speed is uncertain) [m/s].
   double growth = 0.5;
+  /// The margins of the yield rescue (Replanner), for a cycle that no plan solves with the full
+  /// ones: 0.1 m on every side, half the growth.
+  static PredictionMargins tight() { return {0.1, 0.25}; }
 };
 
 /// The actor at the time of each of n states (t = i dt), driving against the path's direction

@@ -21,8 +21,9 @@ using PlanFunction = std::function<planner::PlanResult(
 /// Why a cycle is re-solved cold: the warm solve failed, a cold solve ran out of iterations
 /// without a feasible iterate (the rescue's budget is larger), or the plan stalled.
 enum class RescueTrigger { kNone, kWarmFailed, kColdTimedOut, kStalled };
-/// Which plan a re-solved cycle kept ("", "warm", "cold": the `kept` column of cycles.csv).
-enum class KeptPlan { kNotRetried, kWarm, kCold };
+/// Which plan a re-solved cycle kept ("", "warm", "cold", "tight": the `kept` column of
+/// cycles.csv; tight: the yield rescue's, see Replanner::plan).
+enum class KeptPlan { kNotRetried, kWarm, kCold, kTight };
 const char* to_string(KeptPlan k);
 
 /// The speed the road's curvature allows near a point of the reference: the largest three-point
@@ -95,8 +96,15 @@ class Replanner {
  public:
   Replanner(PlanFunction cycle, PlanFunction rescue, RescuePolicy policy)
       : cycle_(std::move(cycle)), rescue_(std::move(rescue)), policy_(std::move(policy)) {}
-  /// Plans the cycle at time t; call accepted or failed after it.
-  PlannedCycle plan(const planner::PlanningProblem& p, bool has_lead, double t, double s_ego);
+  /// Plans the cycle at time t; call accepted or failed after it. If neither the cycle's solve
+  /// nor a rescue has a plan and `tight` (p with the moving obstacles' tight margins,
+  /// PredictionMargins::tight()) has moving obstacles, `tight` is solved cold with the rescue's
+  /// budget (the yield rescue): where the predicted traffic leaves no plan with the full margins
+  /// (a car turning past a waiting ego, an oncoming car whose grown box reaches an ego that
+  /// stops), the ego gets a plan that keeps clear of the vehicles themselves instead of driving
+  /// the rest of an old plan that does not.
+  PlannedCycle plan(const planner::PlanningProblem& p, bool has_lead, double t, double s_ego,
+                    const planner::PlanningProblem* tight = nullptr);
   /// The warm start the last plan() offered (null: a cold start).
   const planner::WarmStart* warm_start() const { return memory_.offer(); }
   void accepted(const planner::PlanResult& r, double t) { memory_.keep(r, t); }
@@ -104,6 +112,8 @@ class Replanner {
   int retried_cycles() const { return retried_cycles_; }
 
  private:
+  void yield_rescue(const planner::PlanningProblem& tight, PlannedCycle* out);
+
   PlanFunction cycle_, rescue_;
   RescuePolicy policy_;
   WarmStartMemory memory_;
