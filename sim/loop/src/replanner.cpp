@@ -15,6 +15,8 @@ const char* to_string(KeptPlan k) {
       return "warm";
     case KeptPlan::kCold:
       return "cold";
+    case KeptPlan::kOtherGuess:
+      return "other_guess";
     case KeptPlan::kTight:
       return "tight";
   }
@@ -150,15 +152,16 @@ PlannedCycle Replanner::plan(const planner::PlanningProblem& p, bool has_lead, d
     out.kept = policy_.merge(&out.result, std::move(cold), why);
     ++retried_cycles_;
   }
-  if (tight != nullptr && !tight->moving_obstacles.empty() &&
-      !planner::has_trajectory(out.result.status))
-    yield_rescue(*tight, &out);
+  const auto failed = [&] { return !planner::has_trajectory(out.result.status); };
+  if (failed() && !p.moving_obstacles.empty() && other_guess_)
+    absorb(other_guess_(p, nullptr, 0.0), KeptPlan::kOtherGuess, &out);
+  if (failed() && tight != nullptr && !tight->moving_obstacles.empty())
+    absorb(rescue_(*tight, nullptr, 0.0), KeptPlan::kTight, &out);
   policy_.record_progress(t, s_ego);
   return out;
 }
 
-void Replanner::yield_rescue(const planner::PlanningProblem& tight, PlannedCycle* out) {
-  PlanResult y = rescue_(tight, nullptr, 0.0);
+void Replanner::absorb(PlanResult y, KeptPlan kept, PlannedCycle* out) {
   PlanResult& r = out->result;
   out->retry_iterations += y.iterations;
   const double both_ms = r.timing.total_ms + y.timing.total_ms;
@@ -166,7 +169,7 @@ void Replanner::yield_rescue(const planner::PlanningProblem& tight, PlannedCycle
   const bool any_cut = r.cut_off_by_time || y.cut_off_by_time;
   if (planner::has_trajectory(y.status)) {
     r = std::move(y);
-    out->kept = KeptPlan::kTight;
+    out->kept = kept;
   }
   r.timing.total_ms = both_ms;
   r.iterations = both_it;

@@ -19,6 +19,8 @@ PlannerSetup planner_setup(const Scenario& s, int iteration_budget) {
   p.rescue_options = p.options;
   p.rescue_options.max_iterations = 3 * p.options.max_iterations;
   if (p.options.time_budget_ms) p.rescue_options.time_budget_ms = 3.0 * *p.options.time_budget_ms;
+  p.other_guess_options = p.rescue_options;
+  p.other_guess_options.guess_follows_corridor = !p.options.guess_follows_corridor;
   return p;
 }
 

@@ -31,8 +31,9 @@ namespace sim {
 /// The planner calls of a run; empty ones are planner::Planner objects with the scenario's
 /// settings (tests put scripted planners here).
 struct LoopPlanners {
-  PlanFunction cycle;   ///< every cycle
-  PlanFunction rescue;  ///< the cold re-solve of a stalled or failed warm cycle
+  PlanFunction cycle;        ///< every cycle
+  PlanFunction rescue;       ///< the cold re-solve of a stalled or failed warm cycle
+  PlanFunction other_guess;  ///< the rescue from the other guess (Replanner::plan)
 };
 
 class ClosedLoop {
@@ -79,7 +80,7 @@ class ClosedLoop {
   std::chrono::steady_clock::time_point wall0_;
   Recorder rec_;
   PlannerSetup setup_;
-  std::unique_ptr<planner::Planner> planner_, rescue_planner_;
+  std::unique_ptr<planner::Planner> planner_, rescue_planner_, other_guess_planner_;
   Replanner replanner_;
   FallbackPolicy fallback_;
   const planner::VehicleParams veh_;

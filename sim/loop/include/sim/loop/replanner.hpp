@@ -21,9 +21,9 @@ using PlanFunction = std::function<planner::PlanResult(
 /// Why a cycle is re-solved cold: the warm solve failed, a cold solve ran out of iterations
 /// without a feasible iterate (the rescue's budget is larger), or the plan stalled.
 enum class RescueTrigger { kNone, kWarmFailed, kColdTimedOut, kStalled };
-/// Which plan a re-solved cycle kept ("", "warm", "cold", "tight": the `kept` column of
-/// cycles.csv; tight: the yield rescue's, see Replanner::plan).
-enum class KeptPlan { kNotRetried, kWarm, kCold, kTight };
+/// Which plan a re-solved cycle kept ("", "warm", "cold", "other_guess", "tight": the `kept`
+/// column of cycles.csv; the last two are the rescues of Replanner::plan with moving obstacles).
+enum class KeptPlan { kNotRetried, kWarm, kCold, kOtherGuess, kTight };
 const char* to_string(KeptPlan k);
 
 /// The speed the road's curvature allows near a point of the reference: the largest three-point
@@ -94,15 +94,23 @@ struct PlannedCycle {
 
 class Replanner {
  public:
-  Replanner(PlanFunction cycle, PlanFunction rescue, RescuePolicy policy)
-      : cycle_(std::move(cycle)), rescue_(std::move(rescue)), policy_(std::move(policy)) {}
-  /// Plans the cycle at time t; call accepted or failed after it. If neither the cycle's solve
-  /// nor a rescue has a plan and `tight` (p with the moving obstacles' tight margins,
-  /// PredictionMargins::tight()) has moving obstacles, `tight` is solved cold with the rescue's
-  /// budget (the yield rescue): where the predicted traffic leaves no plan with the full margins
-  /// (a car turning past a waiting ego, an oncoming car whose grown box reaches an ego that
-  /// stops), the ego gets a plan that keeps clear of the vehicles themselves instead of driving
-  /// the rest of an old plan that does not.
+  /// `other_guess` (may be empty): the rescue's cold solve from the other of the P-controller's
+  /// two guesses (planner::SolverOptions::guess_follows_corridor flipped).
+  Replanner(PlanFunction cycle, PlanFunction rescue, RescuePolicy policy,
+            PlanFunction other_guess = {})
+      : cycle_(std::move(cycle)),
+        rescue_(std::move(rescue)),
+        other_guess_(std::move(other_guess)),
+        policy_(std::move(policy)) {}
+  /// Plans the cycle at time t; call accepted or failed after it. With moving obstacles in p, a
+  /// cycle that neither its solve nor the rescue solved gets two more cold solves, until one has
+  /// a plan: from the other guess (the corridor-following guess yields before a predicted
+  /// vehicle where the ego has begun to pass a parked car, into a basin with no plan, while the
+  /// one along the lane's centre finds the way on: berlin_passable-15, -63), then `tight` (p
+  /// with the moving obstacles' tight margins, PredictionMargins::tight(); may be null) from
+  /// the rescue's guess: where the predicted traffic leaves no plan with the full margins (a car
+  /// turning past a waiting ego, hersfeld_passable-3), the ego gets a plan that keeps clear of
+  /// the vehicles themselves instead of driving the rest of an old plan that does not.
   PlannedCycle plan(const planner::PlanningProblem& p, bool has_lead, double t, double s_ego,
                     const planner::PlanningProblem* tight = nullptr);
   /// The warm start the last plan() offered (null: a cold start).
@@ -112,9 +120,10 @@ class Replanner {
   int retried_cycles() const { return retried_cycles_; }
 
  private:
-  void yield_rescue(const planner::PlanningProblem& tight, PlannedCycle* out);
+  // Counts `y`'s solve into out and keeps its plan (as `kept`) if it has one.
+  void absorb(planner::PlanResult y, KeptPlan kept, PlannedCycle* out);
 
-  PlanFunction cycle_, rescue_;
+  PlanFunction cycle_, rescue_, other_guess_;
   RescuePolicy policy_;
   WarmStartMemory memory_;
   int retried_cycles_ = 0;

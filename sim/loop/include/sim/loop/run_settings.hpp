@@ -16,6 +16,8 @@ struct RunOptions;
 /// overrides), with the iteration budget that replaces the wall clock, and the stall rescue's.
 struct PlannerSetup : PlannerSettings {
   planner::SolverOptions rescue_options;  ///< the stall rescue's cold solve
+  /// The rescue's, from the other guess (guess_follows_corridor flipped; Replanner::plan).
+  planner::SolverOptions other_guess_options;
 };
 
 PlannerSetup planner_setup(const Scenario& s, int iteration_budget);
