@@ -3,8 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "sim/loop/ego.hpp"
 #include "sim/loop/fallback.hpp"
@@ -81,6 +84,93 @@ TEST(RescuePolicy, AWarmSolveThatFailsIsSolvedColdAndTheColdPlanKept) {
   // A cold solve that fails is not retried; neither is a good warm plan.
   EXPECT_EQ(policy.trigger(failed(false), p, false, 1.1, 0.5), RescueTrigger::kNone);
   EXPECT_EQ(policy.trigger(cruise(0.0, 5.0, true), p, false, 1.2, 1.0), RescueTrigger::kNone);
+}
+
+TEST(RescuePolicy, AColdSolveCutOffWithoutAFeasibleIterateIsSolvedAgainWithTheRescuesBudget) {
+  RescuePolicy policy(StallCheck{}, kFront, kCentri);
+  const auto p = problem(0.0, 5.0, 8.0);
+  PlanResult r = failed(false);
+  r.status = PlanStatus::kTimeout;
+  ASSERT_EQ(policy.trigger(r, p, false, 1.0, 0.0), RescueTrigger::kColdTimedOut);
+  EXPECT_EQ(policy.merge(&r, cruise(0.0, 5.0, false, 9.0), RescueTrigger::kColdTimedOut),
+            KeptPlan::kCold);
+  EXPECT_EQ(r.status, PlanStatus::kOptimal);
+  EXPECT_EQ(r.iterations, 7 + 4);
+  // One that converged to an infeasible point would converge there again.
+  EXPECT_EQ(policy.trigger(failed(false), p, false, 1.1, 0.0), RescueTrigger::kNone);
+}
+
+// A problem with one predicted vehicle 30 m ahead, its box `width` wide at every state.
+planner::PlanningProblem with_vehicle(double width) {
+  planner::PlanningProblem p = problem(0.0, 5.0, 8.0);
+  planner::MovingObstacle o;
+  o.id = "oncoming";
+  o.boxes.assign(61, {30.0, 0.0, M_PI, 5.0, width});
+  p.moving_obstacles.push_back(o);
+  return p;
+}
+
+// Scripted planners that log which problem they were given: "full" (box 2.4 m wide) or
+// "tight" (2.0 m), and answer `ok` for the problems listed in it.
+struct Script {
+  std::vector<std::string> calls;
+  PlanFunction planner(const std::string& name, const std::vector<std::string>& ok) {
+    return [this, name, ok](const planner::PlanningProblem& p, const planner::WarmStart*, double) {
+      const std::string which =
+          p.moving_obstacles.empty()
+              ? "none"
+              : (p.moving_obstacles[0].boxes[0].width > 2.2 ? "full" : "tight");
+      calls.push_back(name + ":" + which);
+      return std::find(ok.begin(), ok.end(), which) != ok.end() ? cruise(0.0, 2.0, false)
+                                                                : failed(false);
+    };
+  }
+};
+
+TEST(Replanner, WithPredictedTrafficAFailedCycleTriesTheOtherGuessThenTheTightMargins) {
+  const planner::PlanningProblem full = with_vehicle(2.4), tight = with_vehicle(2.0);
+  {
+    // Only the tight margins leave a plan: every rescue was tried, in order, the tight plan kept.
+    Script s;
+    Replanner rp(s.planner("cycle", {}), s.planner("rescue", {"tight"}),
+                 RescuePolicy(StallCheck{}, kFront, kCentri), s.planner("other", {}));
+    const PlannedCycle c = rp.plan(full, false, 1.0, 0.0, &tight);
+    EXPECT_EQ(s.calls, (std::vector<std::string>{"cycle:full", "other:full", "rescue:tight"}));
+    EXPECT_EQ(c.kept, KeptPlan::kTight);
+    EXPECT_EQ(c.result.status, PlanStatus::kOptimal);
+    EXPECT_EQ(c.result.iterations, 7 + 7 + 4);
+    EXPECT_EQ(c.retry_iterations, 7 + 4);
+    EXPECT_STREQ(to_string(c.kept), "tight");
+  }
+  {
+    // The other guess solves the full problem: the tight margins are not tried.
+    Script s;
+    Replanner rp(s.planner("cycle", {}), s.planner("rescue", {"tight"}),
+                 RescuePolicy(StallCheck{}, kFront, kCentri), s.planner("other", {"full"}));
+    EXPECT_EQ(rp.plan(full, false, 1.0, 0.0, &tight).kept, KeptPlan::kOtherGuess);
+    EXPECT_EQ(s.calls, (std::vector<std::string>{"cycle:full", "other:full"}));
+  }
+  {
+    // Nothing solves it: the cycle fails, with every solve's iterations counted.
+    Script s;
+    Replanner rp(s.planner("cycle", {}), s.planner("rescue", {}),
+                 RescuePolicy(StallCheck{}, kFront, kCentri), s.planner("other", {}));
+    const PlannedCycle c = rp.plan(full, false, 1.0, 0.0, &tight);
+    EXPECT_FALSE(planner::has_trajectory(c.result.status));
+    EXPECT_EQ(c.result.iterations, 3 * 7);
+  }
+  {
+    // Without predicted traffic a failed cycle gets neither (nor does one that succeeds).
+    Script s;
+    Replanner rp(s.planner("cycle", {"none"}), s.planner("rescue", {}),
+                 RescuePolicy(StallCheck{}, kFront, kCentri), s.planner("other", {}));
+    const planner::PlanningProblem none = problem(0.0, 5.0, 8.0);
+    EXPECT_EQ(rp.plan(none, false, 1.0, 0.0, &none).kept, KeptPlan::kNotRetried);
+    Replanner fails(s.planner("cycle", {}), s.planner("rescue", {}),
+                    RescuePolicy(StallCheck{}, kFront, kCentri), s.planner("other", {}));
+    EXPECT_EQ(fails.plan(none, false, 1.1, 0.0, &none).kept, KeptPlan::kNotRetried);
+    EXPECT_EQ(s.calls, (std::vector<std::string>{"cycle:none", "cycle:none"}));
+  }
 }
 
 TEST(RescuePolicy, AStalledWarmPlanIsSolvedColdAndTheBetterKept) {
