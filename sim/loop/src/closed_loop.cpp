@@ -8,6 +8,7 @@
 #include "sim/io/plan_io.hpp"
 #include "sim/io/problem_io.hpp"
 #include "sim/loop/perceive.hpp"
+#include "sim/loop/prediction.hpp"
 
 namespace sim {
 namespace {
@@ -194,7 +195,9 @@ PlannedCycle ClosedLoop::plan(const planner::PlanningProblem& prob, const Corrid
   const auto tp = Clock::now();
   planner::PlanningProblem tight = prob;
   tight.moving_obstacles = cb.moving_tight;
-  PlannedCycle pc = replanner_.plan(prob, !cb.lead_id.empty(), t_, s_ego_, &tight);
+  const bool in_lane = footprint_in_lane(path_, s_ego_, footprint(ego_.state(), veh_));
+  PlannedCycle pc =
+      replanner_.plan(prob, !cb.lead_id.empty(), t_, s_ego_, in_lane ? &tight : nullptr);
   stats_.plan_ms += ms_since(tp);
   const PlanResult& r = pc.result;
   const bool ok = planner::has_trajectory(r.status);

@@ -114,4 +114,14 @@ void hold_behind(const RoutePath& route, double s_hint, double s_rear, double la
   }
 }
 
+bool footprint_in_lane(const RoutePath& path, double s_hint, const OrientedBox& footprint) {
+  for (const Point2& c : footprint.corners()) {
+    const planner::Projection p = path.project_near(c, s_hint, 10.0, 10.0);
+    const double on = std::clamp(p.s, 0.0, path.length());
+    const double half = 0.5 * path.pieces()[path.piece_at(on)].lane->width;
+    if (std::abs(p.dist) > half) return false;
+  }
+  return true;
+}
+
 }  // namespace sim

@@ -369,6 +369,22 @@ TEST(Prediction, AVehicleTurningInBehindTheEgoIsHeldBehindIt) {
   for (int i = 0; i < 61; ++i) EXPECT_EQ(kept.boxes[i].x, straight.boxes[i].x);
 }
 
+TEST(Prediction, AFootprintIsInItsLaneOnlyWithEveryCorner) {
+  // Lane 0 of E0: 3.5 m wide around y = -5.25, along +x.
+  const RoadNetwork net = RoadNetwork::load(kMaps + "/straight_2lane.net.xml");
+  const RoutePath path = RoutePath::build(net, {"E0", "E1"}, 0, "test");
+  const planner::VehicleParams car;  // 1.9 m wide
+  const auto at = [&](double y, double heading) {
+    return footprint({20.0, y, heading, 0.0, 0.0, 0.0}, car);
+  };
+  EXPECT_TRUE(footprint_in_lane(path, 20.0, at(-5.25, 0.0)));
+  EXPECT_TRUE(footprint_in_lane(path, 20.0, at(-5.25 + 0.75, 0.0)));  // 0.05 m to spare
+  EXPECT_FALSE(footprint_in_lane(path, 20.0, at(-5.25 + 0.85, 0.0)));
+  EXPECT_FALSE(footprint_in_lane(path, 20.0, at(-5.25 - 0.85, 0.0)));
+  // Turned 0.5 rad on the lane's centre, its front left corner is 2.7 m left of it.
+  EXPECT_FALSE(footprint_in_lane(path, 20.0, at(-5.25, 0.5)));
+}
+
 TEST(CorridorBuilder, PredictsCrossingTrafficStraightOn) {
   Fixture f =
       make("urban_grid.net.xml", {"J00toJ10", "J10toJ20"}, 0, 5.0, CorridorMode::kWholeRoad);

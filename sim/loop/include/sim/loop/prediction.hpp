@@ -57,4 +57,11 @@ planner::MovingObstacle predict_straight(const Actor& a, int n, double dt,
 void hold_behind(const RoutePath& route, double s_hint, double s_rear, double lane_half,
                  planner::MovingObstacle* o);
 
+/// Whether every corner of `footprint` lies within its lane of `path` (the lane's half width of
+/// the path's centre line, projected near `s_hint`): where traffic that keeps to its own lanes
+/// does not come. The yield rescue (Replanner::plan) trusts the predictions with tight margins
+/// only for an ego there: one standing with its nose in the oncoming lane at a sharp bend
+/// (hersfeld_passable-18) was hit by a car that cut the corner closer than predicted.
+bool footprint_in_lane(const RoutePath& path, double s_hint, const OrientedBox& footprint);
+
 }  // namespace sim
