@@ -37,7 +37,7 @@ planner::MovingObstacle predict_along(const RoutePath& path, const Actor& a, dou
 
 planner::MovingObstacle predict_on_own_path(const RoutePath& own, const Actor& a, int n, double dt,
                                             const PredictionMargins& m) {
-  const planner::Projection p = own.project_near({a.box.x, a.box.y}, 0.0, 0.0, 100.0);
+  const planner::Projection p = own.project_near({a.box.x, a.box.y}, 0.0, 0.0, own.length());
   // Its offset from its lane's centre, at most a metre (a car swinging wide in a turn), back to
   // the centre over kBackToCentre: kept all along, the offset of a car seen cutting a bend moved
   // its whole prediction a metre towards the ego's lane, onto a waiting ego
