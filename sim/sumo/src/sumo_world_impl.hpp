@@ -70,6 +70,7 @@ class SumoWorldT final : public World {
     const double front = ego_front_;
     const double fx = s.x + front * std::cos(s.theta), fy = s.y + front * std::sin(s.theta);
     ego_xy_ = {s.x, s.y};
+    ego_heading_ = s.theta;
     try {
       // Keep the ego on its route (traffic lights ahead stay known); off the route's lanes,
       // place it freely.
@@ -244,9 +245,9 @@ class SumoWorldT final : public World {
       const Flow& fl = s.flows[i];
       const Lane* entry = net.lane(fl.route.front(), fl.lane);
       double h = 0.0;
-      flows_.push_back({fl, fl.begin, 0,
-                        entry != nullptr ? lane_point(*entry, std::max(0.0, fl.pos), 0.0, &h)
-                                         : Point2{INFINITY, INFINITY}});
+      const Point2 at = entry != nullptr ? lane_point(*entry, std::max(0.0, fl.pos), 0.0, &h)
+                                         : Point2{INFINITY, INFINITY};
+      flows_.push_back({fl, fl.begin, 0, at, h});
     }
   }
 
@@ -258,24 +259,34 @@ class SumoWorldT final : public World {
     Flow flow;
     double next = 0.0;
     int count = 0;
-    Point2 depart;  ///< where its vehicles enter the network
+    Point2 depart;         ///< where its vehicles enter the network
+    double heading = 0.0;  ///< their heading there [rad]
   };
 
   // A flow's vehicle enters at full speed at the start of its first lane; with the ego there
   // (in the middle of passing a parked car on that lane, which SUMO does not see it occupy),
   // it appeared 5 m from the ego at 8 m/s and hit it (issue 8: hersfeld_passable-62). It waits
-  // until the ego is this far from the entry [m]: as far as the corridor builder looks for
+  // until the ego is kEntryClear from the entry [m]: as far as the corridor builder looks for
   // oncoming traffic beyond its window, so that no car appears where a real one would have been
   // seen coming. At 20 m, oncoming cars appeared 22-36 m ahead of an ego passing a parked car
   // in their lane, closing at 15-19 m/s, where no plan could avoid them (berlin_passable-46,
-  // hersfeld_passable-4, -28).
+  // hersfeld_passable-4, -28). A car entering ahead of the ego in its direction drives away
+  // from it (the ego follows it, traffic_ahead_behind) and needs only kLeadEntryClear.
   static constexpr double kEntryClear = 60.0;
+  static constexpr double kLeadEntryClear = 20.0;
+
+  bool entry_clear(const FlowState& f) const {
+    const double dx = f.depart.x - ego_xy_.x, dy = f.depart.y - ego_xy_.y;
+    const bool ahead = dx * std::cos(ego_heading_) + dy * std::sin(ego_heading_) > 0.0;
+    const bool along = std::cos(f.heading - ego_heading_) > 0.0;
+    return std::hypot(dx, dy) >= (ahead && along ? kLeadEntryClear : kEntryClear);
+  }
 
   void insert_flows() {
     const double t = Simulation::getTime();
     for (size_t i = 0; i < flows_.size(); ++i) {
       FlowState& f = flows_[i];
-      const bool clear = std::hypot(f.depart.x - ego_xy_.x, f.depart.y - ego_xy_.y) >= kEntryClear;
+      const bool clear = entry_clear(f);
       while (clear && f.next <= t + 1e-9 && f.next <= f.flow.end && f.next <= duration_) {
         const std::string id = "flow" + std::to_string(i) + "." + std::to_string(f.count++);
         Vehicle::add(id, "flow_route_" + std::to_string(i), "flow_type", "now",
@@ -307,6 +318,7 @@ class SumoWorldT final : public World {
   double duration_ = 0.0;
   double ego_front_ = 0.0;
   std::string ego_lane_;
+  double ego_heading_ = 0.0;           ///< [rad]
   Point2 ego_xy_{INFINITY, INFINITY};  ///< the ego's rear axle at its last placement  ///< the
                                        ///< (normal) lane of the ego's last placement
 };

@@ -236,7 +236,9 @@ TEST(ClosedLoop, IterationBudgetMakesRunsMachineIndependent) {
 // data gives the closed loop's iterations cycle by cycle (with an iteration budget, nothing
 // depends on the machine); the stall retry's cold solve is counted and says which plan was kept.
 TEST(ClosedLoop, RecordedProblemsReplayToTheSameIterations) {
-  const RunOut a = run(kScenarios + "/oncoming_wait_behind_parked.yaml",
+  // hairpin_parked re-solves 8 of its 213 cycles cold (5 keep the cold plan); 6 start cold.
+  // (oncoming_wait_behind_parked, used before, no longer stalls once: its cycle 46 did.)
+  const RunOut a = run(kScenarios + "/hairpin_parked.yaml",
                        "--no-plans --record-problems --iteration-budget 60");
   ASSERT_EQ(a.exit_code, 0) << a.summary.dump(2);
   ASSERT_TRUE(fs::exists(a.dir / "problems.bin"));
@@ -247,8 +249,7 @@ TEST(ClosedLoop, RecordedProblemsReplayToTheSameIterations) {
                           ".log 2>&1";
   ASSERT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 0) << cmd;
   const auto loop = read_csv(a.dir / "cycles.csv");
-  const auto replay =
-      read_csv(out / "replay" / "oncoming_wait_behind_parked" / "cycles_default.csv");
+  const auto replay = read_csv(out / "replay" / "hairpin_parked" / "cycles_default.csv");
   ASSERT_EQ(loop.size(), replay.size());
   ASSERT_EQ(static_cast<int>(loop.size()), a.summary["cycles"].get<int>());
   int retried = 0, warm = 0;
@@ -271,8 +272,8 @@ TEST(ClosedLoop, RecordedProblemsReplayToTheSameIterations) {
     warm += replay[k].at("warm_started") == "1";
   }
   EXPECT_EQ(a.summary["retried_cycles"].get<int>(), retried);
-  EXPECT_GE(retried, 1);  // this run's cycle 46 stalls and is retried cold
-  EXPECT_GT(warm, static_cast<int>(loop.size()) - 5);
+  EXPECT_GE(retried, 1);
+  EXPECT_GT(warm, static_cast<int>(loop.size()) - 10);
   EXPECT_EQ(a.summary["time_cutoff_with_feasible_iterate"].get<int>() +
                 a.summary["time_cutoff_without_feasible_iterate"].get<int>(),
             a.summary["time_cutoff_cycles"].get<int>());
