@@ -8,6 +8,7 @@
 #include "sim/io/plan_io.hpp"
 #include "sim/io/problem_io.hpp"
 #include "sim/loop/perceive.hpp"
+#include "sim/loop/prediction.hpp"
 
 namespace sim {
 namespace {
@@ -47,11 +48,13 @@ ClosedLoop::ClosedLoop(const Scenario& sc, const RoadNetwork& net, World& world,
       setup_(planner_setup(sc, opt.iteration_budget)),
       planner_(std::make_unique<planner::Planner>(setup_.options)),
       rescue_planner_(std::make_unique<planner::Planner>(setup_.rescue_options)),
+      other_guess_planner_(std::make_unique<planner::Planner>(setup_.other_guess_options)),
       replanner_(
           planners.cycle ? planners.cycle : planner_call(planner_.get()),
           planners.rescue ? planners.rescue : planner_call(rescue_planner_.get()),
           RescuePolicy(StallCheck{}, sc.ego.vehicle.wheelbase + sc.ego.vehicle.front_overhang(),
-                       setup_.limits.centri_acc_max)),
+                       setup_.limits.centri_acc_max),
+          planners.other_guess ? planners.other_guess : planner_call(other_guess_planner_.get())),
       fallback_(setup_.dt),
       veh_(sc.ego.vehicle),
       front_m_(veh_.wheelbase + veh_.front_overhang()),
@@ -224,7 +227,11 @@ void ClosedLoop::use_drivable_reference(const CorridorBuild& cb,
 
 PlannedCycle ClosedLoop::plan(const planner::PlanningProblem& prob, const CorridorBuild& cb) {
   const auto tp = Clock::now();
-  PlannedCycle pc = replanner_.plan(prob, !cb.lead_id.empty(), t_, s_ego_);
+  planner::PlanningProblem tight = prob;
+  tight.moving_obstacles = cb.moving_tight;
+  const bool in_lane = footprint_in_lane(path_, s_ego_, footprint(ego_.state(), veh_));
+  PlannedCycle pc =
+      replanner_.plan(prob, !cb.lead_id.empty(), t_, s_ego_, in_lane ? &tight : nullptr);
   stats_.plan_ms += ms_since(tp);
   const PlanResult& r = pc.result;
   const bool ok = planner::has_trajectory(r.status);

@@ -15,6 +15,10 @@ const char* to_string(KeptPlan k) {
       return "warm";
     case KeptPlan::kCold:
       return "cold";
+    case KeptPlan::kOtherGuess:
+      return "other_guess";
+    case KeptPlan::kTight:
+      return "tight";
   }
   return "?";
 }
@@ -82,6 +86,11 @@ RescueTrigger RescuePolicy::trigger(const PlanResult& r, const planner::Planning
   // A warm start that fails (it timed out or converged to an infeasible point): the shifted plan
   // can sit in a basin the P-controller guess avoids.
   if (r.warm_started && !has_plan) return RescueTrigger::kWarmFailed;
+  // A cold solve cut off at the cycle's budget may converge with the rescue's: with a predicted
+  // vehicle the warm start is often dropped (it runs into the vehicle), and the cold solve then
+  // needed 83 iterations where the cycle has 60 (hersfeld_passable-56).
+  if (!r.warm_started && r.status == planner::PlanStatus::kTimeout)
+    return RescueTrigger::kColdTimedOut;
   if (!has_plan || !r.warm_started) return RescueTrigger::kNone;
   // A warm start can stay in the local optimum of stopping before an obstacle it could pass
   // (the previous plans approached it slowing down): the plan barely moves in its first seconds
@@ -110,7 +119,7 @@ KeptPlan RescuePolicy::merge(PlanResult* r, PlanResult cold, RescueTrigger why) 
   const bool any_cut = r->cut_off_by_time || cold.cut_off_by_time;
   KeptPlan kept = KeptPlan::kWarm;
   if (planner::has_trajectory(cold.status) &&
-      (why == RescueTrigger::kWarmFailed || cold.objective < r->objective)) {
+      (why != RescueTrigger::kStalled || cold.objective < r->objective)) {
     *r = std::move(cold);
     kept = KeptPlan::kCold;
     fruitless_ = 0;
@@ -130,7 +139,7 @@ void WarmStartMemory::keep(const PlanResult& r, double t) {
 }
 
 PlannedCycle Replanner::plan(const planner::PlanningProblem& p, bool has_lead, double t,
-                             double s_ego) {
+                             double s_ego, const planner::PlanningProblem* tight) {
   PlannedCycle out;
   // Shifted by the time since the last successful plan (one period normally, more after failed
   // cycles).
@@ -143,8 +152,29 @@ PlannedCycle Replanner::plan(const planner::PlanningProblem& p, bool has_lead, d
     out.kept = policy_.merge(&out.result, std::move(cold), why);
     ++retried_cycles_;
   }
+  const auto failed = [&] { return !planner::has_trajectory(out.result.status); };
+  if (failed() && !p.moving_obstacles.empty() && other_guess_)
+    absorb(other_guess_(p, nullptr, 0.0), KeptPlan::kOtherGuess, &out);
+  if (failed() && tight != nullptr && !tight->moving_obstacles.empty())
+    absorb(rescue_(*tight, nullptr, 0.0), KeptPlan::kTight, &out);
   policy_.record_progress(t, s_ego);
   return out;
+}
+
+void Replanner::absorb(PlanResult y, KeptPlan kept, PlannedCycle* out) {
+  PlanResult& r = out->result;
+  out->retry_iterations += y.iterations;
+  const double both_ms = r.timing.total_ms + y.timing.total_ms;
+  const int both_it = r.iterations + y.iterations;
+  const bool any_cut = r.cut_off_by_time || y.cut_off_by_time;
+  if (planner::has_trajectory(y.status)) {
+    r = std::move(y);
+    out->kept = kept;
+  }
+  r.timing.total_ms = both_ms;
+  r.iterations = both_it;
+  r.cut_off_by_time = any_cut;
+  ++retried_cycles_;
 }
 
 }  // namespace sim

@@ -18,6 +18,9 @@ struct PredictionMargins {
   double side = 0.3;  ///< on every side [m]
   /// Added before and behind the box per second of prediction (its speed is uncertain) [m/s].
   double growth = 0.5;
+  /// The margins of the yield rescue (Replanner), for a cycle that no plan solves with the full
+  /// ones: 0.1 m on every side, half the growth.
+  static PredictionMargins tight() { return {0.1, 0.25}; }
 };
 
 /// The actor at the time of each of n states (t = i dt), driving against the path's direction
@@ -43,5 +46,22 @@ planner::MovingObstacle predict_on_own_path(const RoutePath& own, const Actor& a
 /// current speed (crossing traffic at a junction).
 planner::MovingObstacle predict_straight(const Actor& a, int n, double dt,
                                          const PredictionMargins& m);
+
+/// A vehicle predicted into the ego's lane behind the ego, in the ego's direction, follows it
+/// (SUMO's car-following sees the ego on that lane): from the first box whose centre is within
+/// `lane_half` of `route` (projected near `s_hint`), heading within 0.5 rad of the route's, and
+/// whose front is behind `s_rear` (the ego's rear bumper now, which it never comes back behind),
+/// every box stays where the one before it was (all where the first is one). Predicted on through
+/// the ego, a car turning in behind it claimed the place of a ego slowing down to wait
+/// (hersfeld_passable-36).
+void hold_behind(const RoutePath& route, double s_hint, double s_rear, double lane_half,
+                 planner::MovingObstacle* o);
+
+/// Whether every corner of `footprint` lies within its lane of `path` (the lane's half width of
+/// the path's centre line, projected near `s_hint`): where traffic that keeps to its own lanes
+/// does not come. The yield rescue (Replanner::plan) trusts the predictions with tight margins
+/// only for an ego there: one standing with its nose in the oncoming lane at a sharp bend
+/// (hersfeld_passable-18) was hit by a car that cut the corner closer than predicted.
+bool footprint_in_lane(const RoutePath& path, double s_hint, const OrientedBox& footprint);
 
 }  // namespace sim

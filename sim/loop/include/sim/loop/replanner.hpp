@@ -18,10 +18,12 @@ namespace sim {
 using PlanFunction = std::function<planner::PlanResult(
     const planner::PlanningProblem&, const planner::WarmStart*, double elapsed_s)>;
 
-/// Why a cycle is re-solved cold.
-enum class RescueTrigger { kNone, kWarmFailed, kStalled };
-/// Which plan a re-solved cycle kept ("", "warm", "cold": the `kept` column of cycles.csv).
-enum class KeptPlan { kNotRetried, kWarm, kCold };
+/// Why a cycle is re-solved cold: the warm solve failed, a cold solve ran out of iterations
+/// without a feasible iterate (the rescue's budget is larger), or the plan stalled.
+enum class RescueTrigger { kNone, kWarmFailed, kColdTimedOut, kStalled };
+/// Which plan a re-solved cycle kept ("", "warm", "cold", "other_guess", "tight": the `kept`
+/// column of cycles.csv; the last two are the rescues of Replanner::plan with moving obstacles).
+enum class KeptPlan { kNotRetried, kWarm, kCold, kOtherGuess, kTight };
 const char* to_string(KeptPlan k);
 
 /// The speed the road's curvature allows near a point of the reference: the largest three-point
@@ -92,10 +94,25 @@ struct PlannedCycle {
 
 class Replanner {
  public:
-  Replanner(PlanFunction cycle, PlanFunction rescue, RescuePolicy policy)
-      : cycle_(std::move(cycle)), rescue_(std::move(rescue)), policy_(std::move(policy)) {}
-  /// Plans the cycle at time t; call accepted or failed after it.
-  PlannedCycle plan(const planner::PlanningProblem& p, bool has_lead, double t, double s_ego);
+  /// `other_guess` (may be empty): the rescue's cold solve from the other of the P-controller's
+  /// two guesses (planner::SolverOptions::guess_follows_corridor flipped).
+  Replanner(PlanFunction cycle, PlanFunction rescue, RescuePolicy policy,
+            PlanFunction other_guess = {})
+      : cycle_(std::move(cycle)),
+        rescue_(std::move(rescue)),
+        other_guess_(std::move(other_guess)),
+        policy_(std::move(policy)) {}
+  /// Plans the cycle at time t; call accepted or failed after it. With moving obstacles in p, a
+  /// cycle that neither its solve nor the rescue solved gets two more cold solves, until one has
+  /// a plan: from the other guess (the corridor-following guess yields before a predicted
+  /// vehicle where the ego has begun to pass a parked car, into a basin with no plan, while the
+  /// one along the lane's centre finds the way on: berlin_passable-15, -63), then `tight` (p
+  /// with the moving obstacles' tight margins, PredictionMargins::tight(); may be null) from
+  /// the rescue's guess: where the predicted traffic leaves no plan with the full margins (a car
+  /// turning past a waiting ego, hersfeld_passable-3), the ego gets a plan that keeps clear of
+  /// the vehicles themselves instead of driving the rest of an old plan that does not.
+  PlannedCycle plan(const planner::PlanningProblem& p, bool has_lead, double t, double s_ego,
+                    const planner::PlanningProblem* tight = nullptr);
   /// The warm start the last plan() offered (null: a cold start).
   const planner::WarmStart* warm_start() const { return memory_.offer(); }
   void accepted(const planner::PlanResult& r, double t) { memory_.keep(r, t); }
@@ -103,7 +120,10 @@ class Replanner {
   int retried_cycles() const { return retried_cycles_; }
 
  private:
-  PlanFunction cycle_, rescue_;
+  // Counts `y`'s solve into out and keeps its plan (as `kept`) if it has one.
+  void absorb(planner::PlanResult y, KeptPlan kept, PlannedCycle* out);
+
+  PlanFunction cycle_, rescue_, other_guess_;
   RescuePolicy policy_;
   WarmStartMemory memory_;
   int retried_cycles_ = 0;
