@@ -6,6 +6,7 @@ add_library(sim_scenario
   src/road_surface.cpp
   src/route_jogs.cpp
   src/route_path.cpp
+  src/route_turns.cpp
   src/scenario.cpp
   src/scenario_actors.cpp
   src/scenario_ego.cpp

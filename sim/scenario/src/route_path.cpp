@@ -296,6 +296,16 @@ std::vector<PathTurn> RoutePath::turns() const {
     const Point2 p = point_at(a), q = point_at(b);
     return std::atan2(q.y - p.y, q.x - p.x);
   };
+  // The passage's tightest part, from chord headings every 0.5 m over it and 0.5 m either side
+  // (the span of the chords of its entry and exit headings).
+  auto tightest_part = [&](const PathTurn& t) {
+    std::vector<double> s, h;
+    for (double u = t.s0 - 0.5; u <= t.s1 + 0.5 + 1e-9; u += 0.5) {
+      s.push_back(u);
+      h.push_back(chord(u - 0.5, u + 0.5));
+    }
+    return tightest_turn_radius(s, h);
+  };
   std::vector<PathTurn> out;
   for (size_t k = 0; k < pieces_.size(); ++k) {
     if (!pieces_[k].lane->internal) continue;
@@ -330,7 +340,7 @@ std::vector<PathTurn> RoutePath::turns() const {
     t.angle = std::remainder(outh - in, 2.0 * kPi);
     t.radius = std::abs(t.angle) < kTurnKinkAngle ? std::numeric_limits<double>::infinity()
                                                   : (t.s1 - t.s0) / std::abs(t.angle);
-    t.radius = std::min(t.radius, cusp_radius[k]);
+    t.radius = std::min({t.radius, cusp_radius[k], tightest_part(t)});
   }
   std::sort(out.begin(), out.end(),
             [](const PathTurn& a, const PathTurn& b) { return a.s0 < b.s0; });

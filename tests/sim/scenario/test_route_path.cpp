@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "../loop/fake/fake_roads.hpp"
 #include "sim/io/errors.hpp"
@@ -84,6 +86,91 @@ TEST(RoutePath, JoinsEdgesThroughTheJunctionsInternalLanes) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.file(), "s.yaml");
   }
+}
+
+}  // namespace
+}  // namespace sim
+
+namespace sim {
+namespace {
+
+// Headings every 0.5 m over `length` metres, turning by `angle` [rad] uniformly over
+// [turn_from, turn_from + turn_length] and straight elsewhere.
+void bend_samples(double length, double turn_from, double turn_length, double angle,
+                  double heading0, std::vector<double>* s, std::vector<double>* h) {
+  for (double u = 0.0; u <= length + 1e-9; u += 0.5) {
+    const double f = std::clamp((u - turn_from) / turn_length, 0.0, 1.0);
+    s->push_back(u);
+    h->push_back(std::remainder(heading0 + f * angle, 2.0 * planner::kPi));
+  }
+}
+
+// On a uniform arc the tightest part is the whole arc: its radius, widened by the room that the
+// tangent arc over the whole turn may take at its middle.
+TEST(TightestTurnRadius, UniformArcIsItsRadiusWidenedOverTheWholeTurn) {
+  const double R = 8.0, angle = 12.5 / R;  // about 90 degrees over 12.5 m, on the samples
+  std::vector<double> s, h;
+  bend_samples(R * angle + 10.0, 5.0, R * angle, angle, 0.3, &s, &h);
+  const double room = 1.0;
+  const double expected = R + room / (1.0 / std::cos(0.5 * angle) - 1.0);
+  EXPECT_NEAR(tightest_turn_radius(s, h, room), expected, 1e-6);
+  // Without room it is the arc's own radius.
+  EXPECT_NEAR(tightest_turn_radius(s, h, 0.0), R, 1e-6);
+}
+
+// A V-shaped turn: 150 degrees within 2 m between straight legs. Averaged over a 15 m passage the
+// radius would be 5.7 m; the tightest part is far below the car's 4.9 m even with the room of a
+// junction.
+TEST(TightestTurnRadius, VTurnIsAsTightAsItsCorner) {
+  const double angle = 150.0 * planner::kPi / 180.0;
+  std::vector<double> s, h;
+  bend_samples(15.0, 6.5, 2.0, angle, 0.0, &s, &h);
+  EXPECT_GT(15.0 / angle, 4.9);
+  const double r = tightest_turn_radius(s, h, 2.5);
+  EXPECT_LT(r, 4.9);
+  // The corner alone: 2 m over 150 degrees, plus 2.5 m / (1 / cos 75 deg - 1).
+  EXPECT_NEAR(r, 2.0 / angle + 2.5 / (1.0 / std::cos(0.5 * angle) - 1.0), 1e-6);
+}
+
+// Mirrored (a right turn) and across the +-pi seam of the headings, the same radius.
+TEST(TightestTurnRadius, MirroredAndWrappedTurnsAgree) {
+  const double angle = 100.0 * planner::kPi / 180.0;
+  std::vector<double> s, h, sm, hm, sw, hw;
+  bend_samples(20.0, 5.0, 6.0, angle, 0.2, &s, &h);
+  bend_samples(20.0, 5.0, 6.0, -angle, -0.2, &sm, &hm);
+  bend_samples(20.0, 5.0, 6.0, angle, 2.9, &sw, &hw);  // crosses pi
+  const double r = tightest_turn_radius(s, h, 0.5);
+  EXPECT_TRUE(std::isfinite(r));
+  EXPECT_NEAR(tightest_turn_radius(sm, hm, 0.5), r, 1e-9);
+  EXPECT_NEAR(tightest_turn_radius(sw, hw, 0.5), r, 1e-9);
+}
+
+// A kink under kTurnKinkAngle is cut within the lane: no turn. Degenerate input: none either.
+TEST(TightestTurnRadius, KinksAndDegenerateInputAreNoTurn) {
+  std::vector<double> s, h;
+  bend_samples(10.0, 5.0, 0.5, 0.9 * kTurnKinkAngle, 0.0, &s, &h);
+  EXPECT_TRUE(std::isinf(tightest_turn_radius(s, h)));
+  EXPECT_TRUE(std::isinf(tightest_turn_radius({}, {})));
+  EXPECT_TRUE(std::isinf(tightest_turn_radius({0.0}, {1.0})));
+  EXPECT_TRUE(std::isinf(tightest_turn_radius({0.0, 1.0}, {0.0})));
+  // A U-turn (180 degrees) is not widened: its own radius.
+  std::vector<double> su, hu;
+  bend_samples(20.0, 5.0, 10.0, planner::kPi, 0.0, &su, &hu);
+  EXPECT_NEAR(tightest_turn_radius(su, hu, 2.5), 10.0 / planner::kPi, 1e-6);
+}
+
+// The V-shaped fork of Bad Hersfeld (hersfeld_passable-55 at 4b182ec,
+// scenarios/real_hersfeld_v_turn.yaml): the passage's average radius is above the car's, its
+// tightest part below; RoutePath::turns reports the latter.
+TEST(RoutePath, VShapedForkTurnsAsTightlyAsItsTightestPart) {
+  const RoadNetwork net = RoadNetwork::load(kMaps + "/real_bad_hersfeld.net.xml");
+  const RoutePath p = RoutePath::build(net, {"-244486735#1", "104709810#0"}, 0, "f");
+  const std::vector<PathTurn> turns = p.turns();
+  ASSERT_EQ(turns.size(), 1u);
+  const PathTurn& t = turns[0];
+  EXPECT_GT(std::abs(t.angle), 130.0 * planner::kPi / 180.0);
+  EXPECT_GT((t.s1 - t.s0) / std::abs(t.angle), 4.9);  // the passage's average
+  EXPECT_LT(t.radius, 4.9);
 }
 
 }  // namespace

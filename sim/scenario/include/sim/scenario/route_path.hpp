@@ -16,13 +16,30 @@ namespace sim {
 struct PathTurn {
   double s0 = 0.0, s1 = 0.0;  ///< arc length of the internal lanes' start and end [m]
   double angle = 0.0;         ///< heading change [rad], + left (headings over 1 m either side)
-  /// (s1 - s0) / |angle| [m]; infinite for |angle| < kink_angle (a kink the car cuts).
+  /// (s1 - s0) / |angle| [m]; infinite for |angle| < kink_angle (a kink the car cuts); at most
+  /// the tightest part's (tightest_turn_radius over the passage and 0.5 m either side).
   double radius = 0.0;
 };
 
 /// Heading changes below this are kinks a car cuts within its lane, not turns [rad] (30 deg:
 /// at the minimum turning radius of 4.9 m the cut is under 0.17 m).
 constexpr double kTurnKinkAngle = 0.5235987755982988;
+
+/// How far a car may swing off the centre line to take a bend on a wider arc [m]: as far as the
+/// corridor builder widens a junction beyond its lanes (2.5 m). With 0.5 m (a 3.2 m lane less
+/// the four circles' 2.26 m) three junction turns that the closed loop drives at 4b182ec
+/// (hersfeld_passable-50, -51, -76) would count as too tight; from 1.5 m on none does.
+constexpr double kTurnCutRoom = 2.5;
+
+/// The radius a car needs at the tightest part of a bend, from the centre line's headings
+/// `heading` [rad] at increasing arc lengths `s` [m]: over every run [a, b] that turns by d of at
+/// least kTurnKinkAngle, the widest arc tangent to the headings at a and b that stays within
+/// `room` of the run (taken as an arc of (b - a) / |d|) at its middle,
+/// (b - a) / |d| + room / (1 / cos(|d| / 2) - 1) (no widening for |d| near or over 180 deg);
+/// the smallest over the runs. Infinite if no run turns by kTurnKinkAngle or the input has
+/// fewer than two samples or sizes that differ.
+double tightest_turn_radius(const std::vector<double>& s, const std::vector<double>& heading,
+                            double room = kTurnCutRoom);
 
 struct PathPiece {
   const Lane* lane = nullptr;
