@@ -6,7 +6,8 @@
 AFTER is a finished campaign folder (`testbed campaign ... --out DIR`: its runs.csv). BEFORE is
 one too, or a results/campaigns/*.md file made by `scripts/campaign_tables.py DIR --failures`
 (its failure table lists every run that did not end as expected; every other run of AFTER's
-plan counts as having ended as expected before). Runs are paired by their case name (the run id
+plan counts as having ended as expected before, if it was in the plan then: a family draw, or a
+scenario file that `git ls-tree` finds in scenarios/ at the table's revision). Runs are paired by their case name (the run id
 without the scenario's hash); a case whose hash differs was drawn differently (a change to what
 the draw measures) and is listed apart. Prints Markdown: the 2x2 table, McNemar's exact p
 (two-sided, over the discordant pairs) and the cases that changed, by family.
@@ -15,6 +16,7 @@ import csv
 import math
 import os
 import re
+import subprocess
 import sys
 
 
@@ -29,7 +31,8 @@ def read_dir(d):
     for r in csv.DictReader(open(os.path.join(d, "runs.csv"))):
         case, h = case_of(r["id"])
         ok = r["outcome"] != "" and r["outcome"] == r["expect"]
-        out[case] = {"hash": h, "ok": ok, "outcome": r["outcome"], "family": r["family"]}
+        out[case] = {"hash": h, "ok": ok, "outcome": r["outcome"], "family": r["family"],
+                     "scenario": r["scenario"]}
     return out
 
 
@@ -41,6 +44,16 @@ def read_md_failures(path):
             case, h = case_of(m.group(1))
             fails[case] = {"hash": h, "outcome": m.group(2), "expect": m.group(3)}
     return fails
+
+
+def scenarios_at(md_path):
+    # The revision the table was made at (its stamp), and the scenario files there.
+    m = re.search(r"revision ([0-9a-f]{7,40})", open(md_path).read())
+    if not m:
+        sys.exit(f"{md_path}: no revision stamp")
+    out = subprocess.run(["git", "ls-tree", "--name-only", m.group(1), "scenarios/"],
+                         capture_output=True, text=True, check=True).stdout
+    return {os.path.basename(f)[:-5] for f in out.split() if f.endswith(".yaml")}
 
 
 def mcnemar_exact(b, c):
@@ -59,9 +72,12 @@ def main(argv):
         before = read_dir(before_src)
     else:
         fails = read_md_failures(before_src)
+        files = scenarios_at(before_src)
         before = {}
         for case, a in after.items():
             f = fails.get(case)
+            if not a["family"] and f is None and a["scenario"] not in files:
+                continue
             before[case] = {"hash": f["hash"] if f else None, "ok": f is None,
                             "outcome": f["outcome"] if f else "as expected",
                             "family": a["family"]}

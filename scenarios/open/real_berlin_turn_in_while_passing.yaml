@@ -1,3 +1,6 @@
+# OPEN (not passing at f506684): fixed on its branch (movobs), it fails with the merged testbed
+# (planner_failure at 21.8 s: a car of the flow comes up behind the ego in the lane it passes in,
+# predicted at constant speed into it); it passes with warm_tail_steps 0 (39.2 s): fragile.
 # Regression (issue 8, moving obstacles; berlin_passable seed 15 of the default campaign): the ego
 # passes a parked car 30 m before a corner, its nose already out in the opposite lane, while an
 # oncoming car (flow1.1) comes down the street behind the corner and turns into the ego's. The
@@ -8,7 +11,7 @@
 # pass and turns the corner before the car arrives.
 # The draw, by `testbed draw` from family berlin_passable, seed 15 (attempt 1): route 279.825 m over 4 edges, 6 parked cars (narrowest gap 4.126 m), sharpest turn 9.864 m (car 4.893 m).
 name: real_berlin_turn_in_while_passing
-map: ../maps/real_berlin_adlershof.net.xml
+map: ../../maps/real_berlin_adlershof.net.xml
 duration: 88.0
 seed: 15
 ego:
