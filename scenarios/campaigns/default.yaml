@@ -9,7 +9,7 @@ run_timeout_s: 600
 render: failed
 scenarios:
   - files: ../*.yaml
-  - files: ../open/*.yaml    # open cases: failures kept as scenarios until they pass (README)
+  - files: ../known_failures/*.yaml    # failures kept as scenarios until they pass (README)
   - files: ../straight_parked_car.yaml
     sweep:
       parked[0].lat: {from: -1.0, to: 0.0, step: 0.25}

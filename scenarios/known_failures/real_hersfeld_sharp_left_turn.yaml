@@ -1,4 +1,4 @@
-# OPEN (not passing at f506684): fixed on its branch (stalls) by the eased reference, it ends
+# KNOWN FAILURE (not passing at f506684): fixed on its branch (stalls) by the eased reference, it ends
 # `timeout` with the merged testbed (creeps from 74 s on beside a parked car before the turn);
 # it passes with warm_tail_steps 0 (74.6 s): fragile.
 # Regression (issue 8, stalls: hersfeld_passable seed 10 of the default campaign, run hersfeld_passable-10):

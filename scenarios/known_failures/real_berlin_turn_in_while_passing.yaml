@@ -1,4 +1,4 @@
-# OPEN (not passing at f506684): fixed on its branch (movobs), it fails with the merged testbed
+# KNOWN FAILURE (not passing at f506684): fixed on its branch (movobs), it fails with the merged testbed
 # (planner_failure at 21.8 s: a car of the flow comes up behind the ego in the lane it passes in,
 # predicted at constant speed into it); it passes with warm_tail_steps 0 (39.2 s): fragile.
 # Regression (issue 8, moving obstacles; berlin_passable seed 15 of the default campaign): the ego

@@ -1,4 +1,4 @@
-# OPEN (not passing at f506684): fixed on its branch (movobs) by the rescue from the other guess,
+# KNOWN FAILURE (not passing at f506684): fixed on its branch (movobs) by the rescue from the other guess,
 # it fails again with the merged testbed (planner_failure at about 40 s; also with
 # warm_tail_steps 0): the pass begun while the oncoming car was out of sight has no safe end.
 # Regression (issue 8, moving obstacles; berlin_passable seed 63): the ego passes a row of parked
