@@ -1,5 +1,9 @@
 # A car parked in the ego's lane of a two-way street just as two oncoming cars arrive there: the
 # ego may use the opposite lane only once they are past, so it waits behind the parked car.
+# (The second car departs at t = 2 s: with the flows' 60 m entry rule of issue 8's seventh round,
+# a departure at 3 s, as before, waited until 16.9 s, and the run became the same as
+# oncoming_while_passing's, bit for bit. Now it slows to 2.9 m/s behind the parked car for the
+# second car, against 5.7 m/s there.)
 name: oncoming_wait_behind_parked
 map: ../maps/urban_grid.net.xml
 duration: 40.0
@@ -14,7 +18,7 @@ parked:
   - {edge: J00toJ10, lane: 0, pos: 45.0, lat: -0.7, length: 5.0}
 traffic:
   flows:
-    - {route: [J10toJ00], period: 3.0, speed: 9.0, pos: 5.0, begin: 0.0, end: 3.0}
+    - {route: [J10toJ00], period: 2.0, speed: 9.0, pos: 5.0, begin: 0.0, end: 2.0}
 expect: success
 #
 # WAS A KNOWN FAILURE (measured with --iteration-budget 60 before the fix below): ended `stuck` at t = 19.5 s ("no progress for 10 s, 111.198 m before the goal").
