@@ -38,12 +38,15 @@ bool DrivableReference::moved_within(double s0, double s1) const {
   return false;
 }
 
+size_t DrivableReference::sample_after(double s) const {
+  return std::min(line_.size() - 1,
+                  static_cast<size_t>(std::upper_bound(s_.begin(), s_.end(), s) - s_.begin()));
+}
+
 Point2 DrivableReference::at(double s) const {
   if (line_.empty()) return {0.0, 0.0};
   s = std::clamp(s, 0.0, length_);
-  const size_t b =
-      std::min(line_.size() - 1,
-               static_cast<size_t>(std::upper_bound(s_.begin(), s_.end(), s) - s_.begin()));
+  const size_t b = sample_after(s);
   if (b == 0) return line_[0];
   const size_t a = b - 1;
   const double f = s_[b] > s_[a] ? std::clamp((s - s_[a]) / (s_[b] - s_[a]), 0.0, 1.0) : 0.0;
@@ -64,10 +67,7 @@ Polyline2 DrivableReference::slice(double s0, double s1) const {
 double DrivableReference::arc_at(double s) const {
   if (line_.empty()) return 0.0;
   const Point2 p = at(s);
-  s = std::clamp(s, 0.0, length_);
-  const size_t b =
-      std::min(line_.size() - 1,
-               static_cast<size_t>(std::upper_bound(s_.begin(), s_.end(), s) - s_.begin()));
+  const size_t b = sample_after(std::clamp(s, 0.0, length_));
   if (b == 0) return 0.0;
   return arc_[b - 1] + std::hypot(p.x - line_[b - 1].x, p.y - line_[b - 1].y);
 }

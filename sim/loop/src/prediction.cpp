@@ -101,9 +101,10 @@ planner::MovingObstacle predict_straight(const Actor& a, int n, double dt,
 void hold_behind(const RoutePath& route, double s_hint, double s_rear, double lane_half,
                  planner::MovingObstacle* o) {
   constexpr double kAligned = 0.5;  // [rad]
+  const PathWindow near(route, s_hint, 60.0, 60.0);
   for (size_t i = 0; i < o->boxes.size(); ++i) {
     const planner::PredictedBox& b = o->boxes[i];
-    const planner::Projection p = route.project_near({b.x, b.y}, s_hint, 60.0, 60.0);
+    const planner::Projection p = near.project({b.x, b.y});
     const double on = std::clamp(p.s, 0.0, route.length());
     const double rel = std::remainder(b.heading - route.heading_at(on), 2.0 * planner::kPi);
     if (std::abs(p.dist) < lane_half && std::abs(rel) < kAligned && p.s + 0.5 * b.length < s_rear) {

@@ -360,10 +360,15 @@ Polyline2 RoutePath::slice(double s0, double s1) const {
 
 planner::Projection RoutePath::project_near(Point2 p, double s_hint, double back,
                                             double ahead) const {
-  const double s0 = std::max(0.0, s_hint - back);
-  const planner::Polyline win(slice(s0, s_hint + ahead), false);
-  planner::Projection pr = win.project(p, planner::ProjectionMethod::kLinear);
-  pr.s += s0;
+  return PathWindow(*this, s_hint, back, ahead).project(p);
+}
+
+PathWindow::PathWindow(const RoutePath& path, double s_hint, double back, double ahead)
+    : s0_(std::max(0.0, s_hint - back)), line_(path.slice(s0_, s_hint + ahead), false) {}
+
+planner::Projection PathWindow::project(Point2 p) const {
+  planner::Projection pr = line_.project(p, planner::ProjectionMethod::kLinear);
+  pr.s += s0_;
   return pr;
 }
 

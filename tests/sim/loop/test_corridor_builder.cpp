@@ -356,7 +356,9 @@ TEST(Prediction, AVehicleTurningInBehindTheEgoIsHeldBehindIt) {
   for (int i = 0; i < 61; ++i) {
     const planner::PredictedBox &b = held.boxes[i], &f = free.boxes[i];
     const planner::Projection p = along(b);
-    if (std::abs(p.dist) < lane_half) EXPECT_LT(p.s + 0.5 * b.length, rear + 1e-9) << i;
+    if (std::abs(p.dist) < lane_half) {
+      EXPECT_LT(p.s + 0.5 * b.length, rear + 1e-9) << i;
+    }
     if (first_held < 0 && (b.x != f.x || b.y != f.y)) first_held = i;
   }
   ASSERT_GT(first_held, 10);  // it first drives on towards the junction

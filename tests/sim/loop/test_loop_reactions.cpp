@@ -69,7 +69,7 @@ struct ScriptedPlanner {
     auto call = [this](const planner::PlanningProblem& p, const planner::WarmStart*, double) {
       return plan(p);
     };
-    return {call, call};
+    return {call, call, call};
   }
 };
 

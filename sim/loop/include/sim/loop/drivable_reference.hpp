@@ -55,6 +55,8 @@ class DrivableReference {
   std::vector<double> arc_;    ///< arc length along line_
   std::vector<double> shift_;  ///< how far each sample moved [m]
   Point2 at(double s) const;
+  /// Index of the first sample whose route arc length is past s (at most the last).
+  size_t sample_after(double s) const;
 };
 
 }  // namespace sim

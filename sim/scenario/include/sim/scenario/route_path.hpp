@@ -101,4 +101,17 @@ class RoutePath {
   std::string id_;
 };
 
+/// The path's centre line between s_hint - back and s_hint + ahead, built once for many
+/// projections (RoutePath::project_near builds it per call).
+class PathWindow {
+ public:
+  PathWindow(const RoutePath& path, double s_hint, double back, double ahead);
+  /// As RoutePath::project_near with the same s_hint, back and ahead.
+  planner::Projection project(Point2 p) const;
+
+ private:
+  double s0_;
+  planner::Polyline line_;
+};
+
 }  // namespace sim
