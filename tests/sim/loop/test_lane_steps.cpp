@@ -131,20 +131,30 @@ TEST(LaneSteps, TheCorridorKeepsToTheLanesAndItsSidesRunForward) {
   for (const auto* side : {&c.left, &c.right}) {
     for (size_t k = 1; k < side->size(); ++k) {
       const double dx = (*side)[k].x - (*side)[k - 1].x, dy = (*side)[k].y - (*side)[k - 1].y;
-      if (std::hypot(dx, dy) > 1e-3) EXPECT_GT(dx / std::hypot(dx, dy), -0.5) << "at " << k;
+      if (std::hypot(dx, dy) > 1e-3) {
+        EXPECT_GT(dx / std::hypot(dx, dy), -0.5) << "at " << k;
+      }
     }
   }
   for (const Point2& q : c.right) {
     // Clipped to the road surface (marched in 0.1 m steps, RoadReach), the right side runs up to
     // 0.2 m inside the lane's edge along the ramp; never more than 2 cm outside it.
-    if (q.x < 99.9) EXPECT_GE(q.y, -1.6 - 0.02) << q.x;
-    if (q.x < 99.9) EXPECT_LE(q.y, -1.6 + 0.2) << q.x;
-    if (q.x > 100.1) EXPECT_NEAR(q.y, 0.0, 1e-3) << q.x;
+    if (q.x < 99.9) {
+      EXPECT_GE(q.y, -1.6 - 0.02) << q.x;
+      EXPECT_LE(q.y, -1.6 + 0.2) << q.x;
+    }
+    if (q.x > 100.1) {
+      EXPECT_NEAR(q.y, 0.0, 1e-3) << q.x;
+    }
   }
   // The left side moves over with the line (a lane's width from it) along the ramp, into lane 1.
   for (const Point2& q : c.left) {
-    if (q.x < 99.9) EXPECT_NEAR(q.y, 1.6 + 1.6 * eased(100.0 - q.x, 12.8), 0.03) << q.x;
-    if (q.x > 100.1) EXPECT_NEAR(q.y, 3.2, 1e-3) << q.x;
+    if (q.x < 99.9) {
+      EXPECT_NEAR(q.y, 1.6 + 1.6 * eased(100.0 - q.x, 12.8), 0.03) << q.x;
+    }
+    if (q.x > 100.1) {
+      EXPECT_NEAR(q.y, 3.2, 1e-3) << q.x;
+    }
   }
 }
 
