@@ -91,7 +91,7 @@ target_compile_definitions(campaign_tests PRIVATE TESTBED_DATA="${CMAKE_CURRENT_
 gtest_discover_tests(campaign_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(campaign_e2e_tests sim/campaign/test_campaign_e2e.cpp)
-target_link_libraries(campaign_e2e_tests PRIVATE sim_io GTest::gtest_main)
+target_link_libraries(campaign_e2e_tests PRIVATE sim_io sim_render GTest::gtest_main)
 target_compile_definitions(campaign_e2e_tests PRIVATE TESTBED_EXE="$<TARGET_FILE:testbed>"
                                                       TESTBED_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                                       TESTBED_SCENARIOS="${CMAKE_SOURCE_DIR}/scenarios")

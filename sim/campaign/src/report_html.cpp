@@ -1,6 +1,8 @@
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <opencv2/imgcodecs.hpp>
+#include <optional>
 #include <sstream>
 
 #include "sim/campaign/aggregate.hpp"
@@ -129,6 +131,27 @@ std::string bars_svg(const std::vector<std::pair<std::string, nlohmann::json>>& 
   return h.str();
 }
 
+// The wall-clock cutoff the runs of a configuration solved under (run.json's planner
+// time_budget_ms), if all of them had the same one; none under an iteration budget.
+std::optional<double> cutoff_ms(const std::string& dir, const std::vector<RunRow>& rows,
+                                const std::string& config) {
+  std::optional<double> cutoff;
+  bool first = true;
+  for (const auto& r : rows) {
+    if (r.spec["config"] != config || !r.finished()) continue;
+    std::ifstream in(dir + "/" + r.folder + "/run.json");
+    const nlohmann::json run = nlohmann::json::parse(in, nullptr, false);
+    if (run.is_discarded() || !run.contains("planner")) return std::nullopt;
+    const nlohmann::json& b = run["planner"].value("time_budget_ms", nlohmann::json());
+    const std::optional<double> c =
+        b.is_number() ? std::optional<double>(b.get<double>()) : std::nullopt;
+    if (!first && c != cutoff) return std::nullopt;
+    cutoff = c;
+    first = false;
+  }
+  return cutoff;
+}
+
 std::string histograms(const std::string& dir, const nlohmann::json& s,
                        const std::vector<RunRow>& rows) {
   std::ostringstream h;
@@ -141,8 +164,8 @@ std::string histograms(const std::string& dir, const nlohmann::json& s,
         iters.insert(iters.end(), r.iterations.begin(), r.iterations.end());
       }
     const std::string file = "report/hist_" + it.key() + ".png";
-    const cv::Mat img =
-        render_histograms(ms, iters, 50.0, it.key() + ": planner per cycle", 900, 420);
+    const cv::Mat img = render_histograms(ms, iters, cutoff_ms(dir, rows, it.key()),
+                                          it.key() + ": planner per cycle", 900, 420);
     if (!cv::imwrite(dir + "/" + file, img))
       throw std::runtime_error(dir + "/" + file + ": cannot write");
     h << "<figure><img src=\"" << file << "\" alt=\"histograms " << esc(it.key())

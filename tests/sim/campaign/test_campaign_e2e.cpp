@@ -11,9 +11,12 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <regex>
 #include <sstream>
 #include <thread>
+
+#include "sim/render/plots.hpp"
 
 namespace fs = std::filesystem;
 
@@ -189,6 +192,29 @@ TEST(CampaignE2E, StraightThroughHasEveryRunAndItsStatistics) {
   EXPECT_DOUBLE_EQ(s["comparisons"][0]["mcnemar_p"].get<double>(), 1.0);
   EXPECT_TRUE(fs::exists(d + "/report.html"));
   EXPECT_TRUE(fs::exists(d + "/report.md"));
+}
+
+namespace {
+// The cutoff's red line (plots.cpp draws it in BGR (0, 0, 220)).
+int cutoff_pixels(const cv::Mat& img) {
+  int n = 0;
+  for (int r = 0; r < img.rows; ++r) {
+    for (int c = 0; c < img.cols; ++c) n += img.at<cv::Vec3b>(r, c) == cv::Vec3b(0, 0, 220);
+  }
+  return n;
+}
+}  // namespace
+
+// Runs under an iteration budget have no wall-clock cutoff: the campaign's histograms mark none
+// (they marked 50 ms whatever the runs had).
+TEST(CampaignE2E, HistogramsMarkNoCutoffUnderAnIterationBudget) {
+  const std::string d = baseline();
+  const cv::Mat img = cv::imread(d + "/report/hist_default.png");
+  ASSERT_FALSE(img.empty());
+  EXPECT_EQ(cutoff_pixels(img), 0);
+  // The check sees a cutoff where there is one.
+  const cv::Mat marked = sim::render_histograms({1.0, 2.0, 3.0}, {1, 2, 3}, 50.0, "t", 900, 420);
+  EXPECT_GT(cutoff_pixels(marked), 100);
 }
 
 TEST(CampaignE2E, RunAgainSkipsEverythingAndChangesNothing) {
