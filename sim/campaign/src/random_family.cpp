@@ -538,6 +538,24 @@ double sharpest_turn(const RoutePath& path, double s_end) {
   return sharpest;
 }
 
+// A careful driver's comfortable lateral acceleration in a turn and deceleration before it
+// [m/s^2] (the planner's limits are 3 and 4).
+constexpr double kComfortLatAcc = 1.5, kComfortDecel = 1.5;
+
+}  // namespace
+
+double approach_speed(const RoutePath& path, double s_start) {
+  double v2 = std::numeric_limits<double>::infinity();
+  for (const PathTurn& t : path.turns()) {
+    if (t.s1 <= s_start || !std::isfinite(t.radius)) continue;
+    const double d = std::max(0.0, t.s0 - s_start);
+    v2 = std::min(v2, kComfortLatAcc * t.radius + 2.0 * kComfortDecel * d);
+  }
+  return std::sqrt(v2);
+}
+
+namespace {
+
 // The speeds and traffic drawn for one scenario (behind: [0], oncoming: [1]).
 struct Speeds {
   double start = 0.0, target = 0.0;
@@ -676,7 +694,9 @@ std::optional<DrawnScenario> draw_once(const DrawSetup& c, Draw& d, int attempt,
   const Placed parked = park_cars(f, net, path, reach, d, s_start + 12.0, goal.s - 3.0);
   if (f.gap == GapClass::kNarrow && parked.cars.empty())
     return rejected("no narrow gap could be placed");
-  const Speeds v = draw_speeds(f, d);
+  Speeds v = draw_speeds(f, d);
+  // Rounded down to the millimetre per second the scenario's text keeps.
+  v.start = std::min(v.start, std::floor(1000.0 * approach_speed(path, s_start)) / 1000.0);
   const Drawing w{
       rd,
       goal,

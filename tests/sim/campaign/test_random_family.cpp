@@ -239,6 +239,33 @@ TEST(RandomFamily, PassableGapsAndTurnsHoldOnTheDrawnGeometry) {
   EXPECT_GT(cars, 50);  // the rule is exercised, not vacuous
 }
 
+// A drawn start is no faster than a careful driver arrives at the turns ahead: v^2 <= 1.5 R +
+// 3 d for every turn of radius R beginning d ahead. hersfeld_passable seed 12 drew 5.859 m/s on
+// the first 0.1 m of its route, where a 14.6 m turn begins; the closed loop found no plan
+// (planner_failure at 1.0 s) and solves its first cycle from 5.0 m/s or less.
+TEST(RandomFamily, StartsNoFasterThanTheTurnsAheadAllow) {
+  int capped = 0;
+  for (const char* fam : {"berlin_passable", "hersfeld_passable"}) {
+    for (std::uint64_t seed : {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12}) {
+      const Drawn d = draw_and_load(fam, seed);
+      const sim::RoadNetwork& net = network(d.scenario.map);
+      const sim::RoutePath path =
+          sim::RoutePath::build(net, d.scenario.ego.route, d.scenario.ego.start_lane, "x");
+      const double st = path.s_of(d.scenario.ego.route[0], d.scenario.ego.start_pos);
+      const double v = d.scenario.ego.start_speed;
+      for (const sim::PathTurn& t : path.turns()) {
+        if (t.s1 <= st || !std::isfinite(t.radius)) continue;
+        EXPECT_LE(v * v, 1.5 * t.radius + 3.0 * std::max(0.0, t.s0 - st) + 1e-9)
+            << fam << " seed " << seed << ": turn at " << t.s0;
+      }
+      capped += std::abs(v - sim::approach_speed(path, st)) < 1e-3;
+    }
+  }
+  EXPECT_GE(capped, 2);  // berlin_passable-4 and hersfeld_passable-12 are capped
+  const Drawn h12 = draw_and_load("hersfeld_passable", 12);
+  EXPECT_LT(h12.scenario.ego.start_speed, 5.0);
+}
+
 TEST(RandomFamily, NarrowGapsLieBetweenTheCarsWidthAndThePassableGap) {
   for (const char* fam : {"berlin_narrow", "hersfeld_narrow"}) {
     for (std::uint64_t seed = 1; seed <= 25; ++seed) {

@@ -18,6 +18,7 @@
 #include "planner/types.hpp"
 #include "sim/io/loop_settings.hpp"
 #include "sim/scenario/road_network.hpp"
+#include "sim/scenario/route_path.hpp"
 #include "sim/scenario/scenario.hpp"
 
 namespace sim {
@@ -89,6 +90,13 @@ double passable_gap(const planner::VehicleParams& veh, double obstacle_margin);
 double narrow_gap(const planner::VehicleParams& veh, double obstacle_margin);
 /// The smallest radius the car can drive: wheelbase / tan(steer_max) [m].
 double min_turning_radius(const planner::VehicleParams& veh, double steer_max);
+
+/// The fastest a careful driver would start at `s_start` along `path`: a speed from which it
+/// slows at 1.5 m/s^2 to the speed of 1.5 m/s^2 lateral acceleration in every turn ahead
+/// (v^2 <= 1.5 R + 3 d for a turn of radius R whose internal lanes begin d ahead; 0 inside it).
+/// A drawn start speed is capped to it: a car drawn at 5.9 m/s on the first metre of a turn of
+/// 14.6 m cannot follow it (hersfeld_passable-12), and no driver would arrive so fast.
+double approach_speed(const RoutePath& path, double s_start);
 
 /// Draws one scenario of family `f` on `net` (loaded from f.map) from `seed`; the same seed
 /// gives byte-identical text on any platform. `map_ref` is written as the scenario's `map:`
