@@ -8,8 +8,8 @@
 namespace planner {
 
 CollisionCircles collision_circles(const VehicleParams& veh, int count) {
-  if (count < 2 || count > 4)
-    throw std::invalid_argument("num_circles: must be in [2, 4], got " + std::to_string(count));
+  if (count < 2 || count > 8)
+    throw std::invalid_argument("num_circles: must be in [2, 8], got " + std::to_string(count));
   const double hw = 0.5 * veh.width;
   CollisionCircles c;
   if (count == 2) {

@@ -191,7 +191,7 @@ std::string validate_options(const SolverOptions& o) {
   if (!(o.smoothing_min_radius < 0.0))
     c.range("smoothing_min_radius", o.smoothing_min_radius, 0.0, 100.0, false, false,
             " m (negative: the circles' radius + 0.5 m)");
-  c.range("num_circles", o.num_circles, 2, 4);
+  c.range("num_circles", o.num_circles, 2, 8);
   if (o.time_budget_ms)
     c.range("time_budget_ms", *o.time_budget_ms, 0.0, kMaxTimeBudgetMs, true, false, " ms");
   c.range("max_iterations", o.max_iterations, 1, 100000);

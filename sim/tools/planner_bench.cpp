@@ -73,6 +73,7 @@ std::vector<Config> all_configs() {
       {"circles2", [](SolverOptions& o) { o.num_circles = 2; }},
       {"circles3", [](SolverOptions& o) { o.num_circles = 3; }},
       {"circles4", [](SolverOptions& o) { o.num_circles = 4; }},
+      {"circles6", [](SolverOptions& o) { o.num_circles = 6; }},
       // The default with planner_bench --set's options (with --replay): a candidate next to
       // "default" on the same cycles.
       {"set", [](SolverOptions&) {}},

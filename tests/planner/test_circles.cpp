@@ -26,10 +26,10 @@ double nearest_centre(const CollisionCircles& c, double x, double y) {
   return best;
 }
 
-TEST(Circles, ThreeAndFourCoverTheRectangleWithTheSmallestRadiusOfTheirLayout) {
+TEST(Circles, ThreeToEightCoverTheRectangleWithTheSmallestRadiusOfTheirLayout) {
   std::mt19937 rng(7);
   for (const VehicleParams& v : kCars) {
-    for (int k = 3; k <= 4; ++k) {
+    for (int k = 3; k <= 8; ++k) {
       const CollisionCircles c = collision_circles(v, k);
       ASSERT_EQ(static_cast<int>(c.offsets.size()), k);
       // Each circle covers a length / k slice: centres at the slices' middles.
@@ -77,14 +77,14 @@ TEST(Circles, TwoAreThePapersAtTheAxlesCoveringTheCorners) {
 
 TEST(Circles, OtherCountsAreErrorsNamingTheOption) {
   EXPECT_THROW(collision_circles(VehicleParams{}, 1), std::invalid_argument);
-  EXPECT_THROW(collision_circles(VehicleParams{}, 5), std::invalid_argument);
+  EXPECT_THROW(collision_circles(VehicleParams{}, 9), std::invalid_argument);
   SolverOptions o;
-  o.num_circles = 5;
-  EXPECT_EQ(validate_options(o), "num_circles: must be in [2, 4], got 5");
+  o.num_circles = 9;
+  EXPECT_EQ(validate_options(o), "num_circles: must be in [2, 8], got 9");
   Planner pl(o);
   const PlanResult r = pl.plan(builtin_problem("cruise_6s").problem);
   EXPECT_EQ(r.status, PlanStatus::kInvalidInput);
-  EXPECT_EQ(r.message, "options.num_circles: must be in [2, 4], got 5");
+  EXPECT_EQ(r.message, "options.num_circles: must be in [2, 8], got 9");
 }
 
 // A straight road between curbs at y = +-2 m with a car parked at the right curb from s = 20 to
@@ -196,6 +196,27 @@ TEST(Circles, FourPassAGapThatTwoCannot) {
   ASSERT_EQ(r.status, PlanStatus::kOptimal) << r.message;
   EXPECT_GT(check_plan(r, v, gap), kBoxS1) << "past the parked car at the end of the horizon";
   EXPECT_LE(r.iterations, 60);
+}
+
+// A gap of 2.2 m plus the margin: narrower than four circles (2.26 m), wider than six (2.07 m).
+TEST(Circles, SixPassAGapThatFourCannot) {
+  const double gap = 2.2 + kMargin;
+  const PlanningProblem p = gap_problem(gap);
+  const VehicleParams& v = p.vehicle;
+  SolverOptions o;
+  o.time_budget_ms = 1e9;
+  o.num_circles = 4;
+  const PlanResult r4 = Planner(o).plan(p);
+  if (r4.status != PlanStatus::kInfeasible) {
+    ASSERT_TRUE(has_trajectory(r4.status)) << to_string(r4.status) << " " << r4.message;
+    for (const State& s : r4.states)
+      ASSERT_LT(s.x + (v.length - v.rear_overhang) * std::cos(s.theta), kBoxS0);
+  }
+  o.num_circles = 6;
+  const PlanResult r6 = Planner(o).plan(p);
+  ASSERT_EQ(r6.status, PlanStatus::kOptimal) << r6.message;
+  EXPECT_GT(check_plan(r6, v, gap), kBoxS1) << "past the parked car at the end of the horizon";
+  EXPECT_LE(r6.iterations, 60);
 }
 
 }  // namespace
