@@ -29,6 +29,9 @@ class IpoptAdapter : public Ipopt::TNLP {
   bool cut_off = false;
   double eval_ms = 0.0;
   bool tracing = false;  ///< fill trace in intermediate_callback
+  /// True if the NLP's evaluation is at v: the last point Ipopt evaluated (the solution usually
+  /// is), so that reading the solution's values needs no new projections.
+  bool evaluated_at(const std::vector<double>& v) const { return have_x_ && v == xbuf_; }
   std::vector<IterationTrace> trace;
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,

@@ -29,14 +29,15 @@ std::string joined(const std::string& a, const std::string& b) {
   return a.empty() ? b : b.empty() ? a : a + "; " + b;
 }
 
-// Evaluates the chosen iterate; one that is not finite is a solver error.
-void check_iterate(TrajectoryNlp& nlp, StatusMapping* m, PlanResult* r) {
+// Evaluates the chosen iterate (unless the NLP is evaluated there already); one that is not
+// finite is a solver error.
+void check_iterate(TrajectoryNlp& nlp, const IpoptAdapter& a, StatusMapping* m, PlanResult* r) {
   if (m->x == nullptr || static_cast<int>(m->x->size()) != nlp.num_vars()) {
     m->x = nullptr;
     if (has_trajectory(m->status)) m->status = PlanStatus::kSolverError;
     return;
   }
-  nlp.set_x(m->x->data());
+  if (!a.evaluated_at(*m->x)) nlp.set_x(m->x->data());
   r->max_violation = nlp.max_violation();
   r->objective = nlp.objective();
   if (!std::isfinite(r->max_violation) || !std::isfinite(r->objective)) {
@@ -49,7 +50,7 @@ void check_iterate(TrajectoryNlp& nlp, StatusMapping* m, PlanResult* r) {
 // Where the last iterate fails: the worst violated constraints, for the message.
 void describe_last_iterate(TrajectoryNlp& nlp, const IpoptAdapter& a, StatusMapping* m,
                            PlanResult* r) {
-  nlp.set_x(a.x.data());
+  if (!a.evaluated_at(a.x)) nlp.set_x(a.x.data());
   r->last_iterate = unpack(nlp.data().start, a.x, nlp.data().n).states;
   std::ostringstream os;
   os << "last iterate violates";
@@ -126,7 +127,7 @@ StatusMapping map_status(Ipopt::ApplicationReturnStatus status, const IpoptAdapt
 PlanStatus interpret_result(Ipopt::ApplicationReturnStatus status, const IpoptAdapter& a,
                             TrajectoryNlp& nlp, const PlanningProblem& p, PlanResult* r) {
   StatusMapping m = map_status(status, a);
-  check_iterate(nlp, &m, r);
+  check_iterate(nlp, a, &m, r);
   if (m.x == nullptr && a.finalized && static_cast<int>(a.x.size()) == nlp.num_vars())
     describe_last_iterate(nlp, a, &m, r);
   if (m.x != nullptr) set_solution(nlp.data(), *m.x, a, p, r);
