@@ -11,7 +11,7 @@ footprint (the car's rectangle, checked here at every state and 10 poses between
 overlaps the parked car or crosses the curbs. Bisects the gap in [lo, hi] to `tol` for each
 circle count, cold solves without a time cutoff (iterations do not depend on the machine).
 
-Usage: scripts/circles_gap.py [--bench build/sim/planner_bench] [--circles 2,3,4] [--out DIR]
+Usage: scripts/circles_gap.py [--bench build/sim/planner_bench] [--circles 2,4,6] [--out DIR]
 Prints a markdown table (and writes DIR/circles_gap.md and DIR/gap_runs.csv).
 """
 import argparse
@@ -111,7 +111,7 @@ def solve(bench, gap, circles, tmp):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--bench", default="build/sim/planner_bench")
-    ap.add_argument("--circles", default="2,3,4")
+    ap.add_argument("--circles", default="2,4,6")
     ap.add_argument("--lo", type=float, default=2.0)
     ap.add_argument("--hi", type=float, default=3.6)
     ap.add_argument("--tol", type=float, default=0.005)
@@ -137,7 +137,7 @@ def main():
             _, why_lo, res_lo = solve(a.bench, lo, k, tmp)
             rows.append((k, hi, lo, res_hi["iterations"], why_lo, res_lo["iterations"]))
     diam = {2: 2 * math.hypot(1.0, 0.95)}
-    for k in (3, 4):
+    for k in range(3, 9):
         diam[k] = 2 * math.hypot(VEHICLE["length"] / (2 * k), 0.5 * VEHICLE["width"])
     lines = ["| circles | circles' width m | smallest gap passed m (corridor m) | iterations there "
              "| largest gap not passed m: result, iterations |", "|---|---|---|---|---|"]

@@ -148,7 +148,7 @@ TEST(PlannerSettings, ClosedLoopDefaultsDifferOnlyInTheGuessAndTheCircles) {
       EXPECT_EQ(f.get(c), true);
       EXPECT_EQ(f.get(d), false);
     } else if (std::string(f.key) == "num_circles") {
-      EXPECT_EQ(f.get(c), 4);
+      EXPECT_EQ(f.get(c), 6);
       EXPECT_EQ(f.get(d), 2);  // the paper's
     } else {
       EXPECT_EQ(f.get(c), f.get(d)) << f.name();

@@ -95,8 +95,8 @@ TEST(ProblemIo, NumCirclesIsCarriedAndChecked) {
   missing.erase("circle_radius");
   EXPECT_EQ(problem_from_json(missing, "c.json").num_circles, planner::SolverOptions{}.num_circles);
   json bad = j;
-  bad["num_circles"] = 5;
-  EXPECT_EQ(error_of(bad), "p.json: num_circles: must be in [2, 4], got 5");
+  bad["num_circles"] = 9;
+  EXPECT_EQ(error_of(bad), "p.json: num_circles: must be in [2, 8], got 9");
   bad["num_circles"] = "four";
   EXPECT_NE(error_of(bad).find("p.json: num_circles: expected a positive integer"),
             std::string::npos)

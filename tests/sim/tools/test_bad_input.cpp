@@ -116,8 +116,8 @@ TEST(BadInput, ScenarioValuesAreRefusedBeforeAnythingIsWritten) {
        "planner.time_budget_ms: must be in (0, 1e+09] ms, got -1"},
       {scenario("planner: {quadrature_order: 1000}\n"),
        "planner.quadrature_order: must be in [1, 64], got 1000"},
-      {scenario("planner: {num_circles: 5}\n"), "planner.num_circles: must be in [2, 4], got 5"},
-      {scenario("planner: {num_circles: 1}\n"), "planner.num_circles: must be in [2, 4], got 1"},
+      {scenario("planner: {num_circles: 9}\n"), "planner.num_circles: must be in [2, 8], got 9"},
+      {scenario("planner: {num_circles: 1}\n"), "planner.num_circles: must be in [2, 8], got 1"},
       {scenario("planner: {tol: 0}\n"), "planner.tol: must be in (0, 1]"},
       {scenario("planner: {weights: {terminal: -1}}\n"), "planner.weights.terminal: must be in"},
       // 12: smaller ones.

@@ -22,10 +22,11 @@ struct PlannerSettings {
   double dt = planner::kDefaultDt;            ///< [s]
 };
 
-/// The closed loop covers the car with four circles instead of the paper's two: the smallest gap
-/// they pass is 0.5 m narrower (2.47 against 2.96 m, scripts/circles_gap.py), which decides
-/// one-lane streets and junctions whose lanes jog sideways; see the README, "Collision circles".
-inline constexpr int kClosedLoopCircles = 4;
+/// The closed loop covers the car with six circles instead of the paper's two: the smallest gap
+/// they pass is narrower (scripts/circles_gap.py), which decides one-lane streets, junctions
+/// whose lanes jog sideways and kinks in narrow lanes; on the narrow families six succeed in 31
+/// of 41 draws where four succeed in 15 (campaign circles6); see the README, "Collision circles".
+inline constexpr int kClosedLoopCircles = 6;
 
 /// The planner settings of the closed loop before a scenario's overrides: the planner's defaults,
 /// except that the cold guess tracks the reference clamped into the corridor (it moves over
