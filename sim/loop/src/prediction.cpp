@@ -21,6 +21,13 @@ planner::MovingObstacle follow(const RoutePath& path, const Actor& a, double s, 
                                int direction, int n, double dt, const PredictionMargins& m,
                                double turns_away, double fade_s = INFINITY);
 
+// Half the length of a box on the path at s (heading h there) that grows from `half0` towards
+// `half1` only as far as the path stays within kBendSlack of the box's centre line (the whole
+// growth where it does): a long straight box on a bend reached across the inside of the bend
+// into the lane beside it (berlin_passable-15: an oncoming car turning in at a corner ahead of
+// an ego passing a parked car).
+double half_length_on_bend(const RoutePath& path, double s, double h, double half0, double half1);
+
 }  // namespace
 
 planner::MovingObstacle predict_oncoming(const RoutePath& path, const Actor& a, double s,
@@ -73,12 +80,28 @@ planner::MovingObstacle follow(const RoutePath& path, const Actor& a, double s, 
     const double along = si - s_last;  // beyond the followed part: straight on (signed)
     const double lateral = lateral0 * std::max(0.0, 1.0 - t / fade_s);
     const double nx = -std::sin(h), ny = std::cos(h);
-    o.boxes.push_back({c.x + along * std::cos(h) + lateral * nx,
-                       c.y + along * std::sin(h) + lateral * ny,
-                       direction < 0 ? h + planner::kPi : h,
-                       a.box.length + 2.0 * (m.side + m.growth * t), a.box.width + 2.0 * m.side});
+    const double half0 = 0.5 * a.box.length + m.side, half1 = half0 + m.growth * t;
+    const double half = straight ? half1 : half_length_on_bend(path, s_last, h, half0, half1);
+    o.boxes.push_back(
+        {c.x + along * std::cos(h) + lateral * nx, c.y + along * std::sin(h) + lateral * ny,
+         direction < 0 ? h + planner::kPi : h, 2.0 * half, a.box.width + 2.0 * m.side});
   }
   return o;
+}
+
+double half_length_on_bend(const RoutePath& path, double s, double h, double half0, double half1) {
+  constexpr double kBendSlack = 0.25, kStep = 0.25;  // [m]
+  const Point2 c = path.point_at(s);
+  const double nx = -std::sin(h), ny = std::cos(h);
+  const auto off_line = [&](double q) {
+    if (q < 0.0 || q > path.length()) return false;  // beyond the path: straight on
+    const Point2 p = path.point_at(q);
+    return std::abs((p.x - c.x) * nx + (p.y - c.y) * ny) > kBendSlack;
+  };
+  double half = half0;
+  while (half + kStep <= half1 + 1e-9 && !off_line(s + half + kStep) && !off_line(s - half - kStep))
+    half += kStep;
+  return half1 - half < kStep ? half1 : half;
 }
 
 }  // namespace

@@ -319,6 +319,34 @@ TEST(Prediction, FollowsTheActorsOwnLanesThroughItsTurn) {
   EXPECT_NEAR(std::remainder(o.boxes[60].heading - 0.5 * kPi, 2 * kPi), 0.0, 1e-6);
 }
 
+// A car 230 m along the curves of curvy.net.xml, in a bend, at 8 m/s: its box grows by 0.5 m per
+// second before and behind, but only as far as its lane's centre line stays within 0.25 m of
+// the box's own centre line. A straight box 11 m long on a bend reached over the inside of the
+// bend into the lane beside (berlin_passable-15: an oncoming car turning in at a corner ahead of
+// an ego passing a parked car). Fails with the growth uncapped (65 corners out).
+TEST(Prediction, AGrowingBoxKeepsToItsLaneOnABend) {
+  const RoadNetwork net = RoadNetwork::load(kMaps + "/curvy.net.xml");
+  const RoutePath own = RoutePath::build(net, {"approach", "curves", "exit"}, 0, "test");
+  double h = 0.0;
+  const Point2 p0 = lane_point(*net.lane("curves", 0), 230.0, 0.0, &h);
+  const Actor a = traffic("bend", {p0.x, p0.y, h, 5.0, 1.8}, 8.0);
+  const planner::MovingObstacle o = predict_on_own_path(own, a, 61, 0.1, {});
+  const planner::MovingObstacle straight = predict_straight(a, 61, 0.1, {});
+  double shortened = 0.0;
+  for (size_t i = 0; i < o.boxes.size(); ++i) {
+    const planner::PredictedBox& b = o.boxes[i];
+    EXPECT_GE(b.length, 5.0 + 2 * 0.3 - 1e-9) << i;  // never shorter than the car and margin
+    EXPECT_LE(b.length, straight.boxes[i].length + 1e-9) << i;
+    shortened = std::max(shortened, straight.boxes[i].length - b.length);
+    const OrientedBox box{b.x, b.y, b.heading, b.length, b.width};
+    for (const Point2& c : box.corners()) {
+      const planner::Projection p = own.project_near(c, 0.0, 0.0, own.length());
+      EXPECT_LT(std::abs(p.dist), 0.5 * b.width + 0.25 + 0.05) << "box " << i;
+    }
+  }
+  EXPECT_GT(shortened, 2.0);  // on the bend it is metres shorter than it would have grown
+}
+
 TEST(Prediction, AnOffsetFromTheLaneCentreFadesBackToItInTwoSeconds) {
   // The car of the test above, 0.8 m left of its lane's centre (y = -1.75).
   const RoadNetwork net = RoadNetwork::load(kMaps + "/urban_grid.net.xml");

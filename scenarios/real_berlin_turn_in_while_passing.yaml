@@ -1,6 +1,10 @@
-# KNOWN FAILURE (not passing at f506684): fixed on its branch (movobs), it fails with the merged testbed
-# (planner_failure at 21.8 s: a car of the flow comes up behind the ego in the lane it passes in,
-# predicted at constant speed into it); it passes with warm_tail_steps 0 (39.2 s): fragile.
+# Regression (issue 8, predicted traffic on bends; known failure at f506684, planner_failure at
+# 21.8 s, passes at traffic2): the oncoming flow1.1 comes down the street behind the corner and
+# turns into the ego's road while the ego passes parked_3 before the corner. Its predicted box
+# grew 0.5 m per second before and behind as a straight box along its heading in the turn, and
+# reached across the inside of the bend; the box now grows only as far as its lane stays within
+# 0.25 m of the box's centre line (prediction.cpp). It reaches its goal at 38.3 s, with a tight
+# rescue at cycle 165 and an other_guess rescue at cycle 207: still near the edge.
 # Regression (issue 8, moving obstacles; berlin_passable seed 15 of the default campaign): the ego
 # passes a parked car 30 m before a corner, its nose already out in the opposite lane, while an
 # oncoming car (flow1.1) comes down the street behind the corner and turns into the ego's. The
@@ -11,7 +15,7 @@
 # pass and turns the corner before the car arrives.
 # The draw, by `testbed draw` from family berlin_passable, seed 15 (attempt 1): route 279.825 m over 4 edges, 6 parked cars (narrowest gap 4.126 m), sharpest turn 9.864 m (car 4.893 m).
 name: real_berlin_turn_in_while_passing
-map: ../../maps/real_berlin_adlershof.net.xml
+map: ../maps/real_berlin_adlershof.net.xml
 duration: 88.0
 seed: 15
 ego:
