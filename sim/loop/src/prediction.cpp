@@ -23,9 +23,11 @@ planner::MovingObstacle follow(const RoutePath& path, const Actor& a, double s, 
 
 // Half the length of a box on the path at s (heading h there) that grows from `half0` towards
 // `half1` only as far as the path stays within kBendSlack of the box's centre line (the whole
-// growth where it does): a long straight box on a bend reached across the inside of the bend
-// into the lane beside it (berlin_passable-15: an oncoming car turning in at a corner ahead of
-// an ego passing a parked car).
+// growth where it does). Used for a box on a junction's internal lane (a vehicle turning): a
+// long straight box there reached across the inside of the turn into the lane beside it
+// (berlin_passable-15: an oncoming car turning in at a corner ahead of an ego passing a parked
+// car). Not on the bends of normal lanes: there the growth stays (on every bend, it changed
+// real_hersfeld_flow_entry_ahead's path by 0.3 m and SUMO aborted at its 0.2 m edge).
 double half_length_on_bend(const RoutePath& path, double s, double h, double half0, double half1);
 
 }  // namespace
@@ -81,7 +83,9 @@ planner::MovingObstacle follow(const RoutePath& path, const Actor& a, double s, 
     const double lateral = lateral0 * std::max(0.0, 1.0 - t / fade_s);
     const double nx = -std::sin(h), ny = std::cos(h);
     const double half0 = 0.5 * a.box.length + m.side, half1 = half0 + m.growth * t;
-    const double half = straight ? half1 : half_length_on_bend(path, s_last, h, half0, half1);
+    const bool turning = path.pieces()[path.piece_at(s_last)].lane->internal;
+    const double half =
+        straight || !turning ? half1 : half_length_on_bend(path, s_last, h, half0, half1);
     o.boxes.push_back(
         {c.x + along * std::cos(h) + lateral * nx, c.y + along * std::sin(h) + lateral * ny,
          direction < 0 ? h + planner::kPi : h, 2.0 * half, a.box.width + 2.0 * m.side});

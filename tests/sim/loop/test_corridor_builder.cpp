@@ -319,32 +319,42 @@ TEST(Prediction, FollowsTheActorsOwnLanesThroughItsTurn) {
   EXPECT_NEAR(std::remainder(o.boxes[60].heading - 0.5 * kPi, 2 * kPi), 0.0, 1e-6);
 }
 
-// A car 230 m along the curves of curvy.net.xml, in a bend, at 8 m/s: its box grows by 0.5 m per
-// second before and behind, but only as far as its lane's centre line stays within 0.25 m of
-// the box's own centre line. A straight box 11 m long on a bend reached over the inside of the
-// bend into the lane beside (berlin_passable-15: an oncoming car turning in at a corner ahead of
-// an ego passing a parked car). Fails with the growth uncapped (65 corners out).
-TEST(Prediction, AGrowingBoxKeepsToItsLaneOnABend) {
-  const RoadNetwork net = RoadNetwork::load(kMaps + "/curvy.net.xml");
-  const RoutePath own = RoutePath::build(net, {"approach", "curves", "exit"}, 0, "test");
-  double h = 0.0;
-  const Point2 p0 = lane_point(*net.lane("curves", 0), 230.0, 0.0, &h);
-  const Actor a = traffic("bend", {p0.x, p0.y, h, 5.0, 1.8}, 8.0);
+// The car of the test above (J00toJ10 at x = 70, 8 m/s, turning left at J10): its box grows by
+// 0.5 m per second before and behind, but in the turn (on the junction's internal lane) only as
+// far as its lane's centre line stays within 0.25 m of the box's own centre line. A straight
+// box up to 11 m long in a turn reached across its inside into the lane beside
+// (berlin_passable-15: an oncoming car turning in at a corner ahead of an ego passing a parked
+// car). Fails with the growth uncapped.
+TEST(Prediction, AGrowingBoxKeepsToItsLaneInATurn) {
+  const RoadNetwork net = RoadNetwork::load(kMaps + "/urban_grid.net.xml");
+  const RoutePath own = RoutePath::build(net, {"J00toJ10", "J10toJ11"}, 0, "test");
+  const Actor a = traffic("turning", {70.0, -1.75, 0.0, 5.0, 1.8}, 8.0);
   const planner::MovingObstacle o = predict_on_own_path(own, a, 61, 0.1, {});
-  const planner::MovingObstacle straight = predict_straight(a, 61, 0.1, {});
+  const double car = 5.0 + 2 * 0.3;
+  int in_turn = 0;
   double shortened = 0.0;
   for (size_t i = 0; i < o.boxes.size(); ++i) {
     const planner::PredictedBox& b = o.boxes[i];
-    EXPECT_GE(b.length, 5.0 + 2 * 0.3 - 1e-9) << i;  // never shorter than the car and margin
-    EXPECT_LE(b.length, straight.boxes[i].length + 1e-9) << i;
-    shortened = std::max(shortened, straight.boxes[i].length - b.length);
-    const OrientedBox box{b.x, b.y, b.heading, b.length, b.width};
-    for (const Point2& c : box.corners()) {
-      const planner::Projection p = own.project_near(c, 0.0, 0.0, own.length());
-      EXPECT_LT(std::abs(p.dist), 0.5 * b.width + 0.25 + 0.05) << "box " << i;
+    const double grown = car + 2 * 0.5 * 0.1 * i;
+    EXPECT_GE(b.length, car - 1e-9) << i;  // never shorter than the car and margin
+    EXPECT_LE(b.length, grown + 1e-9) << i;
+    const double s = own.project_near({b.x, b.y}, 0.0, 0.0, own.length()).s;
+    if (!own.pieces()[own.piece_at(s)].lane->internal) {
+      EXPECT_NEAR(b.length, grown, 1e-9) << i;  // on its lanes before and after the turn
+      continue;
+    }
+    ++in_turn;
+    shortened = std::max(shortened, grown - b.length);
+    if (b.length <= car + 1e-9) continue;  // no room to grow at all
+    // The path at the box's two ends is within 0.25 m of its centre line.
+    const double nx = -std::sin(b.heading), ny = std::cos(b.heading);
+    for (const double end : {-0.5 * b.length, 0.5 * b.length}) {
+      const Point2 p = own.point_at(s + end);
+      EXPECT_LT(std::abs((p.x - b.x) * nx + (p.y - b.y) * ny), 0.25 + 0.05) << i;
     }
   }
-  EXPECT_GT(shortened, 2.0);  // on the bend it is metres shorter than it would have grown
+  EXPECT_GT(in_turn, 5);
+  EXPECT_GT(shortened, 1.0);  // in the turn it is metres shorter than it would have grown
 }
 
 TEST(Prediction, AnOffsetFromTheLaneCentreFadesBackToItInTwoSeconds) {

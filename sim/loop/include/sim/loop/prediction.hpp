@@ -17,9 +17,9 @@ namespace sim {
 struct PredictionMargins {
   double side = 0.3;  ///< on every side [m]
   /// Added before and behind the box per second of prediction (its speed is uncertain) [m/s].
-  /// Along a path (predict_along, predict_on_own_path) the box grows only as far as the path
-  /// stays within 0.25 m of the box's centre line: on a bend a long straight box reached across
-  /// the inside of the bend into the lane beside (berlin_passable-15).
+  /// Along a path (predict_along, predict_on_own_path), on a junction's internal lane (a turn),
+  /// the box grows only as far as the path stays within 0.25 m of the box's centre line: a long
+  /// straight box in a turn reached across its inside into the lane beside (berlin_passable-15).
   double growth = 0.5;
   /// The margins of the yield rescue (Replanner), for a cycle that no plan solves with the full
   /// ones: 0.1 m on every side, half the growth.
