@@ -3,8 +3,9 @@
 # turns into the ego's road while the ego passes parked_3 before the corner. Its predicted box
 # grew 0.5 m per second before and behind as a straight box along its heading in the turn, and
 # reached across the inside of the bend; the box now grows only as far as its lane stays within
-# 0.25 m of the box's centre line (prediction.cpp). It reaches its goal at 38.3 s, with a tight
-# rescue at cycle 165 and an other_guess rescue at cycle 207: still near the edge.
+# 0.25 m of the box's centre line on a junction's internal lane (prediction.cpp). It reaches its
+# goal at 39.2 s, but seven cycles fail (207, 211-215, 255: five in a row at most) and the
+# other_guess rescue keeps cycles 165 and 218: still near the edge.
 # Regression (issue 8, moving obstacles; berlin_passable seed 15 of the default campaign): the ego
 # passes a parked car 30 m before a corner, its nose already out in the opposite lane, while an
 # oncoming car (flow1.1) comes down the street behind the corner and turns into the ego's. The

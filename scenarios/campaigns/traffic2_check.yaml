@@ -1,5 +1,6 @@
-# Issue 8, planner failures against predicted traffic (branch traffic2): the five passable draws
-# of the default campaign at f506684 that ended planner_failure against predicted traffic, the
+# Issue 8, planner failures against predicted traffic (branch traffic2): the seven passable draws
+# of the default campaign at f506684 that ended planner_failure against predicted traffic
+# (berlin_passable-14, -15, -47, -53, -63, hersfeld_passable-18, -56), the
 # three known failures at f506684 (real_berlin_turn_in_while_passing is a shipped scenario again
 # at traffic2), and successful draws and shipped scenarios with oncoming or flow traffic
 # (the check that a fix loses none). Seeds as in the default campaign's families.
@@ -15,7 +16,7 @@ scenarios:
             ../arterial_dense_traffic.yaml, ../traffic_ahead_behind.yaml, ../real_hersfeld_*.yaml,
             ../real_berlin_flow_entry_ahead.yaml]
 families:
-  - {file: ../families/berlin_passable.yaml, seeds: [15, 47, 53, 63, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13]}
-  - {file: ../families/hersfeld_passable.yaml, seeds: [56, 1, 3, 4, 6, 7, 9, 11, 13, 14, 15, 16]}
+  - {file: ../families/berlin_passable.yaml, seeds: [15, 47, 53, 63, 14, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13]}
+  - {file: ../families/hersfeld_passable.yaml, seeds: [56, 18, 1, 3, 4, 6, 7, 9, 11, 13, 14, 15, 16]}
 configurations:
   default: {}
