@@ -319,6 +319,44 @@ TEST(Prediction, FollowsTheActorsOwnLanesThroughItsTurn) {
   EXPECT_NEAR(std::remainder(o.boxes[60].heading - 0.5 * kPi, 2 * kPi), 0.0, 1e-6);
 }
 
+// The car of the test above (J00toJ10 at x = 70, 8 m/s, turning left at J10): its box grows by
+// 0.5 m per second before and behind, but in the turn (on the junction's internal lane) only as
+// far as its lane's centre line stays within 0.25 m of the box's own centre line. A straight
+// box up to 11 m long in a turn reached across its inside into the lane beside
+// (berlin_passable-15: an oncoming car turning in at a corner ahead of an ego passing a parked
+// car). Fails with the growth uncapped.
+TEST(Prediction, AGrowingBoxKeepsToItsLaneInATurn) {
+  const RoadNetwork net = RoadNetwork::load(kMaps + "/urban_grid.net.xml");
+  const RoutePath own = RoutePath::build(net, {"J00toJ10", "J10toJ11"}, 0, "test");
+  const Actor a = traffic("turning", {70.0, -1.75, 0.0, 5.0, 1.8}, 8.0);
+  const planner::MovingObstacle o = predict_on_own_path(own, a, 61, 0.1, {});
+  const double car = 5.0 + 2 * 0.3;
+  int in_turn = 0;
+  double shortened = 0.0;
+  for (size_t i = 0; i < o.boxes.size(); ++i) {
+    const planner::PredictedBox& b = o.boxes[i];
+    const double grown = car + 2 * 0.5 * 0.1 * i;
+    EXPECT_GE(b.length, car - 1e-9) << i;  // never shorter than the car and margin
+    EXPECT_LE(b.length, grown + 1e-9) << i;
+    const double s = own.project_near({b.x, b.y}, 0.0, 0.0, own.length()).s;
+    if (!own.pieces()[own.piece_at(s)].lane->internal) {
+      EXPECT_NEAR(b.length, grown, 1e-9) << i;  // on its lanes before and after the turn
+      continue;
+    }
+    ++in_turn;
+    shortened = std::max(shortened, grown - b.length);
+    if (b.length <= car + 1e-9) continue;  // no room to grow at all
+    // The path at the box's two ends is within 0.25 m of its centre line.
+    const double nx = -std::sin(b.heading), ny = std::cos(b.heading);
+    for (const double end : {-0.5 * b.length, 0.5 * b.length}) {
+      const Point2 p = own.point_at(s + end);
+      EXPECT_LT(std::abs((p.x - b.x) * nx + (p.y - b.y) * ny), 0.25 + 0.05) << i;
+    }
+  }
+  EXPECT_GT(in_turn, 5);
+  EXPECT_GT(shortened, 1.0);  // in the turn it is metres shorter than it would have grown
+}
+
 TEST(Prediction, AnOffsetFromTheLaneCentreFadesBackToItInTwoSeconds) {
   // The car of the test above, 0.8 m left of its lane's centre (y = -1.75).
   const RoadNetwork net = RoadNetwork::load(kMaps + "/urban_grid.net.xml");
