@@ -1,6 +1,5 @@
-# KNOWN FAILURE (not passing at f506684): fixed on its branch (movobs) by the rescue from the other guess,
-# it fails again with the merged testbed (planner_failure at about 40 s; also with
-# warm_tail_steps 0): the pass begun while the oncoming car was out of sight has no safe end.
+# (A known failure from f506684 until this session: with the closed loop's six circles it
+# reaches its goal again, at 40.5 s in the default campaign at 100ca33.)
 # Regression (issue 8, moving obstacles; berlin_passable seed 63): the ego passes a row of parked
 # cars in the opposite lane when an oncoming car (flow1.1), first predicted 82 m ahead, comes
 # round a bend. Braking leaves it in the car's lane where the prediction (grown by 3 m at 6 s)
@@ -9,7 +8,7 @@
 # that completes the pass and pulls in after the row before the car arrives.
 # The draw, by `testbed draw` from family berlin_passable, seed 63 (attempt 2): route 264.634 m over 4 edges, 6 parked cars (narrowest gap 4.038 m), sharpest turn 6.855 m (car 4.893 m).
 name: real_berlin_oncoming_end_of_row
-map: ../../maps/real_berlin_adlershof.net.xml
+map: ../maps/real_berlin_adlershof.net.xml
 duration: 98.0
 seed: 63
 ego:
