@@ -30,6 +30,11 @@ def pct(r, key):
     return f"{100 * float(v):.0f} %" if v not in ("", None) else "-"
 
 
+# What else ran on the machine (BENCH_LOAD, e.g. "on a machine shared by 4 agents"); not recorded
+# by default.
+LOAD = (" " + os.environ["BENCH_LOAD"]) if os.environ.get("BENCH_LOAD") else ""
+
+
 def stamp(meta, what):
     budget = meta.get("budget_ms", 50.0)
     # null (0 before the budget became optional): no cutoff
@@ -38,8 +43,8 @@ def stamp(meta, what):
             f"problem" if "cold_runs" in meta else "")
     return (f"*{what}: revision {meta['git_revision']}, {meta['cpu']}, {meta['hardware_threads']} "
             f"threads, {meta['compiler']} {meta['build_type']}, Ipopt {meta['ipopt_version']}, "
-            f"{cut}{runs}; medians of one run on a machine shared by 4 agents (times vary by up to "
-            f"2-3x between runs; iterations are deterministic). Made by `scripts/bench.sh` and "
+            f"{cut}{runs}; medians of one run{LOAD} (times vary between runs on a shared machine; "
+            f"iterations are deterministic). Made by `scripts/bench.sh` and "
             f"`scripts/bench_tables.py`.*\n")
 
 
