@@ -56,12 +56,7 @@ Point2 DrivableReference::at(double s) const {
 Polyline2 DrivableReference::slice(double s0, double s1) const {
   s0 = std::clamp(s0, 0.0, length_);
   s1 = std::clamp(s1, s0, length_);
-  Polyline2 out{at(s0)};
-  for (size_t k = 0; k < s_.size(); ++k) {
-    if (s_[k] > s0 + 1e-6 && s_[k] < s1 - 1e-6) out.push_back(line_[k]);
-  }
-  out.push_back(at(s1));
-  return out;
+  return slice_samples(line_, s_, s0, s1, at(s0), at(s1));
 }
 
 double DrivableReference::arc_at(double s) const {

@@ -347,15 +347,20 @@ std::vector<PathTurn> RoutePath::turns() const {
   return out;
 }
 
+Polyline2 slice_samples(const Polyline2& line, const std::vector<double>& s, double s0, double s1,
+                        Point2 first, Point2 last) {
+  Polyline2 out{first};
+  const auto a = std::upper_bound(s.begin(), s.end(), s0 + 1e-6);
+  const auto b = std::lower_bound(a, s.end(), s1 - 1e-6);
+  out.insert(out.end(), line.begin() + (a - s.begin()), line.begin() + (b - s.begin()));
+  out.push_back(last);
+  return out;
+}
+
 Polyline2 RoutePath::slice(double s0, double s1) const {
   s0 = std::clamp(s0, 0.0, length_);
   s1 = std::clamp(s1, s0, length_);
-  Polyline2 out{point_at(s0)};
-  for (size_t k = 0; k < line_.size(); ++k) {
-    if (line_s_[k] > s0 + 1e-6 && line_s_[k] < s1 - 1e-6) out.push_back(line_[k]);
-  }
-  out.push_back(point_at(s1));
-  return out;
+  return slice_samples(line_, line_s_, s0, s1, point_at(s0), point_at(s1));
 }
 
 planner::Projection RoutePath::project_near(Point2 p, double s_hint, double back,

@@ -101,6 +101,11 @@ class RoutePath {
   std::string id_;
 };
 
+/// A sampled line (`line` at arc lengths `s`, non-decreasing) between s0 and s1: `first`, the
+/// samples strictly inside (by more than 1 um), `last` (the caller's points at s0 and s1).
+Polyline2 slice_samples(const Polyline2& line, const std::vector<double>& s, double s0, double s1,
+                        Point2 first, Point2 last);
+
 /// The path's centre line between s_hint - back and s_hint + ahead, built once for many
 /// projections (RoutePath::project_near builds it per call).
 class PathWindow {
