@@ -51,6 +51,7 @@ class SumoWorldT final : public World {
       add_flow_routes(s, net);
       duration_ = s.duration;
       ego_front_ = s.ego.vehicle.wheelbase + s.ego.vehicle.front_overhang();
+      ego_length_ = s.ego.vehicle.length;
       set_ego(ego);
       pin_parked();
       // The ego is in the network before any flow departs (the first flows are added at the next
@@ -58,6 +59,7 @@ class SumoWorldT final : public World {
       // of the ego waits in SUMO's insertion queue until there is room.
       Simulation::step();
       pin_parked();
+      clear_stale_further_lanes();
     } catch (const Exception& e) {
       throw std::runtime_error(std::string("SUMO: ") + e.what());
     }
@@ -98,11 +100,41 @@ class SumoWorldT final : public World {
     Vehicle::updateBestLanes(kEgo);
   }
 
+  /// SUMO 1.15 does not update the lanes behind a car that moveToXY keeps on the same lane
+  /// (MSVehicle's "further lanes", those its back still covers): they stay as they were when the
+  /// car entered its lane. A lane its back has left keeps listing the car as partly on it, and a
+  /// follower that looks at it (the middle one of two or more such lanes, as behind Bad
+  /// Hersfeld's 0.2 m edges) aborts SUMO in MSVehicle::getBackPositionOnLane (`assert(false)`;
+  /// issue 8: hersfeld_passable-4, -30, -35). While the ego's back may be on the lanes behind
+  /// its lane (it was after the last step), it is re-inserted where it stands, which rebuilds
+  /// them. moveTo onto the car's own lane only sets its position, so it steps onto the next lane
+  /// of its route and back; it keeps its speed and route.
+  void clear_stale_further_lanes() {
+    std::string lane = Vehicle::getLaneID(kEgo);
+    if (lane.empty()) return;  // not inserted yet
+    const double pos = Vehicle::getLanePosition(kEgo);
+    if (lane == back_lane_ && back_pos_ < ego_length_) {
+      const std::vector<std::string> route = Vehicle::getRoute(kEgo);
+      const size_t next = static_cast<size_t>(Vehicle::getRouteIndex(kEgo)) + 1;
+      if (next < route.size()) {
+        try {
+          Vehicle::moveTo(kEgo, route[next] + "_0", 0.0);
+        } catch (const Exception&) {
+          return;  // the ego stays where it is (placed off its route's lanes)
+        }
+        Vehicle::moveTo(kEgo, lane, pos);
+      }
+    }
+    back_lane_ = std::move(lane);
+    back_pos_ = pos;
+  }
+
   void step() override {
     try {
       insert_flows();
       Simulation::step();
       pin_parked();
+      clear_stale_further_lanes();
     } catch (const Exception& e) {
       throw std::runtime_error(std::string("SUMO: ") + e.what());
     }
@@ -317,10 +349,12 @@ class SumoWorldT final : public World {
   std::vector<FlowState> flows_;
   double duration_ = 0.0;
   double ego_front_ = 0.0;
-  std::string ego_lane_;
+  double ego_length_ = 0.0;
+  std::string ego_lane_;               ///< the (normal) lane of the ego's last placement
   double ego_heading_ = 0.0;           ///< [rad]
-  Point2 ego_xy_{INFINITY, INFINITY};  ///< the ego's rear axle at its last placement  ///< the
-                                       ///< (normal) lane of the ego's last placement
+  Point2 ego_xy_{INFINITY, INFINITY};  ///< the ego's rear axle at its last placement
+  std::string back_lane_;              ///< the ego's lane in SUMO after the last step
+  double back_pos_ = INFINITY;         ///< its front's position on that lane [m]
 };
 
 }  // namespace sumo_detail

@@ -1,17 +1,17 @@
-# KNOWN FAILURE (since the closed loop's six circles, this session): the flow-entry fix below
-# holds, but with six circles the ego's path differs by centimetres and, at t = 23.4 s just past
-# Bad Hersfeld's 0.2 m edge 902040674#0, SUMO 1.15 aborts the process in
-# MSVehicle::getBackPositionOnLane (a follower finds the ego on a lane SUMO no longer lists it
-# on; the same abort as hersfeld_passable-75 with four circles, which six circles pass). The run
-# ends `error` with every row before the abort on disk. Not a planning failure; it moves back to
-# scenarios/ when the abort is worked around.
+# Regression (issue 8, SUMO abort): at t = 23.4 s, with the ego's front on the internal lane
+# :1208477963_1_0 just past Bad Hersfeld's 0.2 m edge 902040674#0, SUMO 1.15 aborted the process
+# in MSVehicle::getBackPositionOnLane (`assert(false)`), called from flow0.0's planMove. moveToXY
+# kept the ego on its lane and never updated the lanes its back covers: SUMO still listed it on
+# the 0.2 m lane and the internal lane before it, which its back had left. The ego is now
+# re-inserted where it stands after every step in which its back may be on the lanes behind
+# (sumo_world_impl.hpp, clear_stale_further_lanes).
 # Regression (issue 8, moving obstacles; hersfeld_passable seed 4): SUMO inserted an oncoming
 # flow's car 36 m ahead of the ego at 9.2 m/s while the ego, at 9.4 m/s, was passing a parked car
 # in its lane: no plan could avoid it, planner_failure at t = 13.8 s (3d23843). A flow's car now
 # enters only with the ego 60 m clear of its entry (sumo_world_impl.hpp, kEntryClear).
 # The draw, by `testbed draw` from family hersfeld_passable, seed 4 (attempt 2): route 232.197 m over 6 edges, 4 parked cars (narrowest gap 4.108 m), sharpest turn 6.154 m (car 4.893 m).
 name: real_hersfeld_flow_entry_ahead
-map: ../../maps/real_bad_hersfeld.net.xml
+map: ../maps/real_bad_hersfeld.net.xml
 duration: 80.0
 seed: 4
 ego:
