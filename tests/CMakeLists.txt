@@ -46,6 +46,7 @@ gtest_discover_tests(scenario_tests DISCOVERY_TIMEOUT 60)
 add_executable(loop_tests sim/loop/test_corridor_builder.cpp sim/loop/test_corridor_sides.cpp
                           sim/loop/test_ego.cpp sim/loop/test_road_reach.cpp sim/loop/test_lane_steps.cpp
                           sim/loop/test_stall.cpp sim/loop/test_monitor.cpp
+                          sim/loop/test_junction_clear.cpp
                           sim/loop/test_drivable_reference.cpp
                           sim/loop/test_policies.cpp sim/loop/test_tables.cpp
                           sim/loop/test_loop_reactions.cpp sim/loop/fake/test_fake_world.cpp)

@@ -5,6 +5,7 @@ add_library(sim_loop
   src/actor_paths.cpp
   src/bend_easing.cpp
   src/closed_loop.cpp
+  src/closed_loop_junction.cpp
   src/corridor_actors.cpp
   src/corridor_builder.cpp
   src/corridor_extents.cpp
@@ -14,6 +15,7 @@ add_library(sim_loop
   src/prediction.cpp
   src/ego.cpp
   src/fallback.cpp
+  src/junction_clear.cpp
   src/monitor.cpp
   src/perceive.cpp
   src/recorder.cpp

@@ -227,7 +227,7 @@ struct CollisionCircles {
   double radius = 0.0;
 };
 
-/// The collision circles of `count` (2..4; otherwise std::invalid_argument) circles of equal
+/// The collision circles of `count` (2..8; otherwise std::invalid_argument) circles of equal
 /// radius along the body's axis.
 /// - 2: the paper's circles at the rear- and front-axle midpoints. The radius covers the
 ///   footprint's corners from the nearer axle; against a straight or outward-bending boundary this

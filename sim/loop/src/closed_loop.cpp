@@ -63,6 +63,7 @@ ClosedLoop::ClosedLoop(const Scenario& sc, const RoadNetwork& net, World& world,
       path_(RoutePath::build(net, sc.ego.route, sc.ego.start_lane, sc.file)),
       reach_(path_, road_),
       drivable_(drivable_reference()),
+      junctions_(junction_spans(path_)),
       actor_paths_(net),
       s_goal_(path_.s_of(sc.ego.goal_edge, sc.ego.goal_pos)),
       s_ego_(path_.s_of(sc.ego.route[0], sc.ego.start_pos)),
@@ -142,6 +143,7 @@ void ClosedLoop::change_lane_if_due() {
   path_ = RoutePath::build(net_, sc_.ego.route, sc_.ego.start_lane, sc_.file, ri, lc.lane);
   reach_ = RoadReach(path_, road_);
   drivable_ = drivable_reference();
+  junctions_ = junction_spans(path_);
   lane_epoch_ = 1;
 }
 
@@ -232,6 +234,7 @@ PlannedCycle ClosedLoop::plan(const planner::PlanningProblem& prob, const Corrid
   const bool in_lane = footprint_in_lane(path_, s_ego_, footprint(ego_.state(), veh_));
   PlannedCycle pc =
       replanner_.plan(prob, !cb.lead_id.empty(), t_, s_ego_, in_lane ? &tight : nullptr);
+  keep_junction_clear(cb, &pc);
   stats_.plan_ms += ms_since(tp);
   const PlanResult& r = pc.result;
   const bool ok = planner::has_trajectory(r.status);
@@ -325,7 +328,10 @@ void ClosedLoop::judge(const CorridorBuild& cb) {
   verdict_ = check_goal(s_ego_, s_goal_, sc_.loop.goal_tolerance, t_);
   if (!verdict_) verdict_ = check_time_limit(t_, sc_.duration);
   if (verdict_) return;
-  const bool waiting = is_waiting(cb.stop.reason, cb.max_travel, front_m_, ego_.state().v);
+  // Held before a junction that the traffic in it or beyond it keeps the car out of, it waits;
+  // before a junction with a blocked street beyond, it is stuck.
+  const bool held = held_at_ >= 0 && cb.stop.reason != StopReason::kBlocked && ego_.state().v < 0.1;
+  const bool waiting = held || is_waiting(cb.stop.reason, cb.max_travel, front_m_, ego_.state().v);
   verdict_ = progress_.update(t_, s_ego_, waiting, s_goal_, sentence(cb.stop));
   if (!verdict_ && stop_signal() != 0) verdict_ = Verdict{Outcome::kError, "interrupted"};
 }

@@ -201,6 +201,14 @@ std::optional<OrientedBox> obstacle_box(const Scene& sc, const Actor& a,
       a.box.heading - sc.ref.heading_at(std::clamp(pc.s, 0.0, sc.ref.length())), 2.0 * kPi);
   const bool oncoming = std::abs(rel) > 0.75 * kPi;
   if (a.kind == Actor::Kind::kParked) return a.box.inflated(r.obstacle_margin);
+  // An oncoming car standing ahead (at its red light, in a queue) is an obstacle as a parked car
+  // is for now: where the corridor beside it is too narrow, the ego waits for it to go
+  // (limit_at_block: blocked by oncoming traffic). Predicted, it left the ego creeping up to it
+  // with no plan to stop, into the junction before it (hersfeld_passable-5).
+  constexpr double kStanding = 0.3;  // [m/s]
+  const bool ahead = pc.s + sc.w.s0 - 0.5 * a.box.length > sc.w.ego_s + sc.w.front;
+  if (oncoming && r.mode == CorridorMode::kWholeRoad && a.speed < kStanding && ahead)
+    return a.box.inflated(r.obstacle_margin);
   if (oncoming && r.mode == CorridorMode::kWholeRoad && r.predict_oncoming) {
     // Behind the ego's rear bumper it has passed; else the planner avoids it in time.
     if (pc.s + sc.w.s0 + 0.5 * a.box.length > sc.w.ego_s - r.vehicle.rear_overhang - 1.0)
