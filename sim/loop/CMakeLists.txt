@@ -5,7 +5,6 @@ add_library(sim_loop
   src/actor_paths.cpp
   src/bend_easing.cpp
   src/closed_loop.cpp
-  src/closed_loop_junction.cpp
   src/corridor_actors.cpp
   src/corridor_builder.cpp
   src/corridor_extents.cpp

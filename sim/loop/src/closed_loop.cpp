@@ -164,6 +164,7 @@ CorridorBuild ClosedLoop::build_corridor_now(double* ms) {
   req.min_turn_radius = 1.0 / setup_.limits.kappa_max(veh_);
   req.actors = actors_;
   req.road_reach = &reach_;
+  req.junctions = &junctions_;
   const SignalAhead sig = world_.signal_ahead();
   if (sig.present) {
     req.signal_distance = sig.distance;
@@ -234,7 +235,6 @@ PlannedCycle ClosedLoop::plan(const planner::PlanningProblem& prob, const Corrid
   const bool in_lane = footprint_in_lane(path_, s_ego_, footprint(ego_.state(), veh_));
   PlannedCycle pc =
       replanner_.plan(prob, !cb.lead_id.empty(), t_, s_ego_, in_lane ? &tight : nullptr);
-  keep_junction_clear(cb, &pc);
   stats_.plan_ms += ms_since(tp);
   const PlanResult& r = pc.result;
   const bool ok = planner::has_trajectory(r.status);
@@ -328,10 +328,7 @@ void ClosedLoop::judge(const CorridorBuild& cb) {
   verdict_ = check_goal(s_ego_, s_goal_, sc_.loop.goal_tolerance, t_);
   if (!verdict_) verdict_ = check_time_limit(t_, sc_.duration);
   if (verdict_) return;
-  // Held before a junction that the traffic in it or beyond it keeps the car out of, it waits;
-  // before a junction with a blocked street beyond, it is stuck.
-  const bool held = held_at_ >= 0 && cb.stop.reason != StopReason::kBlocked && ego_.state().v < 0.1;
-  const bool waiting = held || is_waiting(cb.stop.reason, cb.max_travel, front_m_, ego_.state().v);
+  const bool waiting = is_waiting(cb.stop.reason, cb.max_travel, front_m_, ego_.state().v);
   verdict_ = progress_.update(t_, s_ego_, waiting, s_goal_, sentence(cb.stop));
   if (!verdict_ && stop_signal() != 0) verdict_ = Verdict{Outcome::kError, "interrupted"};
 }

@@ -1,5 +1,6 @@
 // The limits on the ego's travel: where the corridor is blocked, before a turn too tight for the
-// car, at the route's end, behind the lead vehicle and at a red or yellow light.
+// car, at the route's end, behind the lead vehicle, at a red or yellow light, and before a
+// junction the car would stop in.
 
 #include <algorithm>
 #include <cmath>
@@ -76,6 +77,30 @@ void limit_at_light(const CorridorRequest& r, const Window& w, TravelLimit& limi
         std::max(0.0, w.front + r.signal_distance - 1.0),
         TravelStop::named(red ? StopReason::kRedLight : StopReason::kYellowLight, r.signal_id));
   }
+}
+
+void limit_before_junction(const CorridorRequest& r, const Window& w, const Lead& lead,
+                           TravelLimit& limit) {
+  // Limits where the car stops unless the situation changes: a blocked corridor, a lead vehicle
+  // that stands (a moving one's limit moves on with it). Where a plan only ends slowly, holding
+  // it before a junction left two runs waiting where they had room (hersfeld_passable-2, -62).
+  constexpr double kStanding = 0.5;   // [m/s]
+  constexpr double kPastLimit = 0.4;  // the bumper ahead of the limited front circle [m]
+  constexpr double kMargin = 1.0;     // the front circle's hold before the junction [m]
+  if (r.junctions == nullptr || !std::isfinite(limit.limit)) return;
+  const StopReason why = limit.stop.reason;
+  const bool stops = why == StopReason::kBlocked || why == StopReason::kBlockedByOncoming ||
+                     why == StopReason::kCorridorFolds ||
+                     (why == StopReason::kBehindLead && lead.speed < kStanding);
+  if (!stops) return;
+  const double front = w.ego_s + limit.limit + kPastLimit;
+  const PlannedStop stop{w.ego_s + w.front, r.ego.v, front, front - r.vehicle.length,
+                         r.path->length()};
+  const int j = junction_blocked(*r.junctions, stop, 3.0, kMargin);
+  if (j < 0) return;
+  // Never behind where the front circle stands now (a limit behind it has no plan).
+  const double circle = w.front - 0.5;
+  limit.limit = std::max((*r.junctions)[j].a - kMargin - w.ego_s, circle);
 }
 
 }  // namespace sim::corridor

@@ -87,6 +87,12 @@ struct TravelLimit {
   }
 };
 
+/// Don't block the junction (junction_clear.hpp): a limit where the car stops with its body in a
+/// junction it has not entered (blocked beyond it, a standing queue) moves before the junction;
+/// the reason stays the one that stops the car there.
+void limit_before_junction(const CorridorRequest& r, const Window& w, const Lead& lead,
+                           TravelLimit& limit);
+
 /// Where the corridor is too narrow for the car; shortens the window past the block.
 void limit_at_block(const CorridorRequest& r, Window& w, const Extents& iv,
                     const std::vector<std::pair<double, double>>& oncoming_cuts,

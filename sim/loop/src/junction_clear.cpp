@@ -25,16 +25,20 @@ int junction_ahead(const std::vector<JunctionSpan>& spans, double front, double 
 
 int junction_blocked(const std::vector<JunctionSpan>& spans, const PlannedStop& stop, double decel,
                      double margin) {
+  // A car that stands may stand a little past the junction's start, where the hold left it (it
+  // holds the front circle, along the planner's reference line, bent in a turn).
+  constexpr double kStandingSlack = 2.0, kStanding = 0.5;  // [m], [m/s]
+  const bool standing = stop.speed < kStanding;
   // A stop at the route's end is where the run ends, not a wait.
   constexpr double kRouteEnd = 5.0;  // [m]
   if (stop.route_end - stop.stop_front < kRouteEnd) return -1;
-  for (int k = junction_ahead(spans, stop.ego_front, 0.0);
+  for (int k = junction_ahead(spans, stop.ego_front, standing ? kStandingSlack : 0.0);
        k >= 0 && k < static_cast<int>(spans.size()); ++k) {
     const JunctionSpan& j = spans[k];
     if (stop.stop_rear >= j.b) continue;    // stops past it
     if (stop.stop_front <= j.a) return -1;  // stops before it
     const double braking = stop.speed * stop.speed / (2.0 * decel);
-    return j.a - margin - stop.ego_front >= braking ? k : -1;
+    return standing || j.a - margin - stop.ego_front >= braking ? k : -1;
   }
   return -1;
 }

@@ -19,8 +19,6 @@ const char* to_string(KeptPlan k) {
       return "other_guess";
     case KeptPlan::kTight:
       return "tight";
-    case KeptPlan::kHeld:
-      return "held";
   }
   return "?";
 }
@@ -161,11 +159,6 @@ PlannedCycle Replanner::plan(const planner::PlanningProblem& p, bool has_lead, d
     absorb(rescue_(*tight, nullptr, 0.0), KeptPlan::kTight, &out);
   policy_.record_progress(t, s_ego);
   return out;
-}
-
-void Replanner::replan_held(const planner::PlanningProblem& held, PlannedCycle* out) {
-  absorb(cycle_(held, memory_.offer(), out->elapsed_s), KeptPlan::kHeld, out);
-  if (out->kept != KeptPlan::kHeld) absorb(rescue_(held, nullptr, 0.0), KeptPlan::kHeld, out);
 }
 
 void Replanner::absorb(PlanResult y, KeptPlan kept, PlannedCycle* out) {

@@ -17,7 +17,6 @@
 #include "sim/loop/drivable_reference.hpp"
 #include "sim/loop/ego.hpp"
 #include "sim/loop/fallback.hpp"
-#include "sim/loop/junction_clear.hpp"
 #include "sim/loop/monitor.hpp"
 #include "sim/loop/recorder.hpp"
 #include "sim/loop/replanner.hpp"
@@ -70,10 +69,6 @@ class ClosedLoop {
   DrivableReference drivable_reference() const;
   void use_drivable_reference(const CorridorBuild& cb, planner::PlanningProblem& prob) const;
   PlannedCycle plan(const planner::PlanningProblem& p, const CorridorBuild& cb);
-  std::optional<PlannedStop> planned_stop(const CorridorBuild& cb, const planner::PlanResult& r,
-                                          double slow_share) const;
-  bool limit_stops_car(const CorridorBuild& cb) const;
-  void keep_junction_clear(const CorridorBuild& cb, PlannedCycle* pc);
   void record(const planner::PlanningProblem& p, const PlannedCycle& pc, const CorridorBuild& cb,
               double corridor_ms);
   void execute();
@@ -99,8 +94,7 @@ class ClosedLoop {
   RoadReach reach_;             ///< of road_ beside path_, to clip the corridor to
   DrivableReference drivable_;  ///< path_'s centre line bent where the car cannot follow it
   std::vector<JunctionSpan> junctions_;  ///< path_'s stretches inside junctions
-  int held_at_ = -1;  ///< the junction this cycle's plan holds the car before (keep_junction_clear)
-  ActorPaths actor_paths_;  ///< the lanes the traffic will drive along
+  ActorPaths actor_paths_;               ///< the lanes the traffic will drive along
   int lane_epoch_ = 0;
   const double s_goal_;
   double s_ego_;

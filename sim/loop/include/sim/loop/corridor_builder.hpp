@@ -11,6 +11,7 @@
 
 #include "sim/io/geometry.hpp"
 #include "sim/loop/actor.hpp"
+#include "sim/loop/junction_clear.hpp"
 #include "sim/loop/road_reach.hpp"
 #include "sim/loop/stop_reason.hpp"
 #include "sim/scenario/road_network.hpp"
@@ -52,6 +53,9 @@ struct CorridorRequest {
   /// The road surface's reach beside `path`; the corridor's sides are clipped to it (null: not
   /// clipped).
   const RoadReach* road_reach = nullptr;
+  /// `path`'s stretches inside junctions (junction_spans), for the rule not to stop in one
+  /// (limit_before_junction; null: no such rule).
+  const std::vector<JunctionSpan>* junctions = nullptr;
   IdmParams idm;
   /// Next traffic light: distance from the front bumper to its stop line [m] and its state;
   /// distance < 0 for none.

@@ -2,9 +2,10 @@
 /// @file loop/junction_clear.hpp
 /// "Don't block the junction": a car that would come to a stop with part of its body inside a
 /// junction it has not yet entered waits before the junction instead, so that the traffic that
-/// crosses or leaves it is not held up by the car (and the car by that traffic: the deadlock of
-/// hersfeld_passable-5, issue 8, where the ego turned into a street and stopped in the junction
-/// behind a parked car, while the oncoming car it had to wait for waited for the junction).
+/// crosses or leaves the junction is not held up by the car (hersfeld_passable-5, issue 8: the
+/// ego turned into a street and stopped in the junction behind a parked car, beside which an
+/// oncoming car waited at its red light). The corridor builder moves such a travel limit before
+/// the junction (corridor_limits.cpp, limit_before_junction).
 #include <utility>
 #include <vector>
 
@@ -36,7 +37,9 @@ int junction_ahead(const std::vector<JunctionSpan>& spans, double front, double 
 
 /// The index of the first junction span that the stop reaches into, or -1: none, or the stop is
 /// at the route's end, or the ego has entered the junction already, or it cannot stop before the
-/// junction's start less `margin` [m] at `decel` [m/s^2].
+/// junction's start less `margin` [m] at `decel` [m/s^2]. A car standing (below 0.5 m/s) up to
+/// 2 m past a junction's start counts as before it (a hold leaves its bumper there: the planner
+/// holds the front circle, along its reference line, bent in a turn).
 int junction_blocked(const std::vector<JunctionSpan>& spans, const PlannedStop& stop,
                      double decel = 3.0, double margin = 0.5);
 

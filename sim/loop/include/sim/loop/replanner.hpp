@@ -23,7 +23,7 @@ using PlanFunction = std::function<planner::PlanResult(
 enum class RescueTrigger { kNone, kWarmFailed, kColdTimedOut, kStalled };
 /// Which plan a re-solved cycle kept ("", "warm", "cold", "other_guess", "tight": the `kept`
 /// column of cycles.csv; the last two are the rescues of Replanner::plan with moving obstacles).
-enum class KeptPlan { kNotRetried, kWarm, kCold, kOtherGuess, kTight, kHeld };
+enum class KeptPlan { kNotRetried, kWarm, kCold, kOtherGuess, kTight };
 const char* to_string(KeptPlan k);
 
 /// The speed the road's curvature allows near a point of the reference: the largest three-point
@@ -113,9 +113,6 @@ class Replanner {
   /// the vehicles themselves instead of driving the rest of an old plan that does not.
   PlannedCycle plan(const planner::PlanningProblem& p, bool has_lead, double t, double s_ego,
                     const planner::PlanningProblem* tight = nullptr);
-  /// Re-plans a cycle that plan() planned with `held`, its problem with a nearer travel limit
-  /// (warm, then cold if that fails), and keeps the held plan if there is one (as kHeld).
-  void replan_held(const planner::PlanningProblem& held, PlannedCycle* out);
   /// The warm start the last plan() offered (null: a cold start).
   const planner::WarmStart* warm_start() const { return memory_.offer(); }
   void accepted(const planner::PlanResult& r, double t) { memory_.keep(r, t); }
