@@ -7,6 +7,7 @@ add_library(planner
   src/initial_guess.cpp
   src/ipopt_adapter.cpp
   src/ipopt_clock.cpp
+  src/ipopt_structure.cpp
   src/ipopt_version.cpp
   src/kinematics.cpp
   src/moving_obstacles.cpp

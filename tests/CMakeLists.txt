@@ -11,9 +11,11 @@ add_executable(planner_tests
   planner/test_plan_record.cpp
   planner/test_plan_setup.cpp
   planner/test_planner.cpp
+  planner/test_solver_structure.cpp
   planner/test_sparse_ldl.cpp
 )
-target_link_libraries(planner_tests PRIVATE planner Eigen3::Eigen GTest::gtest_main)  # Eigen: dense checks
+# Eigen: dense checks; Ipopt: the solver session's own test (test_solver_structure).
+target_link_libraries(planner_tests PRIVATE planner Eigen3::Eigen PkgConfig::IPOPT GTest::gtest_main)
 # The planner's private units (plan_setup, plan_precheck) are tested directly too.
 target_include_directories(planner_tests PRIVATE ${CMAKE_SOURCE_DIR}/planner/src)
 gtest_discover_tests(planner_tests DISCOVERY_TIMEOUT 60)

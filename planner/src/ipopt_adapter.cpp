@@ -40,6 +40,7 @@ void IpoptAdapter::prepare(TrajectoryNlp* nlp, const std::vector<double>* x0,
   xbuf_.assign(n, 0.0);
   best_x.assign(n, 0.0);
   have_x_ = false;
+  derivatives_at_x_ = false;
   have_best = false;
   finalized = false;
   iterations = 0;
@@ -58,7 +59,18 @@ void IpoptAdapter::use(const Ipopt::Number* x, bool new_x) {
     std::copy(x, x + xbuf_.size(), xbuf_.begin());
     nlp_->set_x(xbuf_.data());
     have_x_ = true;
+    derivatives_at_x_ = false;
   }
+}
+
+void IpoptAdapter::evaluate_start_derivatives() {
+  ScopedTimer t(eval_ms);
+  use(x0_->data(), true);
+  grad0_.resize(xbuf_.size());
+  jac0_.resize(nlp_->jacobian_nnz());
+  nlp_->objective_gradient(grad0_.data());
+  nlp_->jacobian(jac0_.data());
+  derivatives_at_x_ = true;
 }
 
 bool IpoptAdapter::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
@@ -109,7 +121,11 @@ bool IpoptAdapter::eval_grad_f(Ipopt::Index, const Ipopt::Number* x, bool new_x,
                                Ipopt::Number* grad_f) {
   ScopedTimer t(eval_ms);
   use(x, new_x);
-  nlp_->objective_gradient(grad_f);
+  if (derivatives_at_x_) {
+    std::copy(grad0_.begin(), grad0_.end(), grad_f);
+  } else {
+    nlp_->objective_gradient(grad_f);
+  }
   return true;
 }
 
@@ -131,7 +147,11 @@ bool IpoptAdapter::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool new_x, 
     return true;
   }
   use(x, new_x);
-  nlp_->jacobian(values);
+  if (derivatives_at_x_) {
+    std::copy(jac0_.begin(), jac0_.end(), values);
+  } else {
+    nlp_->jacobian(values);
+  }
   return true;
 }
 

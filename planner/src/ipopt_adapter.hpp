@@ -32,6 +32,12 @@ class IpoptAdapter : public Ipopt::TNLP {
   /// True if the NLP's evaluation is at v: the last point Ipopt evaluated (the solution usually
   /// is), so that reading the solution's values needs no new projections.
   bool evaluated_at(const std::vector<double>& v) const { return have_x_ && v == xbuf_; }
+  /// Evaluates the objective's gradient and the constraints' Jacobian at the starting point
+  /// and keeps them for Ipopt's evaluations there (the NLP's first point).
+  void evaluate_start_derivatives();
+  /// What evaluate_start_derivatives computed (valid until the next prepare()).
+  const std::vector<double>& start_gradient() const { return grad0_; }
+  const std::vector<double>& start_jacobian() const { return jac0_; }
   std::vector<IterationTrace> trace;
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
@@ -80,6 +86,9 @@ class IpoptAdapter : public Ipopt::TNLP {
   std::vector<double> xbuf_;
   bool have_x_ = false;
   double best_objective_ = 0.0;
+  // evaluate_start_derivatives' values, served while the evaluation point is still x0.
+  std::vector<double> grad0_, jac0_;
+  bool derivatives_at_x_ = false;
 };
 
 }  // namespace planner

@@ -2,10 +2,12 @@
 
 #include "plan_solve.hpp"
 
+#include <IpIpoptNLP.hpp>
 #include <cstdlib>
 #include <stdexcept>
 
 #include "ipopt_clock.hpp"
+#include "ipopt_structure.hpp"
 #include "ma27_shim.hpp"
 #include "multiplier_shift.hpp"
 #include "planner/planner.hpp"
@@ -35,6 +37,11 @@ void set_app_options(const SolverOptions& opt, Ipopt::OptionsList& o) {
   o.SetIntegerValue("print_level", opt.print_level);
   o.SetStringValue("sb", "yes");
   o.SetStringValue("print_user_options", "no");
+  // SolverSession keeps the main algorithm's structures between solves where it can; the
+  // restoration phase builds a new NLP each time it starts and must not be told it kept one
+  // (3.11.9 restores fine either way, test RestorationPhaseStartsOnAKeptStructure; this keeps
+  // its linear solver from refusing a structure it never had under other versions).
+  o.SetStringValue("resto.warm_start_same_structure", "no");
   if (opt.linear_solver == "ldl") {
     std::string err;
     if (!ldl_install_as_ma27(&err)) throw std::runtime_error(err);
@@ -105,8 +112,68 @@ std::string SolverSession::make_app(const SolverOptions& opt) {
     return e.what();
   }
   app_solved_once_ = false;
+  built_scaling_identity_ = false;
   adapter_ = new IpoptAdapter();
   return "";
+}
+
+namespace {
+
+// The bound pattern of nlp as Ipopt reads it with the application's options.
+void ipopt_bound_pattern(const Ipopt::OptionsList& o, const TrajectoryNlp& nlp,
+                         std::vector<unsigned char>* out) {
+  double lower_inf = 0.0, upper_inf = 0.0;
+  o.GetNumericValue("nlp_lower_bound_inf", lower_inf, "");
+  o.GetNumericValue("nlp_upper_bound_inf", upper_inf, "");
+  bound_pattern(nlp, lower_inf, upper_inf, out);
+}
+
+// Whether the NLP scaling Ipopt computed in its last full set-up is the identity.
+bool held_scaling_is_identity(Ipopt::IpoptApplication& app) {
+  const Ipopt::SmartPtr<Ipopt::IpoptNLP> ip_nlp = app.IpoptNLPObject();
+  if (!Ipopt::IsValid(ip_nlp)) return false;
+  const Ipopt::SmartPtr<Ipopt::NLPScalingObject> s = ip_nlp->NLP_scaling();
+  return Ipopt::IsValid(s) && !s->have_x_scaling() && !s->have_c_scaling() &&
+         !s->have_d_scaling() && s->apply_obj_scaling(1.0) == 1.0;
+}
+
+}  // namespace
+
+// Ipopt may keep its vector spaces and scaling (warm_start_same_structure) if they were built
+// for the same bound pattern, with an identity scaling, and its scaling at this start would be
+// the identity again: then the kept ones are exactly what it would build anew.
+bool SolverSession::can_keep_structure(const SolverOptions& opt) {
+  if (!opt.reuse_structure || !app_solved_once_ || !built_scaling_identity_) return false;
+  const Ipopt::OptionsList& o = *app_->Options();
+  ipopt_bound_pattern(o, *nlp_, &pattern_);
+  if (pattern_ != built_pattern_) return false;
+  std::string method;
+  o.GetStringValue("nlp_scaling_method", method, "");
+  if (method == "none") return true;
+  if (method != "gradient-based") return false;
+  double max_gradient = 0.0, obj_target = 0.0, constr_target = 0.0, min_value = 0.0;
+  o.GetNumericValue("nlp_scaling_max_gradient", max_gradient, "");
+  o.GetNumericValue("nlp_scaling_obj_target_gradient", obj_target, "");
+  o.GetNumericValue("nlp_scaling_constr_target_gradient", constr_target, "");
+  o.GetNumericValue("nlp_scaling_min_value", min_value, "");
+  if (obj_target > 0.0 || constr_target > 0.0 || min_value > 1.0) return false;
+  // Ipopt's first evaluations at x0 take these values instead of computing them again.
+  adapter_->evaluate_start_derivatives();
+  return gradient_scaling_is_identity(adapter_->start_gradient(), adapter_->start_jacobian(),
+                                      max_gradient);
+}
+
+// After a solve: what Ipopt now holds. A status below -9 (invalid problem or option, invalid
+// number, an exception) may have left its set-up half done: the next solve builds anew.
+void SolverSession::note_structure(bool kept, Ipopt::ApplicationReturnStatus status) {
+  kept_structure_ = kept;
+  if (static_cast<int>(status) <= -10) {
+    built_scaling_identity_ = false;
+    return;
+  }
+  if (kept) return;
+  ipopt_bound_pattern(*app_->Options(), *nlp_, &built_pattern_);
+  built_scaling_identity_ = held_scaling_is_identity(*app_);
 }
 
 // The options of this solve's start: cold, or warm from the shifted multipliers.
@@ -146,9 +213,12 @@ SolveRun SolverSession::solve(const SolverOptions& opt, bool dual_warm,
   ldl_set_kkt_layout(nlp.num_vars(), m_eq, nlp.num_constraints() - m_eq);
   ipopt_clock::fast.store(opt.fast_ipopt_clock, std::memory_order_relaxed);
   const auto t_solve = Clock::now();
+  const bool keep = can_keep_structure(opt);
+  app_->Options()->SetStringValue("warm_start_same_structure", keep ? "yes" : "no");
   try {
     run.status = app_solved_once_ ? app_->ReOptimizeTNLP(adapter_) : app_->OptimizeTNLP(adapter_);
     app_solved_once_ = true;
+    note_structure(keep, run.status);
   } catch (const std::exception& e) {
     app_ = nullptr;
     run.error = std::string("Ipopt threw: ") + e.what();

@@ -40,16 +40,26 @@ class SolverSession {
 
   TrajectoryNlp& nlp() { return *nlp_; }
   const IpoptAdapter& adapter() const { return *adapter_; }
+  /// Whether the last solve kept Ipopt's vector spaces and scaling (SolverOptions::
+  /// reuse_structure).
+  bool kept_structure() const { return kept_structure_; }
 
  private:
   std::string make_app(const SolverOptions& opt);
   void set_start_options(const SolverOptions& opt, bool dual_warm);
+  bool can_keep_structure(const SolverOptions& opt);
+  void note_structure(bool kept, Ipopt::ApplicationReturnStatus status);
 
   std::unique_ptr<TrajectoryNlp> nlp_;
   Ipopt::SmartPtr<IpoptAdapter> adapter_;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;
   bool app_solved_once_ = false;
+  // The bound pattern (bound_pattern) Ipopt's vector spaces were last built for, whether its
+  // scaling then came out as the identity, and this solve's pattern.
+  std::vector<unsigned char> built_pattern_, pattern_;
+  bool built_scaling_identity_ = false;
   std::vector<double> x0_, zl0_, zu0_, lam0_;
+  bool kept_structure_ = false;
 };
 
 }  // namespace planner

@@ -171,8 +171,10 @@ std::optional<PlanResult> precheck(PlanCall& call, const ProblemSetup& setup,
 }
 
 // What the solve cost and did, for the record.
-void record_solve(const SolveRun& run, const IpoptAdapter& a, const TrajectoryNlp& nlp,
+void record_solve(const SolveRun& run, const SolverSession& session, const TrajectoryNlp& nlp,
                   PlanResult& r) {
+  const IpoptAdapter& a = session.adapter();
+  r.solver_structure_kept = session.kept_structure();
   r.timing.solve_ms = run.solve_ms;
   r.timing.eval_ms = a.eval_ms;
   r.timing.projection_ms = nlp.projection_ms();
@@ -220,7 +222,7 @@ PlanResult Planner::plan(const PlanningProblem& p, const WarmStart* warm, double
   const SolveRun run = I.session.solve(opt, dual_warm, call.budget.at);
   if (!run.error.empty()) return call.finish(PlanStatus::kSolverError, run.error);
   const IpoptAdapter& a = I.session.adapter();
-  record_solve(run, a, nlp, r);
+  record_solve(run, I.session, nlp, r);
   const PlanStatus status = interpret_result(run.status, a, nlp, p, &r);
   return call.finish(status, r.message);
 }

@@ -67,6 +67,7 @@ std::vector<Config> all_configs() {
        }},
       {"mumps", [](SolverOptions& o) { o.linear_solver = "mumps"; }},
       {"no_solver_reuse", [](SolverOptions& o) { o.reuse_solver = false; }},
+      {"no_structure_reuse", [](SolverOptions& o) { o.reuse_structure = false; }},
       {"corridor_guess", [](SolverOptions& o) { o.guess_follows_corridor = true; }},
       {"rusage_clock", [](SolverOptions& o) { o.fast_ipopt_clock = false; }},
       // The collision circles (issue 8, class 7): the paper's two, or 3 or 4 covering the car.
@@ -389,7 +390,7 @@ void run_replay(const std::string& run_dir, const std::vector<Config>& configs,
     std::ofstream csv(dir + "/cycles_" + cfg.name + ".csv");
     if (!csv) throw std::runtime_error(dir + ": cannot write");
     csv << "cycle,warm_offered,warm_started,status,iterations,ms,prepare_ms,guess_ms,solve_ms,"
-           "eval_ms,proj_ms,cut_off,retried,objective,dpos_m,dobj\n";
+           "eval_ms,proj_ms,cut_off,retried,objective,dpos_m,dobj,structure_kept\n";
     std::ofstream trace;
     if (ra.trace) {
       trace.open(dir + "/trace_" + cfg.name + ".csv");
@@ -415,7 +416,7 @@ void run_replay(const std::string& run_dir, const std::vector<Config>& configs,
           << fmt(s.eval_ms, 4) << ',' << fmt(s.proj_ms, 4) << ',' << r.cut_off_by_time << ','
           << c.retried << ',' << std::setprecision(17) << r.objective << std::setprecision(6) << ','
           << (std::isnan(dpos) ? "" : fmt(dpos, 6)) << ',' << (std::isnan(dobj) ? "" : fmt(dobj, 9))
-          << '\n';
+          << ',' << r.solver_structure_kept << '\n';
     }
     rows->push_back(std::move(warm));
     rows->push_back(std::move(cold));

@@ -167,6 +167,11 @@ class TrajectoryNlp {
 
   void variable_bounds(double* lo, double* hi) const;
   void constraint_bounds(double* lo, double* hi) const;
+  /// The bounds variable_bounds and constraint_bounds write, as kept for the current data.
+  const std::vector<double>& variable_lower() const { return xlo_; }
+  const std::vector<double>& variable_upper() const { return xhi_; }
+  const std::vector<double>& constraint_lower() const { return glo_; }
+  const std::vector<double>& constraint_upper() const { return ghi_; }
   /// The constraint families' rows in g, in the order of constraint_sets().
   const std::vector<ConstraintBlock>& constraint_blocks() const { return blocks_; }
   /// The block of the constraint family `name`, or null if there is none.

@@ -128,6 +128,11 @@ struct SolverOptions {
   double constr_viol_tol = 1e-5;  ///< feasibility of the returned trajectory
   bool warm_start = true;         ///< use WarmStart data when offered
   bool reuse_solver = true;       ///< ReOptimizeTNLP on a kept application
+  /// A re-solve keeps Ipopt's vector spaces and NLP scaling (its warm_start_same_structure)
+  /// while the NLP's bound pattern is the one they were built for and Ipopt's gradient-based
+  /// scaling is the identity both for them and at the new start: the same iterates without
+  /// Ipopt's rebuilding and its scaling evaluations. false: every solve rebuilds them.
+  bool reuse_structure = true;
   /// Ipopt's task timers read the monotonic clock instead of making two getrusage() calls each
   /// (process-wide while a solve runs; Ipopt's max_cpu_time then counts wall time).
   bool fast_ipopt_clock = true;
@@ -323,6 +328,9 @@ struct PlanResult {
   std::vector<Control> guess_controls;
   int iterations = 0;
   bool warm_started = false;
+  /// Ipopt kept its vector spaces and NLP scaling from the previous solve
+  /// (SolverOptions::reuse_structure).
+  bool solver_structure_kept = false;
   bool cut_off_by_time = false;  ///< the wall-clock budget ended the solve (not reproducible)
   bool start_outside_corridor = false;  ///< constraints were relaxed near the start
   double start_violation_m = 0.0;       ///< how far the start's circles were outside
