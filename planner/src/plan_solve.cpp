@@ -63,6 +63,7 @@ void set_app_options(const SolverOptions& opt, Ipopt::OptionsList& o) {
   o.SetNumericValue("acceptable_constr_viol_tol", opt.constr_viol_tol);
   o.SetIntegerValue("acceptable_iter", 5);
   o.SetStringValue("mu_strategy", opt.mu_strategy);
+  o.SetStringValue("nlp_scaling_method", opt.nlp_scaling);
   // A cold start from the P-controller's rollout is often close to the optimum: keep it
   // close (Ipopt's default pushes it 1e-2 into the bounds). Measured over the built-in
   // problems: 89 instead of 141 iterations.
@@ -218,7 +219,7 @@ SolveRun SolverSession::solve(const SolverOptions& opt, bool dual_warm,
   try {
     run.status = app_solved_once_ ? app_->ReOptimizeTNLP(adapter_) : app_->OptimizeTNLP(adapter_);
     app_solved_once_ = true;
-    note_structure(keep, run.status);
+    if (opt.reuse_structure) note_structure(keep, run.status);
   } catch (const std::exception& e) {
     app_ = nullptr;
     run.error = std::string("Ipopt threw: ") + e.what();

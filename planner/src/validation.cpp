@@ -213,6 +213,8 @@ std::string validate_options(const SolverOptions& o) {
     c.fail("linear_solver: expected ldl, mumps, ma27, ma57 or ma97, got '" + o.linear_solver + "'");
   if (o.mu_strategy != "monotone" && o.mu_strategy != "adaptive")
     c.fail("mu_strategy: expected monotone or adaptive, got '" + o.mu_strategy + "'");
+  if (o.nlp_scaling != "gradient-based" && o.nlp_scaling != "none")
+    c.fail("nlp_scaling: expected gradient-based or none, got '" + o.nlp_scaling + "'");
   return c.first;
 }
 

@@ -68,6 +68,10 @@ std::vector<Config> all_configs() {
       {"mumps", [](SolverOptions& o) { o.linear_solver = "mumps"; }},
       {"no_solver_reuse", [](SolverOptions& o) { o.reuse_solver = false; }},
       {"no_structure_reuse", [](SolverOptions& o) { o.reuse_structure = false; }},
+      // Without Ipopt's gradient-based NLP scaling (issue 10: every re-solve keeps its
+      // structure); gradient_scaling: with it (the default's counterpart if none is default).
+      {"no_nlp_scaling", [](SolverOptions& o) { o.nlp_scaling = "none"; }},
+      {"gradient_scaling", [](SolverOptions& o) { o.nlp_scaling = "gradient-based"; }},
       {"corridor_guess", [](SolverOptions& o) { o.guess_follows_corridor = true; }},
       {"rusage_clock", [](SolverOptions& o) { o.fast_ipopt_clock = false; }},
       // The collision circles (issue 8, class 7): the paper's two, or 3 or 4 covering the car.

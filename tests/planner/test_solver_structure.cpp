@@ -118,6 +118,32 @@ TEST(SolverStructure, RestorationPhaseStartsOnAKeptStructure) {
   EXPECT_GE(kept(reused), 5);
 }
 
+TEST(SolverStructure, WithoutNlpScalingEveryReSolveKeepsIt) {
+  // cruise_6s at 15 m/s: the centripetal rows' v^2 makes Ipopt's gradient-based scaling scale
+  // them at every start, so that the structure is rebuilt for every solve; without the scaling
+  // (SolverOptions::nlp_scaling "none") every re-solve keeps it.
+  const PlanningProblem p = builtin_problem("cruise_6s").problem;
+  SolverOptions none = unhurried(true);
+  none.nlp_scaling = "none";
+  const std::vector<PlanResult> scaled = replay(p, unhurried(true), 5);
+  const std::vector<PlanResult> unscaled = replay(p, none, 5);
+  ASSERT_EQ(unscaled.size(), 11u);
+  EXPECT_EQ(kept(scaled), 0);
+  EXPECT_EQ(kept(unscaled), 10);
+  for (size_t c = 0; c < unscaled.size(); ++c) {
+    EXPECT_TRUE(has_trajectory(unscaled[c].status)) << c;
+    EXPECT_EQ(unscaled[c].iterations, scaled[c].iterations) << c;  // measured: 4 cold, 0 warm
+  }
+}
+
+TEST(SolverStructure, AnUnknownNlpScalingIsAnInvalidOption) {
+  SolverOptions o = unhurried(true);
+  o.nlp_scaling = "equilibration";
+  const PlanResult r = Planner(o).plan(builtin_problem("cruise_6s").problem);
+  EXPECT_EQ(r.status, PlanStatus::kInvalidInput);
+  EXPECT_NE(r.message.find("nlp_scaling"), std::string::npos) << r.message;
+}
+
 TEST(SolverStructure, BoundPatternReadsBoundsAsIpoptDoes) {
   const testing::NlpFixture f = testing::make_fixture(builtin_problem("cruise_6s").problem);
   const TrajectoryNlp& nlp = *f.nlp;
