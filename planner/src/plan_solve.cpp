@@ -158,8 +158,6 @@ bool SolverSession::can_keep_structure(const SolverOptions& opt) {
   o.GetNumericValue("nlp_scaling_constr_target_gradient", constr_target, "");
   o.GetNumericValue("nlp_scaling_min_value", min_value, "");
   if (obj_target > 0.0 || constr_target > 0.0 || min_value > 1.0) return false;
-  // Ipopt's first evaluations at x0 take these values instead of computing them again.
-  adapter_->evaluate_start_derivatives();
   return gradient_scaling_is_identity(adapter_->start_gradient(), adapter_->start_jacobian(),
                                       max_gradient);
 }
@@ -214,6 +212,9 @@ SolveRun SolverSession::solve(const SolverOptions& opt, bool dual_warm,
   ldl_set_kkt_layout(nlp.num_vars(), m_eq, nlp.num_constraints() - m_eq);
   ipopt_clock::fast.store(opt.fast_ipopt_clock, std::memory_order_relaxed);
   const auto t_solve = Clock::now();
+  // The derivatives at x0 for the decision below; Ipopt's evaluations there (its scaling's, when
+  // it rebuilds, and its first iteration's) take them instead of computing them again.
+  if (opt.reuse_structure) adapter_->evaluate_start_derivatives();
   const bool keep = can_keep_structure(opt);
   app_->Options()->SetStringValue("warm_start_same_structure", keep ? "yes" : "no");
   try {
