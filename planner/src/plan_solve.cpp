@@ -166,7 +166,9 @@ bool SolverSession::can_keep_structure(const SolverOptions& opt) {
 // number, an exception) may have left its set-up half done: the next solve builds anew.
 void SolverSession::note_structure(bool kept, Ipopt::ApplicationReturnStatus status) {
   kept_structure_ = kept;
-  if (static_cast<int>(status) <= -10) {
+  // Ipopt builds its augmented system and its linear solver's structure at the first step: a
+  // solve that rebuilt and took none (converged at the start) leaves nothing to keep.
+  if (static_cast<int>(status) <= -10 || (!kept && adapter_->iterations == 0)) {
     built_scaling_identity_ = false;
     return;
   }
@@ -193,6 +195,24 @@ void SolverSession::set_start_options(const SolverOptions& opt, bool dual_warm) 
   }
 }
 
+void SolverSession::prepare_adapter(const SolverOptions& opt, bool dual_warm,
+                                    Clock::time_point deadline) {
+  adapter_->tracing = opt.trace_iterations;
+  adapter_->prepare(nlp_.get(), &x0_, dual_warm ? &zl0_ : nullptr, dual_warm ? &zu0_ : nullptr,
+                    dual_warm ? &lam0_ : nullptr, deadline, opt.constr_viol_tol);
+  // The derivatives at x0 for can_keep_structure; Ipopt's evaluations there (its scaling's,
+  // when it rebuilds, and its first iteration's) take them instead of computing them again.
+  if (opt.reuse_structure) adapter_->evaluate_start_derivatives();
+}
+
+Ipopt::ApplicationReturnStatus SolverSession::run_ipopt(bool keep_structure) {
+  app_->Options()->SetStringValue("warm_start_same_structure", keep_structure ? "yes" : "no");
+  const Ipopt::ApplicationReturnStatus status =
+      app_solved_once_ ? app_->ReOptimizeTNLP(adapter_) : app_->OptimizeTNLP(adapter_);
+  app_solved_once_ = true;
+  return status;
+}
+
 SolveRun SolverSession::solve(const SolverOptions& opt, bool dual_warm,
                               Clock::time_point deadline) {
   SolveRun run;
@@ -202,24 +222,23 @@ SolveRun SolverSession::solve(const SolverOptions& opt, bool dual_warm,
     if (!run.error.empty()) return run;
   }
   set_start_options(opt, dual_warm);
-  TrajectoryNlp& nlp = *nlp_;
-  adapter_->tracing = opt.trace_iterations;
-  adapter_->prepare(&nlp, &x0_, dual_warm ? &zl0_ : nullptr, dual_warm ? &zu0_ : nullptr,
-                    dual_warm ? &lam0_ : nullptr, deadline, opt.constr_viol_tol);
+  prepare_adapter(opt, dual_warm, deadline);
   // The KKT matrix's primal/dual split for our LDL^T: Ipopt's equality rows are those with equal
   // bounds, wherever they stand in g.
-  const int m_eq = nlp.num_equality_rows();
-  ldl_set_kkt_layout(nlp.num_vars(), m_eq, nlp.num_constraints() - m_eq);
+  const int m_eq = nlp_->num_equality_rows();
+  ldl_set_kkt_layout(nlp_->num_vars(), m_eq, nlp_->num_constraints() - m_eq);
   ipopt_clock::fast.store(opt.fast_ipopt_clock, std::memory_order_relaxed);
   const auto t_solve = Clock::now();
-  // The derivatives at x0 for the decision below; Ipopt's evaluations there (its scaling's, when
-  // it rebuilds, and its first iteration's) take them instead of computing them again.
-  if (opt.reuse_structure) adapter_->evaluate_start_derivatives();
-  const bool keep = can_keep_structure(opt);
-  app_->Options()->SetStringValue("warm_start_same_structure", keep ? "yes" : "no");
+  bool keep = can_keep_structure(opt);
   try {
-    run.status = app_solved_once_ ? app_->ReOptimizeTNLP(adapter_) : app_->OptimizeTNLP(adapter_);
-    app_solved_once_ = true;
+    run.status = run_ipopt(keep);
+    if (keep && static_cast<int>(run.status) <= -10) {
+      // Ipopt refused the kept structure (a part it builds only when needed was never built,
+      // e.g. after a restoration phase that ended the solve): solve again from scratch.
+      keep = false;
+      prepare_adapter(opt, dual_warm, deadline);
+      run.status = run_ipopt(false);
+    }
     if (opt.reuse_structure) note_structure(keep, run.status);
   } catch (const std::exception& e) {
     app_ = nullptr;

@@ -47,6 +47,8 @@ class SolverSession {
  private:
   std::string make_app(const SolverOptions& opt);
   void set_start_options(const SolverOptions& opt, bool dual_warm);
+  void prepare_adapter(const SolverOptions& opt, bool dual_warm, Clock::time_point deadline);
+  Ipopt::ApplicationReturnStatus run_ipopt(bool keep_structure);
   bool can_keep_structure(const SolverOptions& opt);
   void note_structure(bool kept, Ipopt::ApplicationReturnStatus status);
 

@@ -136,6 +136,27 @@ TEST(SolverStructure, WithoutNlpScalingEveryReSolveKeepsIt) {
   }
 }
 
+// A far travel limit from cycle 3 on: a new bound pattern while the warm start is already
+// optimal, so that Ipopt rebuilds and takes no step (its augmented system and its linear
+// solver's structure are built at the first step, and a kept structure would lack them).
+void far_travel_limit_from_cycle_3(PlanningProblem& p, int cycle) {
+  p.max_travel = cycle >= 3 ? 500.0 : -1.0;
+}
+
+TEST(SolverStructure, ARebuildWithoutAStepLeavesNothingToKeep) {
+  const PlanningProblem p = builtin_problem("cruise_6s").problem;
+  SolverOptions with = unhurried(true), without = unhurried(false);
+  with.nlp_scaling = without.nlp_scaling = "none";
+  const std::vector<PlanResult> rebuilt = replay(p, without, 6, &far_travel_limit_from_cycle_3);
+  const std::vector<PlanResult> reused = replay(p, with, 6, &far_travel_limit_from_cycle_3);
+  expect_same_plans(rebuilt, reused, "cruise_6s, far travel limit");
+  ASSERT_EQ(reused.size(), 13u);
+  for (const PlanResult& r : reused) EXPECT_TRUE(has_trajectory(r.status)) << r.message;
+  EXPECT_EQ(reused[4].iterations, 0);  // cycle 3: rebuilt (new pattern), no step
+  EXPECT_FALSE(reused[4].solver_structure_kept);
+  EXPECT_FALSE(reused[5].solver_structure_kept);
+}
+
 TEST(SolverStructure, AnUnknownNlpScalingIsAnInvalidOption) {
   SolverOptions o = unhurried(true);
   o.nlp_scaling = "equilibration";
