@@ -1,10 +1,10 @@
 #!/usr/bin/env python3
 """Before/after figures of issue 10's per-solve overhead work from one planner_bench run of each
 kind (scripts/overhead_ab.sh): per config, as medians, the 0-iteration warm solve (cruise_6s
-self-replay: plan() ms p50 and Ipopt's solve ms p50), ms per iteration cold on the built-in
+self-replay of ZERO_IT_OUT: plan() ms p50 and Ipopt's solve ms p50), ms per iteration cold on the built-in
 problems (median over the problems of their ms_per_iter_p50) and the warm-cycle ms p50 of each
 real-map replay (runs named real_*; median over the runs), each with its ratio to the first
-config. Usage: scripts/overhead_ab.py QUICK_OUT REPLAY_OUT CONFIG... (Markdown on stdout)."""
+config. Usage: scripts/overhead_ab.py QUICK_OUT ZERO_IT_OUT REPLAY_OUT CONFIG... (Markdown on stdout)."""
 import csv
 import glob
 import os
@@ -28,11 +28,12 @@ def replay_p50(out, cfg):
 
 
 def main():
-    quick, replay, cfgs = sys.argv[1], sys.argv[2], sys.argv[3:]
+    quick, zero_it, replay, cfgs = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4:]
     rows = summary(f"{quick}/summary.csv")
+    zero_rows = summary(f"{zero_it}/summary.csv")
     fig = {}
     for cfg in cfgs:
-        zero = [r for r in rows if r["problem"] == "cruise_6s" and r["config"] == cfg
+        zero = [r for r in zero_rows if r["problem"] == "cruise_6s" and r["config"] == cfg
                 and r["mode"] == "self_replay"][0]
         cold = [float(r["ms_per_iter_p50"]) for r in rows
                 if r["config"] == cfg and r["mode"] == "cold" and r["ms_per_iter_p50"]]

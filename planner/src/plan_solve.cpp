@@ -200,9 +200,6 @@ void SolverSession::prepare_adapter(const SolverOptions& opt, bool dual_warm,
   adapter_->tracing = opt.trace_iterations;
   adapter_->prepare(nlp_.get(), &x0_, dual_warm ? &zl0_ : nullptr, dual_warm ? &zu0_ : nullptr,
                     dual_warm ? &lam0_ : nullptr, deadline, opt.constr_viol_tol);
-  // The derivatives at x0 for can_keep_structure; Ipopt's evaluations there (its scaling's,
-  // when it rebuilds, and its first iteration's) take them instead of computing them again.
-  if (opt.reuse_structure) adapter_->evaluate_start_derivatives();
 }
 
 Ipopt::ApplicationReturnStatus SolverSession::run_ipopt(bool keep_structure) {
@@ -229,6 +226,9 @@ SolveRun SolverSession::solve(const SolverOptions& opt, bool dual_warm,
   ldl_set_kkt_layout(nlp_->num_vars(), m_eq, nlp_->num_constraints() - m_eq);
   ipopt_clock::fast.store(opt.fast_ipopt_clock, std::memory_order_relaxed);
   const auto t_solve = Clock::now();
+  // The derivatives at x0 for can_keep_structure; Ipopt's evaluations there (its scaling's,
+  // when it rebuilds, and its first iteration's) take them instead of computing them again.
+  if (opt.reuse_structure) adapter_->evaluate_start_derivatives();
   bool keep = can_keep_structure(opt);
   try {
     run.status = run_ipopt(keep);
@@ -237,6 +237,7 @@ SolveRun SolverSession::solve(const SolverOptions& opt, bool dual_warm,
       // e.g. after a restoration phase that ended the solve): solve again from scratch.
       keep = false;
       prepare_adapter(opt, dual_warm, deadline);
+      adapter_->evaluate_start_derivatives();
       run.status = run_ipopt(false);
     }
     if (opt.reuse_structure) note_structure(keep, run.status);
