@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -155,6 +157,45 @@ TEST(SolverStructure, ARebuildWithoutAStepLeavesNothingToKeep) {
   EXPECT_EQ(reused[4].iterations, 0);  // cycle 3: rebuilt (new pattern), no step
   EXPECT_FALSE(reused[4].solver_structure_kept);
   EXPECT_FALSE(reused[5].solver_structure_kept);
+}
+
+double largest_position_difference(const PlanResult& a, const PlanResult& b) {
+  double d = a.states.size() == b.states.size() ? 0.0 : INFINITY;
+  for (size_t k = 0; k < a.states.size() && k < b.states.size(); ++k)
+    d = std::max(d, std::hypot(a.states[k].x - b.states[k].x, a.states[k].y - b.states[k].y));
+  return d;
+}
+
+TEST(SolverStructure, WithoutNlpScalingTheSuitesPlansStayWithinAMillimetre) {
+  // Measured: cold iterations the same or fewer (coarse_bend 11 -> 10, high_speed_curve
+  // 10 -> 8), plans within 0.14 mm, objectives within 6e-7 relative; 10 warm cycles each from
+  // the same warm starts: the same iterations, plans within 0.07 mm.
+  for (const auto& b : builtin_problems()) {
+    if (!b.feasible) continue;
+    SolverOptions none = unhurried(true);
+    none.nlp_scaling = "none";
+    Planner scaled(unhurried(true)), unscaled(none);
+    PlanResult rs = scaled.plan(b.problem);
+    const PlanResult ru = unscaled.plan(b.problem);
+    ASSERT_TRUE(has_trajectory(rs.status) && has_trajectory(ru.status)) << b.name;
+    EXPECT_LE(ru.iterations, rs.iterations) << b.name;
+    EXPECT_LT(largest_position_difference(rs, ru), 1e-3) << b.name;
+    EXPECT_LT(std::abs(ru.objective - rs.objective), 1e-5 * std::abs(rs.objective)) << b.name;
+    PlanningProblem p = b.problem;
+    int its = 0, itu = 0;
+    for (int cycle = 0; cycle < 10; ++cycle) {
+      p.start = rs.states[1];
+      advance_obstacles(p, 1);
+      const PlanResult ws = scaled.plan(p, &rs.warm_start, 0.1);
+      const PlanResult wu = unscaled.plan(p, &rs.warm_start, 0.1);
+      ASSERT_TRUE(has_trajectory(ws.status) && has_trajectory(wu.status)) << b.name << cycle;
+      EXPECT_LT(largest_position_difference(ws, wu), 1e-3) << b.name << " cycle " << cycle;
+      its += ws.iterations;
+      itu += wu.iterations;
+      rs = ws;
+    }
+    EXPECT_LE(itu, its + 1) << b.name;
+  }
 }
 
 TEST(SolverStructure, AnUnknownNlpScalingIsAnInvalidOption) {
