@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Two runs of the same campaign compared run by run (before and after a change).
 
-  scripts/campaign_pair.py BEFORE AFTER [--family-only]
+  scripts/campaign_pair.py BEFORE AFTER [--family-only] [--across-configs]
 
 AFTER is a finished campaign folder (`testbed campaign ... --out DIR`: its runs.csv). BEFORE is
 one too, or a results/campaigns/*.md file made by `scripts/campaign_tables.py DIR --failures`
@@ -11,6 +11,9 @@ scenario file that `git ls-tree` finds in scenarios/ at the table's revision). R
 without the scenario's hash); a case whose hash differs was drawn differently (a change to what
 the draw measures) and is listed apart. Prints Markdown: the 2x2 table, McNemar's exact p
 (two-sided, over the discordant pairs) and the cases that changed, by family.
+--across-configs pairs runs of different configurations of the same cases (their ids without the
+configuration's name): a campaign with a planner option against the default campaign. Runs of one
+case that differ only by their hash (a sweep's points) pair as one, in either mode.
 """
 import csv
 import math
@@ -20,10 +23,17 @@ import subprocess
 import sys
 
 
+ACROSS_CONFIGS = "--across-configs" in sys.argv
+
+
 def case_of(run_id):
-    # berlin_passable-5.default.8a3078313d35 -> (berlin_passable-5.default, 8a3078313d35)
+    # berlin_passable-5.default.8a3078313d35 -> (berlin_passable-5.default, 8a3078313d35), or
+    # with --across-configs (berlin_passable-5, 8a3078313d35)
     parts = run_id.rsplit(".", 1)
-    return (parts[0], parts[1]) if len(parts) == 2 else (run_id, "")
+    case, h = (parts[0], parts[1]) if len(parts) == 2 else (run_id, "")
+    if ACROSS_CONFIGS:
+        case = case.rsplit(".", 1)[0]
+    return case, h
 
 
 def read_dir(d):
@@ -91,7 +101,8 @@ def main(argv):
         if b is None:
             unpaired.append(case)
             continue
-        if b["hash"] is not None and b["hash"] != a["hash"]:
+        # Across configurations every hash differs (it covers the configuration).
+        if not ACROSS_CONFIGS and b["hash"] is not None and b["hash"] != a["hash"]:
             redrawn.append(case)
         if b["ok"] and a["ok"]:
             pairs["both"] += 1
