@@ -125,9 +125,10 @@ TEST(SolverStructure, WithoutNlpScalingEveryReSolveKeepsIt) {
   // them at every start, so that the structure is rebuilt for every solve; without the scaling
   // (SolverOptions::nlp_scaling "none") every re-solve keeps it.
   const PlanningProblem p = builtin_problem("cruise_6s").problem;
-  SolverOptions none = unhurried(true);
+  SolverOptions none = unhurried(true), gradient = unhurried(true);
   none.nlp_scaling = "none";
-  const std::vector<PlanResult> scaled = replay(p, unhurried(true), 5);
+  gradient.nlp_scaling = "gradient-based";
+  const std::vector<PlanResult> scaled = replay(p, gradient, 5);
   const std::vector<PlanResult> unscaled = replay(p, none, 5);
   ASSERT_EQ(unscaled.size(), 11u);
   EXPECT_EQ(kept(scaled), 0);
@@ -172,9 +173,10 @@ TEST(SolverStructure, WithoutNlpScalingTheSuitesPlansStayWithinAMillimetre) {
   // the same warm starts: the same iterations, plans within 0.07 mm.
   for (const auto& b : builtin_problems()) {
     if (!b.feasible) continue;
-    SolverOptions none = unhurried(true);
+    SolverOptions none = unhurried(true), gradient = unhurried(true);
     none.nlp_scaling = "none";
-    Planner scaled(unhurried(true)), unscaled(none);
+    gradient.nlp_scaling = "gradient-based";
+    Planner scaled(gradient), unscaled(none);
     PlanResult rs = scaled.plan(b.problem);
     const PlanResult ru = unscaled.plan(b.problem);
     ASSERT_TRUE(has_trajectory(rs.status) && has_trajectory(ru.status)) << b.name;

@@ -133,11 +133,11 @@ struct SolverOptions {
   /// scaling is the identity both for them and at the new start: the same iterates without
   /// Ipopt's rebuilding and its scaling evaluations. false: every solve rebuilds them.
   bool reuse_structure = true;
-  /// Ipopt's nlp_scaling_method: "gradient-based" (Ipopt's default: rows and objective whose
-  /// gradient at the start exceeds 100 are scaled down, decided anew for every solve) or
-  /// "none" (the problem as stated; with reuse_structure every re-solve keeps Ipopt's
-  /// structure).
-  std::string nlp_scaling = "gradient-based";
+  /// Ipopt's nlp_scaling_method: "none" (the problem as stated; with reuse_structure every
+  /// re-solve keeps Ipopt's structure; the default since the nlp_scaling campaign, README
+  /// "Per-solve overhead") or "gradient-based" (Ipopt's default: rows and objective whose
+  /// gradient at the start exceeds 100 are scaled down, decided anew for every solve).
+  std::string nlp_scaling = "none";
   /// Ipopt's task timers read the monotonic clock instead of making two getrusage() calls each
   /// (process-wide while a solve runs; Ipopt's max_cpu_time then counts wall time).
   bool fast_ipopt_clock = true;
