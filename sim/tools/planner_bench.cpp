@@ -68,8 +68,8 @@ std::vector<Config> all_configs() {
       {"mumps", [](SolverOptions& o) { o.linear_solver = "mumps"; }},
       {"no_solver_reuse", [](SolverOptions& o) { o.reuse_solver = false; }},
       {"no_structure_reuse", [](SolverOptions& o) { o.reuse_structure = false; }},
-      // Without Ipopt's gradient-based NLP scaling (issue 10: every re-solve keeps its
-      // structure); gradient_scaling: with it (the default's counterpart if none is default).
+      // Without Ipopt's gradient-based NLP scaling (the default since issue 10: every re-solve
+      // keeps its structure); gradient_scaling: with it (the default before).
       {"no_nlp_scaling", [](SolverOptions& o) { o.nlp_scaling = "none"; }},
       {"gradient_scaling", [](SolverOptions& o) { o.nlp_scaling = "gradient-based"; }},
       {"corridor_guess", [](SolverOptions& o) { o.guess_follows_corridor = true; }},

@@ -6,7 +6,6 @@
 /// ego turned into a street and stopped in the junction behind a parked car, beside which an
 /// oncoming car waited at its red light). The corridor builder moves such a travel limit before
 /// the junction (corridor_limits.cpp, limit_before_junction).
-#include <utility>
 #include <vector>
 
 #include "sim/scenario/route_path.hpp"
@@ -22,11 +21,12 @@ struct JunctionSpan {
 /// (Bad Hersfeld's 0.2 m edges between the junctions of one crossing).
 std::vector<JunctionSpan> junction_spans(const RoutePath& path, double join = 1.0);
 
-/// Where a plan comes to a stop, and the ego now (all along the path) [m].
+/// Where the car will stop (the corridor builder's travel limit), and the ego now (all along
+/// the path) [m].
 struct PlannedStop {
   double ego_front = 0.0;   ///< the ego's front bumper now
   double speed = 0.0;       ///< the ego's speed now [m/s]
-  double stop_front = 0.0;  ///< the front bumper where the plan stops
+  double stop_front = 0.0;  ///< the front bumper where the car stops
   double stop_rear = 0.0;   ///< the rear bumper there
   double route_end = 0.0;   ///< the path's length
 };
