@@ -60,6 +60,7 @@ const std::vector<LoopField>& loop_fields() {
       number("stuck_time", 0.0, kMaxDuration, true, " s", &LoopSettings::stuck_time),
       integer("max_failed_cycles", 1, 100000, &LoopSettings::max_failed_cycles),
       number("goal_tolerance", 0.0, 50.0, false, " m", &LoopSettings::goal_tolerance),
+      number("oncoming_terminal", 0.0, 20.0, false, " s", &LoopSettings::oncoming_terminal),
   };
   return fields;
 }

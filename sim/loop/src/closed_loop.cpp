@@ -160,11 +160,13 @@ CorridorBuild ClosedLoop::build_corridor_now(double* ms) {
   req.horizon = setup_.horizon;
   req.dt = setup_.dt;
   req.obstacle_margin = sc_.loop.obstacle_margin;
+  req.oncoming_terminal = sc_.loop.oncoming_terminal;
   req.min_width = 2.0 * planner::collision_circles(veh_, setup_.options.num_circles).radius + 0.2;
   req.min_turn_radius = 1.0 / setup_.limits.kappa_max(veh_);
   req.actors = actors_;
   req.road_reach = &reach_;
   req.junctions = &junctions_;
+  req.holds = &holds_;
   const SignalAhead sig = world_.signal_ahead();
   if (sig.present) {
     req.signal_distance = sig.distance;
@@ -172,6 +174,12 @@ CorridorBuild ClosedLoop::build_corridor_now(double* ms) {
     req.signal_id = sig.id;
   }
   CorridorBuild cb = build_corridor(req);
+  for (const TrafficHold& h : cb.holds) {
+    const bool held = std::any_of(holds_.begin(), holds_.end(),
+                                  [&](const TrafficHold& x) { return x.id == h.id; });
+    if (!held) ++stats_.traffic_holds;
+  }
+  holds_ = cb.holds;
   *ms = ms_since(tc);
   stats_.corridor_ms += *ms;
   s_ego_ = cb.ego_s;
@@ -315,6 +323,7 @@ void ClosedLoop::advance_world() {
   rec_.flush();
   if (problem_log_) problem_log_->flush();
   world_.set_ego(placement());
+  world_.hold_traffic(holds_);
   world_.step();
   t_ = world_.time();
   actors_ = perceive(world_);

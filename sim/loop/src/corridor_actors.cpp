@@ -96,11 +96,12 @@ void close_bays(Extents& iv, std::vector<Notch> notches, const RoutePath& path, 
 struct Scene {
   const CorridorRequest& r;
   const Window& w;
-  planner::Polyline ref;      // the path over the window
-  double s_far;               // oncoming traffic is looked for up to here on the path [m]
-  planner::Polyline far_ref;  // the path from the window's start to s_far
-  double lane_half;           // half the width of the ego's lane [m]
-  double reach_lat;           // how far from the reference the corridor reaches [m]
+  planner::Polyline ref;        // the path over the window
+  double s_far;                 // oncoming traffic is looked for up to here on the path [m]
+  planner::Polyline far_ref;    // the path from the window's start to s_far
+  planner::Polyline sight_ref;  // ... to kSight ahead of the ego (to s_far at least)
+  double lane_half;             // half the width of the ego's lane [m]
+  double reach_lat;             // how far from the reference the corridor reaches [m]
 };
 
 // A vehicle to predict over the horizon.
@@ -125,11 +126,13 @@ Scene scene_of(const CorridorRequest& r, const Window& w, const Extents& iv) {
   // 60 m of the horizon towards the ego (a car first seen 63 m ahead met a passing ego head-on).
   const double s_far = std::min(path.length(), w.s1 + (r.predict_oncoming ? kOncomingReach : 0.0));
   const double lane_half = 0.5 * path.pieces()[path.piece_at(w.ego_s)].lane->width;
+  const double s_sight = std::max(s_far, std::min(path.length(), w.ego_s + kSight));
   return {r,
           w,
           planner::Polyline(path.slice(w.s0, w.s1), false),
           s_far,
           planner::Polyline(path.slice(w.s0, s_far), false),
+          planner::Polyline(path.slice(w.s0, s_sight), false),
           lane_half,
           lateral_reach(iv)};
 }
@@ -155,6 +158,22 @@ bool predicted_beyond_window(const Scene& sc, const Actor& a, const planner::Pro
     return true;
   }
   return false;
+}
+
+// Oncoming traffic beyond where it is predicted but within sight: seen for the decision to pass
+// (ActorsPlaced::oncoming); the rest of place_actors treats it as before.
+void see_beyond_prediction(const Scene& sc, const Actor& a, const planner::Projection& pc,
+                           Placing& pl) {
+  if (a.kind != Actor::Kind::kTraffic || pc.s < sc.ref.length() - 1e-6 ||
+      sc.sight_ref.length() <= sc.far_ref.length() + 1e-6)
+    return;
+  const planner::Projection q =
+      sc.sight_ref.project({a.box.x, a.box.y}, planner::ProjectionMethod::kLinear);
+  if (q.s <= sc.far_ref.length() || beyond_reach(sc, a, q.dist)) return;
+  const double rel = std::remainder(
+      a.box.heading - sc.sight_ref.heading_at(std::min(q.s, sc.sight_ref.length())), 2.0 * kPi);
+  if (std::abs(rel) < kPi - kAlongPath) return;
+  pl.out.oncoming.push_back({a.id, false, q.s + sc.w.s0, a.speed, a.box.length, q.dist});
 }
 
 // Oncoming traffic's box swept towards the ego only as far as where the two will have passed
@@ -266,9 +285,10 @@ void cut_out(const Scene& sc, const Actor& a, const OrientedBox& box, Extents& i
   if (a.kind == Actor::Kind::kParked) pl.parked_notches.push_back({smin, smax, right_side, level});
 }
 
-// One vehicle over the horizon with margins m.
-planner::MovingObstacle predict_one(const Scene& sc, const Moving& o, const PredictionMargins& m) {
+// One vehicle over the horizon with margins m (the terminal reach for oncoming traffic only).
+planner::MovingObstacle predict_one(const Scene& sc, const Moving& o, PredictionMargins m) {
   const CorridorRequest& r = sc.r;
+  if (o.direction > 0) m.terminal = 0.0;
   const int n_states = static_cast<int>(std::lround(r.horizon / r.dt)) + 1;
   // Oncoming and crossing traffic where it will drive, through its turns; traffic beside the
   // ego in its direction keeps to its lane (its own path would change lanes where SUMO's
@@ -294,11 +314,54 @@ void predict_nearest(const Scene& sc, std::vector<Moving> moving, ActorsPlaced* 
             [&](const Moving& a, const Moving& b) { return ego_distance(a) < ego_distance(b); });
   PredictionMargins margins;
   margins.side = r.obstacle_margin;
+  margins.terminal = r.oncoming_terminal;
   const PredictionMargins tight = PredictionMargins::tight();
   for (size_t k = 0; k < moving.size() && k < kMaxPredicted; ++k) {
     out->moving.push_back(predict_one(sc, moving[k], margins));
     out->moving_tight.push_back(predict_one(sc, moving[k], tight));
   }
+}
+
+// Parked car `a` within sight (ActorsPlaced::parked), for the decision to pass a row of them.
+void see_parked(const Scene& sc, const Actor& a, Placing& pl) {
+  const OrientedBox box = a.box.inflated(sc.r.obstacle_margin);
+  double smin = INFINITY, smax = -INFINITY, lmin = INFINITY, lmax = -INFINITY;
+  for (const Point2& c : box.corners()) {
+    const planner::Projection q = sc.sight_ref.project(c, planner::ProjectionMethod::kLinear);
+    smin = std::min(smin, q.s);
+    smax = std::max(smax, q.s);
+    lmin = std::min(lmin, q.dist);
+    lmax = std::max(lmax, q.dist);
+  }
+  if (smax <= 0.0 || smin >= sc.sight_ref.length()) return;
+  if (smax - smin > box.length + box.width + 2.0) return;  // across a bend's two legs
+  pl.out.parked.push_back({smin + sc.w.s0, smax + sc.w.s0, lmin, lmax});
+}
+
+// The hold for actor `a` (CorridorRequest::holds), or null.
+const TrafficHold* hold_of(const CorridorRequest& r, const Actor& a) {
+  if (r.holds == nullptr || a.kind != Actor::Kind::kTraffic) return nullptr;
+  for (const TrafficHold& h : *r.holds) {
+    if (h.id == a.id) return &h;
+  }
+  return nullptr;
+}
+
+// A held oncoming vehicle is cut out where it will stand, with its front at the hold's point
+// (or where it is, if it is past that already), instead of predicted.
+void place_held(const Scene& sc, const Actor& a, const TrafficHold& h, Extents& iv, Placing& pl) {
+  OrientedBox box = a.box;
+  const double c = std::cos(box.heading), s = std::sin(box.heading);
+  const double ahead =
+      (h.x - box.x - 0.5 * box.length * c) * c + (h.y - box.y - 0.5 * box.length * s) * s;
+  if (ahead > 0.0) {
+    box.x += ahead * c;
+    box.y += ahead * s;
+  }
+  const planner::Projection q =
+      sc.far_ref.project({a.box.x, a.box.y}, planner::ProjectionMethod::kLinear);
+  pl.out.oncoming.push_back({a.id, true, q.s + sc.w.s0, a.speed, a.box.length, q.dist});
+  cut_out(sc, a, box.inflated(sc.r.obstacle_margin), iv, pl);
 }
 
 }  // namespace
@@ -307,9 +370,15 @@ ActorsPlaced place_actors(const CorridorRequest& r, const Window& w, Extents& iv
   const Scene sc = scene_of(r, w, iv);
   Placing pl;
   for (const Actor& a : r.actors) {
+    if (a.kind == Actor::Kind::kParked) see_parked(sc, a, pl);
+    if (const TrafficHold* h = hold_of(r, a)) {
+      place_held(sc, a, *h, iv, pl);
+      continue;
+    }
     const planner::Projection pc =
         sc.ref.project({a.box.x, a.box.y}, planner::ProjectionMethod::kLinear);
     if (predicted_beyond_window(sc, a, pc, pl)) continue;
+    see_beyond_prediction(sc, a, pc, pl);
     // Traffic beyond the corridor's reach is no obstacle and no lead: on a curved reference its
     // nearest point may be anywhere (issue 8, class 4: a car 77 m off matched the far end).
     if (a.kind == Actor::Kind::kTraffic && beyond_reach(sc, a, pc.dist)) continue;
@@ -317,6 +386,17 @@ ActorsPlaced place_actors(const CorridorRequest& r, const Window& w, Extents& iv
       cut_out(sc, a, *box, iv, pl);
   }
   close_bays(iv, pl.parked_notches, *r.path, w.s0);
+  // The predicted ones, unless seen further on already (a car beyond the window is predicted
+  // from the window's end, but it is where it is).
+  const size_t seen = pl.out.oncoming.size();
+  for (const Moving& o : pl.moving) {
+    const auto same = [&](const OncomingSeen& x) { return x.id == o.actor->id; };
+    if (o.direction > 0 || !o.along_path ||
+        std::any_of(pl.out.oncoming.begin(), pl.out.oncoming.begin() + seen, same))
+      continue;
+    pl.out.oncoming.push_back(
+        {o.actor->id, false, o.s, o.actor->speed, o.actor->box.length, o.lateral});
+  }
   predict_nearest(sc, std::move(pl.moving), &pl.out);
   return std::move(pl.out);
 }

@@ -67,6 +67,7 @@ CorridorBuild build_corridor(const CorridorRequest& r) {
   limit_at_route_end(r, w, limit);
   limit_behind_lead(r, w, actors.lead, out, limit);
   limit_at_light(r, w, limit);
+  limit_before_pass(r, w, actors, limit, out);
   limit_before_junction(r, w, actors.lead, limit);
   out.max_travel = std::isfinite(limit.limit) ? limit.limit : -1.0;
   out.stop = limit.stop;

@@ -61,6 +61,29 @@ struct Lead {
   std::string id;
 };
 
+/// How far ahead of the ego parked cars and oncoming traffic are seen for the decision to pass
+/// a row of parked cars (limit_before_pass), beyond the window and where traffic is not
+/// predicted [m]. A standing ego's window is short: a car first seen 60 m beyond it came 4.7 s
+/// before the pass of a single parked car would have been done (real_berlin_island_tip).
+constexpr double kSight = 150.0;
+
+/// A parked car within sight ahead (the window and beyond), its box inflated by the obstacle
+/// margin projected onto the path: along it [m] and from it, left positive [m].
+struct ParkedSeen {
+  double s0, s1;
+  double lmin, lmax;
+};
+
+/// An oncoming vehicle predicted for the planner (or held for the ego), as it is now.
+struct OncomingSeen {
+  std::string id;
+  bool held;       ///< held (CorridorRequest::holds): cut out where it will stand
+  double s;        ///< its centre on the path [m]
+  double speed;    ///< [m/s]
+  double length;   ///< [m]
+  double lateral;  ///< from the path, left positive [m]
+};
+
 /// What the actors make of the corridor besides the cut-outs in the extents.
 struct ActorsPlaced {
   std::vector<std::string> cut;                          ///< actors cut into the corridor
@@ -68,6 +91,8 @@ struct ActorsPlaced {
   std::vector<planner::MovingObstacle> moving;           ///< predicted, nearest first
   std::vector<planner::MovingObstacle> moving_tight;     ///< the same, tight margins
   Lead lead;
+  std::vector<ParkedSeen> parked;      ///< the parked cars within sight
+  std::vector<OncomingSeen> oncoming;  ///< the oncoming vehicles predicted or seen
 };
 
 /// Cuts parked cars (and swept oncoming traffic) out of `iv`, predicts the nearest moving
@@ -97,6 +122,12 @@ void limit_before_junction(const CorridorRequest& r, const Window& w, const Lead
 void limit_at_block(const CorridorRequest& r, Window& w, const Extents& iv,
                     const std::vector<std::pair<double, double>>& oncoming_cuts,
                     TravelLimit& limit);
+/// Before a row of parked cars whose passing takes the oncoming lane, while the car could not
+/// pass the row before the oncoming traffic in sight arrives there and that traffic could not
+/// wait for it; the oncoming vehicles that can wait are held while the car passes
+/// (out.holds; pass_gap.cpp). Called after the limits that stop the car for other reasons.
+void limit_before_pass(const CorridorRequest& r, const Window& w, const ActorsPlaced& actors,
+                       TravelLimit& limit, CorridorBuild& out);
 /// Before a turn tighter than the car can drive.
 void limit_at_tight_turn(const CorridorRequest& r, const Window& w, TravelLimit& limit);
 /// Before the route's end, where the window reaches it.

@@ -11,6 +11,9 @@ namespace {
 
 // How far the route's heading may turn from where the vehicle is before it stops following it.
 constexpr double kRouteTurnsAway = 0.5;  // [rad]
+// The furthest the last box reaches beyond the horizon (PredictionMargins::terminal): as far
+// as oncoming traffic is looked for beyond the corridor's window [m].
+constexpr double kMaxReach = 60.0;
 // A vehicle off its lane's centre (swinging wide in a turn) is back on it after this long [s].
 constexpr double kBackToCentre = 2.0;
 
@@ -29,6 +32,13 @@ planner::MovingObstacle follow(const RoutePath& path, const Actor& a, double s, 
 // car). Not on the bends of normal lanes: there the growth stays (on every bend, it changed
 // real_hersfeld_flow_entry_ahead's path by 0.3 m and SUMO aborted at its 0.2 m edge).
 double half_length_on_bend(const RoutePath& path, double s, double h, double half0, double half1);
+
+// Lengthens `box` (on the path at s, heading h there) forwards by up to `reach` metres in the
+// vehicle's direction of travel along the path (`direction`), as far as the path stays within
+// kBendSlack of the box's centre line; beyond the path's ends, straight on (PredictionMargins::
+// terminal).
+void reach_forwards(const RoutePath& path, double s, double h, int direction, double reach,
+                    planner::PredictedBox* box);
 
 }  // namespace
 
@@ -90,20 +100,52 @@ planner::MovingObstacle follow(const RoutePath& path, const Actor& a, double s, 
         {c.x + along * std::cos(h) + lateral * nx, c.y + along * std::sin(h) + lateral * ny,
          direction < 0 ? h + planner::kPi : h, 2.0 * half, a.box.width + 2.0 * m.side});
   }
+  if (m.terminal > 0.0 && !o.boxes.empty()) {
+    const double reach = std::min(speed * m.terminal, kMaxReach);
+    if (straight) {
+      planner::PredictedBox& b = o.boxes.back();
+      b.x += 0.5 * reach * std::cos(b.heading);
+      b.y += 0.5 * reach * std::sin(b.heading);
+      b.length += reach;
+    } else {
+      reach_forwards(path, s_last, path.heading_at(s_last), direction, reach, &o.boxes.back());
+    }
+  }
   return o;
 }
 
-double half_length_on_bend(const RoutePath& path, double s, double h, double half0, double half1) {
-  constexpr double kBendSlack = 0.25, kStep = 0.25;  // [m]
+// Whether the path at q lies more than kBendSlack off the line through c with normal (nx, ny);
+// beyond the path's ends it goes on straight.
+bool off_line(const RoutePath& path, Point2 c, double nx, double ny, double q) {
+  constexpr double kBendSlack = 0.25;  // [m]
+  if (q < 0.0 || q > path.length()) return false;
+  const Point2 p = path.point_at(q);
+  return std::abs((p.x - c.x) * nx + (p.y - c.y) * ny) > kBendSlack;
+}
+
+void reach_forwards(const RoutePath& path, double s, double h, int direction, double reach,
+                    planner::PredictedBox* box) {
+  constexpr double kStep = 0.25;  // [m]
   const Point2 c = path.point_at(s);
   const double nx = -std::sin(h), ny = std::cos(h);
-  const auto off_line = [&](double q) {
-    if (q < 0.0 || q > path.length()) return false;  // beyond the path: straight on
-    const Point2 p = path.point_at(q);
-    return std::abs((p.x - c.x) * nx + (p.y - c.y) * ny) > kBendSlack;
-  };
+  const double front = 0.5 * box->length;
+  double ext = 0.0;
+  reach = std::min(reach, kMaxReach);
+  while (ext + kStep <= reach + 1e-9 &&
+         !off_line(path, c, nx, ny, s + direction * (front + ext + kStep)))
+    ext += kStep;
+  box->x += 0.5 * ext * std::cos(box->heading);
+  box->y += 0.5 * ext * std::sin(box->heading);
+  box->length += ext;
+}
+
+double half_length_on_bend(const RoutePath& path, double s, double h, double half0, double half1) {
+  constexpr double kStep = 0.25;  // [m]
+  const Point2 c = path.point_at(s);
+  const double nx = -std::sin(h), ny = std::cos(h);
   double half = half0;
-  while (half + kStep <= half1 + 1e-9 && !off_line(s + half + kStep) && !off_line(s - half - kStep))
+  while (half + kStep <= half1 + 1e-9 && !off_line(path, c, nx, ny, s + half + kStep) &&
+         !off_line(path, c, nx, ny, s - half - kStep))
     half += kStep;
   return half1 - half < kStep ? half1 : half;
 }

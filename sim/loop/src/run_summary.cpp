@@ -54,6 +54,8 @@ nlohmann::json summary_json(const Scenario& sc, const Verdict& v, double sim_tim
   sj["reproducible"] = st.cutoff_feasible + st.cutoff_none == 0;
   // Cycles whose warm plan stalled and were solved cold too (both solves counted above).
   sj["retried_cycles"] = st.retried_cycles;
+  // Oncoming vehicles that waited for the ego passing parked cars in their lane.
+  sj["traffic_holds"] = st.traffic_holds;
   sj["latency_ms"] = {{"p50", percentile_or_null(st.latency_ms, 50)},
                       {"p90", percentile_or_null(st.latency_ms, 90)},
                       {"p99", percentile_or_null(st.latency_ms, 99)},

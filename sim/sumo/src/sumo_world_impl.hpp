@@ -2,11 +2,14 @@
 // The SUMO adapter, written once for libsumo and libtraci (the same static API in two
 // namespaces; their headers cannot be included in one translation unit).
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "planner/planner.hpp"
 #include "sim/loop/corridor_builder.hpp"
@@ -127,6 +130,24 @@ class SumoWorldT final : public World {
     }
     back_lane_ = std::move(lane);
     back_pos_ = pos;
+  }
+
+  void hold_traffic(const std::vector<TrafficHold>& holds) override {
+    try {
+      for (const std::string& id : held_) {
+        const bool still = std::any_of(holds.begin(), holds.end(),
+                                       [&](const TrafficHold& h) { return h.id == id; });
+        if (!still && vehicle_exists(id)) Vehicle::setSpeed(id, -1.0);  // drives on by itself
+      }
+      held_.clear();
+      for (const TrafficHold& h : holds) {
+        if (!vehicle_exists(h.id)) continue;
+        Vehicle::setSpeed(h.id, hold_speed(h));
+        held_.push_back(h.id);
+      }
+    } catch (const Exception& e) {
+      throw std::runtime_error(std::string("SUMO: ") + e.what());
+    }
   }
 
   void step() override {
@@ -343,7 +364,24 @@ class SumoWorldT final : public World {
     }
   }
 
+  static bool vehicle_exists(const std::string& id) {
+    const std::vector<std::string> ids = Vehicle::getIDList();
+    return std::find(ids.begin(), ids.end(), id) != ids.end();
+  }
+
+  // The speed at which a held vehicle (its front bumper is SUMO's position) stops at the hold's
+  // point braking at kHoldDecel, never faster than it may drive.
+  static double hold_speed(const TrafficHold& h) {
+    constexpr double kHoldDecel = 3.0;  // [m/s^2]
+    const auto p = Vehicle::getPosition(h.id);
+    const double a = from_sumo_angle(Vehicle::getAngle(h.id));
+    const double d = (h.x - p.x) * std::cos(a) + (h.y - p.y) * std::sin(a);
+    const double v = std::sqrt(2.0 * kHoldDecel * std::max(0.0, d - 0.2));
+    return std::min({v, Vehicle::getAllowedSpeed(h.id), Vehicle::getMaxSpeed(h.id)});
+  }
+
   SumoOptions opt_;
+  std::vector<std::string> held_;  ///< the vehicles held at the last hold_traffic
   bool started_ = false;
   std::vector<Parked> parked_;
   std::vector<FlowState> flows_;

@@ -19,14 +19,16 @@ LoopSettings non_defaults() {
   s.stuck_time = 7.5;
   s.max_failed_cycles = 3;
   s.goal_tolerance = 2.25;
+  s.oncoming_terminal = 1.5;
   return s;
 }
 
 TEST(LoopSettings, TheTableHasEveryFieldOnceWithTheStructsDefault) {
   std::set<std::string> keys;
   for (const LoopField& f : loop_fields()) EXPECT_TRUE(keys.insert(f.key).second) << f.key;
-  EXPECT_EQ(keys, (std::set<std::string>{"plan_period", "ego_step", "obstacle_margin", "stuck_time",
-                                         "max_failed_cycles", "goal_tolerance"}));
+  EXPECT_EQ(keys,
+            (std::set<std::string>{"plan_period", "ego_step", "obstacle_margin", "stuck_time",
+                                   "max_failed_cycles", "goal_tolerance", "oncoming_terminal"}));
   const nlohmann::json j = loop_settings_json(LoopSettings{});
   EXPECT_EQ(j.at("plan_period"), 0.1);
   EXPECT_EQ(j.at("ego_step"), 0.01);
@@ -35,6 +37,7 @@ TEST(LoopSettings, TheTableHasEveryFieldOnceWithTheStructsDefault) {
   EXPECT_EQ(j.at("max_failed_cycles"), 10);
   EXPECT_TRUE(j.at("max_failed_cycles").is_number_integer());
   EXPECT_EQ(j.at("goal_tolerance"), 1.0);
+  EXPECT_EQ(j.at("oncoming_terminal"), 0.0);
   // Each default lies in its own range.
   for (const LoopField& f : loop_fields())
     EXPECT_EQ(f.check(LoopSettings{}, f.get(LoopSettings{})), "") << f.key;
@@ -51,6 +54,7 @@ TEST(LoopSettings, RoundTripThroughJson) {
   EXPECT_EQ(back.stuck_time, 7.5);
   EXPECT_EQ(back.max_failed_cycles, 3);
   EXPECT_EQ(back.goal_tolerance, 2.25);
+  EXPECT_EQ(back.oncoming_terminal, 1.5);
   EXPECT_EQ(loop_settings_json(back), j);
   // Absent fields keep their defaults.
   EXPECT_EQ(loop_settings_from_json(nlohmann::json::object(), "f").stuck_time, 10.0);

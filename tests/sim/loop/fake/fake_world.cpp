@@ -1,5 +1,6 @@
 #include "fake_world.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "sim/loop/corridor_builder.hpp"
@@ -24,19 +25,46 @@ void FakeWorld::start(const Scenario& s, const RoadNetwork& net, const EgoPlacem
   egos_ = {ego};
 }
 
+void FakeWorld::hold_traffic(const std::vector<TrafficHold>& holds) {
+  holds_ = holds;
+  for (const TrafficHold& h : holds) hold_log_.push_back({t_, h});
+}
+
+namespace {
+
+Actor now_of(const ScriptedActor& s, double t) {
+  Actor a = s.start;
+  const double d = a.speed * t - s.lost;
+  a.box.x += d * std::cos(a.box.heading);
+  a.box.y += d * std::sin(a.box.heading);
+  a.speed = s.speed;
+  return a;
+}
+
+}  // namespace
+
 void FakeWorld::step() {
+  const double t0 = t_;
   ++steps_;
   t_ = steps_ * step_;
+  for (ScriptedActor& s : scripted_) {
+    const auto h = std::find_if(holds_.begin(), holds_.end(),
+                                [&](const TrafficHold& x) { return x.id == s.start.id; });
+    s.speed = s.start.speed;
+    if (h == holds_.end()) continue;
+    const Actor a = now_of(s, t0);
+    const double c = std::cos(a.box.heading), sn = std::sin(a.box.heading);
+    const double front_x = a.box.x + 0.5 * a.box.length * c,
+                 front_y = a.box.y + 0.5 * a.box.length * sn;
+    const double d = (h->x - front_x) * c + (h->y - front_y) * sn;
+    s.speed = std::min(s.start.speed, std::sqrt(2.0 * 3.0 * std::max(0.0, d)));
+    s.lost += (s.start.speed - s.speed) * (t_ - t0);
+  }
 }
 
 std::vector<Actor> FakeWorld::actors() {
   std::vector<Actor> out = parked_;
-  for (const ScriptedActor& s : scripted_) {
-    Actor a = s.start;
-    a.box.x += a.speed * t_ * std::cos(a.box.heading);
-    a.box.y += a.speed * t_ * std::sin(a.box.heading);
-    out.push_back(a);
-  }
+  for (const ScriptedActor& s : scripted_) out.push_back(now_of(s, t_));
   return out;
 }
 

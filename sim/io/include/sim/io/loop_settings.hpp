@@ -19,6 +19,11 @@ struct LoopSettings {
   double stuck_time = 10.0;      ///< no progress for this long ends the run as stuck [s]
   int max_failed_cycles = 10;    ///< this many planner failures in a row: planner_failure
   double goal_tolerance = 1.0;   ///< the goal counts as reached this close before it [m]
+  /// Oncoming traffic's last predicted box reaches this long further along its path, so that no
+  /// plan ends where it arrives just after the horizon (PredictionMargins::terminal) [s]. Off by
+  /// default: with 3 s, plans waited at junctions for oncoming cars they had room to turn before
+  /// (README, issue 8 tenth round).
+  double oncoming_terminal = 0.0;
 };
 
 struct LoopField {

@@ -94,6 +94,7 @@ class ClosedLoop {
   RoadReach reach_;             ///< of road_ beside path_, to clip the corridor to
   DrivableReference drivable_;  ///< path_'s centre line bent where the car cannot follow it
   std::vector<JunctionSpan> junctions_;  ///< path_'s stretches inside junctions
+  std::vector<TrafficHold> holds_;       ///< oncoming vehicles waiting for the ego (last build)
   ActorPaths actor_paths_;               ///< the lanes the traffic will drive along
   int lane_epoch_ = 0;
   const double s_goal_;

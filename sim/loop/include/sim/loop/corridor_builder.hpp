@@ -14,6 +14,7 @@
 #include "sim/loop/junction_clear.hpp"
 #include "sim/loop/road_reach.hpp"
 #include "sim/loop/stop_reason.hpp"
+#include "sim/loop/world.hpp"
 #include "sim/scenario/road_network.hpp"
 #include "sim/scenario/route_path.hpp"
 #include "sim/scenario/scenario.hpp"
@@ -45,6 +46,9 @@ struct CorridorRequest {
   /// Oncoming traffic as predicted boxes per state (the planner avoids them in time) instead of
   /// a box swept over the horizon and cut out of the corridor.
   bool predict_oncoming = true;
+  /// How long after the horizon the last predicted box of oncoming traffic reaches
+  /// (PredictionMargins::terminal) [s].
+  double oncoming_terminal = 0.0;
   double obstacle_margin = 0.3;  ///< parked footprints inflated by this [m]
   double min_width = 3.0;        ///< a corridor narrower than this is blocked [m]
   /// A junction passage tighter than this (RoutePath::turns) is blocked [m]; 0: no check.
@@ -56,6 +60,9 @@ struct CorridorRequest {
   /// `path`'s stretches inside junctions (junction_spans), for the rule not to stop in one
   /// (limit_before_junction; null: no such rule).
   const std::vector<JunctionSpan>* junctions = nullptr;
+  /// The oncoming vehicles held for the ego (the last build's CorridorBuild::holds): each is cut
+  /// out where it will stand instead of predicted (null: none).
+  const std::vector<TrafficHold>* holds = nullptr;
   IdmParams idm;
   /// Next traffic light: distance from the front bumper to its stop line [m] and its state;
   /// distance < 0 for none.
@@ -78,6 +85,9 @@ struct CorridorBuild {
   std::vector<planner::MovingObstacle> moving;
   /// The same vehicles with PredictionMargins::tight(), for the yield rescue.
   std::vector<planner::MovingObstacle> moving_tight;
+  /// Oncoming vehicles to hold for the ego while it passes a row of parked cars in their lane
+  /// (limit_before_pass).
+  std::vector<TrafficHold> holds;
 };
 
 /// Lateral extent of the corridor around a lane's centre line: (left, right) offsets [m].

@@ -21,9 +21,15 @@ struct PredictionMargins {
   /// the box grows only as far as the path stays within 0.25 m of the box's centre line: a long
   /// straight box in a turn reached across its inside into the lane beside (berlin_passable-15).
   double growth = 0.5;
+  /// The last state's box also covers where the vehicle drives in this long after the horizon
+  /// (along its path, as far as the path stays within 0.25 m of the box's centre line) [s]. A
+  /// plan may then not end where oncoming traffic arrives just after it: plans that stopped
+  /// beside a parked car in the oncoming lane were feasible until the oncoming car's box reached
+  /// them at the horizon's end, too late to stop behind it (berlin_passable-53). 0: none.
+  double terminal = 0.0;
   /// The margins of the yield rescue (Replanner), for a cycle that no plan solves with the full
-  /// ones: 0.1 m on every side, half the growth.
-  static PredictionMargins tight() { return {0.1, 0.25}; }
+  /// ones: 0.1 m on every side, half the growth, no terminal reach.
+  static PredictionMargins tight() { return {0.1, 0.25, 0.0}; }
 };
 
 /// The actor at the time of each of n states (t = i dt), driving against the path's direction

@@ -27,6 +27,14 @@ struct SignalAhead {
   char state = 'G';  ///< SUMO's link state: r/R red, y/Y yellow, g/G green, o/O off, u red-yellow
 };
 
+/// An oncoming vehicle asked to wait for the ego: it stops with its front bumper at (x, y)
+/// (issue 8: oncoming traffic lets an ego through that is already passing parked cars in its
+/// lane, as a driver does who sees a car in his lane).
+struct TrafficHold {
+  std::string id;
+  double x = 0.0, y = 0.0;
+};
+
 class World {
  public:
   virtual ~World() = default;
@@ -37,6 +45,8 @@ class World {
   virtual double time() const = 0;
   /// Puts the ego at its new pose (other traffic reacts to it).
   virtual void set_ego(const EgoPlacement& ego) = 0;
+  /// The vehicles to hold from now on (each until it is no longer listed); others drive on.
+  virtual void hold_traffic(const std::vector<TrafficHold>& holds) = 0;
   /// Advances by one period.
   virtual void step() = 0;
   /// Every other vehicle, footprint centre and heading in radians counter-clockwise from +x.

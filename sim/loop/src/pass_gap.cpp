@@ -1,0 +1,168 @@
+// Gap acceptance before passing a row of parked cars in the oncoming lane: a careful driver
+// starts the pass only if it can be back in its own lane before the oncoming traffic in sight
+// arrives there, and otherwise waits in its lane behind the row (issue 8, class 6). The planner's
+// horizon (6 s) is shorter than such a pass and the wait for the gap: plans that set out with an
+// oncoming car 100 m away ended beside the row, feasible until the car's predicted box reached
+// them, then no plan was (berlin_passable-53, -47, hersfeld_passable-56).
+
+#include <algorithm>
+#include <cmath>
+
+#include "corridor_parts.hpp"
+
+namespace sim::corridor {
+namespace {
+
+// Parked cars closer than this to the next on the same side form one row: the car cannot get
+// back into its lane between them (as close_bays in corridor_actors.cpp) [m].
+constexpr double kBay = 15.0;
+// The car waits with its front bumper this far behind the row's first cut-out, where it can
+// still steer out beside it from standstill (the taper in corridor_actors.cpp) [m].
+constexpr double kHoldBack = 4.0;
+// The pace assumed for the pass: accelerating at kPassAccel up to the target speed [m/s^2].
+constexpr double kPassAccel = 1.5;
+// The oncoming car may arrive at the row's end no sooner than this after the car is back [s].
+constexpr double kGapMargin = 1.0;
+// Comfortable braking for the decision to stop before the row, after a ramp of kStopRamp at the
+// present speed [m/s^2, s]. Taken at 3 m/s^2 without the ramp, the limit came at 8.8 m/s 16 m
+// ahead, closer than the planner's own stopping distance, and the car braked into the parked
+// car of a turn (real_hersfeld_fast_start_turn).
+constexpr double kStopDecel = 2.0;
+constexpr double kStopRamp = 0.5;
+// An oncoming vehicle that can stop at this deceleration before where the car will be back in
+// its lane is held there while the car passes, its front kMergeRoom past the car's length
+// beyond the row: the room to steer back into the lane (with 3 m past where the car's rear is
+// back, the held car's cut-out left no room to steer back in: hersfeld_passable-63) [m/s^2, m].
+constexpr double kYieldDecel = 2.0;
+constexpr double kMergeRoom = 10.0;
+// The decision is taken within this of where the car would have to start braking for the place
+// to wait [m].
+constexpr double kDecideWithin = 10.0;
+
+// The row ahead whose passing takes the oncoming lane, [s0, s1] on the path; s1 < s0: none.
+struct Row {
+  double s0 = 0.0, s1 = -1.0;
+};
+
+// A parked car on the right whose inner side leaves the car too little room in its own lane
+// (its left edge at lane_half), so that passing it takes the oncoming lane.
+bool on_the_right(const ParkedSeen& p, double lane_half) {
+  return p.lmin + p.lmax < lane_half;  // its centre right of half the lane's half width
+}
+bool takes_oncoming_lane(const CorridorRequest& r, const ParkedSeen& p, double lane_half) {
+  return on_the_right(p, lane_half) &&
+         lane_half - p.lmax < r.vehicle.width + 2.0 * r.obstacle_margin;
+}
+
+// The first row ahead (of cars on the right, less than kBay apart) that takes the oncoming lane,
+// not yet passed by the ego's rear bumper; `next_s0` receives where the next car on the right
+// after it begins (infinite: none in sight).
+Row row_ahead(const CorridorRequest& r, const Window& w, std::vector<ParkedSeen> parked,
+              double lane_half, double* next_s0) {
+  std::sort(parked.begin(), parked.end(),
+            [](const ParkedSeen& a, const ParkedSeen& b) { return a.s0 < b.s0; });
+  const double rear = w.ego_s - r.vehicle.rear_overhang;
+  Row row;
+  *next_s0 = INFINITY;
+  for (const ParkedSeen& p : parked) {
+    if (!on_the_right(p, lane_half)) continue;
+    if (row.s1 >= row.s0) {
+      if (p.s0 - row.s1 > kBay) {
+        *next_s0 = p.s0;
+        break;
+      }
+      row.s1 = std::max(row.s1, p.s1);
+    } else if (p.s1 > rear && takes_oncoming_lane(r, p, lane_half)) {
+      row = {p.s0, p.s1};
+    }
+  }
+  return row;
+}
+
+// Time to drive `d` metres from speed v0, accelerating at kPassAccel up to v_max [s].
+double time_to_cover(double d, double v0, double v_max) {
+  if (d <= 0.0) return 0.0;
+  v_max = std::max(v_max, v0);
+  const double d_acc = (v_max * v_max - v0 * v0) / (2.0 * kPassAccel);
+  if (d <= d_acc) return (std::sqrt(v0 * v0 + 2.0 * kPassAccel * d) - v0) / kPassAccel;
+  return (v_max - v0) / kPassAccel + (d - d_acc) / std::max(v_max, 0.1);
+}
+
+// Whether the path runs through a junction between a and b: an oncoming vehicle may turn there,
+// so it is not held (its hold's point would be off its way).
+bool junction_between(const RoutePath& path, double a, double b) {
+  for (const PathPiece& p : path.pieces()) {
+    if (p.lane->internal && p.s0 < b && p.s0 + p.length > a) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+void limit_before_pass(const CorridorRequest& r, const Window& w, const ActorsPlaced& actors,
+                       TravelLimit& limit, CorridorBuild& out) {
+  if (actors.oncoming.empty() || actors.parked.empty()) return;
+  const RoutePath& path = *r.path;
+  const double lane_half = 0.5 * path.pieces()[path.piece_at(w.ego_s)].lane->width;
+  double next_s0 = INFINITY;
+  const Row row = row_ahead(r, w, actors.parked, lane_half, &next_s0);
+  if (row.s1 < row.s0) return;
+  const double front = w.ego_s + w.front, hold = row.s0 - kHoldBack;
+  // Stopped before the row for another reason (a light, a lead vehicle): nothing to decide.
+  if (w.ego_s + limit.limit < hold) return;
+  // Committed: past the place to wait, or unable to stop there comfortably.
+  const double v = std::max(0.0, r.ego.v);
+  const double stop = v * v / (2.0 * kStopDecel) + kStopRamp * v;
+  const bool committed = front > hold + 0.5 || stop > hold - front + 0.5;
+  // Decided on the approach, not from afar: a limit for a car 170 m away, 50 m before the row,
+  // slowed the ego early and changed what it met later (hersfeld_passable-62).
+  if (hold - front > stop + kDecideWithin) return;
+  // Only on a street between junctions: one at the row's start (the ego turning in) or end is
+  // the planner's, against the traffic it predicts (hersfeld_passable-5: oncoming cars that
+  // queue at their light beside the row were taken as coming, and the ego waited for good).
+  if (junction_between(path, hold - 5.0, row.s1 + r.vehicle.length + kMergeRoom + 5.0)) return;
+  // Back in its lane when its rear bumper is 1 m past the row's end (its rear axle at back_s).
+  const double back_s = row.s1 + r.vehicle.rear_overhang + 1.0;
+  const double t_clear = time_to_cover(back_s - w.ego_s, v, r.target_speed);
+  // A row whose pass from standstill at the place to wait the horizon covers with its margin is
+  // the planner's to judge against the predicted traffic (as it did before this rule:
+  // real_berlin_island_tip passes a single parked car in the gaps of a flow every 8.3 s); only
+  // longer rows are decided here.
+  if (time_to_cover(back_s - (hold - w.front), 0.0, r.target_speed) + kGapMargin <= r.horizon)
+    return;
+  const double wait_s = row.s1 + r.vehicle.length + kMergeRoom;  // a held vehicle's front
+  // Not where the held car would stand beside the next parked car, which would leave the ego no
+  // way (berlin_passable-53, with a row seen only as far as the window reached), nor beyond sight.
+  const double held_end = wait_s + 10.0;  // its 5 m and room
+  const bool may_hold = next_s0 > held_end && held_end < std::min(path.length(), w.ego_s + kSight);
+  std::vector<const OncomingSeen*> to_hold;
+  for (const OncomingSeen& o : actors.oncoming) {
+    if (o.lateral <= 0.0 || o.s + 0.5 * o.length < front) continue;  // on our right; passed us
+    const double nose = o.s - 0.5 * o.length;
+    const bool can_wait =
+        may_hold && nose - wait_s >= o.speed * o.speed / (2.0 * kYieldDecel) + 1.0;
+    if (o.held) {
+      to_hold.push_back(&o);  // held already: it keeps waiting
+      continue;
+    }
+    if (o.speed < 0.5) continue;  // standing: cut out of the corridor
+    const double t_arrive = (nose - (back_s + w.front)) / o.speed;
+    if (t_arrive >= t_clear + kGapMargin) continue;  // the pass is done before it comes
+    if (can_wait) {
+      to_hold.push_back(&o);
+    } else if (!committed) {
+      limit.lower(std::max(0.0, hold - w.ego_s),
+                  TravelStop::ahead(StopReason::kBlockedByOncoming, row.s0 - w.ego_s));
+      return;
+    }
+  }
+  // The pass goes ahead: who can wait for it does.
+  const Point2 c = path.point_at(std::min(wait_s, path.length()));
+  const double h = path.heading_at(std::min(wait_s, path.length()));
+  for (const OncomingSeen* o : to_hold) {
+    const double lat = std::min(o->lateral, 2.0 * lane_half);
+    out.holds.push_back({o->id, c.x - lat * std::sin(h), c.y + lat * std::cos(h)});
+  }
+}
+
+}  // namespace sim::corridor

@@ -1,0 +1,194 @@
+// Passing a row of parked cars in the oncoming lane (corridor_builder.hpp, pass_gap.cpp): the
+// car waits behind the row while oncoming traffic would meet it there and cannot wait, holds
+// the traffic that can wait, and passes when the pass is done before the traffic comes; a held
+// vehicle is cut out of the corridor where it will stand. Also the terminal reach of the
+// oncoming prediction (PredictionMargins::terminal). On urban_grid's two-way street J00toJ10
+// (3.5 m lanes; the ego's lane centre y = -1.75 from x = 3.5, heading +x; the oncoming lane
+// y = +1.75; the junction J10 from x = 87.5).
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "planner/polyline.hpp"
+#include "planner/types.hpp"
+#include "sim/loop/corridor_builder.hpp"
+#include "sim/loop/prediction.hpp"
+
+#ifndef TESTBED_MAPS
+#error "TESTBED_MAPS must point to maps/"
+#endif
+
+namespace sim {
+namespace {
+
+using planner::kPi;
+
+struct Street {
+  RoadNetwork net = RoadNetwork::load(std::string(TESTBED_MAPS) + "/urban_grid.net.xml");
+  RoutePath path = RoutePath::build(net, {"J00toJ10", "J10toJ20"}, 0, "test");
+  CorridorRequest req;
+};
+
+Actor parked_at(const RoadNetwork& net, double pos) {
+  ParkedCar car;
+  car.edge = "J00toJ10";
+  car.lane = 0;
+  car.pos = pos;
+  car.length = 4.6;
+  car.width = 1.8;
+  Actor a;
+  a.id = "p" + std::to_string(static_cast<int>(pos));
+  a.kind = Actor::Kind::kParked;
+  a.box = parked_box(net, car);
+  return a;
+}
+
+Actor oncoming_at(double x, double speed) {
+  Actor a;
+  a.id = "oncoming";
+  a.kind = Actor::Kind::kTraffic;
+  a.box = {x, 1.75, kPi, 5.0, 1.8};
+  a.speed = speed;
+  return a;
+}
+
+// The ego's rear axle at path s (x = 3.5 + s) at speed v; two parked cars in its lane, centred at
+// s = 30 and 38 (4.6 m long: with the 0.3 m margin the row is s 27.4 - 40.6), leaving 2.3 m of
+// its lane beside them (less than the car's 1.9 m and two margins: the pass takes the oncoming
+// lane).
+Street make_street(double s, double v, const std::vector<Actor>& traffic) {
+  Street st;
+  CorridorRequest& r = st.req;
+  r.net = &st.net;
+  r.path = &st.path;
+  r.ego = {3.5 + s, -1.75, 0.0, 0.0, v, 0.0};
+  r.s_hint = s;
+  r.mode = CorridorMode::kWholeRoad;
+  r.target_speed = 10.0;
+  r.obstacle_margin = 0.3;
+  r.min_width = 2 * planner::default_circles(r.vehicle).radius + 0.2;
+  r.actors = {parked_at(st.net, 30.0), parked_at(st.net, 38.0)};
+  for (const Actor& a : traffic) r.actors.push_back(a);
+  return st;
+}
+
+// Where the ego's front bumper is when it is back in its lane: its rear bumper 1 m past the
+// row's end (40.6), the rear axle 0.9 m ahead of that, the front 4.0 m ahead of the axle. From
+// standstill at s = 15 the pass (27.5 m of the rear axle) takes sqrt(2 27.5 / 1.5) = 6.06 s.
+constexpr double kBackFront = 40.6 + 1.0 + 0.9 + 4.0;
+// Where a held vehicle's front waits: the car's length and 10 m past the row's end.
+constexpr double kWaitS = 40.6 + 4.9 + 10.0;
+
+TEST(PassGap, WaitsBehindTheRowForOncomingTrafficThatCannotWait) {
+  // Standing at s = 15 (front 19), 8.4 m behind the row. The oncoming car's front is at
+  // s = 56.5 - 2.5 = 54, 7.5 m beyond where the ego's front is once back in its lane: it comes
+  // there in 0.8 s, against 6.06 s + 1 s for the pass, and it is past where it would wait.
+  Street st = make_street(15.0, 0.0, {oncoming_at(60.0, 9.0)});
+  const CorridorBuild c = build_corridor(st.req);
+  // The front bumper waits 4 m behind the row's first cut-out (27.4): 23.4 - 15 of travel.
+  EXPECT_NEAR(c.max_travel, 27.4 - 4.0 - 15.0, 1e-6);
+  EXPECT_EQ(c.stop.reason, StopReason::kBlockedByOncoming);
+  EXPECT_TRUE(c.holds.empty());
+  // The same at 8 m/s, 4.4 m behind the place to wait: committed (the planner avoids the car).
+  Street fast = make_street(15.0, 8.0, {oncoming_at(60.0, 9.0)});
+  const CorridorBuild f = build_corridor(fast.req);
+  EXPECT_LT(f.max_travel, 0.0);
+  EXPECT_TRUE(f.holds.empty());
+  EXPECT_EQ(f.moving.size(), 1u);
+}
+
+TEST(PassGap, HoldsOncomingTrafficThatCanWaitWhereTheEgoWillBeBackInItsLane) {
+  // At 5 m/s, its front (s 74) comes to the ego's front once back in 5.5 s, sooner than 7.06 s;
+  // it is 18.5 m before where it would wait and needs 6.25 m + 1 m to stop there: held there,
+  // in its lane.
+  Street st = make_street(15.0, 0.0, {oncoming_at(80.0, 5.0)});
+  const CorridorBuild c = build_corridor(st.req);
+  EXPECT_LT(c.max_travel, 0.0);
+  ASSERT_EQ(c.holds.size(), 1u);
+  EXPECT_EQ(c.holds[0].id, "oncoming");
+  EXPECT_NEAR(c.holds[0].x, 3.5 + kWaitS, 1e-6);
+  EXPECT_GT(74.0 - kBackFront, 0.0);
+  EXPECT_NEAR(c.holds[0].y, 1.75, 1e-6);
+  // Slow enough to arrive after the pass ((74 - kBackFront) / 2 = 13.75 s): neither.
+  Street late = make_street(15.0, 0.0, {oncoming_at(80.0, 2.0)});
+  const CorridorBuild l = build_corridor(late.req);
+  EXPECT_LT(l.max_travel, 0.0);
+  EXPECT_TRUE(l.holds.empty());
+  // A row that leaves the car room in its own lane (the cars 2 m onto the kerb: 2.55 m of the
+  // lane left beside them) takes no gap.
+  Street kerb = make_street(15.0, 0.0, {oncoming_at(60.0, 9.0)});
+  for (Actor& a : kerb.req.actors) {
+    if (a.kind == Actor::Kind::kParked) a.box.y -= 2.0;
+  }
+  EXPECT_LT(build_corridor(kerb.req).max_travel, 0.0);
+}
+
+TEST(PassGap, AHeldVehicleIsCutOutWhereItWillStandAndStaysHeld) {
+  Street st = make_street(15.0, 0.0, {oncoming_at(80.0, 5.0)});
+  const std::vector<TrafficHold> holds = build_corridor(st.req).holds;
+  ASSERT_EQ(holds.size(), 1u);
+  st.req.holds = &holds;
+  const CorridorBuild c = build_corridor(st.req);
+  EXPECT_TRUE(c.moving.empty());  // not predicted
+  EXPECT_EQ(c.cut, (std::vector<std::string>{"p30", "p38", "oncoming"}));
+  ASSERT_EQ(c.holds.size(), 1u);
+  EXPECT_NEAR(c.holds[0].x, holds[0].x, 1e-9);
+  // Its box, front at the hold's point (x 59), 5 m long, with the margin: x 58.7 - 64.3, its
+  // side towards the ego at y = 1.75 - 0.9 - 0.3. There the corridor's left side is that side;
+  // before the box and after it, the oncoming lane's edge (3.5).
+  for (const Point2& p : c.left) {
+    if (p.x > 60.0 && p.x < 63.0) {
+      EXPECT_NEAR(p.y, 0.55, 1e-6) << p.x;
+    } else if ((p.x > 46.0 && p.x < 57.0) || (p.x > 66.0 && p.x < 75.0)) {
+      EXPECT_NEAR(p.y, 3.5, 1e-6) << p.x;
+    }
+  }
+}
+
+TEST(Prediction, TheLastBoxReachesOnAlongTheOncomingPath) {
+  Street st = make_street(15.0, 0.0, {});
+  const Actor a = oncoming_at(73.5, 9.0);  // path s 70
+  PredictionMargins m;
+  const planner::MovingObstacle plain = predict_oncoming(st.path, a, 70.0, 3.5, 61, 0.1, m);
+  m.terminal = 3.0;
+  const planner::MovingObstacle reach = predict_oncoming(st.path, a, 70.0, 3.5, 61, 0.1, m);
+  ASSERT_EQ(reach.boxes.size(), 61u);
+  for (int i = 0; i < 60; ++i) {
+    EXPECT_EQ(reach.boxes[i].x, plain.boxes[i].x);
+    EXPECT_EQ(reach.boxes[i].length, plain.boxes[i].length);
+  }
+  // At 6 s its centre is at s 16 (x 19.5), its box 5 + 2 (0.3 + 3) = 11.6 m long; 3 s more at
+  // 9 m/s reach 27 m further towards -x (straight on before the path's start).
+  EXPECT_NEAR(plain.boxes[60].x, 19.5, 1e-6);
+  EXPECT_NEAR(reach.boxes[60].length, 11.6 + 27.0, 1e-6);
+  EXPECT_NEAR(reach.boxes[60].x, 19.5 - 13.5, 1e-6);
+  EXPECT_NEAR(reach.boxes[60].y, 1.75, 1e-6);
+  // Never more than 60 m: at 25 m/s, 75 m would be.
+  const planner::MovingObstacle fast =
+      predict_oncoming(st.path, oncoming_at(73.5, 25.0), 70.0, 3.5, 61, 0.1, m);
+  EXPECT_NEAR(fast.boxes[60].length - plain.boxes[60].length, 60.0, 1e-6);
+}
+
+TEST(Prediction, TheTerminalReachStopsWhereItsPathTurnsAway) {
+  // A car at x = 30 on J00toJ10 at 8 m/s that turns left at J10 (x 87.5) onto J10toJ11: at 6 s
+  // its centre is at x 78, its box's front at 83.8. Its last box reaches on only as far as the
+  // lane's centre stays within 0.25 m of the box's centre line: on the turn's radius of about
+  // 14 m, about 2.7 m past the turn's start (x 90.2), where the 3 s would reach 24 m.
+  const RoadNetwork net = RoadNetwork::load(std::string(TESTBED_MAPS) + "/urban_grid.net.xml");
+  const RoutePath own = RoutePath::build(net, {"J00toJ10", "J10toJ11"}, 0, "test");
+  Actor a = oncoming_at(30.0, 8.0);
+  a.box = {30.0, -1.75, 0.0, 5.0, 1.8};
+  PredictionMargins m;
+  m.terminal = 3.0;
+  const planner::MovingObstacle o = predict_on_own_path(own, a, 61, 0.1, m);
+  const planner::PredictedBox& b = o.boxes.back();
+  const double front_x = b.x + 0.5 * b.length * std::cos(b.heading);
+  EXPECT_GT(front_x, 89.0);
+  EXPECT_LT(front_x, 91.0);
+  EXPECT_GT(b.length, 11.6 + 5.0);
+  EXPECT_LT(b.length, 11.6 + 8.0);
+}
+
+}  // namespace
+}  // namespace sim
