@@ -167,6 +167,10 @@ CorridorBuild ClosedLoop::build_corridor_now(double* ms) {
   req.road_reach = &reach_;
   req.junctions = &junctions_;
   req.holds = &holds_;
+  // Patience before a row of parked cars: after 15 s standing for oncoming traffic the planner
+  // judges the pass itself (real_berlin_oncoming_end_of_row: a flow every 14 s).
+  constexpr double kPassPatience = 15.0;  // [s]
+  req.pass_patience_over = oncoming_wait_since_ >= 0.0 && t_ - oncoming_wait_since_ > kPassPatience;
   const SignalAhead sig = world_.signal_ahead();
   if (sig.present) {
     req.signal_distance = sig.distance;
@@ -180,6 +184,13 @@ CorridorBuild ClosedLoop::build_corridor_now(double* ms) {
     if (!held) ++stats_.traffic_holds;
   }
   holds_ = cb.holds;
+  // The clock runs from the first cycle standing at such a limit until the car drives off.
+  if (ego_.state().v > 1.0) {
+    oncoming_wait_since_ = -1.0;
+  } else if (oncoming_wait_since_ < 0.0 && cb.stop.reason == StopReason::kBlockedByOncoming &&
+             ego_.state().v < 0.1) {
+    oncoming_wait_since_ = t_;
+  }
   *ms = ms_since(tc);
   stats_.corridor_ms += *ms;
   s_ego_ = cb.ego_s;

@@ -97,6 +97,69 @@ bool junction_between(const RoutePath& path, double a, double b) {
   return false;
 }
 
+// The decision before `row` (see limit_before_pass): false where the car waits (the limit
+// lowered), else true with the vehicles to hold added to `to_hold`. Nothing is decided where the
+// car stops before the row for another reason, is still far from it, the row is at a junction or
+// short enough for the planner to judge; then the vehicles held already stay held.
+bool decide_pass(const CorridorRequest& r, const Window& w, const ActorsPlaced& actors,
+                 const Row& row, double next_s0, double wait_s, TravelLimit& limit,
+                 std::vector<const OncomingSeen*>* to_hold) {
+  const RoutePath& path = *r.path;
+  const double front = w.ego_s + w.front, hold = row.s0 - kHoldBack;
+  // Stopped before the row for another reason (a light, a lead vehicle): nothing to decide.
+  if (w.ego_s + limit.limit < hold) return true;
+  // Committed: past the place to wait, or unable to stop there comfortably.
+  const double v = std::max(0.0, r.ego.v);
+  const double stop = v * v / (2.0 * kStopDecel) + kStopRamp * v;
+  const bool committed = front > hold + 0.5 || stop > hold - front + 0.5;
+  // Decided on the approach, not from afar: a limit for a car 170 m away, 50 m before the row,
+  // slowed the ego early and changed what it met later (hersfeld_passable-62).
+  if (hold - front > stop + kDecideWithin) return true;
+  // Only on a street between junctions: one at the row's start (the ego turning in) or end is
+  // the planner's, against the traffic it predicts (hersfeld_passable-5: oncoming cars that
+  // queue at their light beside the row were taken as coming, and the ego waited for good).
+  if (junction_between(path, hold - 5.0, wait_s + 5.0)) return true;
+  // Back in its lane when its rear bumper is 1 m past the row's end (its rear axle at back_s).
+  const double back_s = row.s1 + r.vehicle.rear_overhang + 1.0;
+  const double t_clear = time_to_cover(back_s - w.ego_s, v, r.target_speed);
+  // A row whose pass from standstill at the place to wait the horizon covers with its margin is
+  // the planner's to judge against the predicted traffic (as it did before this rule:
+  // real_berlin_island_tip passes a single parked car in the gaps of a flow every 8.3 s); only
+  // longer rows are decided here.
+  if (time_to_cover(back_s - (hold - w.front), 0.0, r.target_speed) + kGapMargin <= r.horizon)
+    return true;
+  // Not where the held car would stand beside the next parked car, which would leave the ego no
+  // way (berlin_passable-53, with a row seen only as far as the window reached), nor beyond sight.
+  const double held_end = wait_s + 6.0;  // its 5 m and the margins
+  const bool may_hold = next_s0 > held_end && held_end < std::min(path.length(), w.ego_s + kSight);
+  for (const OncomingSeen& o : actors.oncoming) {
+    if (o.held || o.speed < 0.5) continue;  // held already; standing (cut out of the corridor)
+    if (o.lateral <= 0.0 || o.s + 0.5 * o.length < front) continue;  // on our right; passed us
+    const double nose = o.s - 0.5 * o.length;
+    const double t_arrive = (nose - (back_s + w.front)) / o.speed;
+    if (t_arrive >= t_clear + kGapMargin) continue;  // the pass is done before it comes
+    if (may_hold && nose - wait_s >= o.speed * o.speed / (2.0 * kYieldDecel) + 1.0) {
+      to_hold->push_back(&o);  // it can wait
+    } else if (!committed && !r.pass_patience_over) {
+      limit.lower(std::max(0.0, hold - w.ego_s),
+                  TravelStop::ahead(StopReason::kBlockedByOncoming, row.s0 - w.ego_s));
+      return false;
+    }
+  }
+  return true;
+}
+
+// The holds of `to_hold`: each in its lane at wait_s along the path.
+void hold_at(const RoutePath& path, double wait_s, double lane_half,
+             const std::vector<const OncomingSeen*>& to_hold, CorridorBuild& out) {
+  const Point2 c = path.point_at(std::min(wait_s, path.length()));
+  const double h = path.heading_at(std::min(wait_s, path.length()));
+  for (const OncomingSeen* o : to_hold) {
+    const double lat = std::min(o->lateral, 2.0 * lane_half);
+    out.holds.push_back({o->id, c.x - lat * std::sin(h), c.y + lat * std::cos(h)});
+  }
+}
+
 }  // namespace
 
 void limit_before_pass(const CorridorRequest& r, const Window& w, const ActorsPlaced& actors,
@@ -106,63 +169,18 @@ void limit_before_pass(const CorridorRequest& r, const Window& w, const ActorsPl
   const double lane_half = 0.5 * path.pieces()[path.piece_at(w.ego_s)].lane->width;
   double next_s0 = INFINITY;
   const Row row = row_ahead(r, w, actors.parked, lane_half, &next_s0);
-  if (row.s1 < row.s0) return;
-  const double front = w.ego_s + w.front, hold = row.s0 - kHoldBack;
-  // Stopped before the row for another reason (a light, a lead vehicle): nothing to decide.
-  if (w.ego_s + limit.limit < hold) return;
-  // Committed: past the place to wait, or unable to stop there comfortably.
-  const double v = std::max(0.0, r.ego.v);
-  const double stop = v * v / (2.0 * kStopDecel) + kStopRamp * v;
-  const bool committed = front > hold + 0.5 || stop > hold - front + 0.5;
-  // Decided on the approach, not from afar: a limit for a car 170 m away, 50 m before the row,
-  // slowed the ego early and changed what it met later (hersfeld_passable-62).
-  if (hold - front > stop + kDecideWithin) return;
-  // Only on a street between junctions: one at the row's start (the ego turning in) or end is
-  // the planner's, against the traffic it predicts (hersfeld_passable-5: oncoming cars that
-  // queue at their light beside the row were taken as coming, and the ego waited for good).
-  if (junction_between(path, hold - 5.0, row.s1 + r.vehicle.length + kMergeRoom + 5.0)) return;
-  // Back in its lane when its rear bumper is 1 m past the row's end (its rear axle at back_s).
-  const double back_s = row.s1 + r.vehicle.rear_overhang + 1.0;
-  const double t_clear = time_to_cover(back_s - w.ego_s, v, r.target_speed);
-  // A row whose pass from standstill at the place to wait the horizon covers with its margin is
-  // the planner's to judge against the predicted traffic (as it did before this rule:
-  // real_berlin_island_tip passes a single parked car in the gaps of a flow every 8.3 s); only
-  // longer rows are decided here.
-  if (time_to_cover(back_s - (hold - w.front), 0.0, r.target_speed) + kGapMargin <= r.horizon)
-    return;
+  if (row.s1 < row.s0) return;  // no row ahead: a held vehicle drives on
+  const double front = w.ego_s + w.front;
   const double wait_s = row.s1 + r.vehicle.length + kMergeRoom;  // a held vehicle's front
-  // Not where the held car would stand beside the next parked car, which would leave the ego no
-  // way (berlin_passable-53, with a row seen only as far as the window reached), nor beyond sight.
-  const double held_end = wait_s + 10.0;  // its 5 m and room
-  const bool may_hold = next_s0 > held_end && held_end < std::min(path.length(), w.ego_s + kSight);
+  // A vehicle held already keeps waiting until the ego's rear has passed the row, whatever the
+  // rest of the row now looks like (with two of its three cars passed, the row was short and
+  // the held car was let go into the ego beside the third: berlin_passable-53).
   std::vector<const OncomingSeen*> to_hold;
   for (const OncomingSeen& o : actors.oncoming) {
-    if (o.lateral <= 0.0 || o.s + 0.5 * o.length < front) continue;  // on our right; passed us
-    const double nose = o.s - 0.5 * o.length;
-    const bool can_wait =
-        may_hold && nose - wait_s >= o.speed * o.speed / (2.0 * kYieldDecel) + 1.0;
-    if (o.held) {
-      to_hold.push_back(&o);  // held already: it keeps waiting
-      continue;
-    }
-    if (o.speed < 0.5) continue;  // standing: cut out of the corridor
-    const double t_arrive = (nose - (back_s + w.front)) / o.speed;
-    if (t_arrive >= t_clear + kGapMargin) continue;  // the pass is done before it comes
-    if (can_wait) {
-      to_hold.push_back(&o);
-    } else if (!committed) {
-      limit.lower(std::max(0.0, hold - w.ego_s),
-                  TravelStop::ahead(StopReason::kBlockedByOncoming, row.s0 - w.ego_s));
-      return;
-    }
+    if (o.held && o.s + 0.5 * o.length >= front) to_hold.push_back(&o);
   }
-  // The pass goes ahead: who can wait for it does.
-  const Point2 c = path.point_at(std::min(wait_s, path.length()));
-  const double h = path.heading_at(std::min(wait_s, path.length()));
-  for (const OncomingSeen* o : to_hold) {
-    const double lat = std::min(o->lateral, 2.0 * lane_half);
-    out.holds.push_back({o->id, c.x - lat * std::sin(h), c.y + lat * std::cos(h)});
-  }
+  if (decide_pass(r, w, actors, row, next_s0, wait_s, limit, &to_hold))
+    hold_at(path, wait_s, lane_half, to_hold, out);
 }
 
 }  // namespace sim::corridor

@@ -90,6 +90,11 @@ TEST(PassGap, WaitsBehindTheRowForOncomingTrafficThatCannotWait) {
   EXPECT_NEAR(c.max_travel, 27.4 - 4.0 - 15.0, 1e-6);
   EXPECT_EQ(c.stop.reason, StopReason::kBlockedByOncoming);
   EXPECT_TRUE(c.holds.empty());
+  // After the loop's patience the planner judges the pass against the predicted car.
+  st.req.pass_patience_over = true;
+  const CorridorBuild patient = build_corridor(st.req);
+  EXPECT_LT(patient.max_travel, 0.0);
+  EXPECT_EQ(patient.moving.size(), 1u);
   // The same at 8 m/s, 4.4 m behind the place to wait: committed (the planner avoids the car).
   Street fast = make_street(15.0, 8.0, {oncoming_at(60.0, 9.0)});
   const CorridorBuild f = build_corridor(fast.req);

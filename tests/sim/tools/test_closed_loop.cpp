@@ -143,6 +143,42 @@ TEST(ClosedLoop, TurnsThroughAJunction) {
   EXPECT_TRUE(r.summary["collisions"].empty());
 }
 
+// An oncoming car waits beyond the row of parked cars the ego passes in its lane (World::
+// hold_traffic, corridor_builder.hpp's holds): it comes to a stand in the street, past the row's
+// last car and clear of every parked car, and drives on afterwards. Without the hold the run
+// ended planner_failure at 13.3 s (no car of the flow ever stops on this free street).
+TEST(ClosedLoop, OncomingTrafficWaitsBeyondTheRowTheEgoPasses) {
+  const std::string file = kScenarios + "/real_berlin_oncoming_waits_for_pass.yaml";
+  const RunOut r = run(file, kBudget + " --no-plans");
+  ASSERT_EQ(r.exit_code, 0) << r.summary.dump(2);
+  EXPECT_EQ(r.summary["outcome"], "success");
+  EXPECT_TRUE(r.summary["collisions"].empty());
+  EXPECT_GE(r.summary["traffic_holds"].get<int>(), 1);
+  const Scenario sc = load_scenario(file);
+  const RoadNetwork net = RoadNetwork::load(sc.map);
+  std::vector<OrientedBox> parked;
+  for (const ParkedCar& c : sc.parked) parked.push_back(parked_box(net, c));
+  // The row: the first three cars (the fourth is 32 m on). Its first and last car.
+  const Point2 first{parked[0].x, parked[0].y}, last{parked[2].x, parked[2].y};
+  const auto dist = [](Point2 a, Point2 b) { return std::hypot(a.x - b.x, a.y - b.y); };
+  std::map<std::string, double> stood_at, max_speed_after;
+  for (const auto& row : read_csv(r.dir / "actors.csv")) {
+    const std::string& id = row.at("id");
+    if (id.rfind("flow1.", 0) != 0) continue;  // the oncoming flow
+    const double t = std::stod(row.at("t")), v = std::stod(row.at("speed"));
+    const Point2 p{std::stod(row.at("x")), std::stod(row.at("y"))};
+    if (v < 0.05 && !stood_at.count(id)) {
+      stood_at[id] = t;
+      EXPECT_GT(dist(p, first), dist(last, first) + 10.0) << id << " stood before the row's end";
+      for (const OrientedBox& b : parked)
+        EXPECT_GT(dist(p, {b.x, b.y}), 8.0) << id << " stood beside a parked car";
+    }
+    if (stood_at.count(id)) max_speed_after[id] = std::max(max_speed_after[id], v);
+  }
+  ASSERT_FALSE(stood_at.empty()) << "no oncoming car waited";
+  for (const auto& [id, t] : stood_at) EXPECT_GT(max_speed_after[id], 5.0) << id << " at " << t;
+}
+
 TEST(ClosedLoop, RunsOverTraciToo) {
   const RunOut r = run(kScenarios + "/lane_change.yaml", "--traci --no-plans " + kBudget);
   EXPECT_EQ(r.exit_code, 0) << r.summary.dump(2);

@@ -63,6 +63,10 @@ struct CorridorRequest {
   /// The oncoming vehicles held for the ego (the last build's CorridorBuild::holds): each is cut
   /// out where it will stand instead of predicted (null: none).
   const std::vector<TrafficHold>* holds = nullptr;
+  /// The car has stood at a limit before a row of parked cars for oncoming traffic for longer
+  /// than the loop's patience: the planner judges the pass against the traffic it predicts
+  /// (a flow of oncoming cars may never leave the gap the rule asks for).
+  bool pass_patience_over = false;
   IdmParams idm;
   /// Next traffic light: distance from the front bumper to its stop line [m] and its state;
   /// distance < 0 for none.
