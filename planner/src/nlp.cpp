@@ -36,6 +36,9 @@ Evaluation::Evaluation(const NlpData& d) : data(&d) {
   sin_theta.resize(ref.size());
   left.resize(std::max(0, d.n - 1) * d.num_circles());
   right.resize(left.size());
+  ref_nearby.resize(ref.size());
+  left_nearby.resize(left.size());
+  right_nearby.resize(left.size());
   obstacle.resize(left.size() * d.num_obstacles());
 }
 
@@ -44,22 +47,24 @@ void Evaluation::update(const double* x_new) {
   const auto t0 = std::chrono::steady_clock::now();
   const NlpData& d = *data;
   const int nc = d.num_circles(), nk = d.num_obstacles();
-  // Each projection starts its search at the previous point's segment (Ipopt's iterates move
-  // little): the result is the same, the search shorter.
+  // Each projection starts its search at the previous point's segment and among the segments
+  // that were near it (Ipopt's iterates move little): the result is the same, the search
+  // shorter.
   for (int i = 1; i < d.n; ++i) {
     const double* b = x + var_index(i, 0);
     Projection& pr = ref[i - 1];
-    pr = d.reference->project({b[kX], b[kY]}, d.projection, pr.segment);
+    pr = d.reference->project({b[kX], b[kY]}, d.projection, pr.segment, &ref_nearby[i - 1]);
     const double c = std::cos(b[kTheta]), s = std::sin(b[kTheta]);
     cos_theta[i - 1] = c;
     sin_theta[i - 1] = s;
     for (int k = 0; k < nc; ++k) {
       const double o = d.circles.offsets[k];
       const Point2 centre{b[kX] + o * c, b[kY] + o * s};
-      Projection& pl = left[(i - 1) * nc + k];
-      Projection& pq = right[(i - 1) * nc + k];
-      pl = d.left->project(centre, d.projection, pl.segment);
-      pq = d.right->project(centre, d.projection, pq.segment);
+      const int slot = (i - 1) * nc + k;
+      Projection& pl = left[slot];
+      Projection& pq = right[slot];
+      pl = d.left->project(centre, d.projection, pl.segment, &left_nearby[slot]);
+      pq = d.right->project(centre, d.projection, pq.segment, &right_nearby[slot]);
       for (int q = 0; q < nk; ++q)
         obstacle[((i - 1) * nk + q) * nc + k] = box_distance(centre, d.obstacles[q].boxes[i]);
     }

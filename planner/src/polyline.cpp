@@ -1,6 +1,7 @@
 #include "planner/polyline.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -128,17 +129,14 @@ int project_on_line(Point2 p, const PathElement& e, bool first, bool last, doubl
   return -1;
 }
 
-// The foot on arc e (centre c, p's angle phi on it, arc length s0 at its start) when it lies
-// within the arc: fills r and returns -1; else returns the nearer end (0: e.a, 1: e.b).
-int project_on_arc(Point2 p, const PathElement& e, Point2 c, double phi, double s0, Projection& r) {
+// The foot on arc e (centre c, p's angle phi on it, its distance rho from c, arc length s0 at
+// its start) when it lies within the arc: fills r and returns -1; else returns the nearer end
+// (0: e.a at distance da, 1: e.b at db).
+int project_on_arc(Point2 p, const PathElement& e, Point2 c, double phi, double rho, double da,
+                   double db, double s0, Projection& r) {
   const Point2 u{p.x - c.x, p.y - c.y};
   const double sigma = phi / e.kappa;
-  if (!(sigma >= 0.0 && sigma <= e.length)) {
-    const double da = std::hypot(p.x - e.a.x, p.y - e.a.y),
-                 db = std::hypot(p.x - e.b.x, p.y - e.b.y);
-    return da <= db ? 0 : 1;
-  }
-  const double rho = std::hypot(u.x, u.y);
+  if (!(sigma >= 0.0 && sigma <= e.length)) return da <= db ? 0 : 1;
   const double sg = e.kappa > 0.0 ? 1.0 : -1.0;
   const double radius = 1.0 / std::abs(e.kappa);
   const double ex = u.x / rho, ey = u.y / rho;
@@ -232,8 +230,26 @@ struct Polyline::Index {
       return x0 <= b.x1 && b.x0 <= x1 && y0 <= b.y1 && b.y0 <= y1;
     }
   };
+  // A leaf's chord (its first to its last sample) and the largest distance of its samples from
+  // it: a point's distance from any of the leaf's segments is at least its distance from the
+  // chord less `deviation` (the distance to a segment is convex along each sample segment, so
+  // the samples bound it). Much tighter than the box where the path runs diagonally.
+  struct Chord {
+    Point2 a;
+    double ux = 1.0, uy = 0.0;  // unit direction (any if the chord is a point)
+    double length = 0.0;        // [m]
+    double deviation = 0.0;     // [m]
+    // Squared distance from p (a bound, so a division-free form of its own).
+    double distance2(Point2 p) const {
+      const double wx = p.x - a.x, wy = p.y - a.y;
+      const double t = std::clamp(wx * ux + wy * uy, 0.0, length);
+      const double ex = wx - t * ux, ey = wy - t * uy;
+      return ex * ex + ey * ey;
+    }
+  };
   int first_leaf = 1;  // heap index of leaf 0 (a power of two)
   std::vector<Box> nodes;
+  std::vector<Chord> chords;  // per leaf
 
   explicit Index(const Polyline2& pts) {
     const int ns = static_cast<int>(pts.size()) - 1;
@@ -245,16 +261,58 @@ struct Polyline::Index {
       b.add(pts[k]);
       b.add(pts[k + 1]);
     }
+    chords.resize(leaves);
+    for (int leaf = 0; leaf < leaves; ++leaf) {
+      const int k0 = leaf * kLeaf, k1 = std::min(ns, k0 + kLeaf);
+      Chord& c = chords[leaf];
+      c.a = pts[k0];
+      c.length = std::hypot(pts[k1].x - c.a.x, pts[k1].y - c.a.y);
+      if (c.length > 0.0) {
+        c.ux = (pts[k1].x - c.a.x) / c.length;
+        c.uy = (pts[k1].y - c.a.y) / c.length;
+      }
+      double dev2 = 0.0;
+      for (int k = k0 + 1; k < k1; ++k) dev2 = std::max(dev2, c.distance2(pts[k]));
+      c.deviation = std::sqrt(dev2);
+    }
     for (int q = first_leaf - 1; q >= 1; --q) {
       nodes[q] = nodes[2 * q];
       nodes[q].add(nodes[2 * q + 1]);
     }
   }
 
+  // Whether no segment of the leaf can be nearer to p than best_d2 (squared) by its chord: then
+  // scanning it could not change the search's result (it keeps a segment only if strictly
+  // nearer), so skipping it leaves the search's every step as it was. The margin covers the
+  // rounding of both distances (about 1e-12 m at map coordinates of 1e4 m).
+  static constexpr double kMargin = 1e-7;  // [m]
+  bool chord_farther(Point2 p, int leaf, double best_d) const {
+    const Chord& c = chords[leaf];
+    const double reach = best_d + c.deviation + kMargin;
+    return c.distance2(p) >= reach * reach;
+  }
+
+  // Lowers (best, best_d2) to any segment of the leaf nearer to p, in order (ties: the first),
+  // unless its chord shows that none is.
+  void scan_leaf(const Polyline2& pts, Point2 p, int leaf, int& best, double& best_d2) const {
+    if (chord_farther(p, leaf, std::sqrt(best_d2))) return;
+    scan_segments(pts, p, leaf, best, best_d2);
+  }
+  void scan_segments(const Polyline2& pts, Point2 p, int leaf, int& best, double& best_d2) const {
+    const int ns = static_cast<int>(pts.size()) - 1;
+    const int k0 = leaf * kLeaf, k1 = std::min(ns, k0 + kLeaf);
+    for (int k = k0; k < k1; ++k) {
+      const double d = squared_distance_to_sample(pts, p, k);
+      if (d < best_d2) {
+        best_d2 = d;
+        best = k;
+      }
+    }
+  }
+
   // Depth-first branch and bound below node q0, nearer child first (the depth is at most
   // log2(leaves)): lowers (best, best_d2) to any of its segments nearer to p.
   void search(const Polyline2& pts, Point2 p, int q0, int& best, double& best_d2) const {
-    const int ns = static_cast<int>(pts.size()) - 1;
     int stack[2 * 64];
     int top = 0;
     stack[top++] = q0;
@@ -262,19 +320,59 @@ struct Polyline::Index {
       const int q = stack[--top];
       if (!(nodes[q].distance2(p) < best_d2)) continue;
       if (q >= first_leaf) {
-        const int k0 = (q - first_leaf) * kLeaf, k1 = std::min(ns, k0 + kLeaf);
-        for (int k = k0; k < k1; ++k) {
-          const double d = squared_distance_to_sample(pts, p, k);
-          if (d < best_d2) {
-            best_d2 = d;
-            best = k;
-          }
-        }
+        scan_leaf(pts, p, q - first_leaf, best, best_d2);
         continue;
       }
       const double da = nodes[2 * q].distance2(p), db = nodes[2 * q + 1].distance2(p);
       stack[top++] = da <= db ? 2 * q + 1 : 2 * q;
       stack[top++] = da <= db ? 2 * q : 2 * q + 1;
+    }
+  }
+
+  // Scans the leaves `nearby` lists (lowering best, best_d2) and returns whether that settles
+  // the search: no unlisted segment is nearer to p than nearby.reach less p's distance from
+  // nearby.centre (the distance to a set is 1-Lipschitz), and that is beyond the best by more
+  // than the margin, so the tree search could find no segment nearer, nor one as near.
+  bool settle_among(const Polyline2& pts, Point2 p, const NearbySegments& nearby, int& best,
+                    double& best_d2) const {
+    const double mx = p.x - nearby.centre.x, my = p.y - nearby.centre.y;
+    const double unlisted = nearby.reach - std::sqrt(mx * mx + my * my) - kMargin;
+    if (!(unlisted > 0.0)) return false;
+    double best_d = std::sqrt(best_d2);
+    for (int i = 0; i < nearby.count; ++i) {
+      if (chord_farther(p, nearby.runs[i], best_d)) continue;
+      const double before = best_d2;
+      scan_segments(pts, p, nearby.runs[i], best, best_d2);
+      if (best_d2 != before) best_d = std::sqrt(best_d2);
+    }
+    return best_d2 < unlisted * unlisted;
+  }
+
+  // Lists in `nearby` the leaves that may hold a segment nearer to p than `reach` (by their
+  // boxes and chords); empties it if there are more than it holds.
+  void collect(Point2 p, double reach, NearbySegments& nearby) const {
+    nearby.polyline = 0;
+    nearby.centre = p;
+    nearby.reach = reach;
+    nearby.count = 0;
+    const double reach2 = reach * reach;
+    int stack[2 * 64];
+    int top = 0;
+    stack[top++] = 1;
+    while (top > 0) {
+      const int q = stack[--top];
+      if (!(nodes[q].distance2(p) < reach2)) continue;
+      if (q < first_leaf) {
+        stack[top++] = 2 * q + 1;
+        stack[top++] = 2 * q;
+        continue;
+      }
+      if (chord_farther(p, q - first_leaf, reach)) continue;
+      if (nearby.count == NearbySegments::kMaxRuns) {
+        nearby.count = 0;
+        return;
+      }
+      nearby.runs[nearby.count++] = q - first_leaf;
     }
   }
 
@@ -381,9 +479,12 @@ void Polyline::build(double step, bool build_index) {
   }
   index_.reset();
   if (build_index) index_ = std::make_unique<Index>(pts_);
+  static std::atomic<std::uint64_t> built{0};
+  id_ = ++built;
 }
 
-int Polyline::nearest_segment(Point2 p, ProjectionMethod method, int hint) const {
+int Polyline::nearest_segment(Point2 p, ProjectionMethod method, int hint,
+                              NearbySegments* nearby) const {
   if (method != ProjectionMethod::kIndex || !index_) return nearest_segment_by_scan(pts_, p);
   int best = -1;
   double best_d2 = std::numeric_limits<double>::infinity();
@@ -394,56 +495,73 @@ int Polyline::nearest_segment(Point2 p, ProjectionMethod method, int hint) const
     best_d2 = squared_distance_to_sample(pts_, p, hint);
     walk_downhill(pts_, p, 2 * Index::kLeaf, best, best_d2);
   }
-  return index_->nearest(pts_, p, best, best_d2);
+  if (nearby == nullptr) return index_->nearest(pts_, p, best, best_d2);
+  if (nearby->polyline == id_) {
+    int b = best;
+    double b2 = best_d2;
+    if (index_->settle_among(pts_, p, *nearby, b, b2)) return b;
+  }
+  // The tree, from the walk's result as without `nearby`; then what is near p, with room for
+  // p to move before the next search.
+  constexpr double kSkin = 0.5;  // [m]
+  best = index_->nearest(pts_, p, best, best_d2);
+  index_->collect(p, std::sqrt(squared_distance_to_sample(pts_, p, best)) + kSkin, *nearby);
+  if (nearby->count > 0) nearby->polyline = id_;
+  return best;
 }
 
-double Polyline::element_distance(Point2 p, int k, double* phi) const {
+double Polyline::element_distance(Point2 p, int k, ArcAt* arc) const {
   const PathElement& e = elems_[k];
   if (e.kappa == 0.0) return std::sqrt(squared_distance_to_segment(p, e.a, e.b));
   Point2 u;
-  const double angle = arc_angle(e, frames_[k].centre, p, &u);
-  if (phi != nullptr) *phi = angle;
-  const double sigma = angle / e.kappa;
-  if (sigma >= 0.0 && sigma <= e.length)
-    return std::abs(std::hypot(u.x, u.y) - 1.0 / std::abs(e.kappa));
-  return std::min(std::hypot(p.x - e.a.x, p.y - e.a.y), std::hypot(p.x - e.b.x, p.y - e.b.y));
+  arc->phi = arc_angle(e, frames_[k].centre, p, &u);
+  const double sigma = arc->phi / e.kappa;
+  if (sigma >= 0.0 && sigma <= e.length) {
+    arc->rho = std::hypot(u.x, u.y);
+    return std::abs(arc->rho - 1.0 / std::abs(e.kappa));
+  }
+  arc->da = std::hypot(p.x - e.a.x, p.y - e.a.y);
+  arc->db = std::hypot(p.x - e.b.x, p.y - e.b.y);
+  return std::min(arc->da, arc->db);
 }
 
-double Polyline::element_distance_bound(Point2 p, int k) const {
-  const PathElement& e = elems_[k];
-  if (e.kappa == 0.0) return std::sqrt(squared_distance_to_segment(p, e.a, e.b));
-  // Distance to the whole circle: no farther than to any point of the arc on it.
+double Polyline::arc_distance_bound(Point2 p, int k) const {
+  // Distance to the whole circle: no farther than to any point of the arc on it. (A bound, so
+  // sqrt rather than hypot: the margin it is compared with covers the last bit.)
   const Point2 c = frames_[k].centre;
-  return std::abs(std::hypot(p.x - c.x, p.y - c.y) - 1.0 / std::abs(e.kappa));
+  const double dx = p.x - c.x, dy = p.y - c.y;
+  return std::abs(std::sqrt(dx * dx + dy * dy) - 1.0 / std::abs(elems_[k].kappa));
 }
 
-Projection Polyline::project(Point2 p, ProjectionMethod method, int hint) const {
-  const int seg = nearest_segment(p, method, hint);
+Projection Polyline::project(Point2 p, ProjectionMethod method, int hint,
+                             NearbySegments* nearby) const {
+  const int seg = nearest_segment(p, method, hint, nearby);
   const int e = seg_elem_[seg];
   const int ne = static_cast<int>(elems_.size());
   // The samples lie within a hair of the path, so the nearest element is the sample's own or a
   // neighbour at a joint.
   int best = e;
-  double phi = 0.0, best_phi = 0.0;  // an arc's angle at p, for project_on_element
-  double best_d = element_distance(p, e, &best_phi);
-  // A neighbour whose lower bound is clearly farther cannot win (the margin covers rounding).
+  ArcAt arc, best_arc;  // for project_on_element
+  double best_d = element_distance(p, e, &best_arc);
+  // A neighbour arc whose lower bound is clearly farther cannot win (the margin covers
+  // rounding); a line's distance is its own cheap bound.
   constexpr double kBoundMargin = 1e-9;  // [m]
   for (int c : {e - 1, e + 1}) {
     if (c < 0 || c >= ne) continue;
-    if (element_distance_bound(p, c) > best_d + kBoundMargin) continue;
-    const double d = element_distance(p, c, &phi);
+    if (elems_[c].kappa != 0.0 && arc_distance_bound(p, c) > best_d + kBoundMargin) continue;
+    const double d = element_distance(p, c, &arc);
     if (d < best_d) {
       best_d = d;
       best = c;
-      best_phi = phi;
+      best_arc = arc;
     }
   }
-  Projection r = project_on_element(p, best, &best_phi);
+  Projection r = project_on_element(p, best, best_arc);
   r.segment = seg;
   return r;
 }
 
-Projection Polyline::project_on_element(Point2 p, int k, const double* arc_phi) const {
+Projection Polyline::project_on_element(Point2 p, int k, const ArcAt& arc) const {
   const PathElement& e = elems_[k];
   const int ne = static_cast<int>(elems_.size());
   Projection r;
@@ -455,9 +573,7 @@ Projection Polyline::project_on_element(Point2 p, int k, const double* arc_phi) 
     end = project_on_line(p, e, k == 0, k == ne - 1, frames_[k].ux, frames_[k].uy, elem_s_[k],
                           joints, r);
   } else {
-    const Point2 c = frames_[k].centre;
-    const double phi = arc_phi != nullptr ? *arc_phi : arc_angle(e, c, p, nullptr);
-    end = project_on_arc(p, e, c, phi, elem_s_[k], r);
+    end = project_on_arc(p, e, frames_[k].centre, arc.phi, arc.rho, arc.da, arc.db, elem_s_[k], r);
   }
   if (end < 0) return r;
   const int joint = k + end;

@@ -61,13 +61,16 @@ struct NlpData {
 
 /// Per-x derived quantities shared by the terms (the projections, the headings' sines and
 /// cosines). update() is the only place that projects; the terms read from here. The previous
-/// x's nearest segments seed the next searches, which changes their cost, not their results.
+/// x's nearest segments, and the segments near them, seed the next searches, which changes their
+/// cost, not their results.
 struct Evaluation {
   const NlpData* data = nullptr;
   const double* x = nullptr;
   std::vector<Projection> ref;          ///< rear axle of state i onto the reference (index i-1)
   std::vector<Projection> left, right;  ///< circle centres onto the boundaries, (i-1)*nc + c
   std::vector<double> cos_theta, sin_theta;  ///< of state i's heading (index i-1)
+  /// What each projection's last search found near its point (ref, left, right's indices).
+  std::vector<NearbySegments> ref_nearby, left_nearby, right_nearby;
   /// Circle centres from the moving obstacles' boxes of their state's time, ((i-1)*nk + k)*nc + c.
   std::vector<BoxDistance> obstacle;
   double projection_ms = 0.0;  ///< accumulated time spent projecting

@@ -11,6 +11,7 @@
 /// distance to a polyline that approximates a bend is faceted (its gradient turns in steps at every
 /// vertex), and Newton steps oscillate between the facets.
 
+#include <cstdint>
 #include <memory>
 
 #include "planner/types.hpp"
@@ -43,6 +44,22 @@ struct PathElement {
   double heading_a = 0.0;  ///< tangent direction at a [rad]
 };
 
+/// What a full search of the index learnt about the sample segments near a point, so that the
+/// next search for a point nearby can skip the tree: no segment outside the listed runs (the
+/// index's leaves, runs of consecutive sample segments) is nearer to `centre` than `reach`.
+/// Owned by the caller, one per query point that moves a little between searches (the NLP keeps
+/// one per rear axle, circle and side); it belongs to the polyline that filled it, and a search on
+/// another polyline (or with an empty one) searches the tree and fills it anew. It only makes the
+/// search cheaper: the nearest segment is the one found without it.
+struct NearbySegments {
+  static constexpr int kMaxRuns = 16;
+  std::uint64_t polyline = 0;  ///< Polyline::id() of the polyline searched; 0: empty
+  Point2 centre;
+  double reach = 0.0;  ///< [m]
+  int count = 0;
+  int runs[kMaxRuns] = {};
+};
+
 /// Immutable directed path with an optional spatial index over its samples.
 ///
 /// A first or last straight element is extended to infinity, so that points beyond the ends get
@@ -71,11 +88,16 @@ class Polyline {
   bool has_index() const { return static_cast<bool>(index_); }
 
   /// Sample segment whose closed extent is nearest to p (ties: any of them). With kIndex, a
-  /// `hint` (a segment index, e.g. the previous result for a point nearby) only speeds the
-  /// search up: the result is the nearest segment whatever the hint; -1 or out of range: none.
-  int nearest_segment(Point2 p, ProjectionMethod method, int hint = -1) const;
+  /// `hint` (a segment index, e.g. the previous result for a point nearby) and `nearby` (what the
+  /// last search for a point nearby found, updated here) only speed the search up: the result
+  /// is the nearest segment whatever they hold; hint -1 or out of range: none.
+  int nearest_segment(Point2 p, ProjectionMethod method, int hint = -1,
+                      NearbySegments* nearby = nullptr) const;
   /// Full projection with derivatives. kIndex falls back to the scan if no index was built.
-  Projection project(Point2 p, ProjectionMethod method, int hint = -1) const;
+  Projection project(Point2 p, ProjectionMethod method, int hint = -1,
+                     NearbySegments* nearby = nullptr) const;
+  /// Identifies this polyline's samples among all polylines built in the process (never 0).
+  std::uint64_t id() const { return id_; }
 
   /// Parameters u in [0, 1] at which the segment a + u (b - a) crosses the samples.
   std::vector<double> crossings(Point2 a, Point2 b) const;
@@ -86,11 +108,16 @@ class Polyline {
 
  private:
   void build(double step, bool build_index);
-  /// arc_phi: the arc's angle at p if known (element_distance computes it).
-  Projection project_on_element(Point2 p, int e, const double* arc_phi = nullptr) const;
-  double element_distance(Point2 p, int e, double* arc_phi = nullptr) const;
-  /// A lower bound of element_distance(p, e) without trigonometry.
-  double element_distance_bound(Point2 p, int e) const;
+  /// What element_distance computed on an arc that projecting onto it needs again: p's angle
+  /// on it, and p's distance from its centre (foot within the arc) or from its ends (beyond).
+  struct ArcAt {
+    double phi = 0.0, rho = 0.0, da = 0.0, db = 0.0;
+  };
+  /// arc: element_distance(p, e, &arc)'s, if e is an arc.
+  Projection project_on_element(Point2 p, int e, const ArcAt& arc) const;
+  double element_distance(Point2 p, int e, ArcAt* arc) const;
+  /// A lower bound of element_distance(p, e) for an arc, without trigonometry.
+  double arc_distance_bound(Point2 p, int e) const;
   struct Index;
   /// Per element, what every query needs: the direction at the start and an arc's centre.
   struct ElementFrame {
@@ -105,6 +132,7 @@ class Polyline {
   Polyline2 pts_;                      ///< samples
   std::vector<int> seg_elem_;          ///< element of each sample segment
   std::unique_ptr<Index> index_;
+  std::uint64_t id_ = 0;
 };
 
 /// Densify: keep every vertex and split each segment into equal pieces no longer than step.
