@@ -8,6 +8,7 @@ add_executable(planner_tests
   planner/test_initial_guess.cpp
   planner/test_kinematics.cpp
   planner/test_moving_obstacles.cpp
+  planner/test_nearby_segments.cpp
   planner/test_plan_record.cpp
   planner/test_plan_setup.cpp
   planner/test_planner.cpp

@@ -29,15 +29,19 @@ Point2 arc_center(const PathElement& e) {
   return {e.a.x - r * std::sin(e.heading_a), e.a.y + r * std::cos(e.heading_a)};
 }
 
-Point2 point_on(const PathElement& e, double sigma) {
-  if (e.kappa == 0.0) {
-    return {e.a.x + sigma * std::cos(e.heading_a), e.a.y + sigma * std::sin(e.heading_a)};
-  }
-  const Point2 c = arc_center(e);
+// The point at arc length sigma along e, given cos and sin of its start heading (ux, uy) and,
+// for an arc, its centre c (arc_center(e)).
+Point2 point_on(const PathElement& e, double ux, double uy, Point2 c, double sigma) {
+  if (e.kappa == 0.0) return {e.a.x + sigma * ux, e.a.y + sigma * uy};
   const double ang = e.kappa * sigma;
   const double ax = e.a.x - c.x, ay = e.a.y - c.y;
   const double cs = std::cos(ang), sn = std::sin(ang);
   return {c.x + cs * ax - sn * ay, c.y + sn * ax + cs * ay};
+}
+
+Point2 point_on(const PathElement& e, double sigma) {
+  return point_on(e, std::cos(e.heading_a), std::sin(e.heading_a),
+                  e.kappa == 0.0 ? Point2{} : arc_center(e), sigma);
 }
 
 // Signed angle from the arc's start radius to p's radius, and p's radius vector (c: the
@@ -266,10 +270,11 @@ struct Polyline::Index {
       const int k0 = leaf * kLeaf, k1 = std::min(ns, k0 + kLeaf);
       Chord& c = chords[leaf];
       c.a = pts[k0];
-      c.length = std::hypot(pts[k1].x - c.a.x, pts[k1].y - c.a.y);
+      const double cx = pts[k1].x - c.a.x, cy = pts[k1].y - c.a.y;
+      c.length = std::sqrt(cx * cx + cy * cy);
       if (c.length > 0.0) {
-        c.ux = (pts[k1].x - c.a.x) / c.length;
-        c.uy = (pts[k1].y - c.a.y) / c.length;
+        c.ux = cx / c.length;
+        c.uy = cy / c.length;
       }
       double dev2 = 0.0;
       for (int k = k0 + 1; k < k1; ++k) dev2 = std::max(dev2, c.distance2(pts[k]));
@@ -450,7 +455,16 @@ void Polyline::build(double step, bool build_index) {
   for (int k = 0; k < ne; ++k) {
     frames_[k].ux = std::cos(elems_[k].heading_a);
     frames_[k].uy = std::sin(elems_[k].heading_a);
-    if (elems_[k].kappa != 0.0) frames_[k].centre = arc_center(elems_[k]);
+    if (elems_[k].kappa != 0.0) {
+      frames_[k].centre = arc_center(elems_[k]);
+      continue;
+    }
+    const double dx = elems_[k].b.x - elems_[k].a.x, dy = elems_[k].b.y - elems_[k].a.y;
+    frames_[k].chord = std::sqrt(dx * dx + dy * dy);
+    if (frames_[k].chord > 0.0) {
+      frames_[k].ax = dx / frames_[k].chord;
+      frames_[k].ay = dy / frames_[k].chord;
+    }
   }
   elem_s_.assign(ne + 1, 0.0);
   for (int k = 0; k < ne; ++k) elem_s_[k + 1] = elem_s_[k] + elems_[k].length;
@@ -473,7 +487,9 @@ void Polyline::build(double step, bool build_index) {
     const int pieces =
         std::isfinite(step) ? std::max(1, static_cast<int>(std::ceil(e.length / step - 1e-9))) : 1;
     for (int q = 1; q <= pieces; ++q) {
-      pts_.push_back(q == pieces ? e.b : point_on(e, e.length * q / pieces));
+      pts_.push_back(q == pieces ? e.b
+                                 : point_on(e, frames_[k].ux, frames_[k].uy, frames_[k].centre,
+                                            e.length * q / pieces));
       seg_elem_.push_back(k);
     }
   }
@@ -496,14 +512,25 @@ int Polyline::nearest_segment(Point2 p, ProjectionMethod method, int hint,
     walk_downhill(pts_, p, 2 * Index::kLeaf, best, best_d2);
   }
   if (nearby == nullptr) return index_->nearest(pts_, p, best, best_d2);
+  // Room for p to move before the next search [m].
+  constexpr double kSkin = 0.5;
   if (nearby->polyline == id_) {
     int b = best;
     double b2 = best_d2;
     if (index_->settle_among(pts_, p, *nearby, b, b2)) return b;
   }
-  // The tree, from the walk's result as without `nearby`; then what is near p, with room for
-  // p to move before the next search.
-  constexpr double kSkin = 0.5;  // [m]
+  // What is near p: within the walk's distance (and the skin) lies every segment nearer than
+  // the walk's, so scanning the list settles the search unless it is too long to keep.
+  if (best >= 0) {
+    index_->collect(p, std::sqrt(best_d2) + kSkin, *nearby);
+    if (nearby->count > 0) {
+      nearby->polyline = id_;
+      int b = best;
+      double b2 = best_d2;
+      if (index_->settle_among(pts_, p, *nearby, b, b2)) return b;
+    }
+  }
+  // The tree, from the walk's result as without `nearby`; then the list for its distance.
   best = index_->nearest(pts_, p, best, best_d2);
   index_->collect(p, std::sqrt(squared_distance_to_sample(pts_, p, best)) + kSkin, *nearby);
   if (nearby->count > 0) nearby->polyline = id_;
@@ -525,12 +552,20 @@ double Polyline::element_distance(Point2 p, int k, ArcAt* arc) const {
   return std::min(arc->da, arc->db);
 }
 
-double Polyline::arc_distance_bound(Point2 p, int k) const {
-  // Distance to the whole circle: no farther than to any point of the arc on it. (A bound, so
-  // sqrt rather than hypot: the margin it is compared with covers the last bit.)
-  const Point2 c = frames_[k].centre;
-  const double dx = p.x - c.x, dy = p.y - c.y;
-  return std::abs(std::sqrt(dx * dx + dy * dy) - 1.0 / std::abs(elems_[k].kappa));
+double Polyline::distance_bound2(Point2 p, int k) const {
+  const PathElement& e = elems_[k];
+  const ElementFrame& f = frames_[k];
+  if (e.kappa == 0.0) {
+    // The distance to the segment in its own frame, without a division.
+    const double wx = p.x - e.a.x, wy = p.y - e.a.y;
+    const double along = wx * f.ax + wy * f.ay, across = f.ax * wy - f.ay * wx;
+    const double beyond = along < 0.0 ? along : (along > f.chord ? along - f.chord : 0.0);
+    return across * across + beyond * beyond;
+  }
+  // Distance to the whole circle: no farther than to any point of the arc on it.
+  const double dx = p.x - f.centre.x, dy = p.y - f.centre.y;
+  const double d = std::abs(std::sqrt(dx * dx + dy * dy) - 1.0 / std::abs(e.kappa));
+  return d * d;
 }
 
 Projection Polyline::project(Point2 p, ProjectionMethod method, int hint,
@@ -543,12 +578,13 @@ Projection Polyline::project(Point2 p, ProjectionMethod method, int hint,
   int best = e;
   ArcAt arc, best_arc;  // for project_on_element
   double best_d = element_distance(p, e, &best_arc);
-  // A neighbour arc whose lower bound is clearly farther cannot win (the margin covers
-  // rounding); a line's distance is its own cheap bound.
+  // A neighbour whose lower bound is clearly farther cannot win (the margin covers the
+  // rounding of both, which are computed differently).
   constexpr double kBoundMargin = 1e-9;  // [m]
   for (int c : {e - 1, e + 1}) {
     if (c < 0 || c >= ne) continue;
-    if (elems_[c].kappa != 0.0 && arc_distance_bound(p, c) > best_d + kBoundMargin) continue;
+    const double reach = best_d + kBoundMargin;
+    if (distance_bound2(p, c) > reach * reach) continue;
     const double d = element_distance(p, c, &arc);
     if (d < best_d) {
       best_d = d;

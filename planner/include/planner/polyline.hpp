@@ -116,13 +116,17 @@ class Polyline {
   /// arc: element_distance(p, e, &arc)'s, if e is an arc.
   Projection project_on_element(Point2 p, int e, const ArcAt& arc) const;
   double element_distance(Point2 p, int e, ArcAt* arc) const;
-  /// A lower bound of element_distance(p, e) for an arc, without trigonometry.
-  double arc_distance_bound(Point2 p, int e) const;
+  /// A lower bound of element_distance(p, e)^2 (within rounding), without trigonometry or
+  /// division.
+  double distance_bound2(Point2 p, int e) const;
   struct Index;
   /// Per element, what every query needs: the direction at the start and an arc's centre.
   struct ElementFrame {
     double ux = 1.0, uy = 0.0;  ///< cos and sin of heading_a
     Point2 centre;              ///< arcs only
+    /// Lines only: the unit vector and the distance from a to b (for bounds on the segment
+    /// element_distance measures, whatever heading_a and length say).
+    double ax = 1.0, ay = 0.0, chord = 0.0;
   };
   std::vector<PathElement> elems_;
   std::vector<ElementFrame> frames_;
