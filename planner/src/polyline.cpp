@@ -254,6 +254,9 @@ struct Polyline::Index {
   int first_leaf = 1;  // heap index of leaf 0 (a power of two)
   std::vector<Box> nodes;
   std::vector<Chord> chords;  // per leaf
+  // Per leaf, its samples' coordinates along its chord (kLeaf + 1 each): a sample segment lies
+  // within the band of the chord's deviation between its ends' coordinates.
+  std::vector<double> along;
 
   explicit Index(const Polyline2& pts) {
     const int ns = static_cast<int>(pts.size()) - 1;
@@ -280,6 +283,15 @@ struct Polyline::Index {
       for (int k = k0 + 1; k < k1; ++k) dev2 = std::max(dev2, c.distance2(pts[k]));
       c.deviation = std::sqrt(dev2);
     }
+    along.assign(static_cast<size_t>(leaves) * (kLeaf + 1), 0.0);
+    for (int leaf = 0; leaf < leaves; ++leaf) {
+      const Chord& c = chords[leaf];
+      const int k0 = leaf * kLeaf, k1 = std::min(ns, k0 + kLeaf);
+      for (int k = k0; k <= k1; ++k) {
+        along[leaf * (kLeaf + 1) + (k - k0)] =
+            (pts[k].x - c.a.x) * c.ux + (pts[k].y - c.a.y) * c.uy;
+      }
+    }
     for (int q = first_leaf - 1; q >= 1; --q) {
       nodes[q] = nodes[2 * q];
       nodes[q].add(nodes[2 * q + 1]);
@@ -303,14 +315,27 @@ struct Polyline::Index {
     if (chord_farther(p, leaf, std::sqrt(best_d2))) return;
     scan_segments(pts, p, leaf, best, best_d2);
   }
+  // The same, skipping each segment whose band in the chord's frame (see `along`) is farther
+  // than the best by the margin: it could not be kept either.
   void scan_segments(const Polyline2& pts, Point2 p, int leaf, int& best, double& best_d2) const {
     const int ns = static_cast<int>(pts.size()) - 1;
     const int k0 = leaf * kLeaf, k1 = std::min(ns, k0 + kLeaf);
+    const Chord& c = chords[leaf];
+    const double wx = p.x - c.a.x, wy = p.y - c.a.y;
+    const double u = wx * c.ux + wy * c.uy;
+    const double beside = std::max(0.0, std::abs(c.ux * wy - c.uy * wx) - c.deviation);
+    const double beside2 = beside * beside;
+    const double* s = &along[leaf * (kLeaf + 1)];
+    double reach = std::sqrt(best_d2) + kMargin;
     for (int k = k0; k < k1; ++k) {
+      const double lo = std::min(s[k - k0], s[k - k0 + 1]), hi = std::max(s[k - k0], s[k - k0 + 1]);
+      const double gap = u < lo ? lo - u : (u > hi ? u - hi : 0.0);
+      if (beside2 + gap * gap >= reach * reach) continue;
       const double d = squared_distance_to_sample(pts, p, k);
       if (d < best_d2) {
         best_d2 = d;
         best = k;
+        reach = std::sqrt(d) + kMargin;
       }
     }
   }
