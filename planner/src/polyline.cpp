@@ -1,6 +1,7 @@
 #include "planner/polyline.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -28,15 +29,19 @@ Point2 arc_center(const PathElement& e) {
   return {e.a.x - r * std::sin(e.heading_a), e.a.y + r * std::cos(e.heading_a)};
 }
 
-Point2 point_on(const PathElement& e, double sigma) {
-  if (e.kappa == 0.0) {
-    return {e.a.x + sigma * std::cos(e.heading_a), e.a.y + sigma * std::sin(e.heading_a)};
-  }
-  const Point2 c = arc_center(e);
+// The point at arc length sigma along e, given cos and sin of its start heading (ux, uy) and,
+// for an arc, its centre c (arc_center(e)).
+Point2 point_on(const PathElement& e, double ux, double uy, Point2 c, double sigma) {
+  if (e.kappa == 0.0) return {e.a.x + sigma * ux, e.a.y + sigma * uy};
   const double ang = e.kappa * sigma;
   const double ax = e.a.x - c.x, ay = e.a.y - c.y;
   const double cs = std::cos(ang), sn = std::sin(ang);
   return {c.x + cs * ax - sn * ay, c.y + sn * ax + cs * ay};
+}
+
+Point2 point_on(const PathElement& e, double sigma) {
+  return point_on(e, std::cos(e.heading_a), std::sin(e.heading_a),
+                  e.kappa == 0.0 ? Point2{} : arc_center(e), sigma);
 }
 
 // Signed angle from the arc's start radius to p's radius, and p's radius vector (c: the
@@ -128,17 +133,14 @@ int project_on_line(Point2 p, const PathElement& e, bool first, bool last, doubl
   return -1;
 }
 
-// The foot on arc e (centre c, p's angle phi on it, arc length s0 at its start) when it lies
-// within the arc: fills r and returns -1; else returns the nearer end (0: e.a, 1: e.b).
-int project_on_arc(Point2 p, const PathElement& e, Point2 c, double phi, double s0, Projection& r) {
+// The foot on arc e (centre c, p's angle phi on it, its distance rho from c, arc length s0 at
+// its start) when it lies within the arc: fills r and returns -1; else returns the nearer end
+// (0: e.a at distance da, 1: e.b at db).
+int project_on_arc(Point2 p, const PathElement& e, Point2 c, double phi, double rho, double da,
+                   double db, double s0, Projection& r) {
   const Point2 u{p.x - c.x, p.y - c.y};
   const double sigma = phi / e.kappa;
-  if (!(sigma >= 0.0 && sigma <= e.length)) {
-    const double da = std::hypot(p.x - e.a.x, p.y - e.a.y),
-                 db = std::hypot(p.x - e.b.x, p.y - e.b.y);
-    return da <= db ? 0 : 1;
-  }
-  const double rho = std::hypot(u.x, u.y);
+  if (!(sigma >= 0.0 && sigma <= e.length)) return da <= db ? 0 : 1;
   const double sg = e.kappa > 0.0 ? 1.0 : -1.0;
   const double radius = 1.0 / std::abs(e.kappa);
   const double ex = u.x / rho, ey = u.y / rho;
@@ -232,8 +234,29 @@ struct Polyline::Index {
       return x0 <= b.x1 && b.x0 <= x1 && y0 <= b.y1 && b.y0 <= y1;
     }
   };
+  // A leaf's chord (its first to its last sample) and the largest distance of its samples from
+  // it: a point's distance from any of the leaf's segments is at least its distance from the
+  // chord less `deviation` (the distance to a segment is convex along each sample segment, so
+  // the samples bound it). Much tighter than the box where the path runs diagonally.
+  struct Chord {
+    Point2 a;
+    double ux = 1.0, uy = 0.0;  // unit direction (any if the chord is a point)
+    double length = 0.0;        // [m]
+    double deviation = 0.0;     // [m]
+    // Squared distance from p (a bound, so a division-free form of its own).
+    double distance2(Point2 p) const {
+      const double wx = p.x - a.x, wy = p.y - a.y;
+      const double t = std::clamp(wx * ux + wy * uy, 0.0, length);
+      const double ex = wx - t * ux, ey = wy - t * uy;
+      return ex * ex + ey * ey;
+    }
+  };
   int first_leaf = 1;  // heap index of leaf 0 (a power of two)
   std::vector<Box> nodes;
+  std::vector<Chord> chords;  // per leaf
+  // Per leaf, its samples' coordinates along its chord (kLeaf + 1 each): a sample segment lies
+  // within the band of the chord's deviation between its ends' coordinates.
+  std::vector<double> along;
 
   explicit Index(const Polyline2& pts) {
     const int ns = static_cast<int>(pts.size()) - 1;
@@ -245,16 +268,81 @@ struct Polyline::Index {
       b.add(pts[k]);
       b.add(pts[k + 1]);
     }
+    chords.resize(leaves);
+    for (int leaf = 0; leaf < leaves; ++leaf) {
+      const int k0 = leaf * kLeaf, k1 = std::min(ns, k0 + kLeaf);
+      Chord& c = chords[leaf];
+      c.a = pts[k0];
+      const double cx = pts[k1].x - c.a.x, cy = pts[k1].y - c.a.y;
+      c.length = std::sqrt(cx * cx + cy * cy);
+      if (c.length > 0.0) {
+        c.ux = cx / c.length;
+        c.uy = cy / c.length;
+      }
+      double dev2 = 0.0;
+      for (int k = k0 + 1; k < k1; ++k) dev2 = std::max(dev2, c.distance2(pts[k]));
+      c.deviation = std::sqrt(dev2);
+    }
+    along.assign(static_cast<size_t>(leaves) * (kLeaf + 1), 0.0);
+    for (int leaf = 0; leaf < leaves; ++leaf) {
+      const Chord& c = chords[leaf];
+      const int k0 = leaf * kLeaf, k1 = std::min(ns, k0 + kLeaf);
+      for (int k = k0; k <= k1; ++k) {
+        along[leaf * (kLeaf + 1) + (k - k0)] =
+            (pts[k].x - c.a.x) * c.ux + (pts[k].y - c.a.y) * c.uy;
+      }
+    }
     for (int q = first_leaf - 1; q >= 1; --q) {
       nodes[q] = nodes[2 * q];
       nodes[q].add(nodes[2 * q + 1]);
     }
   }
 
+  // Whether no segment of the leaf can be nearer to p than best_d2 (squared) by its chord: then
+  // scanning it could not change the search's result (it keeps a segment only if strictly
+  // nearer), so skipping it leaves the search's every step as it was. The margin covers the
+  // rounding of both distances (about 1e-12 m at map coordinates of 1e4 m).
+  static constexpr double kMargin = 1e-7;  // [m]
+  bool chord_farther(Point2 p, int leaf, double best_d) const {
+    const Chord& c = chords[leaf];
+    const double reach = best_d + c.deviation + kMargin;
+    return c.distance2(p) >= reach * reach;
+  }
+
+  // Lowers (best, best_d2) to any segment of the leaf nearer to p, in order (ties: the first),
+  // unless its chord shows that none is.
+  void scan_leaf(const Polyline2& pts, Point2 p, int leaf, int& best, double& best_d2) const {
+    if (chord_farther(p, leaf, std::sqrt(best_d2))) return;
+    scan_segments(pts, p, leaf, best, best_d2);
+  }
+  // The same, skipping each segment whose band in the chord's frame (see `along`) is farther
+  // than the best by the margin: it could not be kept either.
+  void scan_segments(const Polyline2& pts, Point2 p, int leaf, int& best, double& best_d2) const {
+    const int ns = static_cast<int>(pts.size()) - 1;
+    const int k0 = leaf * kLeaf, k1 = std::min(ns, k0 + kLeaf);
+    const Chord& c = chords[leaf];
+    const double wx = p.x - c.a.x, wy = p.y - c.a.y;
+    const double u = wx * c.ux + wy * c.uy;
+    const double beside = std::max(0.0, std::abs(c.ux * wy - c.uy * wx) - c.deviation);
+    const double beside2 = beside * beside;
+    const double* s = &along[leaf * (kLeaf + 1)];
+    double reach = std::sqrt(best_d2) + kMargin;
+    for (int k = k0; k < k1; ++k) {
+      const double lo = std::min(s[k - k0], s[k - k0 + 1]), hi = std::max(s[k - k0], s[k - k0 + 1]);
+      const double gap = u < lo ? lo - u : (u > hi ? u - hi : 0.0);
+      if (beside2 + gap * gap >= reach * reach) continue;
+      const double d = squared_distance_to_sample(pts, p, k);
+      if (d < best_d2) {
+        best_d2 = d;
+        best = k;
+        reach = std::sqrt(d) + kMargin;
+      }
+    }
+  }
+
   // Depth-first branch and bound below node q0, nearer child first (the depth is at most
   // log2(leaves)): lowers (best, best_d2) to any of its segments nearer to p.
   void search(const Polyline2& pts, Point2 p, int q0, int& best, double& best_d2) const {
-    const int ns = static_cast<int>(pts.size()) - 1;
     int stack[2 * 64];
     int top = 0;
     stack[top++] = q0;
@@ -262,19 +350,59 @@ struct Polyline::Index {
       const int q = stack[--top];
       if (!(nodes[q].distance2(p) < best_d2)) continue;
       if (q >= first_leaf) {
-        const int k0 = (q - first_leaf) * kLeaf, k1 = std::min(ns, k0 + kLeaf);
-        for (int k = k0; k < k1; ++k) {
-          const double d = squared_distance_to_sample(pts, p, k);
-          if (d < best_d2) {
-            best_d2 = d;
-            best = k;
-          }
-        }
+        scan_leaf(pts, p, q - first_leaf, best, best_d2);
         continue;
       }
       const double da = nodes[2 * q].distance2(p), db = nodes[2 * q + 1].distance2(p);
       stack[top++] = da <= db ? 2 * q + 1 : 2 * q;
       stack[top++] = da <= db ? 2 * q : 2 * q + 1;
+    }
+  }
+
+  // Scans the leaves `nearby` lists (lowering best, best_d2) and returns whether that settles
+  // the search: no unlisted segment is nearer to p than nearby.reach less p's distance from
+  // nearby.centre (the distance to a set is 1-Lipschitz), and that is beyond the best by more
+  // than the margin, so the tree search could find no segment nearer, nor one as near.
+  bool settle_among(const Polyline2& pts, Point2 p, const NearbySegments& nearby, int& best,
+                    double& best_d2) const {
+    const double mx = p.x - nearby.centre.x, my = p.y - nearby.centre.y;
+    const double unlisted = nearby.reach - std::sqrt(mx * mx + my * my) - kMargin;
+    if (!(unlisted > 0.0)) return false;
+    double best_d = std::sqrt(best_d2);
+    for (int i = 0; i < nearby.count; ++i) {
+      if (chord_farther(p, nearby.runs[i], best_d)) continue;
+      const double before = best_d2;
+      scan_segments(pts, p, nearby.runs[i], best, best_d2);
+      if (best_d2 != before) best_d = std::sqrt(best_d2);
+    }
+    return best_d2 < unlisted * unlisted;
+  }
+
+  // Lists in `nearby` the leaves that may hold a segment nearer to p than `reach` (by their
+  // boxes and chords); empties it if there are more than it holds.
+  void collect(Point2 p, double reach, NearbySegments& nearby) const {
+    nearby.polyline = 0;
+    nearby.centre = p;
+    nearby.reach = reach;
+    nearby.count = 0;
+    const double reach2 = reach * reach;
+    int stack[2 * 64];
+    int top = 0;
+    stack[top++] = 1;
+    while (top > 0) {
+      const int q = stack[--top];
+      if (!(nodes[q].distance2(p) < reach2)) continue;
+      if (q < first_leaf) {
+        stack[top++] = 2 * q + 1;
+        stack[top++] = 2 * q;
+        continue;
+      }
+      if (chord_farther(p, q - first_leaf, reach)) continue;
+      if (nearby.count == NearbySegments::kMaxRuns) {
+        nearby.count = 0;
+        return;
+      }
+      nearby.runs[nearby.count++] = q - first_leaf;
     }
   }
 
@@ -352,7 +480,16 @@ void Polyline::build(double step, bool build_index) {
   for (int k = 0; k < ne; ++k) {
     frames_[k].ux = std::cos(elems_[k].heading_a);
     frames_[k].uy = std::sin(elems_[k].heading_a);
-    if (elems_[k].kappa != 0.0) frames_[k].centre = arc_center(elems_[k]);
+    if (elems_[k].kappa != 0.0) {
+      frames_[k].centre = arc_center(elems_[k]);
+      continue;
+    }
+    const double dx = elems_[k].b.x - elems_[k].a.x, dy = elems_[k].b.y - elems_[k].a.y;
+    frames_[k].chord = std::sqrt(dx * dx + dy * dy);
+    if (frames_[k].chord > 0.0) {
+      frames_[k].ax = dx / frames_[k].chord;
+      frames_[k].ay = dy / frames_[k].chord;
+    }
   }
   elem_s_.assign(ne + 1, 0.0);
   for (int k = 0; k < ne; ++k) elem_s_[k + 1] = elem_s_[k] + elems_[k].length;
@@ -375,15 +512,20 @@ void Polyline::build(double step, bool build_index) {
     const int pieces =
         std::isfinite(step) ? std::max(1, static_cast<int>(std::ceil(e.length / step - 1e-9))) : 1;
     for (int q = 1; q <= pieces; ++q) {
-      pts_.push_back(q == pieces ? e.b : point_on(e, e.length * q / pieces));
+      pts_.push_back(q == pieces ? e.b
+                                 : point_on(e, frames_[k].ux, frames_[k].uy, frames_[k].centre,
+                                            e.length * q / pieces));
       seg_elem_.push_back(k);
     }
   }
   index_.reset();
   if (build_index) index_ = std::make_unique<Index>(pts_);
+  static std::atomic<std::uint64_t> built{0};
+  id_ = ++built;
 }
 
-int Polyline::nearest_segment(Point2 p, ProjectionMethod method, int hint) const {
+int Polyline::nearest_segment(Point2 p, ProjectionMethod method, int hint,
+                              NearbySegments* nearby) const {
   if (method != ProjectionMethod::kIndex || !index_) return nearest_segment_by_scan(pts_, p);
   int best = -1;
   double best_d2 = std::numeric_limits<double>::infinity();
@@ -394,56 +536,93 @@ int Polyline::nearest_segment(Point2 p, ProjectionMethod method, int hint) const
     best_d2 = squared_distance_to_sample(pts_, p, hint);
     walk_downhill(pts_, p, 2 * Index::kLeaf, best, best_d2);
   }
-  return index_->nearest(pts_, p, best, best_d2);
+  if (nearby == nullptr) return index_->nearest(pts_, p, best, best_d2);
+  // Room for p to move before the next search [m].
+  constexpr double kSkin = 0.5;
+  if (nearby->polyline == id_) {
+    int b = best;
+    double b2 = best_d2;
+    if (index_->settle_among(pts_, p, *nearby, b, b2)) return b;
+  }
+  // What is near p: within the walk's distance (and the skin) lies every segment nearer than
+  // the walk's, so scanning the list settles the search unless it is too long to keep.
+  if (best >= 0) {
+    index_->collect(p, std::sqrt(best_d2) + kSkin, *nearby);
+    if (nearby->count > 0) {
+      nearby->polyline = id_;
+      int b = best;
+      double b2 = best_d2;
+      if (index_->settle_among(pts_, p, *nearby, b, b2)) return b;
+    }
+  }
+  // The tree, from the walk's result as without `nearby`; then the list for its distance.
+  best = index_->nearest(pts_, p, best, best_d2);
+  index_->collect(p, std::sqrt(squared_distance_to_sample(pts_, p, best)) + kSkin, *nearby);
+  if (nearby->count > 0) nearby->polyline = id_;
+  return best;
 }
 
-double Polyline::element_distance(Point2 p, int k, double* phi) const {
+double Polyline::element_distance(Point2 p, int k, ArcAt* arc) const {
   const PathElement& e = elems_[k];
   if (e.kappa == 0.0) return std::sqrt(squared_distance_to_segment(p, e.a, e.b));
   Point2 u;
-  const double angle = arc_angle(e, frames_[k].centre, p, &u);
-  if (phi != nullptr) *phi = angle;
-  const double sigma = angle / e.kappa;
-  if (sigma >= 0.0 && sigma <= e.length)
-    return std::abs(std::hypot(u.x, u.y) - 1.0 / std::abs(e.kappa));
-  return std::min(std::hypot(p.x - e.a.x, p.y - e.a.y), std::hypot(p.x - e.b.x, p.y - e.b.y));
+  arc->phi = arc_angle(e, frames_[k].centre, p, &u);
+  const double sigma = arc->phi / e.kappa;
+  if (sigma >= 0.0 && sigma <= e.length) {
+    arc->rho = std::hypot(u.x, u.y);
+    return std::abs(arc->rho - 1.0 / std::abs(e.kappa));
+  }
+  arc->da = std::hypot(p.x - e.a.x, p.y - e.a.y);
+  arc->db = std::hypot(p.x - e.b.x, p.y - e.b.y);
+  return std::min(arc->da, arc->db);
 }
 
-double Polyline::element_distance_bound(Point2 p, int k) const {
+double Polyline::distance_bound2(Point2 p, int k) const {
   const PathElement& e = elems_[k];
-  if (e.kappa == 0.0) return std::sqrt(squared_distance_to_segment(p, e.a, e.b));
+  const ElementFrame& f = frames_[k];
+  if (e.kappa == 0.0) {
+    // The distance to the segment in its own frame, without a division.
+    const double wx = p.x - e.a.x, wy = p.y - e.a.y;
+    const double along = wx * f.ax + wy * f.ay, across = f.ax * wy - f.ay * wx;
+    const double beyond = along < 0.0 ? along : (along > f.chord ? along - f.chord : 0.0);
+    return across * across + beyond * beyond;
+  }
   // Distance to the whole circle: no farther than to any point of the arc on it.
-  const Point2 c = frames_[k].centre;
-  return std::abs(std::hypot(p.x - c.x, p.y - c.y) - 1.0 / std::abs(e.kappa));
+  const double dx = p.x - f.centre.x, dy = p.y - f.centre.y;
+  const double d = std::abs(std::sqrt(dx * dx + dy * dy) - 1.0 / std::abs(e.kappa));
+  return d * d;
 }
 
-Projection Polyline::project(Point2 p, ProjectionMethod method, int hint) const {
-  const int seg = nearest_segment(p, method, hint);
+Projection Polyline::project(Point2 p, ProjectionMethod method, int hint,
+                             NearbySegments* nearby) const {
+  const int seg = nearest_segment(p, method, hint, nearby);
   const int e = seg_elem_[seg];
   const int ne = static_cast<int>(elems_.size());
   // The samples lie within a hair of the path, so the nearest element is the sample's own or a
   // neighbour at a joint.
   int best = e;
-  double phi = 0.0, best_phi = 0.0;  // an arc's angle at p, for project_on_element
-  double best_d = element_distance(p, e, &best_phi);
-  // A neighbour whose lower bound is clearly farther cannot win (the margin covers rounding).
+  ArcAt arc, best_arc;  // for project_on_element
+  double best_d = element_distance(p, e, &best_arc);
+  // A neighbour whose lower bound is clearly farther cannot win (the margin covers the
+  // rounding of both, which are computed differently).
   constexpr double kBoundMargin = 1e-9;  // [m]
   for (int c : {e - 1, e + 1}) {
     if (c < 0 || c >= ne) continue;
-    if (element_distance_bound(p, c) > best_d + kBoundMargin) continue;
-    const double d = element_distance(p, c, &phi);
+    const double reach = best_d + kBoundMargin;
+    if (distance_bound2(p, c) > reach * reach) continue;
+    const double d = element_distance(p, c, &arc);
     if (d < best_d) {
       best_d = d;
       best = c;
-      best_phi = phi;
+      best_arc = arc;
     }
   }
-  Projection r = project_on_element(p, best, &best_phi);
+  Projection r = project_on_element(p, best, best_arc);
   r.segment = seg;
   return r;
 }
 
-Projection Polyline::project_on_element(Point2 p, int k, const double* arc_phi) const {
+Projection Polyline::project_on_element(Point2 p, int k, const ArcAt& arc) const {
   const PathElement& e = elems_[k];
   const int ne = static_cast<int>(elems_.size());
   Projection r;
@@ -455,9 +634,7 @@ Projection Polyline::project_on_element(Point2 p, int k, const double* arc_phi) 
     end = project_on_line(p, e, k == 0, k == ne - 1, frames_[k].ux, frames_[k].uy, elem_s_[k],
                           joints, r);
   } else {
-    const Point2 c = frames_[k].centre;
-    const double phi = arc_phi != nullptr ? *arc_phi : arc_angle(e, c, p, nullptr);
-    end = project_on_arc(p, e, c, phi, elem_s_[k], r);
+    end = project_on_arc(p, e, frames_[k].centre, arc.phi, arc.rho, arc.da, arc.db, elem_s_[k], r);
   }
   if (end < 0) return r;
   const int joint = k + end;
