@@ -3,7 +3,9 @@
 // arrives there, and otherwise waits in its lane behind the row (issue 8, class 6). The planner's
 // horizon (6 s) is shorter than such a pass and the wait for the gap: plans that set out with an
 // oncoming car 100 m away ended beside the row, feasible until the car's predicted box reached
-// them, then no plan was (berlin_passable-53, -47, hersfeld_passable-56).
+// them, then no plan was (berlin_passable-53, -47). An oncoming car that can still stop waits
+// beyond the row while the ego passes (CorridorBuild::holds), as a driver does who sees a car
+// passing parked cars in his lane.
 
 #include <algorithm>
 #include <cmath>
@@ -44,11 +46,10 @@ struct Row {
   double s0 = 0.0, s1 = -1.0;
 };
 
-// A parked car on the right whose inner side leaves the car too little room in its own lane
-// (its left edge at lane_half), so that passing it takes the oncoming lane.
-bool on_the_right(const ParkedSeen& p, double lane_half) {
-  return p.lmin + p.lmax < lane_half;  // its centre right of half the lane's half width
-}
+// A parked car on the ego's side: its centre right of half the ego lane's half width.
+bool on_the_right(const ParkedSeen& p, double lane_half) { return p.lmin + p.lmax < lane_half; }
+// ... whose inner side (with the margin) leaves the car too little room in its own lane (its left
+// edge at lane_half): passing it takes the oncoming lane.
 bool takes_oncoming_lane(const CorridorRequest& r, const ParkedSeen& p, double lane_half) {
   return on_the_right(p, lane_half) &&
          lane_half - p.lmax < r.vehicle.width + 2.0 * r.obstacle_margin;

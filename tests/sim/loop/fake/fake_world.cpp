@@ -57,7 +57,9 @@ void FakeWorld::step() {
     const double front_x = a.box.x + 0.5 * a.box.length * c,
                  front_y = a.box.y + 0.5 * a.box.length * sn;
     const double d = (h->x - front_x) * c + (h->y - front_y) * sn;
-    s.speed = std::min(s.start.speed, std::sqrt(2.0 * 3.0 * std::max(0.0, d)));
+    const double dt = t_ - t0;  // no further than the point within the step
+    s.speed =
+        std::min({s.start.speed, std::sqrt(2.0 * 3.0 * std::max(0.0, d)), std::max(0.0, d) / dt});
     s.lost += (s.start.speed - s.speed) * (t_ - t0);
   }
 }

@@ -17,7 +17,7 @@ namespace sim::fake {
 
 /// A vehicle that is at `start` (footprint centre) at time 0 and drives along its heading at
 /// start.speed from then on, except while held (World::hold_traffic): then it brakes at 3 m/s^2
-/// to stop with its front bumper at the hold's point.
+/// to stop with its front bumper at the hold's point (never past it).
 struct ScriptedActor {
   Actor start;
   double lost = 0.0;   ///< how far it is behind its unheld self [m]

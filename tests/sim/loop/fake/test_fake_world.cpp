@@ -77,5 +77,33 @@ TEST(FakeWorld, MovesScriptedVehiclesAndReportsTheLight) {
   EXPECT_EQ(w.ego_log().size(), 12u);
 }
 
+// A held vehicle brakes at 3 m/s^2 to stop with its front bumper at the hold's point and drives
+// on at its speed once the hold is lifted.
+TEST(FakeWorld, AHeldVehicleStopsAtThePointAndDrivesOnWhenReleased) {
+  const RoadNetwork net = fake::straight_road(200.0);
+  Scenario sc;
+  sc.file = "in memory";
+  sc.ego.route = {"E0"};
+  fake::FakeWorld w(0.1);
+  Actor a;
+  a.id = "car";
+  a.box = {10.0, 0.0, 0.0, 4.6, 1.8};  // front bumper at 12.3
+  a.speed = 6.0;
+  w.add_actor(a);
+  w.start(sc, net, {{0.0, 0.0, 0.0, 0.0, 0.0, 0.0}, "E0", 0});
+  w.hold_traffic({{"car", 40.0, 0.0}});
+  for (int k = 0; k < 100; ++k) w.step();
+  Actor now = w.actors()[0];
+  EXPECT_LT(now.speed, 1e-6);
+  EXPECT_NEAR(now.box.x + 2.3, 40.0, 1e-6);
+  ASSERT_EQ(w.hold_log().size(), 1u);
+  w.hold_traffic({});
+  const double x0 = now.box.x;
+  for (int k = 0; k < 10; ++k) w.step();
+  now = w.actors()[0];
+  EXPECT_EQ(now.speed, 6.0);
+  EXPECT_NEAR(now.box.x, x0 + 6.0, 1e-9);
+}
+
 }  // namespace
 }  // namespace sim
