@@ -3,9 +3,9 @@
 # and an oncoming car waits at its red light beside the parked car, leaving no room to pass it.
 # The ego stopped behind the parked car with its rear in the junction, across the path of the
 # traffic that crosses it, and the run ended `stuck` at 37 s (the oncoming car's light turns
-# green at 45 s). The loop now holds the car before a junction that its plan would stop in
-# (closed_loop.cpp, keep_junction_clear): it waits at its stop line until the oncoming car has
-# gone, and reaches the goal at 67 s.
+# green at 45 s). The corridor builder now moves a travel limit that would stop the car in a
+# junction before the junction (limit_before_junction, sim/loop/src/corridor_limits.cpp): it
+# waits at its stop line until the oncoming car has gone, and reaches the goal at 67 s.
 # Drawn by `testbed draw` from family hersfeld_passable, seed 5 (attempt 2): route 163.555 m over 5 edges, 3 parked cars (narrowest gap 4.368 m), sharpest turn 5.73 m (car 4.893 m).
 name: real_hersfeld_keep_junction_clear
 map: ../maps/real_bad_hersfeld.net.xml
