@@ -69,7 +69,6 @@ struct Notch {
 // the plan into each bay, and the car stopped in one with its front 0.8 m behind the next car
 // and too little room to swerve out (issue 8, class 1: 10 of the 14 stalls on the Berlin map).
 void close_bays(Extents& iv, std::vector<Notch> notches, const RoutePath& path, double s0) {
-  constexpr double kBay = 15.0;  // [m]
   std::sort(notches.begin(), notches.end(),
             [](const Notch& a, const Notch& b) { return a.s0 < b.s0; });
   auto in_junction = [&](double a, double b) {
@@ -247,14 +246,7 @@ std::optional<OrientedBox> obstacle_box(const Scene& sc, const Actor& a,
 // Cuts `box` of actor `a` out of the side of the corridor with less room lost, where it reaches
 // into the corridor.
 void cut_out(const Scene& sc, const Actor& a, const OrientedBox& box, Extents& iv, Placing& pl) {
-  double smin = INFINITY, smax = -INFINITY, lmin = INFINITY, lmax = -INFINITY;
-  for (const Point2& c : box.corners()) {
-    const planner::Projection pc = sc.ref.project(c, planner::ProjectionMethod::kLinear);
-    smin = std::min(smin, pc.s);
-    smax = std::max(smax, pc.s);
-    lmin = std::min(lmin, pc.dist);
-    lmax = std::max(lmax, pc.dist);
-  }
+  const auto [smin, smax, lmin, lmax] = span_on(sc.ref, box);
   if (smax < 0.0 || smin > sc.w.s1 - sc.w.s0) return;
   // Corners landing far apart along the reference (a box across a bend's two legs) are not
   // one obstacle beside the reference; a cut-out spanning them would close the window.
@@ -325,14 +317,7 @@ void predict_nearest(const Scene& sc, std::vector<Moving> moving, ActorsPlaced* 
 // Parked car `a` within sight (ActorsPlaced::parked), for the decision to pass a row of them.
 void see_parked(const Scene& sc, const Actor& a, Placing& pl) {
   const OrientedBox box = a.box.inflated(sc.r.obstacle_margin);
-  double smin = INFINITY, smax = -INFINITY, lmin = INFINITY, lmax = -INFINITY;
-  for (const Point2& c : box.corners()) {
-    const planner::Projection q = sc.sight_ref.project(c, planner::ProjectionMethod::kLinear);
-    smin = std::min(smin, q.s);
-    smax = std::max(smax, q.s);
-    lmin = std::min(lmin, q.dist);
-    lmax = std::max(lmax, q.dist);
-  }
+  const auto [smin, smax, lmin, lmax] = span_on(sc.sight_ref, box);
   if (smax <= 0.0 || smin >= sc.sight_ref.length()) return;
   if (smax - smin > box.length + box.width + 2.0) return;  // across a bend's two legs
   pl.out.parked.push_back({smin + sc.w.s0, smax + sc.w.s0, lmin, lmax});
@@ -365,6 +350,18 @@ void place_held(const Scene& sc, const Actor& a, const TrafficHold& h, Extents& 
 }
 
 }  // namespace
+
+BoxSpan span_on(const planner::Polyline& ref, const OrientedBox& box) {
+  BoxSpan b{INFINITY, -INFINITY, INFINITY, -INFINITY};
+  for (const Point2& c : box.corners()) {
+    const planner::Projection q = ref.project(c, planner::ProjectionMethod::kLinear);
+    b.smin = std::min(b.smin, q.s);
+    b.smax = std::max(b.smax, q.s);
+    b.lmin = std::min(b.lmin, q.dist);
+    b.lmax = std::max(b.lmax, q.dist);
+  }
+  return b;
+}
 
 ActorsPlaced place_actors(const CorridorRequest& r, const Window& w, Extents& iv) {
   const Scene sc = scene_of(r, w, iv);

@@ -61,11 +61,22 @@ struct Lead {
   std::string id;
 };
 
+/// Parked cars on the same side closer than this form one row: the car does not get back into
+/// its lane between them (the corridor closes such bays; the pass rule takes the row as one) [m].
+constexpr double kBay = 15.0;
+
 /// How far ahead of the ego parked cars and oncoming traffic are seen for the decision to pass
 /// a row of parked cars (limit_before_pass), beyond the window and where traffic is not
 /// predicted [m]. A standing ego's window is short: a car first seen 60 m beyond it came 4.7 s
 /// before the pass of a single parked car would have been done (real_berlin_island_tip).
 constexpr double kSight = 150.0;
+
+/// A box's corners projected onto a polyline: their extent along it and from it (left
+/// positive) [m].
+struct BoxSpan {
+  double smin, smax, lmin, lmax;
+};
+BoxSpan span_on(const planner::Polyline& ref, const OrientedBox& box);
 
 /// A parked car within sight ahead (the window and beyond), its box inflated by the obstacle
 /// margin projected onto the path: along it [m] and from it, left positive [m].

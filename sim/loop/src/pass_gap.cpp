@@ -15,9 +15,6 @@
 namespace sim::corridor {
 namespace {
 
-// Parked cars closer than this to the next on the same side form one row: the car cannot get
-// back into its lane between them (as close_bays in corridor_actors.cpp) [m].
-constexpr double kBay = 15.0;
 // The car waits with its front bumper this far behind the row's first cut-out, where it can
 // still steer out beside it from standstill (the taper in corridor_actors.cpp) [m].
 constexpr double kHoldBack = 4.0;

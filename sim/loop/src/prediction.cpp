@@ -35,10 +35,10 @@ double half_length_on_bend(const RoutePath& path, double s, double h, double hal
 
 // Lengthens `box` (on the path at s, heading h there) forwards by up to `reach` metres in the
 // vehicle's direction of travel along the path (`direction`), as far as the path stays within
-// kBendSlack of the box's centre line; beyond the path's ends, straight on (PredictionMargins::
-// terminal).
+// kBendSlack of the box's centre line; by all of it where the vehicle has gone `straight` on off
+// the path, and beyond the path's ends (PredictionMargins::terminal).
 void reach_forwards(const RoutePath& path, double s, double h, int direction, double reach,
-                    planner::PredictedBox* box);
+                    bool straight, planner::PredictedBox* box);
 
 }  // namespace
 
@@ -101,15 +101,9 @@ planner::MovingObstacle follow(const RoutePath& path, const Actor& a, double s, 
          direction < 0 ? h + planner::kPi : h, 2.0 * half, a.box.width + 2.0 * m.side});
   }
   if (m.terminal > 0.0 && !o.boxes.empty()) {
-    const double reach = std::min(speed * m.terminal, kMaxReach);
-    if (straight) {
-      planner::PredictedBox& b = o.boxes.back();
-      b.x += 0.5 * reach * std::cos(b.heading);
-      b.y += 0.5 * reach * std::sin(b.heading);
-      b.length += reach;
-    } else {
-      reach_forwards(path, s_last, path.heading_at(s_last), direction, reach, &o.boxes.back());
-    }
+    // Gone straight on past the path: straight on further.
+    reach_forwards(path, s_last, path.heading_at(s_last), direction, speed * m.terminal, straight,
+                   &o.boxes.back());
   }
   return o;
 }
@@ -124,13 +118,13 @@ bool off_line(const RoutePath& path, Point2 c, double nx, double ny, double q) {
 }
 
 void reach_forwards(const RoutePath& path, double s, double h, int direction, double reach,
-                    planner::PredictedBox* box) {
+                    bool straight, planner::PredictedBox* box) {
   constexpr double kStep = 0.25;  // [m]
   const Point2 c = path.point_at(s);
   const double nx = -std::sin(h), ny = std::cos(h);
   const double front = 0.5 * box->length;
-  double ext = 0.0;
   reach = std::min(reach, kMaxReach);
+  double ext = straight ? reach : 0.0;
   while (ext + kStep <= reach + 1e-9 &&
          !off_line(path, c, nx, ny, s + direction * (front + ext + kStep)))
     ext += kStep;
