@@ -47,7 +47,7 @@ gtest_discover_tests(scenario_tests DISCOVERY_TIMEOUT 60)
 # The closed loop's parts (tests/sim/loop): the corridor builder, the ego, the stall rule, the
 # monitors and policies, and the loop itself against a fake world (roads in memory, no SUMO).
 add_executable(loop_tests sim/loop/test_corridor_builder.cpp sim/loop/test_corridor_sides.cpp
-                          sim/loop/test_pass_gap.cpp
+                          sim/loop/test_pass_gap.cpp sim/loop/test_squeeze.cpp
                           sim/loop/test_ego.cpp sim/loop/test_road_reach.cpp sim/loop/test_lane_steps.cpp
                           sim/loop/test_stall.cpp sim/loop/test_monitor.cpp
                           sim/loop/test_junction_clear.cpp

@@ -57,6 +57,8 @@ const std::vector<LoopField>& loop_fields() {
       number("ego_step", 0.001, 0.1, false, " s (at most loop.plan_period)",
              &LoopSettings::ego_step, &LoopSettings::plan_period),
       number("obstacle_margin", 0.0, 2.0, false, " m", &LoopSettings::obstacle_margin),
+      number("squeeze_margin", 0.0, 2.0, false, " m", &LoopSettings::squeeze_margin),
+      number("squeeze_speed", 0.0, 50.0, true, " m/s", &LoopSettings::squeeze_speed),
       number("stuck_time", 0.0, kMaxDuration, true, " s", &LoopSettings::stuck_time),
       integer("max_failed_cycles", 1, 100000, &LoopSettings::max_failed_cycles),
       number("goal_tolerance", 0.0, 50.0, false, " m", &LoopSettings::goal_tolerance),

@@ -161,6 +161,9 @@ CorridorBuild ClosedLoop::build_corridor_now(double* ms) {
   req.dt = setup_.dt;
   req.obstacle_margin = sc_.loop.obstacle_margin;
   req.oncoming_terminal = sc_.loop.oncoming_terminal;
+  req.squeeze_margin = sc_.loop.squeeze_margin;
+  req.squeeze_speed = sc_.loop.squeeze_speed;
+  req.squeezed = &squeezed_;
   req.min_width = 2.0 * planner::collision_circles(veh_, setup_.options.num_circles).radius + 0.2;
   req.min_turn_radius = 1.0 / setup_.limits.kappa_max(veh_);
   req.actors = actors_;
@@ -184,6 +187,8 @@ CorridorBuild ClosedLoop::build_corridor_now(double* ms) {
     if (!held) ++stats_.traffic_holds;
   }
   holds_ = cb.holds;
+  stats_.squeezed_parked += static_cast<int>(cb.squeezed.size() - squeezed_.size());
+  squeezed_ = cb.squeezed;
   // The clock runs from the first cycle standing at such a limit until the car drives off.
   if (ego_.state().v > 1.0) {
     oncoming_wait_since_ = -1.0;

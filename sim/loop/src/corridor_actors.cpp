@@ -218,7 +218,7 @@ std::optional<OrientedBox> obstacle_box(const Scene& sc, const Actor& a,
   const double rel = std::remainder(
       a.box.heading - sc.ref.heading_at(std::clamp(pc.s, 0.0, sc.ref.length())), 2.0 * kPi);
   const bool oncoming = std::abs(rel) > 0.75 * kPi;
-  if (a.kind == Actor::Kind::kParked) return a.box.inflated(r.obstacle_margin);
+  if (a.kind == Actor::Kind::kParked) return a.box.inflated(parked_margin(r, a));
   // An oncoming car standing ahead (at its red light, in a queue) is an obstacle as a parked car
   // is for now: where the corridor beside it is too narrow, the ego waits for it to go
   // (limit_at_block: blocked by oncoming traffic). Predicted, it left the ego creeping up to it
@@ -320,7 +320,8 @@ void see_parked(const Scene& sc, const Actor& a, Placing& pl) {
   const auto [smin, smax, lmin, lmax] = span_on(sc.sight_ref, box);
   if (smax <= 0.0 || smin >= sc.sight_ref.length()) return;
   if (smax - smin > box.length + box.width + 2.0) return;  // across a bend's two legs
-  pl.out.parked.push_back({smin + sc.w.s0, smax + sc.w.s0, lmin, lmax});
+  const bool squeezed = parked_margin(sc.r, a) < sc.r.obstacle_margin;
+  pl.out.parked.push_back({smin + sc.w.s0, smax + sc.w.s0, lmin, lmax, a.id, squeezed});
 }
 
 // The hold for actor `a` (CorridorRequest::holds), or null.

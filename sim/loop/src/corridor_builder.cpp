@@ -47,10 +47,20 @@ std::pair<double, double> lane_extent(const RoadNetwork& net, const Lane& lane, 
   return {left, right};
 }
 
-CorridorBuild build_corridor(const CorridorRequest& r) {
-  using namespace corridor;
+namespace {
+
+// One build, and the parked cars that block it at the full margin (squeeze.cpp).
+struct Attempt {
   CorridorBuild out;
+  std::vector<std::string> to_squeeze;
+};
+
+Attempt build_once(const CorridorRequest& r) {
+  using namespace corridor;
+  Attempt at;
+  CorridorBuild& out = at.out;
   out.target_speed = r.target_speed;
+  if (r.squeezed != nullptr) out.squeezed = *r.squeezed;
   const planner::Projection ep = r.path->project_near({r.ego.x, r.ego.y}, r.s_hint);
   out.ego_s = std::clamp(ep.s, 0.0, r.path->length());
   Window w = window_of(r, out.ego_s);
@@ -62,10 +72,12 @@ CorridorBuild build_corridor(const CorridorRequest& r) {
   out.lead_id = actors.lead.id;
 
   TravelLimit limit;
-  limit_at_block(r, w, iv, actors.oncoming_cuts, limit);
+  if (const std::optional<Block> b = limit_at_block(r, w, iv, actors.oncoming_cuts, limit))
+    at.to_squeeze = squeeze_candidates(r, actors, *b);
   limit_at_tight_turn(r, w, limit);
   limit_at_route_end(r, w, limit);
   limit_behind_lead(r, w, actors.lead, out, limit);
+  slow_for_squeeze(r, w, iv, actors, out);
   limit_at_light(r, w, limit);
   limit_before_pass(r, w, actors, limit, out);
   limit_before_junction(r, w, actors.lead, limit);
@@ -73,7 +85,21 @@ CorridorBuild build_corridor(const CorridorRequest& r) {
   out.stop = limit.stop;
 
   offset_sides(r, w, iv, out);
-  return out;
+  line_up_for_squeeze(r, w, iv, actors, out);
+  return at;
+}
+
+}  // namespace
+
+CorridorBuild build_corridor(const CorridorRequest& r) {
+  Attempt first = build_once(r);
+  if (first.to_squeeze.empty()) return std::move(first.out);
+  // Parked cars close the corridor at the full margin: build again with them squeezed.
+  std::vector<std::string> squeezed = first.out.squeezed;
+  squeezed.insert(squeezed.end(), first.to_squeeze.begin(), first.to_squeeze.end());
+  CorridorRequest again = r;
+  again.squeezed = &squeezed;
+  return std::move(build_once(again).out);
 }
 
 std::vector<std::pair<double, double>> road_extents(const CorridorRequest& r, double step) {

@@ -9,9 +9,9 @@
 
 namespace sim::corridor {
 
-void limit_at_block(const CorridorRequest& r, Window& w, const Extents& iv,
-                    const std::vector<std::pair<double, double>>& oncoming_cuts,
-                    TravelLimit& limit) {
+std::optional<Block> limit_at_block(const CorridorRequest& r, Window& w, const Extents& iv,
+                                    const std::vector<std::pair<double, double>>& oncoming_cuts,
+                                    TravelLimit& limit) {
   // Where the corridor is too narrow for the car, it ends; the front bumper stops before.
   const double ego_rel = w.ego_s - w.s0;
   for (const Interval& x : iv) {
@@ -21,16 +21,16 @@ void limit_at_block(const CorridorRequest& r, Window& w, const Extents& iv,
     limit.limit = std::max(0.0, block + w.s0 - w.ego_s - 0.3);
     limit.stop = TravelStop::ahead(StopReason::kBlocked, block + w.s0 - w.ego_s);
     // Narrowed there by oncoming traffic: the car waits for it to pass (not stuck).
-    for (const auto& [a, b] : oncoming_cuts) {
-      if (x.a < b && x.b > a) {
-        limit.stop.reason = StopReason::kBlockedByOncoming;
-        break;
-      }
-    }
+    const bool by_oncoming =
+        std::any_of(oncoming_cuts.begin(), oncoming_cuts.end(),
+                    [&](const auto& c) { return x.a < c.second && x.b > c.first; });
+    if (by_oncoming) limit.stop.reason = StopReason::kBlockedByOncoming;
+    const Block found{block + w.s0, x.b + w.s0, by_oncoming};
     // The corridor must still reach past the car's front.
     w.s1 = std::min(w.s1, w.s0 + std::max(block, ego_rel + w.front + 1.0));
-    return;
+    return found;
   }
+  return std::nullopt;
 }
 
 void limit_at_tight_turn(const CorridorRequest& r, const Window& w, TravelLimit& limit) {

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -83,6 +84,8 @@ BoxSpan span_on(const planner::Polyline& ref, const OrientedBox& box);
 struct ParkedSeen {
   double s0, s1;
   double lmin, lmax;
+  std::string id;
+  bool squeezed = false;  ///< passed with CorridorRequest::squeeze_margin
 };
 
 /// An oncoming vehicle predicted for the planner (or held for the ego), as it is now.
@@ -129,10 +132,30 @@ struct TravelLimit {
 void limit_before_junction(const CorridorRequest& r, const Window& w, const Lead& lead,
                            TravelLimit& limit);
 
+/// Where the corridor is too narrow for the car: its narrow piece along the path [m], and
+/// whether oncoming traffic narrows it there.
+struct Block {
+  double s0, s1;
+  bool by_oncoming;
+};
 /// Where the corridor is too narrow for the car; shortens the window past the block.
-void limit_at_block(const CorridorRequest& r, Window& w, const Extents& iv,
-                    const std::vector<std::pair<double, double>>& oncoming_cuts,
-                    TravelLimit& limit);
+std::optional<Block> limit_at_block(const CorridorRequest& r, Window& w, const Extents& iv,
+                                    const std::vector<std::pair<double, double>>& oncoming_cuts,
+                                    TravelLimit& limit);
+
+/// The margin parked car `a` is cut out with: squeeze_margin if it is squeezed.
+double parked_margin(const CorridorRequest& r, const Actor& a);
+/// The parked cars within sight that narrow `block` and are not squeezed yet (squeeze.cpp).
+std::vector<std::string> squeeze_candidates(const CorridorRequest& r, const ActorsPlaced& actors,
+                                            const Block& block);
+/// At most squeeze_speed while a squeezed car is ahead of the ego's rear within the window.
+void slow_for_squeeze(const CorridorRequest& r, const Window& w, const Extents& iv,
+                      const ActorsPlaced& actors, CorridorBuild& out);
+/// Moves out.reference (built by offset_sides) over to the middle of the gap beside the next
+/// squeezed car ahead, eased in before it and out after it, so that the plan lines up with the
+/// gap early (the lateral term pulls the plan to the reference, which may run into the car).
+void line_up_for_squeeze(const CorridorRequest& r, const Window& w, const Extents& iv,
+                         const ActorsPlaced& actors, CorridorBuild& out);
 /// Before a row of parked cars whose passing takes the oncoming lane, while the car could not
 /// pass the row before the oncoming traffic in sight arrives there and that traffic could not
 /// wait for it; the oncoming vehicles that can wait are held while the car passes

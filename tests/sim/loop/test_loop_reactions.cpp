@@ -357,5 +357,50 @@ TEST(LoopReactions, RealPlannerWaitsAtARedLightWithoutBeingStuck) {
   EXPECT_LT(v_min_red, 0.05);  // it stood there
 }
 
+// Two cars parked face to face on a two-lane road (3.2 m lanes, y from -1.6 to 4.8) at x = 40
+// leave a 2.6 m gap (y 0.2 to 2.8): with the 0.3 m margin 2.0 m of corridor, blocked for the six
+// circles (2.068 m); squeezed with 0.1 m, 2.4 m.
+FakeRun narrow_gap_run(const std::string& name, double squeeze_margin) {
+  FakeRun s = setup(name, 5.0, 90.0, 40.0);
+  s.sc.corridor = CorridorMode::kSameDirection;
+  s.sc.loop.stuck_time = 5.0;
+  s.sc.loop.squeeze_margin = squeeze_margin;
+  ParkedCar ours{"parked_0", "E0", 0, 40.0, -0.7, 4.6, 1.8, 0.0};
+  ParkedCar theirs{"parked_1", "E0", 1, 40.0, 0.5, 4.6, 1.8, 0.0};
+  s.sc.parked = {ours, theirs};
+  return s;
+}
+
+TEST(LoopReactions, RealPlannerSqueezesThroughAGapTheMarginCloses) {
+  const RoadNetwork net = fake::straight_road(120.0, 2);
+  FakeRun s = narrow_gap_run("squeeze", 0.1);
+  fake::FakeWorld world;
+  ClosedLoop loop(s.sc, net, world, s.opt);
+  const RunResult r = run(loop);
+  EXPECT_EQ(r.outcome, Outcome::kSuccess) << r.reason;
+  EXPECT_EQ(r.summary["squeezed_parked"], 2);
+  // The body passed between them (the monitor's boxes, not the circles): more than the squeeze
+  // margin, and at most the 0.35 m the gap leaves on each side of a centred 1.9 m car.
+  const double clearance = r.summary["min_clearance_m"]["parked"].get<double>();
+  EXPECT_GT(clearance, 0.1);
+  EXPECT_LE(clearance, 0.5 * (2.6 - 1.9) + 1e-6);
+  // Slowly: about the squeeze speed (5 m/s; the planner's target, not a bound) beside the cars
+  // (x 37.7 - 42.3 of the rear axle to the front bumper).
+  const Csv traj = read_csv(s.dir / "out/trajectory.csv");
+  for (size_t i = 0; i < traj.rows.size(); ++i) {
+    const double x = traj.num(i, "x");
+    if (x + kFront > 37.7 && x - 0.9 < 42.3) {
+      EXPECT_LT(traj.num(i, "v"), 5.5) << x;
+    }
+  }
+  // Without the squeeze the car stops before the gap.
+  FakeRun off = narrow_gap_run("squeeze_off", 0.3);
+  fake::FakeWorld world_off;
+  ClosedLoop loop_off(off.sc, net, world_off, off.opt);
+  const RunResult r_off = run(loop_off);
+  EXPECT_EQ(r_off.outcome, Outcome::kStuck) << r_off.reason;
+  EXPECT_NE(r_off.reason.find("corridor blocked"), std::string::npos) << r_off.reason;
+}
+
 }  // namespace
 }  // namespace sim

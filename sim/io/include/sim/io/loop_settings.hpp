@@ -16,9 +16,14 @@ struct LoopSettings {
   double plan_period = 0.1;      ///< [s] between planner calls (and SUMO steps)
   double ego_step = 0.01;        ///< [s] integration step of the ego
   double obstacle_margin = 0.3;  ///< parked cars' footprints are inflated by this [m]
-  double stuck_time = 10.0;      ///< no progress for this long ends the run as stuck [s]
-  int max_failed_cycles = 10;    ///< this many planner failures in a row: planner_failure
-  double goal_tolerance = 1.0;   ///< the goal counts as reached this close before it [m]
+  /// Where the margin closes the corridor beside parked cars, they are passed with this one,
+  /// at most at squeeze_speed (CorridorRequest::squeeze_margin) [m]; at least obstacle_margin:
+  /// never.
+  double squeeze_margin = 0.1;
+  double squeeze_speed = 5.0;   ///< [m/s]
+  double stuck_time = 10.0;     ///< no progress for this long ends the run as stuck [s]
+  int max_failed_cycles = 10;   ///< this many planner failures in a row: planner_failure
+  double goal_tolerance = 1.0;  ///< the goal counts as reached this close before it [m]
   /// Oncoming traffic's last predicted box reaches this long further along its path, so that no
   /// plan ends where it arrives just after the horizon (PredictionMargins::terminal) [s]. Off by
   /// default: with 3 s, plans waited at junctions for oncoming cars they had room to turn before

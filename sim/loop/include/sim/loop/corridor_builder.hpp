@@ -50,7 +50,14 @@ struct CorridorRequest {
   /// (PredictionMargins::terminal) [s].
   double oncoming_terminal = 0.0;
   double obstacle_margin = 0.3;  ///< parked footprints inflated by this [m]
-  double min_width = 3.0;        ///< a corridor narrower than this is blocked [m]
+  /// Where parked cars block the corridor at obstacle_margin, they are passed with this margin
+  /// instead, at most at squeeze_speed, as a careful driver squeezes through a narrow gap
+  /// (squeeze.cpp) [m]; < 0 or >= obstacle_margin: never.
+  double squeeze_margin = -1.0;
+  double squeeze_speed = 5.0;  ///< the target speed while a squeezed car is ahead [m/s]
+  /// The parked cars squeezed so far (the last build's CorridorBuild::squeezed; null: none).
+  const std::vector<std::string>* squeezed = nullptr;
+  double min_width = 3.0;  ///< a corridor narrower than this is blocked [m]
   /// A junction passage tighter than this (RoutePath::turns) is blocked [m]; 0: no check.
   double min_turn_radius = 0.0;
   std::vector<Actor> actors;
@@ -92,6 +99,9 @@ struct CorridorBuild {
   /// Oncoming vehicles to hold for the ego while it passes a row of parked cars in their lane
   /// (limit_before_pass).
   std::vector<TrafficHold> holds;
+  /// The parked cars passed with CorridorRequest::squeeze_margin: the request's and those that
+  /// blocked this build at the full margin.
+  std::vector<std::string> squeezed;
 };
 
 /// Lateral extent of the corridor around a lane's centre line: (left, right) offsets [m].

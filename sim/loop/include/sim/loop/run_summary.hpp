@@ -20,6 +20,7 @@ struct RunStats {
   int cutoff_feasible = 0;  ///< cycles the wall clock ended, with a feasible iterate
   int cutoff_none = 0;      ///< ... without one
   int retried_cycles = 0;   ///< solved cold too
+  int squeezed_parked = 0;  ///< parked cars passed with the squeeze margin
   int traffic_holds = 0;    ///< oncoming vehicles held for the ego (each hold counted once)
   std::vector<double> latency_ms, iterations;
   Clearance clearance;
