@@ -19,6 +19,8 @@ const char* to_string(KeptPlan k) {
       return "other_guess";
     case KeptPlan::kTight:
       return "tight";
+    case KeptPlan::kBendSpeed:
+      return "bend_speed";
   }
   return "?";
 }
@@ -58,6 +60,18 @@ double curve_speed(const planner::Polyline2& ref, planner::Point2 p, double behi
     if (la * lb * lc > 1e-9) kmax = std::max(kmax, std::abs(2.0 * cross) / (la * lb * lc));
   }
   return kmax > 1e-6 ? std::sqrt(centri_max / kmax) : INFINITY;
+}
+
+double bend_rescue_speed(const planner::PlanningProblem& p, double centri_acc_max) {
+  // Half the limit: at the full limit the rescue still ended infeasible before the bends of
+  // hersfeld_passable-45 and -80 (4.2 and 3.9 m/s), at half of it both solved (3.0, 2.7 m/s).
+  constexpr double kShare = 0.5;
+  constexpr double kBehind = 5.0;  // [m]
+  constexpr double kLower = 0.9;   // a cap above 90 % of the target is no different problem
+  const double reach = std::max(p.start.v, p.target_speed) * p.horizon;
+  const double v =
+      curve_speed(p.reference, {p.start.x, p.start.y}, kBehind, reach, kShare * centri_acc_max);
+  return v < kLower * p.target_speed ? v : INFINITY;
 }
 
 bool plan_ends_slow(const PlanResult& r, const planner::PlanningProblem& p, bool has_lead,
@@ -113,6 +127,15 @@ RescueTrigger RescuePolicy::trigger(const PlanResult& r, const planner::Planning
   return RescueTrigger::kStalled;
 }
 
+std::optional<planner::PlanningProblem> RescuePolicy::slowed_for_bend(
+    const planner::PlanningProblem& p) const {
+  const double v = bend_rescue_speed(p, centri_acc_max_);
+  if (!std::isfinite(v)) return std::nullopt;
+  planner::PlanningProblem slow = p;
+  slow.target_speed = v;
+  return slow;
+}
+
 KeptPlan RescuePolicy::merge(PlanResult* r, PlanResult cold, RescueTrigger why) {
   const double both_ms = r->timing.total_ms + cold.timing.total_ms;
   const int both_it = r->iterations + cold.iterations;
@@ -157,6 +180,10 @@ PlannedCycle Replanner::plan(const planner::PlanningProblem& p, bool has_lead, d
     absorb(other_guess_(p, nullptr, 0.0), KeptPlan::kOtherGuess, &out);
   if (failed() && tight != nullptr && !tight->moving_obstacles.empty())
     absorb(rescue_(*tight, nullptr, 0.0), KeptPlan::kTight, &out);
+  if (failed()) {
+    if (const auto slow = policy_.slowed_for_bend(p))
+      absorb(rescue_(*slow, nullptr, 0.0), KeptPlan::kBendSpeed, &out);
+  }
   policy_.record_progress(t, s_ego);
   return out;
 }

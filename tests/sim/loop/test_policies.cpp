@@ -173,6 +173,63 @@ TEST(Replanner, WithPredictedTrafficAFailedCycleTriesTheOtherGuessThenTheTightMa
   }
 }
 
+// A problem whose reference runs straight along +x from x = -10 to x = bend_x, then turns left
+// on a quarter circle of radius R; start at the origin with speed v.
+planner::PlanningProblem bend_problem(double bend_x, double R, double v, double target) {
+  planner::PlanningProblem p = problem(0.0, v, target);
+  p.reference.clear();
+  for (double x = -10.0; x < bend_x; x += 0.5) p.reference.push_back({x, 0.0});
+  const int n = static_cast<int>(std::ceil(0.5 * M_PI * R / 0.1));  // 0.1 m chords
+  for (int i = 0; i <= n; ++i) {
+    const double phi = 0.5 * M_PI * i / n;
+    p.reference.push_back({bend_x + R * std::sin(phi), R - R * std::cos(phi)});
+  }
+  return p;
+}
+
+TEST(BendRescueSpeed, HalfTheCentripetalLimitOnTheSharpestBendWithinReach) {
+  // A bend of radius 10 m 20 m ahead, within the plan's reach at 8 m/s (48 m): v^2 / R equals
+  // half of kCentri (2 m/s^2), v = sqrt(10) m/s.
+  EXPECT_NEAR(bend_rescue_speed(bend_problem(20.0, 10.0, 0.0, 8.0), kCentri), std::sqrt(10.0),
+              0.05);
+  // A target of 3.4 m/s (reach 20.4 m) is below sqrt(10) / 0.9: no slower problem to solve.
+  EXPECT_TRUE(std::isinf(bend_rescue_speed(bend_problem(20.0, 10.0, 3.4, 3.4), kCentri)));
+  // With a 2 s horizon the plan reaches 16 m at 8 m/s: the bend 20 m ahead is beyond it.
+  planner::PlanningProblem short_horizon = bend_problem(20.0, 10.0, 0.0, 8.0);
+  short_horizon.horizon = 2.0;
+  EXPECT_TRUE(std::isinf(bend_rescue_speed(short_horizon, kCentri)));
+  EXPECT_TRUE(std::isinf(bend_rescue_speed(problem(0.0, 5.0, 8.0), kCentri)));
+  // A gentler bend (R = 40 m) allows sqrt(40) = 6.3 m/s, below 90 % of a 9 m/s target.
+  EXPECT_NEAR(bend_rescue_speed(bend_problem(20.0, 40.0, 0.0, 9.0), kCentri), std::sqrt(40.0), 0.1);
+}
+
+TEST(Replanner, ACycleNoRescueSolvedIsSolvedAtTheBendsSpeed) {
+  // Scripted planners that log the target speed they were given and solve only below 4 m/s.
+  std::vector<double> targets;
+  const PlanFunction slow_only = [&](const planner::PlanningProblem& p, const planner::WarmStart*,
+                                     double) {
+    targets.push_back(p.target_speed);
+    return p.target_speed < 4.0 ? cruise(0.0, 2.0, false) : failed(false);
+  };
+  Replanner rp(slow_only, slow_only, RescuePolicy(StallCheck{}, kFront, kCentri), slow_only);
+  const planner::PlanningProblem p = bend_problem(20.0, 10.0, 0.0, 8.0);
+  const PlannedCycle c = rp.plan(p, false, 1.0, 0.0);
+  ASSERT_EQ(targets.size(), 2u);  // the cycle's solve (infeasible: no cold rescue), then this
+  EXPECT_DOUBLE_EQ(targets[0], 8.0);
+  EXPECT_NEAR(targets[1], std::sqrt(10.0), 0.05);
+  EXPECT_EQ(c.kept, KeptPlan::kBendSpeed);
+  EXPECT_STREQ(to_string(c.kept), "bend_speed");
+  EXPECT_EQ(c.result.status, PlanStatus::kOptimal);
+  EXPECT_EQ(c.result.iterations, 7 + 4);
+  EXPECT_EQ(c.retry_iterations, 4);
+  // A cycle that its own solve solved is not re-solved.
+  targets.clear();
+  planner::PlanningProblem slow = p;
+  slow.target_speed = 3.0;
+  EXPECT_EQ(rp.plan(slow, false, 1.1, 0.0).kept, KeptPlan::kNotRetried);
+  EXPECT_EQ(targets.size(), 1u);
+}
+
 TEST(RescuePolicy, AStalledWarmPlanIsSolvedColdAndTheBetterKept) {
   RescuePolicy policy(StallCheck{}, kFront, kCentri);
   // The ego has stood at s = 0 for the whole 2 s window and the warm plan stands too, although

@@ -6,6 +6,7 @@
 
 #include <deque>
 #include <functional>
+#include <optional>
 #include <utility>
 
 #include "planner/types.hpp"
@@ -21,9 +22,10 @@ using PlanFunction = std::function<planner::PlanResult(
 /// Why a cycle is re-solved cold: the warm solve failed, a cold solve ran out of iterations
 /// without a feasible iterate (the rescue's budget is larger), or the plan stalled.
 enum class RescueTrigger { kNone, kWarmFailed, kColdTimedOut, kStalled };
-/// Which plan a re-solved cycle kept ("", "warm", "cold", "other_guess", "tight": the `kept`
-/// column of cycles.csv; the last two are the rescues of Replanner::plan with moving obstacles).
-enum class KeptPlan { kNotRetried, kWarm, kCold, kOtherGuess, kTight };
+/// Which plan a re-solved cycle kept ("", "warm", "cold", "other_guess", "tight", "bend_speed":
+/// the `kept` column of cycles.csv; "other_guess" and "tight" are the rescues of Replanner::plan
+/// with moving obstacles, "bend_speed" its rescue before a bend).
+enum class KeptPlan { kNotRetried, kWarm, kCold, kOtherGuess, kTight, kBendSpeed };
 const char* to_string(KeptPlan k);
 
 /// The speed the road's curvature allows near a point of the reference: the largest three-point
@@ -31,6 +33,12 @@ const char* to_string(KeptPlan k);
 /// `ahead` metres after it, against the centripetal limit (infinite on a straight).
 double curve_speed(const planner::Polyline2& ref, planner::Point2 p, double behind, double ahead,
                    double centri_max);
+
+/// The target speed of the bend-speed rescue: the speed that half the centripetal limit allows
+/// on the sharpest part of p's reference within the plan's reach (5 m behind the start to
+/// max(start speed, target speed) * horizon ahead), if that is below 90 % of p's target speed;
+/// otherwise infinity (no rescue: the bend does not ask for a slower plan).
+double bend_rescue_speed(const planner::PlanningProblem& p, double centri_acc_max);
 
 /// A plan ending below 30 % of the target speed with no lead vehicle ahead and no travel limit
 /// within 10 m of where it ends, unless slow for a bend: the stall rule that catches a car that
@@ -57,6 +65,9 @@ class RescuePolicy {
   /// Keeps `cold` in *r if it has a trajectory and the warm one failed or is worse; *r then
   /// counts both solves' iterations and time.
   KeptPlan merge(planner::PlanResult* r, planner::PlanResult cold, RescueTrigger why);
+  /// p with its target speed lowered to bend_rescue_speed(), or nothing if the bends within
+  /// reach ask for no slower plan.
+  std::optional<planner::PlanningProblem> slowed_for_bend(const planner::PlanningProblem& p) const;
   /// The ego's progress, after each cycle.
   void record_progress(double t, double s_ego) { progress_.emplace_back(t, s_ego); }
 
@@ -110,7 +121,13 @@ class Replanner {
   /// with the moving obstacles' tight margins, PredictionMargins::tight(); may be null) from
   /// the rescue's guess: where the predicted traffic leaves no plan with the full margins (a car
   /// turning past a waiting ego, hersfeld_passable-3), the ego gets a plan that keeps clear of
-  /// the vehicles themselves instead of driving the rest of an old plan that does not.
+  /// the vehicles themselves instead of driving the rest of an old plan that does not. A cycle
+  /// still without a plan is solved cold once more with the target speed lowered for the bend
+  /// within reach (RescuePolicy::slowed_for_bend; any plan of that problem is one of p's, whose
+  /// constraints are the same): where the target speed carries the iterates through a sharp
+  /// bend, Ipopt ends at a point of local infeasibility or runs out of iterations although the
+  /// problem is feasible (hersfeld_passable-45, -71, -80: optimal in 11-17 iterations at the
+  /// lowered speed).
   PlannedCycle plan(const planner::PlanningProblem& p, bool has_lead, double t, double s_ego,
                     const planner::PlanningProblem* tight = nullptr);
   /// The warm start the last plan() offered (null: a cold start).
