@@ -34,13 +34,16 @@ constexpr double kStopRamp = 0.5;
 // back, the held car's cut-out left no room to steer back in: hersfeld_passable-63) [m/s^2, m].
 constexpr double kYieldDecel = 2.0;
 constexpr double kMergeRoom = 10.0;
+constexpr double kPastJunction = 1.0;  // [m]
 // The decision is taken within this of where the car would have to start braking for the place
 // to wait [m].
 constexpr double kDecideWithin = 10.0;
 
-// The row ahead whose passing takes the oncoming lane, [s0, s1] on the path; s1 < s0: none.
+// A row ahead whose passing takes the oncoming lane, [s0, s1] on the path, and where the next
+// car on the right after it begins (`next_s0`, infinite: none in sight).
 struct Row {
   double s0 = 0.0, s1 = -1.0;
+  double next_s0 = INFINITY;
 };
 
 // A parked car on the ego's side: its centre right of half the ego lane's half width.
@@ -52,29 +55,26 @@ bool takes_oncoming_lane(const CorridorRequest& r, const ParkedSeen& p, double l
          lane_half - p.lmax < r.vehicle.width + 2.0 * r.obstacle_margin;
 }
 
-// The first row ahead (of cars on the right, less than kBay apart) that takes the oncoming lane,
-// not yet passed by the ego's rear bumper; `next_s0` receives where the next car on the right
-// after it begins (infinite: none in sight).
-Row row_ahead(const CorridorRequest& r, const Window& w, std::vector<ParkedSeen> parked,
-              double lane_half, double* next_s0) {
+// The rows ahead (of cars on the right, less than kBay apart), in order, each beginning with a
+// car that takes the oncoming lane, not yet passed by the ego's rear bumper.
+std::vector<Row> rows_ahead(const CorridorRequest& r, const Window& w,
+                            std::vector<ParkedSeen> parked, double lane_half) {
   std::sort(parked.begin(), parked.end(),
             [](const ParkedSeen& a, const ParkedSeen& b) { return a.s0 < b.s0; });
   const double rear = w.ego_s - r.vehicle.rear_overhang;
-  Row row;
-  *next_s0 = INFINITY;
+  std::vector<Row> rows;
+  bool open = false;  // the last row may still grow
   for (const ParkedSeen& p : parked) {
     if (!on_the_right(p, lane_half)) continue;
-    if (row.s1 >= row.s0) {
-      if (p.s0 - row.s1 > kBay) {
-        *next_s0 = p.s0;
-        break;
-      }
-      row.s1 = std::max(row.s1, p.s1);
-    } else if (p.s1 > rear && takes_oncoming_lane(r, p, lane_half)) {
-      row = {p.s0, p.s1};
+    if (open && p.s0 - rows.back().s1 <= kBay) {
+      rows.back().s1 = std::max(rows.back().s1, p.s1);
+      continue;
     }
+    if (open) rows.back().next_s0 = p.s0;
+    open = p.s1 > rear && takes_oncoming_lane(r, p, lane_half);
+    if (open) rows.push_back({p.s0, p.s1});
   }
-  return row;
+  return rows;
 }
 
 // Time to drive `d` metres from speed v0, accelerating at kPassAccel up to v_max [s].
@@ -95,13 +95,29 @@ bool junction_between(const RoutePath& path, double a, double b) {
   return false;
 }
 
+// Where a held vehicle's front waits: the car's length and kMergeRoom past the row's end, or,
+// where that place is in a junction or within 5 m of one, kPastJunction past the junction, on the
+// oncoming vehicle's lane before it enters the junction (a row that ends before a junction
+// holds its oncoming traffic on the far side: every plan of berlin_passable-14, committed to its
+// 50 m row before a junction when the oncoming car came into sight, ended infeasible beside the
+// row).
+double hold_place(const RoutePath& path, double row_end, double length) {
+  double wait_s = row_end + length + kMergeRoom;
+  for (const PathPiece& p : path.pieces()) {  // in order along the path: a junction's lanes too
+    if (p.lane->internal && p.s0 < wait_s + 5.0 && p.s0 + p.length > row_end)
+      wait_s = std::max(wait_s, p.s0 + p.length + kPastJunction);
+  }
+  return wait_s;
+}
+
 // The decision before `row` (see limit_before_pass): false where the car waits (the limit
 // lowered), else true with the vehicles to hold added to `to_hold`. Nothing is decided where the
-// car stops before the row for another reason, is still far from it, the row is at a junction or
-// short enough for the planner to judge; then the vehicles held already stay held.
+// car stops before the row for another reason, is still far from it, the row begins at a
+// junction or is short enough for the planner to judge; then the vehicles held already stay
+// held. A vehicle in `placed` (held for a row before this one) is not decided again.
 bool decide_pass(const CorridorRequest& r, const Window& w, const ActorsPlaced& actors,
-                 const Row& row, double next_s0, double wait_s, TravelLimit& limit,
-                 std::vector<const OncomingSeen*>* to_hold) {
+                 const Row& row, double wait_s, const std::vector<TrafficHold>& placed,
+                 TravelLimit& limit, std::vector<const OncomingSeen*>* to_hold) {
   const RoutePath& path = *r.path;
   const double front = w.ego_s + w.front, hold = row.s0 - kHoldBack;
   // Stopped before the row for another reason (a light, a lead vehicle): nothing to decide.
@@ -113,10 +129,10 @@ bool decide_pass(const CorridorRequest& r, const Window& w, const ActorsPlaced& 
   // Decided on the approach, not from afar: a limit for a car 170 m away, 50 m before the row,
   // slowed the ego early and changed what it met later (hersfeld_passable-62).
   if (hold - front > stop + kDecideWithin) return true;
-  // Only on a street between junctions: one at the row's start (the ego turning in) or end is
-  // the planner's, against the traffic it predicts (hersfeld_passable-5: oncoming cars that
-  // queue at their light beside the row were taken as coming, and the ego waited for good).
-  if (junction_between(path, hold - 5.0, wait_s + 5.0)) return true;
+  // Not where the row begins at a junction (the ego turning in): that is the planner's, against
+  // the traffic it predicts (hersfeld_passable-5: oncoming cars that queue at their light beside
+  // the row were taken as coming, and the ego waited for good).
+  if (junction_between(path, hold - 5.0, row.s1)) return true;
   // Back in its lane when its rear bumper is 1 m past the row's end (its rear axle at back_s).
   const double back_s = row.s1 + r.vehicle.rear_overhang + 1.0;
   const double t_clear = time_to_cover(back_s - w.ego_s, v, r.target_speed);
@@ -129,9 +145,13 @@ bool decide_pass(const CorridorRequest& r, const Window& w, const ActorsPlaced& 
   // Not where the held car would stand beside the next parked car, which would leave the ego no
   // way (berlin_passable-53, with a row seen only as far as the window reached), nor beyond sight.
   const double held_end = wait_s + 6.0;  // its 5 m and the margins
-  const bool may_hold = next_s0 > held_end && held_end < std::min(path.length(), w.ego_s + kSight);
+  const bool may_hold =
+      row.next_s0 > held_end && held_end < std::min(path.length(), w.ego_s + kSight);
   for (const OncomingSeen& o : actors.oncoming) {
     if (o.held || o.speed < 0.5) continue;  // held already; standing (cut out of the corridor)
+    if (std::any_of(placed.begin(), placed.end(),
+                    [&](const TrafficHold& h) { return h.id == o.id; }))
+      continue;  // held for a row before this one
     if (o.lateral <= 0.0 || o.s + 0.5 * o.length < front) continue;  // on our right; passed us
     const double nose = o.s - 0.5 * o.length;
     const double t_arrive = (nose - (back_s + w.front)) / o.speed;
@@ -165,20 +185,28 @@ void limit_before_pass(const CorridorRequest& r, const Window& w, const ActorsPl
   if (actors.oncoming.empty() || actors.parked.empty()) return;
   const RoutePath& path = *r.path;
   const double lane_half = 0.5 * path.pieces()[path.piece_at(w.ego_s)].lane->width;
-  double next_s0 = INFINITY;
-  const Row row = row_ahead(r, w, actors.parked, lane_half, &next_s0);
-  if (row.s1 < row.s0) return;  // no row ahead: a held vehicle drives on
   const double front = w.ego_s + w.front;
-  const double wait_s = row.s1 + r.vehicle.length + kMergeRoom;  // a held vehicle's front
-  // A vehicle held already keeps waiting until the ego's rear has passed the row, whatever the
-  // rest of the row now looks like (with two of its three cars passed, the row was short and
-  // the held car was let go into the ego beside the third: berlin_passable-53).
-  std::vector<const OncomingSeen*> to_hold;
+  // Every row ahead is decided, in order, until one makes the ego wait: a row that begins
+  // 22 m after the one the ego passes was decided only once the first was behind it, when the
+  // ego was long committed to it and the oncoming car too close to be held (berlin_passable-14).
+  const std::vector<Row> rows = rows_ahead(r, w, actors.parked, lane_half);
+  std::vector<double> wait_s;  // each row's place for a held vehicle's front
+  for (const Row& row : rows) wait_s.push_back(hold_place(path, row.s1, r.vehicle.length));
+  // A vehicle held already keeps waiting until the ego's rear has passed the row it waits
+  // beyond (the last whose place is not beyond it), whatever the rest of the row now looks like
+  // (with two of its three cars passed, the row was short and the held car was let go into the
+  // ego beside the third: berlin_passable-53).
+  std::vector<std::vector<const OncomingSeen*>> to_hold(rows.size());
   for (const OncomingSeen& o : actors.oncoming) {
-    if (o.held && o.s + 0.5 * o.length >= front) to_hold.push_back(&o);
+    if (rows.empty() || !o.held || o.s + 0.5 * o.length < front) continue;
+    size_t k = 0;
+    while (k + 1 < rows.size() && wait_s[k + 1] <= o.s - 0.5 * o.length + 1.0) ++k;
+    to_hold[k].push_back(&o);
   }
-  if (decide_pass(r, w, actors, row, next_s0, wait_s, limit, &to_hold))
-    hold_at(path, wait_s, lane_half, to_hold, out);
+  for (size_t k = 0; k < rows.size(); ++k) {
+    if (!decide_pass(r, w, actors, rows[k], wait_s[k], out.holds, limit, &to_hold[k])) return;
+    hold_at(path, wait_s[k], lane_half, to_hold[k], out);
+  }
 }
 
 }  // namespace sim::corridor

@@ -151,6 +151,66 @@ TEST(PassGap, AHeldVehicleIsCutOutWhereItWillStandAndStaysHeld) {
   }
 }
 
+// make_street's street with the parked cars centred at `pos` instead.
+Street street_with_parked(double s, double v, const std::vector<double>& pos, const Actor& o) {
+  Street st = make_street(s, v, {o});
+  st.req.actors = {o};
+  for (double p : pos) st.req.actors.push_back(parked_at(st.net, p));
+  return st;
+}
+
+TEST(PassGap, ARowThatEndsBeforeAJunctionHoldsOncomingTrafficPastTheJunction) {
+  // The row moved to s 59.4 - 72.6 (cars at 62 and 70): the car's length and 10 m past its end
+  // (87.5) is in the junction J10. Where the junction's lanes end on the path (from the map):
+  const Street map = make_street(47.0, 0.0, {});
+  double junction_end = -1.0;
+  for (const PathPiece& p : map.path.pieces()) {
+    if (p.lane->internal && p.s0 > 80.0 && junction_end < 0.0) junction_end = p.s0 + p.length;
+  }
+  ASSERT_GT(junction_end, 87.5 - 5.0);
+  const double place = junction_end + 1.0;
+  // Standing at s = 47 (front 51), 4.4 m behind the place to wait (55.4). An oncoming car at
+  // 9 m/s, its front 25 m past the place, comes to where the ego's front is once back
+  // (74.5 + 4.0) sooner than the pass from here (27.5 m of the rear axle from standstill:
+  // 6.06 s) and its 1 s margin, and needs 20.25 m + 1 m to stop: held at the place, in its lane;
+  // the ego passes.
+  const double nose = place + 25.0;
+  ASSERT_LT((nose - 78.5) / 9.0, 6.06 + 1.0);
+  Street st = street_with_parked(47.0, 0.0, {62.0, 70.0}, oncoming_at(3.5 + nose + 2.5, 9.0));
+  const CorridorBuild c = build_corridor(st.req);
+  EXPECT_LT(c.max_travel, 0.0);
+  ASSERT_EQ(c.holds.size(), 1u);
+  EXPECT_NEAR(c.holds[0].x, 3.5 + place, 0.05);
+  EXPECT_NEAR(c.holds[0].y, 1.75, 0.05);
+  // 15 m past the place it cannot stop there: the ego waits before the row.
+  Street close =
+      street_with_parked(47.0, 0.0, {62.0, 70.0}, oncoming_at(3.5 + place + 15.0 + 2.5, 9.0));
+  const CorridorBuild f = build_corridor(close.req);
+  EXPECT_NEAR(f.max_travel, 59.4 - 4.0 - 47.0, 1e-6);
+  EXPECT_EQ(f.stop.reason, StopReason::kBlockedByOncoming);
+  EXPECT_TRUE(f.holds.empty());
+}
+
+TEST(PassGap, TheNextRowIsDecidedWhileTheEgoStillPassesTheFirst) {
+  // Rows at s 7.4 - 20.6 (cars at 10, 18) and 39.4 - 52.6 (cars at 42, 50), 18.8 m apart. The
+  // ego at s = 20 at 4 m/s (rear bumper 19.1: still beside the first row, committed to it);
+  // its front 11.4 m behind the second row's place to wait (35.4), more than it needs to stop
+  // (4 + 2 m). An oncoming car at 9 m/s, its front at s 70, would meet it beside the second row:
+  // it comes to where the ego's front is once back (52.6 + 1.9 + 4.0) in 1.3 s, sooner than the
+  // pass (34.5 m from 4 m/s: 4.6 s) and its margin, and cannot stop before its place (67.5).
+  Street st = street_with_parked(20.0, 4.0, {10.0, 18.0, 42.0, 50.0}, oncoming_at(76.0, 9.0));
+  const CorridorBuild c = build_corridor(st.req);
+  EXPECT_NEAR(c.max_travel, 39.4 - 4.0 - 20.0, 1e-6);
+  EXPECT_EQ(c.stop.reason, StopReason::kBlockedByOncoming);
+  EXPECT_TRUE(c.holds.empty());
+  // Far enough to be held (front at s 100: 32.5 m to its place): held there, the ego passes.
+  Street far = street_with_parked(20.0, 4.0, {10.0, 18.0, 42.0, 50.0}, oncoming_at(106.0, 9.0));
+  const CorridorBuild h = build_corridor(far.req);
+  EXPECT_LT(h.max_travel, 0.0);
+  ASSERT_EQ(h.holds.size(), 1u);
+  EXPECT_NEAR(h.holds[0].x, 3.5 + 52.6 + 4.9 + 10.0, 1e-6);
+}
+
 TEST(Prediction, TheLastBoxReachesOnAlongTheOncomingPath) {
   Street st = make_street(15.0, 0.0, {});
   const Actor a = oncoming_at(73.5, 9.0);  // path s 70
