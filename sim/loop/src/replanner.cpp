@@ -168,6 +168,7 @@ PlannedCycle Replanner::plan(const planner::PlanningProblem& p, bool has_lead, d
   // cycles).
   out.elapsed_s = memory_.elapsed(t);
   out.result = cycle_(p, memory_.offer(), out.elapsed_s);
+  const bool cycle_warm = out.result.warm_started;
   const RescueTrigger why = policy_.trigger(out.result, p, has_lead, t, s_ego);
   if (why != RescueTrigger::kNone) {
     PlanResult cold = rescue_(p, nullptr, 0.0);
@@ -180,7 +181,11 @@ PlannedCycle Replanner::plan(const planner::PlanningProblem& p, bool has_lead, d
     absorb(other_guess_(p, nullptr, 0.0), KeptPlan::kOtherGuess, &out);
   if (failed() && tight != nullptr && !tight->moving_obstacles.empty())
     absorb(rescue_(*tight, nullptr, 0.0), KeptPlan::kTight, &out);
-  if (failed()) {
+  // Only for a cycle that had no warm start (a start from standstill, or after a second of
+  // failures): with one, the failed cycle drives the rest of the previous plan and the warm
+  // plans that follow recover, where a slower plan kept instead changed the approach to the bend
+  // and the runs ended stuck or planner_failure (hersfeld_passable-2, -8).
+  if (failed() && !cycle_warm) {
     if (const auto slow = policy_.slowed_for_bend(p))
       absorb(rescue_(*slow, nullptr, 0.0), KeptPlan::kBendSpeed, &out);
   }

@@ -228,6 +228,21 @@ TEST(Replanner, ACycleNoRescueSolvedIsSolvedAtTheBendsSpeed) {
   slow.target_speed = 3.0;
   EXPECT_EQ(rp.plan(slow, false, 1.1, 0.0).kept, KeptPlan::kNotRetried);
   EXPECT_EQ(targets.size(), 1u);
+  // A warm solve that fails is rescued cold at the target speed only: the cycle then drives the
+  // rest of the previous plan.
+  std::vector<double> warm_targets;
+  const PlanFunction warm_fails = [&](const planner::PlanningProblem& q, const planner::WarmStart*,
+                                      double) {
+    warm_targets.push_back(q.target_speed);
+    return failed(true);
+  };
+  Replanner warm(warm_fails, slow_only, RescuePolicy(StallCheck{}, kFront, kCentri), slow_only);
+  targets.clear();
+  const PlannedCycle w = warm.plan(p, false, 1.0, 0.0);
+  EXPECT_EQ(warm_targets, (std::vector<double>{8.0}));
+  EXPECT_EQ(targets, (std::vector<double>{8.0}));  // the cold rescue
+  EXPECT_FALSE(planner::has_trajectory(w.result.status));
+  EXPECT_EQ(w.kept, KeptPlan::kWarm);
 }
 
 TEST(RescuePolicy, AStalledWarmPlanIsSolvedColdAndTheBetterKept) {

@@ -122,12 +122,12 @@ class Replanner {
   /// the rescue's guess: where the predicted traffic leaves no plan with the full margins (a car
   /// turning past a waiting ego, hersfeld_passable-3), the ego gets a plan that keeps clear of
   /// the vehicles themselves instead of driving the rest of an old plan that does not. A cycle
-  /// still without a plan is solved cold once more with the target speed lowered for the bend
-  /// within reach (RescuePolicy::slowed_for_bend; any plan of that problem is one of p's, whose
-  /// constraints are the same): where the target speed carries the iterates through a sharp
-  /// bend, Ipopt ends at a point of local infeasibility or runs out of iterations although the
-  /// problem is feasible (hersfeld_passable-45, -71, -80: optimal in 11-17 iterations at the
-  /// lowered speed).
+  /// that had no warm start and is still without a plan is solved cold once more with the target
+  /// speed lowered for the bend within reach (RescuePolicy::slowed_for_bend; any plan of that
+  /// problem is one of p's, whose constraints are the same): where the target speed carries the
+  /// iterates through a sharp bend, Ipopt ends at a point of local infeasibility or runs out of
+  /// iterations although the problem is feasible (hersfeld_passable-45, -71, -80: optimal in 11-17
+  /// iterations at the lowered speed).
   PlannedCycle plan(const planner::PlanningProblem& p, bool has_lead, double t, double s_ego,
                     const planner::PlanningProblem* tight = nullptr);
   /// The warm start the last plan() offered (null: a cold start).
