@@ -4,9 +4,10 @@
 # solve (the cycle's and the rescue's) accelerated the iterates through the bend, and Ipopt ran
 # out of iterations with the plan's end outside the corridor: ten failures in a row ended the
 # run `planner_failure` at 46 s. The problem is feasible (its optimum at 3-5 m/s target speed
-# is found in 10-12 iterations); the replanner now solves a cycle that no other rescue solved
-# once more with the target speed lowered to the speed the bend allows at half the centripetal
-# limit (bend_rescue_speed, sim/loop/src/replanner.cpp), and the ego reaches its goal at 68.5 s.
+# is found in 10-12 iterations); the replanner now solves a cycle without a warm start that no
+# other rescue solved once more with the target speed lowered to the speed the bend allows at
+# half the centripetal limit (bend_rescue_speed, sim/loop/src/replanner.cpp), and the ego
+# reaches its goal at 68.5 s.
 # Drawn by `testbed draw` from family hersfeld_passable, seed 71 (attempt 1): route 187.785 m over 4 edges, 0 parked cars, sharpest turn 12.751 m (car 4.893 m).
 name: real_hersfeld_bend_after_wait
 map: ../maps/real_bad_hersfeld.net.xml
