@@ -8,6 +8,8 @@
 # prints the table of outcome, latency and iterations per scenario and writes the README's
 # tables (scripts/bench_tables.py -> tables.md).
 # Results go to results/bench_<time>/ (results/latest_bench points at the newest).
+# BENCH_RENDER=0 skips step 2's images (the figures do not depend on them; drawing them takes
+# most of the step's time).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install_deps.sh
@@ -16,10 +18,12 @@ out="results/bench_$(date -u +%Y%m%d_%H%M%S)"
 mkdir -p "$out/runs"
 # Iterations without a wall-clock cutoff, so that they do not depend on the machine's load.
 ./build/sim/planner_bench --out "$out/planner_bench" --render --budget-ms 0 "$@"
+render=(--render)
+[ "${BENCH_RENDER:-1}" = 0 ] && render=()
 for s in scenarios/*.yaml; do
   name=$(basename "$s" .yaml)
   # Exit code 1 (another outcome than expected) is a result, not a failure of the job.
-  ./build/sim/testbed run "$s" --out "$out/runs/$name" --render --record-problems > "$out/runs/$name.log" 2>&1 || true
+  ./build/sim/testbed run "$s" --out "$out/runs/$name" "${render[@]}" --record-problems > "$out/runs/$name.log" 2>&1 || true
   tail -n 2 "$out/runs/$name.log"
 done
 echo
