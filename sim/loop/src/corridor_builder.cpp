@@ -77,7 +77,8 @@ Attempt build_once(const CorridorRequest& r) {
   limit_at_tight_turn(r, w, limit);
   limit_at_route_end(r, w, limit);
   limit_behind_lead(r, w, actors.lead, out, limit);
-  slow_for_squeeze(r, w, iv, actors, out);
+  const std::optional<SqueezedGap> gap = next_squeezed_gap(r, w, iv, actors);
+  if (gap) out.target_speed = std::min(out.target_speed, r.squeeze_speed);
   limit_at_light(r, w, limit);
   limit_before_pass(r, w, actors, limit, out);
   limit_before_junction(r, w, actors.lead, limit);
@@ -85,7 +86,7 @@ Attempt build_once(const CorridorRequest& r) {
   out.stop = limit.stop;
 
   offset_sides(r, w, iv, out);
-  line_up_for_squeeze(r, w, iv, actors, out);
+  if (gap) line_up_for_squeeze(*gap, out);
   return at;
 }
 

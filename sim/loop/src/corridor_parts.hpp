@@ -148,14 +148,19 @@ double parked_margin(const CorridorRequest& r, const Actor& a);
 /// The parked cars within sight that narrow `block` and are not squeezed yet (squeeze.cpp).
 std::vector<std::string> squeeze_candidates(const CorridorRequest& r, const ActorsPlaced& actors,
                                             const Block& block);
-/// At most squeeze_speed while a squeezed car is ahead of the ego's rear within the window.
-void slow_for_squeeze(const CorridorRequest& r, const Window& w, const Extents& iv,
-                      const ActorsPlaced& actors, CorridorBuild& out);
-/// Moves out.reference (built by offset_sides) over to the middle of the gap beside the next
-/// squeezed car ahead, eased in before it and out after it, so that the plan lines up with the
-/// gap early (the lateral term pulls the plan to the reference, which may run into the car).
-void line_up_for_squeeze(const CorridorRequest& r, const Window& w, const Extents& iv,
-                         const ActorsPlaced& actors, CorridorBuild& out);
+/// The nearest squeezed car ahead of the ego's rear within the window: its extent along the
+/// window and the corridor's narrowest reach beside it [m]. While there is one, the target speed
+/// is at most squeeze_speed.
+struct SqueezedGap {
+  double s0, s1;
+  double left, right;
+};
+std::optional<SqueezedGap> next_squeezed_gap(const CorridorRequest& r, const Window& w,
+                                             const Extents& iv, const ActorsPlaced& actors);
+/// Moves out.reference (built by offset_sides) over to the middle of gap g, eased in before it
+/// and out after it, so that the plan lines up with the gap early (the lateral term pulls the
+/// plan to the reference, which may run into the car).
+void line_up_for_squeeze(const SqueezedGap& g, CorridorBuild& out);
 /// Before a row of parked cars whose passing takes the oncoming lane, while the car could not
 /// pass the row before the oncoming traffic in sight arrives there and that traffic could not
 /// wait for it; the oncoming vehicles that can wait are held while the car passes

@@ -15,6 +15,10 @@ namespace sim::corridor {
 
 namespace {
 
+bool squeezes(const CorridorRequest& r) {
+  return r.squeeze_margin >= 0.0 && r.squeeze_margin < r.obstacle_margin;
+}
+
 bool squeezed(const CorridorRequest& r, const std::string& id) {
   return r.squeezed != nullptr &&
          std::find(r.squeezed->begin(), r.squeezed->end(), id) != r.squeezed->end();
@@ -23,15 +27,13 @@ bool squeezed(const CorridorRequest& r, const std::string& id) {
 }  // namespace
 
 double parked_margin(const CorridorRequest& r, const Actor& a) {
-  const bool squeezes = r.squeeze_margin >= 0.0 && r.squeeze_margin < r.obstacle_margin;
-  return squeezes && squeezed(r, a.id) ? r.squeeze_margin : r.obstacle_margin;
+  return squeezes(r) && squeezed(r, a.id) ? r.squeeze_margin : r.obstacle_margin;
 }
 
 std::vector<std::string> squeeze_candidates(const CorridorRequest& r, const ActorsPlaced& actors,
                                             const Block& block) {
   std::vector<std::string> out;
-  if (r.squeeze_margin < 0.0 || r.squeeze_margin >= r.obstacle_margin || block.by_oncoming)
-    return out;
+  if (!squeezes(r) || block.by_oncoming) return out;
   for (const ParkedSeen& p : actors.parked) {
     if (p.squeezed || p.s1 <= block.s0 || p.s0 >= block.s1) continue;
     out.push_back(p.id);
@@ -39,22 +41,13 @@ std::vector<std::string> squeeze_candidates(const CorridorRequest& r, const Acto
   return out;
 }
 
-namespace {
-
-// The corridor beside a parked car ahead, along the window [m].
-struct Gap {
-  double s0, s1;       ///< the car's extent
-  double left, right;  ///< the corridor's narrowest reach there
-};
-
-// The gap beside the nearest squeezed car ahead of the ego's rear.
-std::optional<Gap> next_squeezed_gap(const CorridorRequest& r, const Window& w, const Extents& iv,
-                                     const ActorsPlaced& actors, double len) {
-  const double rear = w.ego_s - r.vehicle.rear_overhang - w.s0;
-  std::optional<Gap> best;
+std::optional<SqueezedGap> next_squeezed_gap(const CorridorRequest& r, const Window& w,
+                                             const Extents& iv, const ActorsPlaced& actors) {
+  const double rear = w.ego_s - r.vehicle.rear_overhang - w.s0, len = w.s1 - w.s0;
+  std::optional<SqueezedGap> best;
   for (const ParkedSeen& p : actors.parked) {
     if (!p.squeezed) continue;
-    Gap g{p.s0 - w.s0, std::min(p.s1 - w.s0, len), INFINITY, -INFINITY};
+    SqueezedGap g{p.s0 - w.s0, std::min(p.s1 - w.s0, len), INFINITY, -INFINITY};
     if (g.s1 <= rear || g.s0 >= len || (best && g.s0 >= best->s0)) continue;
     for (const Interval& x : iv) {
       if (x.b <= g.s0 || x.a >= g.s1) continue;
@@ -66,25 +59,14 @@ std::optional<Gap> next_squeezed_gap(const CorridorRequest& r, const Window& w, 
   return best;
 }
 
-}  // namespace
-
-void slow_for_squeeze(const CorridorRequest& r, const Window& w, const Extents& iv,
-                      const ActorsPlaced& actors, CorridorBuild& out) {
-  if (next_squeezed_gap(r, w, iv, actors, w.s1 - w.s0))
-    out.target_speed = std::min(out.target_speed, r.squeeze_speed);
-}
-
-void line_up_for_squeeze(const CorridorRequest& r, const Window& w, const Extents& iv,
-                         const ActorsPlaced& actors, CorridorBuild& out) {
+void line_up_for_squeeze(const SqueezedGap& g, CorridorBuild& out) {
   const double len = out.window_s1 - out.window_s0;
-  const std::optional<Gap> g = next_squeezed_gap(r, w, iv, actors, len);
-  if (!g) return;
-  const double centre = 0.5 * (g->left + g->right);
+  const double centre = 0.5 * (g.left + g.right);
   // Eased in over kLineUp before the car and out after it (half a cosine: the slope at most
   // pi/2 centre/kLineUp).
   constexpr double kLineUp = 30.0, kStep = 1.0;  // [m]
   const auto shift = [&](double s) {
-    const double d = s < g->s0 ? g->s0 - s : (s > g->s1 ? s - g->s1 : 0.0);
+    const double d = s < g.s0 ? g.s0 - s : (s > g.s1 ? s - g.s1 : 0.0);
     return d >= kLineUp ? 0.0 : centre * 0.5 * (1.0 + std::cos(planner::kPi * d / kLineUp));
   };
   planner::OffsetProfile prof;
