@@ -10,6 +10,7 @@ add_library(sim_loop
   src/corridor_extents.cpp
   src/corridor_limits.cpp
   src/squeeze.cpp
+  src/line_up.cpp
   src/pass_gap.cpp
   src/corridor_sides.cpp
   src/drivable_reference.cpp

@@ -59,6 +59,7 @@ const std::vector<LoopField>& loop_fields() {
       number("obstacle_margin", 0.0, 2.0, false, " m", &LoopSettings::obstacle_margin),
       number("squeeze_margin", 0.0, 2.0, false, " m", &LoopSettings::squeeze_margin),
       number("squeeze_speed", 0.0, 50.0, true, " m/s", &LoopSettings::squeeze_speed),
+      number("squeeze_slack", 0.0, 5.0, false, " m", &LoopSettings::squeeze_slack),
       number("stuck_time", 0.0, kMaxDuration, true, " s", &LoopSettings::stuck_time),
       integer("max_failed_cycles", 1, 100000, &LoopSettings::max_failed_cycles),
       number("goal_tolerance", 0.0, 50.0, false, " m", &LoopSettings::goal_tolerance),

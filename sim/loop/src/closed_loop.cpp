@@ -163,6 +163,7 @@ CorridorBuild ClosedLoop::build_corridor_now(double* ms) {
   req.oncoming_terminal = sc_.loop.oncoming_terminal;
   req.squeeze_margin = sc_.loop.squeeze_margin;
   req.squeeze_speed = sc_.loop.squeeze_speed;
+  req.squeeze_slack = sc_.loop.squeeze_slack;
   req.squeezed = &squeezed_;
   req.min_width = 2.0 * planner::collision_circles(veh_, setup_.options.num_circles).radius + 0.2;
   req.min_turn_radius = 1.0 / setup_.limits.kappa_max(veh_);
@@ -236,13 +237,20 @@ DrivableReference ClosedLoop::drivable_reference() const {
   return DrivableReference(path_, road_extents(req, o.step), o);
 }
 
-// Only where the window has a bent sample: elsewhere the problem is the corridor builder's. The
-// travel limit, measured along the centre line, is carried over to the bent line's arc length.
+// Only where the window has a bent sample: elsewhere the problem is the corridor builder's. A
+// gap the builder lined up with is lined up with on the bent line too. The travel limit,
+// measured along the centre line, is carried over to the bent line's arc length.
 void ClosedLoop::use_drivable_reference(const CorridorBuild& cb,
                                         planner::PlanningProblem& prob) const {
   if (!drivable_.moved_within(cb.window_s0, cb.window_s1)) return;
   const bool extended = cb.window_s1 >= path_.length() - 1e-6;
-  prob.reference = drivable_.slice(cb.window_s0, cb.window_s1);
+  if (cb.line_up) {
+    const auto bent = [&](double s) { return drivable_.point_at(cb.window_s0 + s); };
+    prob.reference =
+        lined_up(*cb.line_up, path_, cb.window_s0, cb.window_s1 - cb.window_s0, bent);
+  } else {
+    prob.reference = drivable_.slice(cb.window_s0, cb.window_s1);
+  }
   if (extended && !cb.reference.empty()) prob.reference.push_back(cb.reference.back());
   if (cb.max_travel >= 0.0) {
     const double limit_s = cb.ego_s + cb.max_travel;

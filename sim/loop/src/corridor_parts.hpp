@@ -157,9 +157,15 @@ struct SqueezedGap {
 };
 std::optional<SqueezedGap> next_squeezed_gap(const CorridorRequest& r, const Window& w,
                                              const Extents& iv, const ActorsPlaced& actors);
+/// The parked cars within the window beside an open gap narrower than min_width + squeeze_slack
+/// that the reference runs into, with no oncoming traffic cut out beside them: a careful driver
+/// squeezes past them slowly, lined up, rather than swerving in at the margin the circles barely
+/// fit (hersfeld_narrow-9: a stall 3 m behind the car at a bend of the road's edge).
+std::vector<std::string> tight_gap_candidates(const CorridorRequest& r, const Window& w,
+                                              const Extents& iv, const ActorsPlaced& actors);
 /// Moves out.reference (built by offset_sides) over to the middle of gap g, eased in before it
 /// and out after it, so that the plan lines up with the gap early (the lateral term pulls the
-/// plan to the reference, which may run into the car).
+/// plan to the reference, which may run into the car); out.line_up says how.
 void line_up_for_squeeze(const SqueezedGap& g, CorridorBuild& out);
 /// Before a row of parked cars whose passing takes the oncoming lane, while the car could not
 /// pass the row before the oncoming traffic in sight arrives there and that traffic could not

@@ -21,6 +21,10 @@ struct LoopSettings {
   /// never.
   double squeeze_margin = 0.1;
   double squeeze_speed = 5.0;   ///< [m/s]
+  /// Parked cars beside an open gap that leaves less than this beyond the narrowest corridor the
+  /// circles pass, where the reference runs into them, are squeezed too
+  /// (CorridorRequest::squeeze_slack) [m]; 0: only where the corridor is blocked.
+  double squeeze_slack = 0.5;
   double stuck_time = 10.0;     ///< no progress for this long ends the run as stuck [s]
   int max_failed_cycles = 10;   ///< this many planner failures in a row: planner_failure
   double goal_tolerance = 1.0;  ///< the goal counts as reached this close before it [m]

@@ -6,12 +6,14 @@
 /// limit on travel where the way is blocked or the route ends, and a car-following (IDM) cap on
 /// the target speed behind a lead vehicle.
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "sim/io/geometry.hpp"
 #include "sim/loop/actor.hpp"
 #include "sim/loop/junction_clear.hpp"
+#include "sim/loop/line_up.hpp"
 #include "sim/loop/road_reach.hpp"
 #include "sim/loop/stop_reason.hpp"
 #include "sim/loop/world.hpp"
@@ -55,6 +57,10 @@ struct CorridorRequest {
   /// (squeeze.cpp) [m]; < 0 or >= obstacle_margin: never.
   double squeeze_margin = -1.0;
   double squeeze_speed = 5.0;  ///< the target speed while a squeezed car is ahead [m/s]
+  /// Parked cars beside an open gap narrower than min_width + squeeze_slack at obstacle_margin
+  /// that the reference runs into are squeezed too, unless oncoming traffic is cut out beside
+  /// them (then the gap is the traffic's to give) [m]; <= 0: only where the corridor is blocked.
+  double squeeze_slack = 0.0;
   /// The parked cars squeezed so far (the last build's CorridorBuild::squeezed; null: none).
   const std::vector<std::string>* squeezed = nullptr;
   double min_width = 3.0;  ///< a corridor narrower than this is blocked [m]
@@ -102,6 +108,9 @@ struct CorridorBuild {
   /// The parked cars passed with CorridorRequest::squeeze_margin: the request's and those that
   /// blocked this build at the full margin.
   std::vector<std::string> squeezed;
+  /// Where the reference was moved over to a squeezed gap's middle (line_up.hpp); the loop moves
+  /// the drivable reference the same way.
+  std::optional<LineUp> line_up;
 };
 
 /// Lateral extent of the corridor around a lane's centre line: (left, right) offsets [m].
