@@ -238,19 +238,15 @@ DrivableReference ClosedLoop::drivable_reference() const {
 }
 
 // Only where the window has a bent sample: elsewhere the problem is the corridor builder's. A
-// gap the builder lined up with is lined up with on the bent line too. The travel limit,
-// measured along the centre line, is carried over to the bent line's arc length.
+// window with a gap the builder lined up with keeps the builder's reference (the lined-up centre
+// line): the plan must line up with the gap, also where it lies at a bend (hersfeld_narrow-9,
+// README issue 8 thirteenth round). The travel limit, measured along the centre line, is carried
+// over to the bent line's arc length.
 void ClosedLoop::use_drivable_reference(const CorridorBuild& cb,
                                         planner::PlanningProblem& prob) const {
-  if (!drivable_.moved_within(cb.window_s0, cb.window_s1)) return;
+  if (cb.line_up || !drivable_.moved_within(cb.window_s0, cb.window_s1)) return;
   const bool extended = cb.window_s1 >= path_.length() - 1e-6;
-  if (cb.line_up) {
-    const auto bent = [&](double s) { return drivable_.point_at(cb.window_s0 + s); };
-    prob.reference =
-        lined_up(*cb.line_up, path_, cb.window_s0, cb.window_s1 - cb.window_s0, bent);
-  } else {
-    prob.reference = drivable_.slice(cb.window_s0, cb.window_s1);
-  }
+  prob.reference = drivable_.slice(cb.window_s0, cb.window_s1);
   if (extended && !cb.reference.empty()) prob.reference.push_back(cb.reference.back());
   if (cb.max_travel >= 0.0) {
     const double limit_s = cb.ego_s + cb.max_travel;
