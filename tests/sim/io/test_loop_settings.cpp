@@ -18,6 +18,7 @@ LoopSettings non_defaults() {
   s.obstacle_margin = 0.45;
   s.squeeze_margin = 0.05;
   s.squeeze_speed = 2.0;
+  s.squeeze_slack = 0.25;
   s.stuck_time = 7.5;
   s.max_failed_cycles = 3;
   s.goal_tolerance = 2.25;
@@ -30,14 +31,15 @@ TEST(LoopSettings, TheTableHasEveryFieldOnceWithTheStructsDefault) {
   for (const LoopField& f : loop_fields()) EXPECT_TRUE(keys.insert(f.key).second) << f.key;
   EXPECT_EQ(keys,
             (std::set<std::string>{"plan_period", "ego_step", "obstacle_margin", "squeeze_margin",
-                                   "squeeze_speed", "stuck_time", "max_failed_cycles",
-                                   "goal_tolerance", "oncoming_terminal"}));
+                                   "squeeze_speed", "squeeze_slack", "stuck_time",
+                                   "max_failed_cycles", "goal_tolerance", "oncoming_terminal"}));
   const nlohmann::json j = loop_settings_json(LoopSettings{});
   EXPECT_EQ(j.at("plan_period"), 0.1);
   EXPECT_EQ(j.at("ego_step"), 0.01);
   EXPECT_EQ(j.at("obstacle_margin"), 0.3);
   EXPECT_EQ(j.at("squeeze_margin"), 0.1);
   EXPECT_EQ(j.at("squeeze_speed"), 5.0);
+  EXPECT_EQ(j.at("squeeze_slack"), 0.5);
   EXPECT_EQ(j.at("stuck_time"), 10.0);
   EXPECT_EQ(j.at("max_failed_cycles"), 10);
   EXPECT_TRUE(j.at("max_failed_cycles").is_number_integer());
@@ -58,6 +60,7 @@ TEST(LoopSettings, RoundTripThroughJson) {
   EXPECT_EQ(back.obstacle_margin, 0.45);
   EXPECT_EQ(back.squeeze_margin, 0.05);
   EXPECT_EQ(back.squeeze_speed, 2.0);
+  EXPECT_EQ(back.squeeze_slack, 0.25);
   EXPECT_EQ(back.stuck_time, 7.5);
   EXPECT_EQ(back.max_failed_cycles, 3);
   EXPECT_EQ(back.goal_tolerance, 2.25);

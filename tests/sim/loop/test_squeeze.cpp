@@ -125,5 +125,79 @@ TEST(Squeeze, AnOpenGapIsNotSqueezed) {
   EXPECT_NEAR(y_at(c.reference, 43.5), -1.75, 1e-6);
 }
 
+// Open but tight gaps (CorridorRequest::squeeze_slack): 2.4 m of corridor at the full margin, below
+// the 2.268 m the circles need plus the 0.5 m slack, and the lane's centre (y = -1.75) runs into
+// the car in the ego's lane (its cut-out reaches y = -1.2).
+TEST(Squeeze, ATightOpenGapTheReferenceRunsIntoIsSqueezedAndLinedUpWith) {
+  Street st = make_street(3.0, 0.1);
+  st.req.squeeze_slack = 0.5;
+  const CorridorBuild c = build_corridor(st.req);
+  std::vector<std::string> squeezed = c.squeezed;
+  std::sort(squeezed.begin(), squeezed.end());
+  EXPECT_EQ(squeezed, (std::vector<std::string>{"ours", "theirs"}));
+  EXPECT_LT(c.max_travel, 0.0);
+  // The sides at y = -1.5 + 0.1 and -1.5 + 3.0 - 0.1; the reference at the gap's middle (y = 0),
+  // 1.75 m left of the lane's centre, beside the cars as seen with the full margin (x 40.9 -
+  // 46.1: the cars 41.2 - 45.8 with 0.3 m; the path's s 0 is at x = 3.5).
+  EXPECT_NEAR(y_at(c.right, 43.5), -1.4, 1e-6);
+  EXPECT_NEAR(y_at(c.left, 43.5), 1.4, 1e-6);
+  EXPECT_NEAR(y_at(c.reference, 43.5), 0.0, 1e-6);
+  EXPECT_DOUBLE_EQ(c.target_speed, 3.0);
+  ASSERT_TRUE(c.line_up.has_value());
+  EXPECT_NEAR(c.line_up->centre, 1.75, 1e-6);
+  EXPECT_NEAR(c.window_s0 + c.line_up->s0, 40.9 - 3.5, 1e-3);
+  EXPECT_NEAR(c.window_s0 + c.line_up->s1, 46.1 - 3.5, 1e-3);
+  // Without the slack the same gap is the planner's, at the full margin.
+  st.req.squeeze_slack = 0.0;
+  const CorridorBuild off = build_corridor(st.req);
+  EXPECT_TRUE(off.squeezed.empty());
+  EXPECT_FALSE(off.line_up.has_value());
+  EXPECT_NEAR(y_at(off.right, 43.5), -1.2, 1e-6);
+}
+
+TEST(Squeeze, OpenGapsWiderThanTheSlackOrClearOfTheReferenceAreNotSqueezed) {
+  // 3.4 m: 2.8 m of corridor, above 2.268 + 0.5.
+  Street wide = make_street(3.4, 0.1);
+  wide.req.squeeze_slack = 0.5;
+  EXPECT_TRUE(build_corridor(wide.req).squeezed.empty());
+  // 2.9 m of gap between y = -2.2 and 0.7 (2.3 m of corridor, tight), but the lane's centre runs
+  // clear of both cut-outs (y -1.9 and 0.4).
+  Street clear = make_street(3.0, 0.1);
+  clear.req.squeeze_slack = 0.5;
+  clear.req.actors = {parked_beside(clear.net, -2.2 - 0.9, "ours"),
+                      parked_beside(clear.net, 0.7 + 0.9, "theirs")};
+  const CorridorBuild c = build_corridor(clear.req);
+  EXPECT_TRUE(c.squeezed.empty());
+  EXPECT_FALSE(c.line_up.has_value());
+  EXPECT_NEAR(y_at(c.reference, 43.5), -1.75, 1e-6);
+}
+
+TEST(Squeeze, ATightGapBesideOncomingTrafficIsNotSqueezed) {
+  // The car in the ego's lane with its left side at y = -1.75 (cut out to -1.45, into the
+  // reference). Across from it a parked car with its right side at y = 0.8 leaves 2.25 m of
+  // corridor at the full margin (tight: squeezed); an oncoming car standing in its lane at the
+  // same place (right side at y = 1.3, swept box cut out to y = 1.0) leaves 2.45 m, tight too,
+  // but the gap is the oncoming driver's to give: not squeezed.
+  Street parked = make_street(3.0, 0.1);
+  parked.req.squeeze_slack = 0.5;
+  parked.req.predict_oncoming = false;
+  parked.req.actors = {parked_beside(parked.net, -1.75 - 0.9, "ours"),
+                       parked_beside(parked.net, 0.8 + 0.9, "theirs")};
+  EXPECT_EQ(build_corridor(parked.req).squeezed.size(), 2u);
+  Street oncoming = parked;
+  oncoming.req.net = &oncoming.net;
+  oncoming.req.path = &oncoming.path;
+  Actor car;
+  car.id = "oncoming";
+  car.kind = Actor::Kind::kTraffic;
+  car.box = {43.5, 2.2, planner::kPi, 4.6, 1.8};
+  oncoming.req.actors = {parked_beside(oncoming.net, -1.75 - 0.9, "ours"), car};
+  const CorridorBuild c = build_corridor(oncoming.req);
+  EXPECT_NE(std::find(c.cut.begin(), c.cut.end(), "oncoming"), c.cut.end());
+  EXPECT_NE(c.stop.reason, StopReason::kBlocked);
+  EXPECT_TRUE(c.squeezed.empty());
+  EXPECT_FALSE(c.line_up.has_value());
+}
+
 }  // namespace
 }  // namespace sim

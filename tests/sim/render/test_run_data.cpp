@@ -105,7 +105,8 @@ TEST(RunData, LoopSettingsRoundTripThroughRunJson) {
   const std::map<std::string, double> values = {
       {"plan_period", 0.05},      {"ego_step", 0.005},        {"obstacle_margin", 0.45},
       {"stuck_time", 7.5},        {"max_failed_cycles", 4.0}, {"goal_tolerance", 2.5},
-      {"oncoming_terminal", 2.0}, {"squeeze_margin", 0.05},   {"squeeze_speed", 2.0}};
+      {"oncoming_terminal", 2.0}, {"squeeze_margin", 0.05},   {"squeeze_speed", 2.0},
+      {"squeeze_slack", 0.25}};
   Scenario sc;
   sc.name = "loop_round_trip";
   for (const LoopField& f : loop_fields()) {

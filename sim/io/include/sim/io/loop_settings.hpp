@@ -20,7 +20,7 @@ struct LoopSettings {
   /// at most at squeeze_speed (CorridorRequest::squeeze_margin) [m]; at least obstacle_margin:
   /// never.
   double squeeze_margin = 0.1;
-  double squeeze_speed = 5.0;   ///< [m/s]
+  double squeeze_speed = 5.0;  ///< [m/s]
   /// Parked cars beside an open gap that leaves less than this beyond the narrowest corridor the
   /// circles pass, where the reference runs into them, are squeezed too
   /// (CorridorRequest::squeeze_slack) [m]; 0: only where the corridor is blocked.
