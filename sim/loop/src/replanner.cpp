@@ -136,6 +136,19 @@ std::optional<planner::PlanningProblem> RescuePolicy::slowed_for_bend(
   return slow;
 }
 
+bool RescuePolicy::drives_farther(const PlanResult& slow, const PlanResult& stalled) {
+  if (!planner::has_trajectory(slow.status)) return false;
+  const auto length = [](const std::vector<planner::State>& x) {
+    double d = 0.0;
+    for (size_t k = 1; k < x.size(); ++k) d += std::hypot(x[k].x - x[k - 1].x, x[k].y - x[k - 1].y);
+    return d;
+  };
+  if (length(slow.states) <= length(stalled.states)) return false;
+  fruitless_ = 0;
+  skip_ = 0;
+  return true;
+}
+
 KeptPlan RescuePolicy::merge(PlanResult* r, PlanResult cold, RescueTrigger why) {
   const double both_ms = r->timing.total_ms + cold.timing.total_ms;
   const int both_it = r->iterations + cold.iterations;
@@ -175,6 +188,17 @@ PlannedCycle Replanner::plan(const planner::PlanningProblem& p, bool has_lead, d
     out.retry_iterations = cold.iterations;
     out.kept = policy_.merge(&out.result, std::move(cold), why);
     ++retried_cycles_;
+    // A stall the cold solve did not improve: before a sharp turn the warm plans slow towards a
+    // pose from which the turn cannot be made, while the full target speed carries the cold
+    // iterates into the corridor's sides (hersfeld_passable-63: infeasible at 8.8 m/s, optimal
+    // through the turn at 1.5-3.5 m/s from the same cycle).
+    if (why == RescueTrigger::kStalled && out.kept == KeptPlan::kWarm) {
+      if (const auto slow = policy_.slowed_for_bend(p)) {
+        PlanResult y = rescue_(*slow, nullptr, 0.0);
+        const bool keep = policy_.drives_farther(y, out.result);
+        absorb(std::move(y), KeptPlan::kBendSpeed, &out, keep);
+      }
+    }
   }
   const auto failed = [&] { return !planner::has_trajectory(out.result.status); };
   if (failed() && !p.moving_obstacles.empty() && other_guess_)
@@ -194,12 +218,17 @@ PlannedCycle Replanner::plan(const planner::PlanningProblem& p, bool has_lead, d
 }
 
 void Replanner::absorb(PlanResult y, KeptPlan kept, PlannedCycle* out) {
+  const bool keep = planner::has_trajectory(y.status);
+  absorb(std::move(y), kept, out, keep);
+}
+
+void Replanner::absorb(PlanResult y, KeptPlan kept, PlannedCycle* out, bool keep) {
   PlanResult& r = out->result;
   out->retry_iterations += y.iterations;
   const double both_ms = r.timing.total_ms + y.timing.total_ms;
   const int both_it = r.iterations + y.iterations;
   const bool any_cut = r.cut_off_by_time || y.cut_off_by_time;
-  if (planner::has_trajectory(y.status)) {
+  if (keep) {
     r = std::move(y);
     out->kept = kept;
   }

@@ -68,6 +68,11 @@ class RescuePolicy {
   /// p with its target speed lowered to bend_rescue_speed(), or nothing if the bends within
   /// reach ask for no slower plan.
   std::optional<planner::PlanningProblem> slowed_for_bend(const planner::PlanningProblem& p) const;
+  /// True if `slow` (a plan of the problem slowed for a bend) has a trajectory that is longer
+  /// over the horizon than the `stalled` plan's, which it then replaces: the stall counts as
+  /// rescued (no stalled cycle is skipped after it). Any plan of the slowed problem is a plan of
+  /// the real one, but their objectives differ in the speed term, so the distance decides.
+  bool drives_farther(const planner::PlanResult& slow, const planner::PlanResult& stalled);
   /// The ego's progress, after each cycle.
   void record_progress(double t, double s_ego) { progress_.emplace_back(t, s_ego); }
 
@@ -137,8 +142,9 @@ class Replanner {
   int retried_cycles() const { return retried_cycles_; }
 
  private:
-  // Counts `y`'s solve into out and keeps its plan (as `kept`) if it has one.
+  // Counts `y`'s solve into out and keeps its plan (as `kept`) if it has one / if `keep`.
   void absorb(planner::PlanResult y, KeptPlan kept, PlannedCycle* out);
+  void absorb(planner::PlanResult y, KeptPlan kept, PlannedCycle* out, bool keep);
 
   PlanFunction cycle_, rescue_, other_guess_;
   RescuePolicy policy_;
