@@ -245,6 +245,74 @@ TEST(Replanner, ACycleNoRescueSolvedIsSolvedAtTheBendsSpeed) {
   EXPECT_EQ(w.kept, KeptPlan::kWarm);
 }
 
+TEST(Replanner, AStallTheColdRescueCannotImproveIsSolvedAtTheBendsSpeed) {
+  // A warm plan that stands (a stall: it ends at 0 m/s with nothing ahead asking for it) 20 m
+  // before a bend of radius 10 m; the cold rescue at the target speed of 8 m/s is infeasible,
+  // a cold solve below 4 m/s drives on at 2 m/s, with a worse objective than the standing plan
+  // (its speed term is another problem's): the distance decides.
+  std::vector<double> targets;
+  const PlanFunction stands = [](const planner::PlanningProblem&, const planner::WarmStart*,
+                                 double) { return cruise(0.0, 0.0, true, 5.0); };
+  const auto rescue_at = [&](double v_slow) {
+    return
+        [&targets, v_slow](const planner::PlanningProblem& q, const planner::WarmStart*, double) {
+          targets.push_back(q.target_speed);
+          return q.target_speed < 4.0 ? cruise(0.0, v_slow, false, 9.0) : failed(false);
+        };
+  };
+  const planner::PlanningProblem p = bend_problem(20.0, 10.0, 0.0, 8.0);
+  {
+    Replanner rp(stands, rescue_at(2.0), RescuePolicy(StallCheck{}, kFront, kCentri));
+    const PlannedCycle c = rp.plan(p, false, 1.0, 0.0);
+    ASSERT_EQ(targets.size(), 2u);
+    EXPECT_DOUBLE_EQ(targets[0], 8.0);
+    EXPECT_NEAR(targets[1], std::sqrt(10.0), 0.05);  // sqrt(R kCentri / 2), as the bend rescue
+    EXPECT_EQ(c.kept, KeptPlan::kBendSpeed);
+    EXPECT_DOUBLE_EQ(c.result.states.back().v, 2.0);
+    EXPECT_NEAR(c.result.states.back().x, 12.0, 1e-9);  // 2 m/s for 6 s
+    EXPECT_EQ(c.result.iterations, 4 + 7 + 4);          // the cycle, the cold rescue, this one
+    EXPECT_EQ(c.retry_iterations, 7 + 4);
+  }
+  {
+    // A slowed plan that stands too is no rescue: the warm plan stays, every solve counted.
+    targets.clear();
+    Replanner rp(stands, rescue_at(0.0), RescuePolicy(StallCheck{}, kFront, kCentri));
+    const PlannedCycle c = rp.plan(p, false, 1.0, 0.0);
+    EXPECT_EQ(targets.size(), 2u);
+    EXPECT_EQ(c.kept, KeptPlan::kWarm);
+    EXPECT_TRUE(c.result.warm_started);
+    EXPECT_EQ(c.result.iterations, 4 + 7 + 4);
+  }
+  {
+    // A cold rescue that finds a better plan at the target speed is kept without a slowed solve.
+    targets.clear();
+    const PlanFunction solves = [&](const planner::PlanningProblem& q, const planner::WarmStart*,
+                                    double) {
+      targets.push_back(q.target_speed);
+      return cruise(0.0, 6.0, false, 1.0);
+    };
+    Replanner rp(stands, solves, RescuePolicy(StallCheck{}, kFront, kCentri));
+    EXPECT_EQ(rp.plan(p, false, 1.0, 0.0).kept, KeptPlan::kCold);
+    EXPECT_EQ(targets, (std::vector<double>{8.0}));
+  }
+  {
+    // On a straight road there is no bend speed: the stall keeps the warm plan as before.
+    targets.clear();
+    Replanner rp(stands, rescue_at(2.0), RescuePolicy(StallCheck{}, kFront, kCentri));
+    EXPECT_EQ(rp.plan(problem(0.0, 0.0, 8.0), false, 1.0, 0.0).kept, KeptPlan::kWarm);
+    EXPECT_EQ(targets, (std::vector<double>{8.0}));
+  }
+  {
+    // Stalls rescued at the bend speed are not fruitless: twelve in a row are all re-solved
+    // (fruitless ones would be skipped after the tenth).
+    targets.clear();
+    Replanner rp(stands, rescue_at(2.0), RescuePolicy(StallCheck{}, kFront, kCentri));
+    for (int k = 0; k < 12; ++k)
+      EXPECT_EQ(rp.plan(p, false, 1.0 + 0.1 * k, 0.0).kept, KeptPlan::kBendSpeed) << k;
+    EXPECT_EQ(targets.size(), 24u);
+  }
+}
+
 TEST(RescuePolicy, AStalledWarmPlanIsSolvedColdAndTheBetterKept) {
   RescuePolicy policy(StallCheck{}, kFront, kCentri);
   // The ego has stood at s = 0 for the whole 2 s window and the warm plan stands too, although

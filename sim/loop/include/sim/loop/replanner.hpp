@@ -132,7 +132,11 @@ class Replanner {
   /// problem is one of p's, whose constraints are the same): where the target speed carries the
   /// iterates through a sharp bend, Ipopt ends at a point of local infeasibility or runs out of
   /// iterations although the problem is feasible (hersfeld_passable-45, -71, -80: optimal in 11-17
-  /// iterations at the lowered speed).
+  /// iterations at the lowered speed). So is a stalled cycle whose cold rescue kept the warm plan,
+  /// and its slowed plan replaces the stalled one if it drives farther
+  /// (RescuePolicy::drives_farther): before a sharp turn the warm plans slow towards a pose the
+  /// turn cannot be made from, and the cold solve at the target speed ends infeasible
+  /// (hersfeld_passable-10, -63).
   PlannedCycle plan(const planner::PlanningProblem& p, bool has_lead, double t, double s_ego,
                     const planner::PlanningProblem* tight = nullptr);
   /// The warm start the last plan() offered (null: a cold start).
