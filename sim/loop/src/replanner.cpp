@@ -136,14 +136,13 @@ std::optional<planner::PlanningProblem> RescuePolicy::slowed_for_bend(
   return slow;
 }
 
-bool RescuePolicy::drives_farther(const PlanResult& slow, const PlanResult& stalled) {
+bool RescuePolicy::drives_farther(const PlanResult& slow, const PlanResult& stalled, double dt) {
   if (!planner::has_trajectory(slow.status)) return false;
-  const auto length = [](const std::vector<planner::State>& x) {
-    double d = 0.0;
-    for (size_t k = 1; k < x.size(); ++k) d += std::hypot(x[k].x - x[k - 1].x, x[k].y - x[k - 1].y);
-    return d;
-  };
-  if (length(slow.states) <= length(stalled.states)) return false;
+  // Within the stall's window, as the stall was found: a stalled plan can reach farther by the
+  // horizon's end than a slow one and still never start (berlin_narrow-16: it stands 1 s while
+  // steering, then drives 4.9 m; a cold plan at 1 m/s from there covers 2.4 m).
+  if (planned_distance(slow.states, dt, check_) <= planned_distance(stalled.states, dt, check_))
+    return false;
   fruitless_ = 0;
   skip_ = 0;
   return true;
@@ -192,13 +191,7 @@ PlannedCycle Replanner::plan(const planner::PlanningProblem& p, bool has_lead, d
     // pose from which the turn cannot be made, while the full target speed carries the cold
     // iterates into the corridor's sides (hersfeld_passable-63: infeasible at 8.8 m/s, optimal
     // through the turn at 1.5-3.5 m/s from the same cycle).
-    if (why == RescueTrigger::kStalled && out.kept == KeptPlan::kWarm) {
-      if (const auto slow = policy_.slowed_for_bend(p)) {
-        PlanResult y = rescue_(*slow, nullptr, 0.0);
-        const bool keep = policy_.drives_farther(y, out.result);
-        absorb(std::move(y), KeptPlan::kBendSpeed, &out, keep);
-      }
-    }
+    if (why == RescueTrigger::kStalled && out.kept == KeptPlan::kWarm) slow_down_stall(p, &out);
   }
   const auto failed = [&] { return !planner::has_trajectory(out.result.status); };
   if (failed() && !p.moving_obstacles.empty() && other_guess_)
@@ -215,6 +208,14 @@ PlannedCycle Replanner::plan(const planner::PlanningProblem& p, bool has_lead, d
   }
   policy_.record_progress(t, s_ego);
   return out;
+}
+
+void Replanner::slow_down_stall(const planner::PlanningProblem& p, PlannedCycle* out) {
+  const std::optional<planner::PlanningProblem> slow = policy_.slowed_for_bend(p);
+  if (!slow) return;
+  PlanResult y = rescue_(*slow, nullptr, 0.0);
+  const bool keep = policy_.drives_farther(y, out->result, p.dt);
+  absorb(std::move(y), KeptPlan::kBendSpeed, out, keep);
 }
 
 void Replanner::absorb(PlanResult y, KeptPlan kept, PlannedCycle* out) {

@@ -313,6 +313,18 @@ TEST(Replanner, AStallTheColdRescueCannotImproveIsSolvedAtTheBendsSpeed) {
   }
 }
 
+TEST(RescuePolicy, ASlowedPlanDrivesFartherWithinTheStallsWindow) {
+  RescuePolicy policy(StallCheck{}, kFront, kCentri);
+  // Stands for the first 2 s (the stall check's window), then 5 m/s: 20 m by the horizon's end.
+  PlanResult starts_late = cruise(0.0, 0.0, true);
+  for (int k = 21; k <= 60; ++k) starts_late.states[k].x = 5.0 * 0.1 * (k - 20);
+  // 1 m/s covers 2 m within the window (6 m in all): it drives farther where the stall was.
+  EXPECT_TRUE(policy.drives_farther(cruise(0.0, 1.0, false), starts_late, 0.1));
+  EXPECT_FALSE(policy.drives_farther(cruise(0.0, 1.0, false), cruise(0.0, 2.0, true), 0.1));
+  EXPECT_FALSE(policy.drives_farther(cruise(0.0, 0.0, false), starts_late, 0.1));
+  EXPECT_FALSE(policy.drives_farther(failed(false), starts_late, 0.1));
+}
+
 TEST(RescuePolicy, AStalledWarmPlanIsSolvedColdAndTheBetterKept) {
   RescuePolicy policy(StallCheck{}, kFront, kCentri);
   // The ego has stood at s = 0 for the whole 2 s window and the warm plan stands too, although

@@ -24,7 +24,7 @@ using PlanFunction = std::function<planner::PlanResult(
 enum class RescueTrigger { kNone, kWarmFailed, kColdTimedOut, kStalled };
 /// Which plan a re-solved cycle kept ("", "warm", "cold", "other_guess", "tight", "bend_speed":
 /// the `kept` column of cycles.csv; "other_guess" and "tight" are the rescues of Replanner::plan
-/// with moving obstacles, "bend_speed" its rescue before a bend).
+/// with moving obstacles, "bend_speed" its rescues before a bend).
 enum class KeptPlan { kNotRetried, kWarm, kCold, kOtherGuess, kTight, kBendSpeed };
 const char* to_string(KeptPlan k);
 
@@ -68,11 +68,13 @@ class RescuePolicy {
   /// p with its target speed lowered to bend_rescue_speed(), or nothing if the bends within
   /// reach ask for no slower plan.
   std::optional<planner::PlanningProblem> slowed_for_bend(const planner::PlanningProblem& p) const;
-  /// True if `slow` (a plan of the problem slowed for a bend) has a trajectory that is longer
-  /// over the horizon than the `stalled` plan's, which it then replaces: the stall counts as
-  /// rescued (no stalled cycle is skipped after it). Any plan of the slowed problem is a plan of
-  /// the real one, but their objectives differ in the speed term, so the distance decides.
-  bool drives_farther(const planner::PlanResult& slow, const planner::PlanResult& stalled);
+  /// True if `slow` (a plan of the problem slowed for a bend) has a trajectory that covers more
+  /// than the `stalled` plan in the stall check's window (planned_distance, states dt [s] apart),
+  /// and then the stall counts as rescued (no stalled cycle is skipped after it). Any plan of the
+  /// slowed problem is a plan of the real one, but their objectives differ in the speed term, so
+  /// the distance decides.
+  bool drives_farther(const planner::PlanResult& slow, const planner::PlanResult& stalled,
+                      double dt);
   /// The ego's progress, after each cycle.
   void record_progress(double t, double s_ego) { progress_.emplace_back(t, s_ego); }
 
@@ -133,7 +135,7 @@ class Replanner {
   /// iterates through a sharp bend, Ipopt ends at a point of local infeasibility or runs out of
   /// iterations although the problem is feasible (hersfeld_passable-45, -71, -80: optimal in 11-17
   /// iterations at the lowered speed). So is a stalled cycle whose cold rescue kept the warm plan,
-  /// and its slowed plan replaces the stalled one if it drives farther
+  /// and the slowed plan replaces the stalled one if it drives farther
   /// (RescuePolicy::drives_farther): before a sharp turn the warm plans slow towards a pose the
   /// turn cannot be made from, and the cold solve at the target speed ends infeasible
   /// (hersfeld_passable-10, -63).
@@ -149,6 +151,8 @@ class Replanner {
   // Counts `y`'s solve into out and keeps its plan (as `kept`) if it has one / if `keep`.
   void absorb(planner::PlanResult y, KeptPlan kept, PlannedCycle* out);
   void absorb(planner::PlanResult y, KeptPlan kept, PlannedCycle* out, bool keep);
+  // The stalled cycle's rescue at the bend's speed (see plan()).
+  void slow_down_stall(const planner::PlanningProblem& p, PlannedCycle* out);
 
   PlanFunction cycle_, rescue_, other_guess_;
   RescuePolicy policy_;
