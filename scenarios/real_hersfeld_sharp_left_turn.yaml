@@ -1,13 +1,17 @@
-# KNOWN FAILURE (not passing at f506684): fixed on its branch (stalls) by the eased reference, it ends
-# `timeout` with the merged testbed (creeps from 74 s on beside a parked car before the turn);
-# it passes with warm_tail_steps 0 (74.6 s): fragile.
+# Was a known failure (scenarios/known_failures/ from f506684 to dc9a362): fixed on its branch
+# (stalls) by the eased reference, it ended `timeout`, later `stuck` ("no progress for 10 s",
+# 29.8 m before the goal at 91.1 s with dc9a362's testbed), creeping from 72 s on beside a parked
+# car before the turn; it passed with warm_tail_steps 0 (74.6 s). The cold rescues of its stalled
+# cycles at the target speed (8.0 m/s) found nothing better; the replanner now solves such a
+# cycle once more at the bend's speed and keeps that plan if it covers more within the stall
+# check's window (sim/loop/src/replanner.cpp): one such rescue at 73.6 s, goal at 81.5 s.
 # Regression (issue 8, stalls: hersfeld_passable seed 10 of the default campaign, run hersfeld_passable-10):
 # a sharp left turn after passing a parked car: the car arrived pointing past the turn with
 # its front at the outer side and ended `stuck` 20 m before the goal (4b182ec's testbed). The planner's reference is now
 # eased through sharp bends (drivable_reference.hpp: wide before the bend, inside at its apex);
 # the run reaches its goal.
 name: real_hersfeld_sharp_left_turn
-map: ../../maps/real_bad_hersfeld.net.xml
+map: ../maps/real_bad_hersfeld.net.xml
 duration: 95.0
 seed: 10
 ego:
