@@ -337,14 +337,21 @@ int dispatch_run(RunArgs a, const std::string& cmdline, const sim::RenderOptions
     std::cerr << "error: run: expected a scenario file, or --campaign FILE with --id ID\n";
     return 2;
   }
-  if (!a.campaign_file.empty()) {
-    try {
-      a.scenario = testbed::campaign_run_scenario(a.campaign_file, a.id, &a.iteration_budget);
-    } catch (const std::exception& e) {
-      std::cerr << "error: " << e.what() << "\n";
-      return 2;
-    }
+  if (a.campaign_file.empty()) return cmd_run(a, cmdline, a.render ? &view : nullptr);
+  try {
+    a.scenario = testbed::campaign_run_scenario(a.campaign_file, a.id, &a.iteration_budget);
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
   }
+  // The run's scenario.yaml keeps the document; its temporary folder goes.
+  struct RemoveAfter {
+    std::filesystem::path dir;
+    ~RemoveAfter() {
+      std::error_code ec;
+      std::filesystem::remove_all(dir, ec);
+    }
+  } temporary{std::filesystem::path(a.scenario).parent_path()};
   return cmd_run(a, cmdline, a.render ? &view : nullptr);
 }
 

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <climits>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -248,9 +249,13 @@ std::string campaign_run_scenario(const std::string& file, const std::string& id
   for (const auto& r : sc::expand_campaign(spec)) {
     if (r.id != id) continue;
     *iteration_budget = spec.timing == sc::Timing::kIterationBudget ? spec.iteration_budget : 0;
-    char tmpl[] = "/tmp/testbed_run_XXXXXX";
-    if (::mkdtemp(tmpl) == nullptr) throw std::runtime_error("cannot create a temporary folder");
-    const std::string path = std::string(tmpl) + "/scenario.yaml";
+    // Under $TMPDIR (default /tmp); the caller removes it after the run.
+    const char* base = std::getenv("TMPDIR");
+    std::string tmpl =
+        std::string(base != nullptr && *base != '\0' ? base : "/tmp") + "/testbed_run_XXXXXX";
+    if (::mkdtemp(tmpl.data()) == nullptr)
+      throw std::runtime_error("cannot create a temporary folder in " + tmpl);
+    const std::string path = tmpl + "/scenario.yaml";
     sc::write_atomic(path, r.document);  // absolute map paths: it stands anywhere
     return path;
   }

@@ -366,12 +366,23 @@ TEST(CampaignE2E, CrashedAndHungRunsAreRecordedAndTheRestFinish) {
 
 TEST(CampaignE2E, RunByIdReproducesTheCampaignRun) {
   const auto rows = csv(baseline() + "/runs.csv");
-  const std::string id = rows[1][0], out = root() + "/by_id";
-  ASSERT_EQ(sh(kExe + " run --campaign " + kTiny + " --id " + id + " --out " + out + " > " + out +
-               ".log 2>&1"),
+  const std::string id = rows[1][0], out = root() + "/by_id", tmp = root() + "/by_id_tmp";
+  fs::create_directories(tmp);
+  ASSERT_EQ(sh("TMPDIR=" + tmp + " " + kExe + " run --campaign " + kTiny + " --id " + id +
+               " --out " + out + " > " + out + ".log 2>&1"),
             0)
       << slurp(out + ".log");
   EXPECT_EQ(slurp(out + "/trajectory.csv"), slurp(baseline() + "/runs/" + id + "/trajectory.csv"));
+  // The run's scenario, written to a temporary folder under $TMPDIR (where there is none, the
+  // run cannot start), is kept in the run's folder and the temporary folder removed.
+  EXPECT_TRUE(fs::exists(out + "/scenario.yaml"));
+  EXPECT_TRUE(fs::is_empty(tmp));
+  const std::string none = root() + "/no_such_tmp";
+  EXPECT_EQ(sh("TMPDIR=" + none + " " + kExe + " run --campaign " + kTiny + " --id " + id +
+               " --out " + out + "_none > " + out + "_none.log 2>&1"),
+            2);
+  EXPECT_NE(slurp(out + "_none.log").find(none + "/testbed_run_"), std::string::npos)
+      << slurp(out + "_none.log");
   EXPECT_EQ(sh(kExe + " run --campaign " + kTiny + " --id nope --out " + root() +
                "/by_id2 > /dev/null 2>&1"),
             2);
