@@ -2,7 +2,9 @@
 // driver keeps at speed; where it closes the corridor, he passes the parked cars that narrow it
 // with less, slowly. The planner's circles bulge beyond the car's sides (with six, 0.08 m), so
 // the body keeps more than the squeeze margin beside the car. A car once squeezed stays so (the
-// loop passes the list on): its cut-out must not widen back over the ego passing it.
+// loop passes the list on): its cut-out must not widen back over the ego passing it. Open gaps
+// barely wider than the circles that the reference runs into are squeezed too
+// (CorridorRequest::squeeze_slack): there the plans swerved in too late and stalled.
 
 #include <algorithm>
 #include <cmath>

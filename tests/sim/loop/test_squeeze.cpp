@@ -1,7 +1,8 @@
 // Narrow gaps between parked cars (corridor_builder.hpp, squeeze.cpp): where the obstacle
 // margin closes the corridor, the cars that close it are passed with the squeeze margin, and
 // stay squeezed; before a narrow gap the car slows down and the reference moves over to the
-// gap's middle (only where squeezed: open narrow gaps are the planner's, as before). On
+// gap's middle (only where squeezed; open gaps narrower than the circles and squeeze_slack that
+// the reference runs into are squeezed too, unless oncoming traffic is beside them). On
 // urban_grid's two-way street J00toJ10 (3.5 m lanes; the ego's lane centre y = -1.75 from x = 3.5,
 // heading +x; the oncoming lane J10toJ00 y = +1.75, heading -x), with six circles (2.068 m wide:
 // the corridor is blocked below 2.268 m).
