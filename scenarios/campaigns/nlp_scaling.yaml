@@ -9,7 +9,8 @@ run_timeout_s: 600
 render: failed
 scenarios:
   - files: ../*.yaml
-  - files: ../known_failures/*.yaml    # failures kept as scenarios until they pass (README)
+  # scenarios/known_failures/ (failures kept as scenarios until they pass, README) is empty:
+  # list it here again when it is not (a glob that matches nothing is an error).
   - files: ../straight_parked_car.yaml
     sweep:
       parked[0].lat: {from: -1.0, to: 0.0, step: 0.25}

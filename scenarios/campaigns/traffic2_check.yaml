@@ -10,7 +10,8 @@ iteration_budget: 60
 run_timeout_s: 600
 render: none
 scenarios:
-  - files: ../known_failures/*.yaml
+  # scenarios/known_failures/ (failures kept as scenarios until they pass, README) is empty:
+  # list it here again when it is not (a glob that matches nothing is an error).
   - files: [../real_berlin_turn_in_while_passing.yaml, ../oncoming_while_passing.yaml,
             ../oncoming_wait_behind_parked.yaml,
             ../arterial_dense_traffic.yaml, ../traffic_ahead_behind.yaml, ../real_hersfeld_*.yaml,

@@ -1,6 +1,6 @@
-# KNOWN FAILURE again with six circles (this session): with four circles and the turn cap below
-# it reached its goal (traffic2); with the closed loop's six circles it ends planner_failure at
-# 33.8 s (against flow1.3, later in the run, ten timed-out cycles).
+# Passes again (default campaigns at ed1a4cf, a2e0808 and 308bbec, iteration budget 60): with
+# six circles it had ended planner_failure at 33.8 s against flow1.3 (eighth round); it is back
+# in scenarios/ since the fourteenth round of issue 8.
 # Regression (issue 8, predicted traffic on bends; known failure at f506684, planner_failure at
 # 21.8 s, passes at traffic2): the oncoming flow1.1 comes down the street behind the corner and
 # turns into the ego's road while the ego passes parked_3 before the corner. Its predicted box
@@ -19,7 +19,7 @@
 # pass and turns the corner before the car arrives.
 # The draw, by `testbed draw` from family berlin_passable, seed 15 (attempt 1): route 279.825 m over 4 edges, 6 parked cars (narrowest gap 4.126 m), sharpest turn 9.864 m (car 4.893 m).
 name: real_berlin_turn_in_while_passing
-map: ../../maps/real_berlin_adlershof.net.xml
+map: ../maps/real_berlin_adlershof.net.xml
 duration: 88.0
 seed: 15
 ego:
