@@ -43,7 +43,7 @@ size_t DrivableReference::sample_after(double s) const {
                   static_cast<size_t>(std::upper_bound(s_.begin(), s_.end(), s) - s_.begin()));
 }
 
-Point2 DrivableReference::point_at(double s) const {
+Point2 DrivableReference::at(double s) const {
   if (line_.empty()) return {0.0, 0.0};
   s = std::clamp(s, 0.0, length_);
   const size_t b = sample_after(s);
@@ -56,12 +56,12 @@ Point2 DrivableReference::point_at(double s) const {
 Polyline2 DrivableReference::slice(double s0, double s1) const {
   s0 = std::clamp(s0, 0.0, length_);
   s1 = std::clamp(s1, s0, length_);
-  return slice_samples(line_, s_, s0, s1, point_at(s0), point_at(s1));
+  return slice_samples(line_, s_, s0, s1, at(s0), at(s1));
 }
 
 double DrivableReference::arc_at(double s) const {
   if (line_.empty()) return 0.0;
-  const Point2 p = point_at(s);
+  const Point2 p = at(s);
   const size_t b = sample_after(std::clamp(s, 0.0, length_));
   if (b == 0) return 0.0;
   return arc_[b - 1] + std::hypot(p.x - line_[b - 1].x, p.y - line_[b - 1].y);

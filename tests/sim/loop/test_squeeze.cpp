@@ -156,6 +156,17 @@ TEST(Squeeze, ATightOpenGapTheReferenceRunsIntoIsSqueezedAndLinedUpWith) {
   EXPECT_NEAR(y_at(off.right, 43.5), -1.2, 1e-6);
 }
 
+// make_street's street with the squeeze slack at 0.5 m and two parked cars across from each
+// other at x = 43.5: ours with its left side at y = ours_left, theirs with its right side at
+// y = theirs_right.
+Street slack_street(double ours_left, double theirs_right) {
+  Street st = make_street(3.0, 0.1);
+  st.req.squeeze_slack = 0.5;
+  st.req.actors = {parked_beside(st.net, ours_left - 0.9, "ours"),
+                   parked_beside(st.net, theirs_right + 0.9, "theirs")};
+  return st;
+}
+
 TEST(Squeeze, OpenGapsWiderThanTheSlackOrClearOfTheReferenceAreNotSqueezed) {
   // 3.4 m: 2.8 m of corridor, above 2.268 + 0.5.
   Street wide = make_street(3.4, 0.1);
@@ -163,11 +174,7 @@ TEST(Squeeze, OpenGapsWiderThanTheSlackOrClearOfTheReferenceAreNotSqueezed) {
   EXPECT_TRUE(build_corridor(wide.req).squeezed.empty());
   // 2.9 m of gap between y = -2.2 and 0.7 (2.3 m of corridor, tight), but the lane's centre runs
   // clear of both cut-outs (y -1.9 and 0.4).
-  Street clear = make_street(3.0, 0.1);
-  clear.req.squeeze_slack = 0.5;
-  clear.req.actors = {parked_beside(clear.net, -2.2 - 0.9, "ours"),
-                      parked_beside(clear.net, 0.7 + 0.9, "theirs")};
-  const CorridorBuild c = build_corridor(clear.req);
+  const CorridorBuild c = build_corridor(slack_street(-2.2, 0.7).req);
   EXPECT_TRUE(c.squeezed.empty());
   EXPECT_FALSE(c.line_up.has_value());
   EXPECT_NEAR(y_at(c.reference, 43.5), -1.75, 1e-6);
@@ -179,20 +186,15 @@ TEST(Squeeze, ATightGapBesideOncomingTrafficIsNotSqueezed) {
   // corridor at the full margin (tight: squeezed); an oncoming car standing in its lane at the
   // same place (right side at y = 1.3, swept box cut out to y = 1.0) leaves 2.45 m, tight too,
   // but the gap is the oncoming driver's to give: not squeezed.
-  Street parked = make_street(3.0, 0.1);
-  parked.req.squeeze_slack = 0.5;
+  Street parked = slack_street(-1.75, 0.8);
   parked.req.predict_oncoming = false;
-  parked.req.actors = {parked_beside(parked.net, -1.75 - 0.9, "ours"),
-                       parked_beside(parked.net, 0.8 + 0.9, "theirs")};
   EXPECT_EQ(build_corridor(parked.req).squeezed.size(), 2u);
-  Street oncoming = parked;
-  oncoming.req.net = &oncoming.net;
-  oncoming.req.path = &oncoming.path;
-  Actor car;
+  Street oncoming = slack_street(-1.75, 0.8);
+  oncoming.req.predict_oncoming = false;
+  Actor& car = oncoming.req.actors[1];
   car.id = "oncoming";
   car.kind = Actor::Kind::kTraffic;
   car.box = {43.5, 2.2, planner::kPi, 4.6, 1.8};
-  oncoming.req.actors = {parked_beside(oncoming.net, -1.75 - 0.9, "ours"), car};
   const CorridorBuild c = build_corridor(oncoming.req);
   EXPECT_NE(std::find(c.cut.begin(), c.cut.end(), "oncoming"), c.cut.end());
   EXPECT_NE(c.stop.reason, StopReason::kBlocked);

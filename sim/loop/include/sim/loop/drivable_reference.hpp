@@ -47,8 +47,6 @@ class DrivableReference {
   Polyline2 slice(double s0, double s1) const;
   /// Arc length along the bent line at the route's arc length s (clamped) [m].
   double arc_at(double s) const;
-  /// The bent line's point at the route's arc length s (clamped).
-  Point2 point_at(double s) const;
 
  private:
   double step_ = 0.5, length_ = 0.0, moved_m_ = 1e-3;
@@ -56,6 +54,7 @@ class DrivableReference {
   std::vector<double> s_;      ///< route arc length of each sample
   std::vector<double> arc_;    ///< arc length along line_
   std::vector<double> shift_;  ///< how far each sample moved [m]
+  Point2 at(double s) const;
   /// Index of the first sample whose route arc length is past s (at most the last).
   size_t sample_after(double s) const;
 };
