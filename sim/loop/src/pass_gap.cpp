@@ -112,9 +112,10 @@ double hold_place(const RoutePath& path, double row_end, double length) {
 
 // The decision before `row` (see limit_before_pass): false where the car waits (the limit
 // lowered), else true with the vehicles to hold added to `to_hold`. Nothing is decided where the
-// car stops before the row for another reason, is still far from it, the row begins at a
-// junction or is short enough for the planner to judge; then the vehicles held already stay
-// held. A vehicle in `placed` (held for a row before this one) is not decided again.
+// car stops before the row for another reason, is still far from it or the row is short enough
+// for the planner to judge; then the vehicles held already stay held. Where the row begins at a
+// junction, oncoming vehicles are only held, the car never waits. A vehicle in `placed` (held for
+// a row before this one) is not decided again.
 bool decide_pass(const CorridorRequest& r, const Window& w, const ActorsPlaced& actors,
                  const Row& row, double wait_s, const std::vector<TrafficHold>& placed,
                  TravelLimit& limit, std::vector<const OncomingSeen*>* to_hold) {
@@ -129,10 +130,13 @@ bool decide_pass(const CorridorRequest& r, const Window& w, const ActorsPlaced& 
   // Decided on the approach, not from afar: a limit for a car 170 m away, 50 m before the row,
   // slowed the ego early and changed what it met later (hersfeld_passable-62).
   if (hold - front > stop + kDecideWithin) return true;
-  // Not where the row begins at a junction (the ego turning in): that is the planner's, against
-  // the traffic it predicts (hersfeld_passable-5: oncoming cars that queue at their light beside
-  // the row were taken as coming, and the ego waited for good).
-  if (junction_between(path, hold - 5.0, row.s1)) return true;
+  // Where the row begins at a junction (the ego turning in), whether to wait is the planner's,
+  // against the traffic it predicts (hersfeld_passable-5: oncoming cars that queue at their light
+  // beside the row were taken as coming, and the ego waited for good). Oncoming cars that can
+  // still stop are held all the same: the ego that turned in beside a 39 m row met one coming at
+  // 9.5 m/s and had neither a way past nor a place to stop (hersfeld_passable-56).
+  const bool may_wait =
+      !committed && !r.pass_patience_over && !junction_between(path, hold - 5.0, row.s1);
   // Back in its lane when its rear bumper is 1 m past the row's end (its rear axle at back_s).
   const double back_s = row.s1 + r.vehicle.rear_overhang + 1.0;
   const double t_clear = time_to_cover(back_s - w.ego_s, v, r.target_speed);
@@ -151,14 +155,18 @@ bool decide_pass(const CorridorRequest& r, const Window& w, const ActorsPlaced& 
     if (o.held || o.speed < 0.5) continue;  // held already; standing (cut out of the corridor)
     if (std::any_of(placed.begin(), placed.end(),
                     [&](const TrafficHold& h) { return h.id == o.id; }))
-      continue;  // held for a row before this one
-    if (o.lateral <= 0.0 || o.s + 0.5 * o.length < front) continue;  // on our right; passed us
+      continue;                      // held for a row before this one
+    if (o.lateral <= 0.0) continue;  // on our right
+    // Past us, or past the row's start already: it passes the ego in its own lane before the ego
+    // steers out (a car 3 m ahead of the ego, beside nothing, made the ego wait beyond a V-bend
+    // and released the car held for the pass: hersfeld_passable-18).
+    if (o.s + 0.5 * o.length < std::max(front, row.s0)) continue;
     const double nose = o.s - 0.5 * o.length;
     const double t_arrive = (nose - (back_s + w.front)) / o.speed;
     if (t_arrive >= t_clear + kGapMargin) continue;  // the pass is done before it comes
     if (may_hold && nose - wait_s >= o.speed * o.speed / (2.0 * kYieldDecel) + 1.0) {
       to_hold->push_back(&o);  // it can wait
-    } else if (!committed && !r.pass_patience_over) {
+    } else if (may_wait) {
       limit.lower(std::max(0.0, hold - w.ego_s),
                   TravelStop::ahead(StopReason::kBlockedByOncoming, row.s0 - w.ego_s));
       return false;

@@ -30,9 +30,9 @@ struct Street {
   CorridorRequest req;
 };
 
-Actor parked_at(const RoadNetwork& net, double pos) {
+Actor parked_at(const RoadNetwork& net, double pos, const std::string& edge = "J00toJ10") {
   ParkedCar car;
-  car.edge = "J00toJ10";
+  car.edge = edge;
   car.lane = 0;
   car.pos = pos;
   car.length = 4.6;
@@ -209,6 +209,77 @@ TEST(PassGap, TheNextRowIsDecidedWhileTheEgoStillPassesTheFirst) {
   EXPECT_LT(h.max_travel, 0.0);
   ASSERT_EQ(h.holds.size(), 1u);
   EXPECT_NEAR(h.holds[0].x, 3.5 + 52.6 + 4.9 + 10.0, 1e-6);
+}
+
+TEST(PassGap, AnOncomingCarPastTheRowsStartNeitherMakesTheEgoWaitNorReleasesAHeldOne) {
+  // The ego standing at s = 15 (front 19) behind the row (27.4 - 40.6). A car at 9 m/s centred at
+  // s = 24 (its rear at 26.5, before the row) passes the ego in its own lane before the ego
+  // steers out: it takes no gap. The car coming at 5 m/s from s 77.5 is held, as in
+  // HoldsOncomingTrafficThatCanWaitWhereTheEgoWillBeBackInItsLane, and stays held (hersfeld_
+  // passable-18: the near car made the ego wait beyond a V-bend and let the held one go).
+  Actor near = oncoming_at(3.5 + 24.0, 9.0);
+  near.id = "near";
+  Actor far = oncoming_at(80.0, 5.0);
+  far.id = "far";
+  Street st = make_street(15.0, 0.0, {near, far});
+  const CorridorBuild c = build_corridor(st.req);
+  EXPECT_NE(c.stop.reason, StopReason::kBlockedByOncoming);
+  EXPECT_LT(c.max_travel, 0.0);
+  ASSERT_EQ(c.holds.size(), 1u);
+  EXPECT_EQ(c.holds[0].id, "far");
+  EXPECT_NEAR(c.holds[0].x, 3.5 + kWaitS, 1e-6);
+  // The same car 4 m farther on, its rear at 30.5 beside the row: it meets the pass, cannot stop
+  // before its place, and the ego waits (the far one is then not held).
+  Actor beside = oncoming_at(3.5 + 28.0, 9.0);
+  beside.id = "near";
+  Street st2 = make_street(15.0, 0.0, {beside, far});
+  const CorridorBuild w = build_corridor(st2.req);
+  EXPECT_NEAR(w.max_travel, 27.4 - 4.0 - 15.0, 1e-6);
+  EXPECT_EQ(w.stop.reason, StopReason::kBlockedByOncoming);
+  EXPECT_TRUE(w.holds.empty());
+}
+
+// Parked cars centred at `pos` along J10toJ20, the edge after the junction J10, and where that
+// edge begins on the path.
+Street street_after_junction(double s, const std::vector<double>& pos,
+                             const std::vector<Actor>& traffic, double* edge_s) {
+  Street st = make_street(s, 0.0, traffic);
+  *edge_s = -1.0;
+  for (const PathPiece& p : st.path.pieces()) {
+    if (p.lane->id.rfind("J10toJ20", 0) == 0) *edge_s = p.s0;
+  }
+  st.req.actors = traffic;
+  for (double x : pos) st.req.actors.push_back(parked_at(st.net, x, "J10toJ20"));
+  return st;
+}
+
+TEST(PassGap, ARowBeginningAtAJunctionHoldsOncomingTrafficButTheEgoNeverWaits) {
+  // Cars at 4 and 12 m along J10toJ20 (from e on the path: the row e + 1.4 - e + 14.6, its
+  // place to wait at e - 2.6, within 5 m of J10). The ego stands at e - 10.6 (front 8 m behind
+  // the place to wait). From standstill the pass (27.1 m of the rear axle) takes 6.01 s; a
+  // held car's front waits at e + 14.6 + 4.9 + 10 = e + 29.5.
+  double e = -1.0;
+  street_after_junction(0.0, {}, {}, &e);
+  ASSERT_GT(e, 87.5);
+  const double wait = e + 29.5;
+  // At 5 m/s, its front 20 m beyond the place: it comes to where the ego's front is once back
+  // (e + 20.5) in 5.8 s, sooner than the pass and its margin, and needs 7.25 m to stop: held
+  // there, the ego passes (hersfeld_passable-56, a 39 m row just past the junction the ego turned
+  // in at, met a car coming at 9.5 m/s that was never held).
+  Street st =
+      street_after_junction(e - 10.6, {4.0, 12.0}, {oncoming_at(3.5 + wait + 20.0 + 2.5, 5.0)}, &e);
+  const CorridorBuild c = build_corridor(st.req);
+  EXPECT_LT(c.max_travel, 0.0);
+  ASSERT_EQ(c.holds.size(), 1u);
+  EXPECT_NEAR(c.holds[0].x, 3.5 + wait, 0.05);
+  // At 9 m/s, its front 10 m beyond the place, it cannot stop there (20.25 m + 1 m): not held,
+  // and the ego does not wait before a row at a junction either; the planner judges the pass.
+  Street fast =
+      street_after_junction(e - 10.6, {4.0, 12.0}, {oncoming_at(3.5 + wait + 10.0 + 2.5, 9.0)}, &e);
+  const CorridorBuild f = build_corridor(fast.req);
+  EXPECT_LT(f.max_travel, 0.0);
+  EXPECT_TRUE(f.holds.empty());
+  EXPECT_EQ(f.moving.size(), 1u);
 }
 
 TEST(Prediction, TheLastBoxReachesOnAlongTheOncomingPath) {
