@@ -48,7 +48,7 @@ target_link_libraries(sim_fake PUBLIC sim_loop sim_fake_roads)
 
 # Maps, road surfaces, route paths and scenario files (tests/sim/scenario).
 add_executable(scenario_tests sim/scenario/test_road_network.cpp sim/scenario/test_route_path.cpp
-                              sim/scenario/test_scenario.cpp)
+                              sim/scenario/test_scenario.cpp sim/scenario/test_signal_wait.cpp)
 target_link_libraries(scenario_tests PRIVATE sim_scenario sim_fake_roads GTest::gtest_main)
 target_compile_definitions(scenario_tests PRIVATE TESTBED_MAPS="${CMAKE_SOURCE_DIR}/maps"
                                                   TESTBED_README="${CMAKE_SOURCE_DIR}/README.md")

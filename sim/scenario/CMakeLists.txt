@@ -12,6 +12,7 @@ add_library(sim_scenario
   src/scenario_ego.cpp
   src/scenario_planner.cpp
   src/scenario_validate.cpp
+  src/signal_wait.cpp
 )
 target_include_directories(sim_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(sim_scenario PUBLIC sim_io PRIVATE yaml-cpp pugixml::pugixml Boost::headers)

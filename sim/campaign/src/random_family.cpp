@@ -19,6 +19,7 @@
 #include "sim/loop/corridor_builder.hpp"
 #include "sim/scenario/road_surface.hpp"
 #include "sim/scenario/route_path.hpp"
+#include "sim/scenario/signal_wait.hpp"
 
 namespace sim {
 namespace {
@@ -582,6 +583,7 @@ struct Drawing {
   const Speeds& v;
   std::vector<std::string> oncoming;  // the oncoming flow's route
   double duration = 0.0, s_start = 0.0, sharpest = 0.0, r_min = 0.0;
+  double red_wait = 0.0;  // the longest the lights on the route may hold the car (in duration)
 };
 
 // One line on what was drawn.
@@ -593,6 +595,7 @@ std::string draw_note(const Drawing& w) {
   note << ", sharpest turn "
        << (std::isfinite(w.sharpest) ? num(w.sharpest) + " m" : std::string("none")) << " (car "
        << num(w.r_min) << " m)";
+  if (w.red_wait > 0.0) note << ", red lights up to " << num(w.red_wait) << " s";
   return note.str();
 }
 
@@ -695,6 +698,7 @@ std::optional<DrawnScenario> draw_once(const DrawSetup& c, Draw& d, int attempt,
   if (f.gap == GapClass::kNarrow && parked.cars.empty())
     return rejected("no narrow gap could be placed");
   Speeds v = draw_speeds(f, d);
+  const double red_wait = route_signal_wait(net, goal.route);
   // Rounded down to the millimetre per second the scenario's text keeps.
   v.start = std::min(v.start, std::floor(1000.0 * approach_speed(path, s_start)) / 1000.0);
   const Drawing w{
@@ -703,10 +707,12 @@ std::optional<DrawnScenario> draw_once(const DrawSetup& c, Draw& d, int attempt,
       parked,
       v,
       oncoming_route(net, goal.route),
-      std::ceil(f.duration_plus_s + f.duration_factor * length / std::max(v.target, 0.5)),
+      std::ceil(f.duration_plus_s +
+                f.duration_factor * (goal.s - s_start) / std::max(v.target, 0.5) + red_wait),
       s_start,
       sharpest,
-      c.r_min};
+      c.r_min,
+      red_wait};
   const std::string note = draw_note(w);
   const std::string text = scenario_text(f, net, w, c.seed, attempt, c.map_ref, c.name, note);
   // What testbed run will refuse (a start footprint off the road, say) is redrawn here.

@@ -345,6 +345,7 @@ void ClosedLoop::advance_world() {
   world_.set_ego(placement());
   world_.hold_traffic(holds_);
   world_.step();
+  stats_.traffic_yields = world_.traffic_yields();
   t_ = world_.time();
   actors_ = perceive(world_);
   actor_paths_.attach(actors_);

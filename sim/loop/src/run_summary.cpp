@@ -56,6 +56,7 @@ nlohmann::json summary_json(const Scenario& sc, const Verdict& v, double sim_tim
   sj["retried_cycles"] = st.retried_cycles;
   // Oncoming vehicles that waited for the ego passing parked cars in their lane.
   sj["traffic_holds"] = st.traffic_holds;
+  sj["traffic_yields"] = st.traffic_yields;
   sj["squeezed_parked"] = st.squeezed_parked;
   sj["latency_ms"] = {{"p50", percentile_or_null(st.latency_ms, 50)},
                       {"p90", percentile_or_null(st.latency_ms, 90)},

@@ -76,6 +76,7 @@ struct RoadNetwork::Reader {
   static void read_edge(const pugi::xml_node& e, const std::string& path, RoadNetwork& n);
   static void read_connections(const pugi::xml_node& net, RoadNetwork& n);
   static void read_junctions(const pugi::xml_node& net, RoadNetwork& n);
+  static void read_signals(const pugi::xml_node& net, const std::string& path, RoadNetwork& n);
 };
 
 RoadNetwork RoadNetwork::load(const std::string& path) {
@@ -117,6 +118,7 @@ RoadNetwork RoadNetwork::Reader::read(const pugi::xml_document& doc, const std::
   for (pugi::xml_node e : net.children("edge")) read_edge(e, path, n);
   read_connections(net, n);
   read_junctions(net, n);
+  read_signals(net, path, n);
   if (n.lanes_.empty()) throw InputError(path, "edge", "the network has no lanes");
   return n;
 }
@@ -167,6 +169,8 @@ void RoadNetwork::Reader::read_connections(const pugi::xml_node& net, RoadNetwor
     con.from_lane = c.attribute("fromLane").as_int();
     con.to_lane = c.attribute("toLane").as_int();
     con.via = c.attribute("via").as_string();
+    con.tl = c.attribute("tl").as_string();
+    con.link_index = c.attribute("linkIndex").as_int(-1);
     if (con.from_edge.empty()) continue;
     if (con.from_edge[0] == ':') {
       // An internal lane that continues through another internal lane (split left turns).
@@ -194,6 +198,30 @@ void RoadNetwork::Reader::read_junctions(const pugi::xml_node& net, RoadNetwork&
     }
     n.junctions_.push_back(jn);
   }
+}
+
+// The <tlLogic>s: the first program of each light, its phases' states and longest durations.
+void RoadNetwork::Reader::read_signals(const pugi::xml_node& net, const std::string& path,
+                                       RoadNetwork& n) {
+  for (pugi::xml_node t : net.children("tlLogic")) {
+    const std::string id = t.attribute("id").as_string();
+    if (n.signals_.count(id) != 0) continue;
+    std::vector<SignalPhase> phases;
+    for (pugi::xml_node ph : t.children("phase")) {
+      SignalPhase p;
+      p.duration = ph.attribute("maxDur").as_double(ph.attribute("duration").as_double(-1.0));
+      p.state = ph.attribute("state").as_string();
+      if (!(p.duration >= 0.0) || !std::isfinite(p.duration))
+        throw InputError(path, "tlLogic " + id + ".phase.duration", "expected a number >= 0");
+      phases.push_back(std::move(p));
+    }
+    n.signals_[id] = std::move(phases);
+  }
+}
+
+const std::vector<SignalPhase>* RoadNetwork::signal(const std::string& id) const {
+  const auto it = signals_.find(id);
+  return it == signals_.end() ? nullptr : &it->second;
 }
 
 const Edge* RoadNetwork::edge(const std::string& id) const {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <limits>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -153,6 +154,7 @@ class SumoWorldT final : public World {
   void step() override {
     try {
       insert_flows();
+      guard_ego();
       Simulation::step();
       pin_parked();
       clear_stale_further_lanes();
@@ -371,6 +373,63 @@ class SumoWorldT final : public World {
 
   // The speed at which a held vehicle (its front bumper is SUMO's position) stops at the hold's
   // point braking at kHoldDecel, never faster than it may drive.
+  int traffic_yields() const override { return static_cast<int>(yielded_ever_.size()); }
+
+  /// SUMO 1.15 does not always see the ego it is given by moveToXY: standing at a stop line
+  /// (hersfeld_passable-91, t = 68-86 s), the car behind it on its lane had no leader
+  /// (getLeader) although the ego's follower was that car (getFollower), and cars beside it
+  /// changed into its lane onto it (keepRight) or behind it (speedGain) and drove into it. A
+  /// driver does neither, so each step before SUMO's: the car behind the ego on its lane is
+  /// slowed to a speed at which it can still stop kFollowGap behind the ego's back braking at
+  /// kFollowDecel, and the nearest cars beside it (within kBesideGap) do not change lanes. SUMO
+  /// takes over again when the car is no longer behind or beside the ego.
+  void guard_ego() {
+    std::vector<std::string> capped, kept;
+    const auto f = Vehicle::getFollower(kEgo, kFollowSight);
+    if (!f.first.empty() && !is_parked(f.first) && !is_held(f.first)) {
+      const double gap = f.second + VehicleType::getMinGap(Vehicle::getTypeID(f.first));
+      const double v_ego = Vehicle::getSpeed(kEgo);
+      const double v_safe =
+          std::sqrt(v_ego * v_ego + 2.0 * kFollowDecel * std::max(0.0, gap - kFollowGap));
+      if (v_safe < Vehicle::getSpeed(f.first) + kFollowDecel * opt_.step) {
+        Vehicle::setSpeed(f.first, v_safe);
+        capped.push_back(f.first);
+      }
+    }
+    for (int mode = 0; mode < 4; ++mode) {  // left/right followers, left/right leaders
+      for (const auto& n : Vehicle::getNeighbors(kEgo, mode)) {
+        if (n.second >= kBesideGap || is_parked(n.first)) continue;
+        Vehicle::setLaneChangeMode(n.first, 0);
+        kept.push_back(n.first);
+      }
+    }
+    release(capped_, capped, [](const std::string& id) { Vehicle::setSpeed(id, -1.0); });
+    release(kept_, kept,
+            [](const std::string& id) { Vehicle::setLaneChangeMode(id, kDefaultLaneChange); });
+    yielded_ever_.insert(capped.begin(), capped.end());
+    yielded_ever_.insert(kept.begin(), kept.end());
+    capped_ = std::move(capped);
+    kept_ = std::move(kept);
+  }
+
+  // Hands the vehicles of `before` that are not in `now` (and still exist) back to SUMO.
+  template <class Give>
+  void release(const std::vector<std::string>& before, const std::vector<std::string>& now,
+               Give give) {
+    for (const std::string& id : before) {
+      if (std::find(now.begin(), now.end(), id) == now.end() && vehicle_exists(id) && !is_held(id))
+        give(id);
+    }
+  }
+
+  bool is_parked(const std::string& id) const {
+    return std::any_of(parked_.begin(), parked_.end(),
+                       [&](const Parked& p) { return p.car.id == id; });
+  }
+  bool is_held(const std::string& id) const {
+    return std::find(held_.begin(), held_.end(), id) != held_.end();
+  }
+
   static double hold_speed(const TrafficHold& h) {
     constexpr double kHoldDecel = 3.0;  // [m/s^2]
     const auto p = Vehicle::getPosition(h.id);
@@ -380,8 +439,21 @@ class SumoWorldT final : public World {
     return std::min({v, Vehicle::getAllowedSpeed(h.id), Vehicle::getMaxSpeed(h.id)});
   }
 
+  // guard_ego: how far behind the ego a follower is looked for, the gap it keeps to the ego's
+  // back, the deceleration of its safe speed, and how close beside the ego a car keeps its lane
+  // [m, m, m/s^2, m (SUMO's gap: bumper to bumper less the minGap)]; SUMO's default lane-change
+  // mode.
+  static constexpr double kFollowSight = 50.0;
+  static constexpr double kFollowGap = 1.0;
+  static constexpr double kFollowDecel = 3.0;
+  static constexpr double kBesideGap = 5.0;
+  static constexpr int kDefaultLaneChange = 0b011001010101;
+
   SumoOptions opt_;
-  std::vector<std::string> held_;  ///< the vehicles held at the last hold_traffic
+  std::vector<std::string> held_;       ///< the vehicles held at the last hold_traffic
+  std::vector<std::string> capped_;     ///< followers slowed by guard_ego at the last step
+  std::vector<std::string> kept_;       ///< cars beside kept in their lanes at the last step
+  std::set<std::string> yielded_ever_;  ///< every car guard_ego slowed or kept in its lane
   bool started_ = false;
   std::vector<Parked> parked_;
   std::vector<FlowState> flows_;

@@ -17,6 +17,7 @@
 #include "sim/scenario/road_surface.hpp"
 #include "sim/scenario/route_path.hpp"
 #include "sim/scenario/scenario.hpp"
+#include "sim/scenario/signal_wait.hpp"
 
 namespace fs = std::filesystem;
 
@@ -264,6 +265,28 @@ TEST(RandomFamily, StartsNoFasterThanTheTurnsAheadAllow) {
   EXPECT_GE(capped, 2);  // berlin_passable-4 and hersfeld_passable-12 are capped
   const Drawn h12 = draw_and_load("hersfeld_passable", 12);
   EXPECT_LT(h12.scenario.ego.start_speed, 5.0);
+}
+
+// The duration covers the drive (20 s + 2.5 times the route from the start to the goal at the
+// target speed, the families' setting; the drawn length it took before could be short of the
+// route) and the longest red of every light on the route (hersfeld_passable-91 stood 20 s at
+// a red light and timed out 2 s after it turned green).
+TEST(RandomFamily, TheDurationCoversTheDriveAndTheLongestRedOfEveryLight) {
+  int with_lights = 0;
+  for (const char* fam : {"berlin_passable", "hersfeld_passable"}) {
+    for (std::uint64_t seed = 1; seed <= 25; ++seed) {
+      const Drawn d = draw_and_load(fam, seed);
+      const sim::RoadNetwork& net = network(d.scenario.map);
+      const sim::EgoSpec& e = d.scenario.ego;
+      const sim::RoutePath path = sim::RoutePath::build(net, e.route, e.start_lane, "x");
+      const double route = path.s_of(e.goal_edge, e.goal_pos) - path.s_of(e.route[0], e.start_pos);
+      const double red = sim::route_signal_wait(net, e.route);
+      with_lights += red > 0.0;
+      EXPECT_NEAR(d.scenario.duration, 20.0 + 2.5 * route / e.target_speed + red, 1.0)
+          << fam << " seed " << seed;
+    }
+  }
+  EXPECT_GE(with_lights, 3);  // the rule is exercised, not vacuous
 }
 
 TEST(RandomFamily, NarrowGapsLieBetweenTheCarsWidthAndThePassableGap) {

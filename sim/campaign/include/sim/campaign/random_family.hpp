@@ -52,7 +52,8 @@ struct RandomFamily {
   TrafficDraw behind, oncoming;
   Range start_speed{0.0, 6.0};    ///< [m/s]
   Range target_speed{6.0, 10.0};  ///< [m/s]
-  /// duration = duration_plus_s + duration_factor * route length / target speed [s]
+  /// duration = duration_plus_s + duration_factor * route length (start to goal) / target speed
+  /// + the longest red of every light on the route (route_signal_wait) [s]
   double duration_factor = 2.5;
   double duration_plus_s = 20.0;
   double obstacle_margin = LoopSettings{}.obstacle_margin;  ///< written as loop.obstacle_margin [m]

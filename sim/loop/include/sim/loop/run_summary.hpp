@@ -22,6 +22,7 @@ struct RunStats {
   int retried_cycles = 0;   ///< solved cold too
   int squeezed_parked = 0;  ///< parked cars passed with the squeeze margin
   int traffic_holds = 0;    ///< oncoming vehicles held for the ego (each hold counted once)
+  int traffic_yields = 0;   ///< vehicles the simulation kept from driving into the ego (World)
   std::vector<double> latency_ms, iterations;
   Clearance clearance;
   nlohmann::json collisions = nlohmann::json::array();

@@ -49,6 +49,9 @@ class World {
   virtual void hold_traffic(const std::vector<TrafficHold>& holds) = 0;
   /// Advances by one period.
   virtual void step() = 0;
+  /// How many vehicles the simulation's own guard has kept from driving into the ego so far
+  /// (slowed behind it or kept in their lanes beside it); 0 where there is none.
+  virtual int traffic_yields() const { return 0; }
   /// Every other vehicle, footprint centre and heading in radians counter-clockwise from +x.
   virtual std::vector<Actor> actors() = 0;
   /// The next traffic light on the ego's route (present = false if none).

@@ -39,7 +39,16 @@ struct Edge {
 struct Connection {
   std::string from_edge, to_edge;
   int from_lane = 0, to_lane = 0;
-  std::string via;  ///< internal lane id the connection drives through (may be empty)
+  std::string via;      ///< internal lane id the connection drives through (may be empty)
+  std::string tl;       ///< the traffic light controlling it (empty: none)
+  int link_index = -1;  ///< its link in the light's phase states
+};
+
+/// One phase of a traffic light's program: its states by link (SUMO's letters) and how long it
+/// can last (maxDur for an actuated light, else its duration) [s].
+struct SignalPhase {
+  double duration = 0.0;
+  std::string state;
 };
 
 struct Junction {
@@ -62,6 +71,8 @@ class RoadNetwork {
   const std::vector<Edge>& edges() const { return edges_; }
   const std::vector<Connection>& connections() const { return connections_; }
   const std::vector<Junction>& junctions() const { return junctions_; }
+  /// The phases of traffic light `id`'s (first) program, or null.
+  const std::vector<SignalPhase>* signal(const std::string& id) const;
 
   const Edge* edge(const std::string& id) const;
   const Lane* lane(const std::string& id) const;
@@ -86,6 +97,7 @@ class RoadNetwork {
   std::vector<Edge> edges_;
   std::vector<Connection> connections_;
   std::vector<Junction> junctions_;
+  std::map<std::string, std::vector<SignalPhase>> signals_;
   std::map<std::string, int> lane_index_, edge_index_;
   std::map<std::string, std::string> internal_next_;
   std::map<std::string, int> junction_of_lane_;
