@@ -314,12 +314,19 @@ void predict_nearest(const Scene& sc, std::vector<Moving> moving, ActorsPlaced* 
   }
 }
 
+// How far from the path a parked car may be and still stand beside the road [m]: two lanes of
+// 3.5 m either side and a parking bay.
+constexpr double kBesideRoad = 10.0;
+
 // Parked car `a` within sight (ActorsPlaced::parked), for the decision to pass a row of them.
 void see_parked(const Scene& sc, const Actor& a, Placing& pl) {
   const OrientedBox box = a.box.inflated(sc.r.obstacle_margin);
   const auto [smin, smax, lmin, lmax] = span_on(sc.sight_ref, box);
   if (smax <= 0.0 || smin >= sc.sight_ref.length()) return;
   if (smax - smin > box.length + box.width + 2.0) return;  // across a bend's two legs
+  // Not beside the road: a car 140 m off, projected onto the sight's end, was taken as the next
+  // car after a row, and no oncoming car was held for it (hersfeld_passable-83).
+  if (lmin > kBesideRoad || lmax < -kBesideRoad) return;
   const bool squeezed = parked_margin(sc.r, a) < sc.r.obstacle_margin;
   pl.out.parked.push_back({smin + sc.w.s0, smax + sc.w.s0, lmin, lmax, a.id, squeezed});
 }

@@ -143,8 +143,11 @@ bool decide_pass(const CorridorRequest& r, const Window& w, const ActorsPlaced& 
   // A row whose pass from standstill at the place to wait the horizon covers with its margin is
   // the planner's to judge against the predicted traffic (as it did before this rule:
   // real_berlin_island_tip passes a single parked car in the gaps of a flow every 8.3 s); only
-  // longer rows are decided here.
-  if (time_to_cover(back_s - (hold - w.front), 0.0, r.target_speed) + kGapMargin <= r.horizon)
+  // longer rows are decided here. Once the ego is committed to such a row, oncoming cars that
+  // can still stop are held for it all the same (hersfeld_passable-83: beside a single parked
+  // car in the oncoming lane, its plans stopped there, and the car coming reached that place).
+  if (time_to_cover(back_s - (hold - w.front), 0.0, r.target_speed) + kGapMargin <= r.horizon &&
+      !committed)
     return true;
   // Not where the held car would stand beside the next parked car, which would leave the ego no
   // way (berlin_passable-53, with a row seen only as far as the window reached), nor beyond sight.

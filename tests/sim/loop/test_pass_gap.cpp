@@ -239,6 +239,51 @@ TEST(PassGap, AnOncomingCarPastTheRowsStartNeitherMakesTheEgoWaitNorReleasesAHel
   EXPECT_TRUE(w.holds.empty());
 }
 
+TEST(PassGap, AParkedCarFarOffTheRoadIsNotTheNextCarAfterTheRow) {
+  // HoldsOncomingTrafficThatCanWaitWhereTheEgoWillBeBackInItsLane's hold, with one more parked
+  // car 120 m to the right of the street beside s = 58, where the held car would stand (its
+  // place 55.5 - 61.5): as the next car after the row it left the held car no room, and the ego
+  // waited instead (hersfeld_passable-83, a car 140 m off). It is not beside this road.
+  Street st = make_street(15.0, 0.0, {oncoming_at(80.0, 5.0)});
+  Actor far;
+  far.id = "far_off";
+  far.kind = Actor::Kind::kParked;
+  far.box = {3.5 + 58.0, -121.75, 0.0, 4.6, 1.8};
+  st.req.actors.push_back(far);
+  const CorridorBuild c = build_corridor(st.req);
+  EXPECT_LT(c.max_travel, 0.0);
+  ASSERT_EQ(c.holds.size(), 1u);
+  EXPECT_NEAR(c.holds[0].x, 3.5 + kWaitS, 1e-6);
+  // The same car beside the road (on the kerb, 2 m right of the lane) does leave no room.
+  st.req.actors.back().box.y = -1.75 - 3.5;
+  const CorridorBuild k = build_corridor(st.req);
+  EXPECT_TRUE(k.holds.empty());
+  EXPECT_EQ(k.stop.reason, StopReason::kBlockedByOncoming);
+}
+
+TEST(PassGap, AShortRowIsThePlannersUntilTheEgoIsCommittedThenOncomingTrafficIsHeld) {
+  // One parked car at s = 30 (with the margin, the row 27.4 - 32.6; the place to wait 23.4):
+  // from standstill there (front) the pass takes sqrt(2 (32.6 + 1.9 - 19.4) / 1.5) = 4.5 s + 1 s,
+  // within the 6 s horizon: the planner's. Standing at s = 15 nothing is decided.
+  const Actor car = parked_at(Street{}.net, 30.0);
+  Street st = make_street(15.0, 0.0, {});
+  st.req.actors = {car, oncoming_at(80.0, 9.0)};
+  const CorridorBuild c = build_corridor(st.req);
+  EXPECT_LT(c.max_travel, 0.0);
+  EXPECT_TRUE(c.holds.empty());
+  // At s = 21 (front 25, past the place to wait): committed. The car at 9 m/s, its front at
+  // 77.5, comes to where the ego's front is once back (32.6 + 1.9 + 4.0) in 4.3 s, sooner than
+  // the pass from here (13.5 m: 4.2 s) and its margin, and needs 20.25 m + 1 m to stop before
+  // its place (32.6 + 4.9 + 10 = 47.5): 30 m there, held (hersfeld_passable-83: beside a single
+  // car in the oncoming lane the ego's plans stopped there, and the car coming reached it).
+  Street in = make_street(21.0, 0.0, {});
+  in.req.actors = {car, oncoming_at(80.0, 9.0)};
+  const CorridorBuild h = build_corridor(in.req);
+  EXPECT_LT(h.max_travel, 0.0);
+  ASSERT_EQ(h.holds.size(), 1u);
+  EXPECT_NEAR(h.holds[0].x, 3.5 + 47.5, 1e-6);
+}
+
 // Parked cars centred at `pos` along J10toJ20, the edge after the junction J10, and where that
 // edge begins on the path.
 Street street_after_junction(double s, const std::vector<double>& pos,
