@@ -354,11 +354,26 @@ void ClosedLoop::advance_world() {
   rec_.check();
 }
 
+// Whether a predicted vehicle stands or drives between the ego's front bumper and its travel
+// limit (its centre on the path there), for is_waiting.
+bool ClosedLoop::oncoming_in_reach(const CorridorBuild& cb) const {
+  if (cb.max_travel < 0.0) return false;
+  const double front = s_ego_ + front_m_, limit = s_ego_ + cb.max_travel;
+  for (const planner::MovingObstacle& m : cb.moving) {
+    if (m.boxes.empty()) continue;
+    const planner::PredictedBox& b = m.boxes.front();
+    const double s = path_.project_near({b.x, b.y}, s_ego_).s;
+    if (s + 0.5 * b.length > front && s - 0.5 * b.length < limit) return true;
+  }
+  return false;
+}
+
 void ClosedLoop::judge(const CorridorBuild& cb) {
   verdict_ = check_goal(s_ego_, s_goal_, sc_.loop.goal_tolerance, t_);
   if (!verdict_) verdict_ = check_time_limit(t_, sc_.duration);
   if (verdict_) return;
-  const bool waiting = is_waiting(cb.stop.reason, cb.max_travel, front_m_, ego_.state().v);
+  const bool waiting =
+      is_waiting(cb.stop.reason, cb.max_travel, front_m_, ego_.state().v, oncoming_in_reach(cb));
   verdict_ = progress_.update(t_, s_ego_, waiting, s_goal_, sentence(cb.stop));
   if (!verdict_ && stop_signal() != 0) verdict_ = Verdict{Outcome::kError, "interrupted"};
 }

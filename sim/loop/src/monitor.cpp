@@ -66,8 +66,10 @@ std::optional<Verdict> check_planner_failures(int failed_in_row, int max_failed,
                      last_status + (last_message.empty() ? "" : " (" + last_message + ")")};
 }
 
-bool is_waiting(StopReason reason, double max_travel_m, double front_m, double v) {
-  const bool at_limit = max_travel_m >= 0.0 && v < 0.1 && max_travel_m - front_m < 1.0;
+bool is_waiting(StopReason reason, double max_travel_m, double front_m, double v,
+                bool oncoming_in_reach) {
+  const bool standing = max_travel_m >= 0.0 && v < 0.1;
+  const bool at_limit = standing && (max_travel_m - front_m < 1.0 || oncoming_in_reach);
   return reason == StopReason::kRedLight || reason == StopReason::kYellowLight ||
          reason == StopReason::kBehindLead ||
          (at_limit && reason == StopReason::kBlockedByOncoming);

@@ -140,6 +140,14 @@ TEST(WaitingRule, LightsAndLeadsAlwaysOncomingTrafficOnlyAtTheLimit) {
   EXPECT_FALSE(is_waiting(StopReason::kBlockedByOncoming, front + 1.1, front, 0.05));
   EXPECT_FALSE(is_waiting(StopReason::kBlockedByOncoming, front + 0.9, front, 0.2));
   EXPECT_FALSE(is_waiting(StopReason::kBlockedByOncoming, -1.0, front, 0.0));
+  // Farther short of it with an oncoming vehicle in the way (a queue beside the parked car the
+  // ego waits behind: hersfeld_passable-114 stood 5.6 m short): waiting; not while rolling, not for
+  // another reason, not without a limit.
+  EXPECT_TRUE(is_waiting(StopReason::kBlockedByOncoming, front + 5.6, front, 0.05, true));
+  EXPECT_FALSE(is_waiting(StopReason::kBlockedByOncoming, front + 5.6, front, 0.05, false));
+  EXPECT_FALSE(is_waiting(StopReason::kBlockedByOncoming, front + 5.6, front, 0.2, true));
+  EXPECT_FALSE(is_waiting(StopReason::kBlocked, front + 5.6, front, 0.05, true));
+  EXPECT_FALSE(is_waiting(StopReason::kBlockedByOncoming, -1.0, front, 0.0, true));
 }
 
 TEST(ProgressRule, StuckAfterStuckTimeWithoutHalfAMetre) {

@@ -74,6 +74,7 @@ class ClosedLoop {
   void execute();
   void advance_world();
   void judge(const CorridorBuild& cb);
+  bool oncoming_in_reach(const CorridorBuild& cb) const;
   EgoPlacement placement() const;
 
   const Scenario& sc_;

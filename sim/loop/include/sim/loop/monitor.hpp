@@ -58,8 +58,11 @@ std::optional<Verdict> check_planner_failures(int failed_in_row, int max_failed,
 
 /// Waiting at a red or yellow light or behind a vehicle is not being stuck; neither is waiting
 /// for oncoming traffic while standing (v < 0.1 m/s) within 1 m of the travel limit
-/// (`max_travel_m` of the front bumper, `front_m` from the rear axle to it).
-bool is_waiting(StopReason reason, double max_travel_m, double front_m, double v);
+/// (`max_travel_m` of the front bumper, `front_m` from the rear axle to it), or short of it with
+/// an oncoming vehicle between the front bumper and the limit (`oncoming_in_reach`: a queue
+/// standing beside the parked car the ego waits behind keeps it metres short of the limit).
+bool is_waiting(StopReason reason, double max_travel_m, double front_m, double v,
+                bool oncoming_in_reach = false);
 
 /// No progress along the route (0.5 m) for `stuck_time` seconds, unless waiting, is stuck.
 class ProgressMonitor {
