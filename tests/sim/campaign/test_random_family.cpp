@@ -37,10 +37,13 @@ struct Drawn {
   std::string text;
 };
 
-// Draws, writes into a temporary folder and loads back through the ordinary scenario loader.
+// Draws, writes into a temporary folder of the running test's own (ctest runs tests in parallel:
+// two tests writing and reading the same files read a half-written one) and loads back through
+// the ordinary scenario loader.
 Drawn draw_and_load(const std::string& family, std::uint64_t seed) {
   const sim::RandomFamily f = sim::load_random_family(kFamilies + "/" + family + ".yaml");
-  const fs::path dir = fs::temp_directory_path() / "random_family_test";
+  const fs::path dir = fs::temp_directory_path() / "random_family_test" /
+                       ::testing::UnitTest::GetInstance()->current_test_info()->name();
   fs::create_directories(dir);
   const std::string ref = fs::relative(f.map, dir).generic_string();
   const sim::DrawnScenario d =
