@@ -9,6 +9,7 @@ usage: scripts/random_runs.py [--seeds N] [--first K] [--jobs J] [--out DIR] [FA
 import argparse
 import concurrent.futures as cf
 import csv
+import glob
 import json
 import os
 import subprocess
@@ -95,7 +96,17 @@ def main():
     with cf.ThreadPoolExecutor(a.jobs) as ex:
         rows = list(ex.map(lambda j: one(j[0], j[1], out), jobs))
     names = sorted({r[0] for r in rows})
-    md = [f"Random runs at revision {rev}: seeds {a.first}..{a.first + a.seeds - 1} per family, "
+    # The executable's own revision (each run's run.json), which TESTBED may set apart from the
+    # checkout's.
+    exe_revs = set()
+    for run_json in glob.glob(os.path.join(out, "runs", "*", "run.json")):
+        try:
+            exe_revs.add(json.load(open(run_json)).get("git_revision", "?"))
+        except (OSError, ValueError):
+            exe_revs.add("?")
+    exe = ", ".join(sorted(exe_revs)) or "?"
+    md = [f"Random runs at revision {rev} (the checkout; the executable's: {exe}): seeds "
+          f"{a.first}..{a.first + a.seeds - 1} per family, "
           "`testbed run --iteration-budget 60 --no-plans` (scripts/random_runs.py).", "",
           "| class | " + " | ".join(names) + " |", "|---|" + "---|" * len(names)]
     for key, label in CLASSES:
