@@ -354,10 +354,10 @@ void ClosedLoop::advance_world() {
   rec_.check();
 }
 
-// Whether a predicted vehicle stands or drives between the ego's front bumper and its travel
-// limit (its centre on the path there), for is_waiting.
+// Whether, at a limit for oncoming traffic, a predicted vehicle stands or drives between the
+// ego's front bumper and that limit (its box along the path there), for is_waiting.
 bool ClosedLoop::oncoming_in_reach(const CorridorBuild& cb) const {
-  if (cb.max_travel < 0.0) return false;
+  if (cb.max_travel < 0.0 || cb.stop.reason != StopReason::kBlockedByOncoming) return false;
   const double front = s_ego_ + front_m_, limit = s_ego_ + cb.max_travel;
   for (const planner::MovingObstacle& m : cb.moving) {
     if (m.boxes.empty()) continue;

@@ -156,10 +156,9 @@ bool decide_pass(const CorridorRequest& r, const Window& w, const ActorsPlaced& 
       row.next_s0 > held_end && held_end < std::min(path.length(), w.ego_s + kSight);
   for (const OncomingSeen& o : actors.oncoming) {
     if (o.held || o.speed < 0.5) continue;  // held already; standing (cut out of the corridor)
-    if (std::any_of(placed.begin(), placed.end(),
-                    [&](const TrafficHold& h) { return h.id == o.id; }))
-      continue;                      // held for a row before this one
-    if (o.lateral <= 0.0) continue;  // on our right
+    const bool held_before = std::any_of(placed.begin(), placed.end(),
+                                         [&](const TrafficHold& h) { return h.id == o.id; });
+    if (held_before || o.lateral <= 0.0) continue;  // held for a row before this; on our right
     // Past us, or past the row's start already: it passes the ego in its own lane before the ego
     // steers out (a car 3 m ahead of the ego, beside nothing, made the ego wait beyond a V-bend
     // and released the car held for the pass: hersfeld_passable-18).

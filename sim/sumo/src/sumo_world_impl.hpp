@@ -371,8 +371,6 @@ class SumoWorldT final : public World {
     return std::find(ids.begin(), ids.end(), id) != ids.end();
   }
 
-  // The speed at which a held vehicle (its front bumper is SUMO's position) stops at the hold's
-  // point braking at kHoldDecel, never faster than it may drive.
   int traffic_yields() const override { return static_cast<int>(yielded_ever_.size()); }
 
   /// SUMO 1.15 does not always see the ego it is given by moveToXY: standing at a stop line
@@ -430,6 +428,8 @@ class SumoWorldT final : public World {
     return std::find(held_.begin(), held_.end(), id) != held_.end();
   }
 
+  // The speed at which a held vehicle (its front bumper is SUMO's position) stops at the hold's
+  // point braking at kHoldDecel, never faster than it may drive.
   static double hold_speed(const TrafficHold& h) {
     constexpr double kHoldDecel = 3.0;  // [m/s^2]
     const auto p = Vehicle::getPosition(h.id);

@@ -13,8 +13,8 @@ namespace sim {
 
 /// The longest a car may wait at link `link` of a light with these phases: the longest run of
 /// consecutive phases (around the cycle) in which the link is not green [s]; 0 for a link that
-/// is green in some phase of every run, or a link the states do not reach. Green is SUMO's
-/// G, g, s (stop, then go), o and O (off).
+/// is green in every phase, never green, or beyond the states. Green is SUMO's G, g, s (stop,
+/// then go), o and O (off).
 double longest_red(const std::vector<SignalPhase>& phases, int link);
 
 /// The sum over a route's consecutive edges of the longest red of the connections between
