@@ -167,6 +167,7 @@ CorridorBuild ClosedLoop::build_corridor_now(double* ms) {
   req.squeezed = &squeezed_;
   req.min_width = 2.0 * planner::collision_circles(veh_, setup_.options.num_circles).radius + 0.2;
   req.min_turn_radius = 1.0 / setup_.limits.kappa_max(veh_);
+  req.stop_distance = planner::min_stopping_distance(req.ego.v, req.ego.a, setup_.limits);
   req.actors = actors_;
   req.road_reach = &reach_;
   req.junctions = &junctions_;

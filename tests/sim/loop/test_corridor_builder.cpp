@@ -162,6 +162,39 @@ TEST(CorridorBuilder, CutsOneParkedCarOutOfTheRightBoundary) {
   EXPECT_LT(c.max_travel, 0.0);  // still passable
 }
 
+// A taper first seen within the ego's stopping distance keeps only its steps beyond it: the car
+// could neither stop before the others nor steer out by their depth (hersfeld_passable-90).
+TEST(CorridorBuilder, TheTaperBeginsBeyondTheStoppingDistance) {
+  Fixture f = make("straight_2lane.net.xml", {"E0", "E1"}, 0, 45.0, CorridorMode::kSameDirection);
+  f.req.actors = {parked(f.net, "E0", 0, 60.0, -0.6)};
+  f.req.obstacle_margin = 0.3;
+  f.req.stop_distance = 5.0;
+  const CorridorBuild c = build_corridor(f.req);
+  ASSERT_EQ(c.cut.size(), 1u);
+  // Steps begin at rear - 5 + k - 1 (rear 57.4) and are kept from 45 + 4 (front bumper) + 5 +
+  // 0.5 = 54.5 on: steps 1-3 (52.4, 53.4, 54.4) are dropped, 4 and 5 kept.
+  const double rear = 60.0 - 2.3 - 0.3, keep_from = 45.0 + 4.0 + 5.0 + 0.5;
+  int kept = 0;
+  for (const Point2& p : c.right) {
+    if (p.x < rear - 5.0 - 1e-6 || p.x > rear - 1e-6) continue;
+    if (p.x < rear - 2.0 - 1e-6) {
+      EXPECT_NEAR(p.y, -7.0, 1e-6) << p.x;
+    } else if (p.x > rear - 2.0 + 1e-6) {
+      // As above: a vertex on the wall between steps k and k + 1 has either level.
+      const double j = p.x - (rear - 5.0);
+      const bool wall = std::abs(j - std::round(j)) < 1e-6;
+      const int k = wall ? static_cast<int>(std::round(j)) : static_cast<int>(std::ceil(j));
+      auto level = [](int k) { return -7.0 + 2.35 * k / 6.0; };
+      EXPECT_TRUE(std::abs(p.y - level(k)) < 1e-6 || (wall && std::abs(p.y - level(k + 1)) < 1e-6))
+          << p.x << " " << p.y;
+      ++kept;
+    }
+  }
+  EXPECT_GT(kept, 0);
+  EXPECT_GT(rear - 2.0, keep_from);  // step 4 begins beyond the stopping distance
+  EXPECT_LT(rear - 3.0, keep_from);  // step 3 does not
+}
+
 TEST(CorridorBuilder, CarsOnBothSidesLeaveTheGap) {
   Fixture f = make("narrow_street.net.xml", {"S0", "S1"}, 0, 10.0, CorridorMode::kOwnLane);
   f.req.obstacle_margin = 0.2;

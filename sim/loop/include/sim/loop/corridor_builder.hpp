@@ -66,6 +66,9 @@ struct CorridorRequest {
   double min_width = 3.0;  ///< a corridor narrower than this is blocked [m]
   /// A junction passage tighter than this (RoutePath::turns) is blocked [m]; 0: no check.
   double min_turn_radius = 0.0;
+  /// The shortest distance in which the ego can come to rest from its state (min_stopping_
+  /// distance): the tapers before parked cars begin beyond it [m].
+  double stop_distance = 0.0;
   std::vector<Actor> actors;
   /// The road surface's reach beside `path`; the corridor's sides are clipped to it (null: not
   /// clipped).
