@@ -476,13 +476,17 @@ std::string refusal(std::string text, const std::string& map_ref, const RoadNetw
 }
 
 // True when the car's four corners at the start (rear axle at `pos` on the lane, heading along
-// it) lie on the road: a start at the very beginning of a lane can stick out over the junction.
+// it), each kStartRoom farther out to its side, lie on the road: a start at the very beginning of
+// a lane can stick out over the junction, and one at the end of a short lane can point at an
+// island just beyond it (hersfeld_passable-84: the front corner 0.1 m from the island at 5.9 m/s,
+// heading 10 degrees towards it, where no plan keeps off it).
 bool stands_on_road(const RoadSurface& road, const Lane& lane, double pos,
                     const planner::VehicleParams& veh) {
+  constexpr double kStartRoom = 0.25;  // [m]
   double h = 0.0;
   const Point2 p = lane_point(lane, pos, 0.0, &h);
   const double c = std::cos(h), s = std::sin(h);
-  const double front = veh.length - veh.rear_overhang, half = 0.5 * veh.width;
+  const double front = veh.length - veh.rear_overhang, half = 0.5 * veh.width + kStartRoom;
   for (const double lon : {-veh.rear_overhang, front}) {
     for (const double lat : {-half, half}) {
       if (!road.on_road({p.x + lon * c - lat * s, p.y + lon * s + lat * c})) return false;

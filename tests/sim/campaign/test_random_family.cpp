@@ -189,15 +189,16 @@ TEST(RandomFamily, SameSeedSameTextOtherSeedsDiffer) {
   }
 }
 
-// Points every 10 cm around the car's outline at its start that are not on the road.
+// Points every 10 cm around the car's outline at its start, its sides `room` farther out, that
+// are not on the road.
 int start_outline_off_road(const sim::Scenario& s, const sim::RoadNetwork& net,
-                           const sim::RoadSurface& road) {
+                           const sim::RoadSurface& road, double room = 0.0) {
   const sim::RoutePath path = sim::RoutePath::build(net, s.ego.route, s.ego.start_lane, s.file);
   const double st = path.s_of(s.ego.route[0], s.ego.start_pos);
   const sim::Point2 c = path.point_at(st);
   const double h = path.heading_at(st);
   const auto& v = s.ego.vehicle;
-  const double lo = -v.rear_overhang, hi = v.length - v.rear_overhang, w = 0.5 * v.width;
+  const double lo = -v.rear_overhang, hi = v.length - v.rear_overhang, w = 0.5 * v.width + room;
   int off = 0;
   auto check = [&](double u, double t) {
     off += road.on_road(
@@ -225,6 +226,17 @@ TEST(RandomFamily, EveryDrawLoadsAndValidatesAgainstItsMap) {
       EXPECT_EQ(d.scenario.expect, "success");
       EXPECT_DOUBLE_EQ(d.scenario.loop.obstacle_margin, 0.3);
     }
+  }
+}
+
+// Room beside the car at its start: hersfeld_passable-84 started at 5.9 m/s with its front corner
+// 0.1 m from an island just beyond its 3.8 m lane, heading towards it, and left the road.
+TEST(RandomFamily, EveryStartLeavesRoomBesideTheCar) {
+  for (std::uint64_t seed = 80; seed <= 90; ++seed) {
+    const Drawn d = draw_and_load("hersfeld_passable", seed);
+    const sim::RoadNetwork& net = network(d.scenario.map);
+    static const sim::RoadSurface road(net);
+    EXPECT_EQ(start_outline_off_road(d.scenario, net, road, 0.2), 0) << "seed " << seed;
   }
 }
 
