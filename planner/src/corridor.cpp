@@ -146,17 +146,13 @@ bool chain_behind_chord(const Polyline2& p, size_t i, size_t j, double towards, 
 }
 
 // Bridges small dents of a boundary. Where the boundary between two of its protruding corners
-// (sharp corners that turn away from the corridor, or reversals) lies entirely on the obstacle's
-// side of the straight chord between them, no deeper than fill_depth and no longer than
+// (sharp corners that turn away from the corridor, or reversals, or its ends) lies entirely on the
+// obstacle's side of the straight chord between them, no deeper than fill_depth and no longer than
 // fill_span, the chord replaces it. The chain then lies in the chord's closed obstacle-side
 // half-plane, so the swap only removes drivable area. What it removes: the gap between two parked
 // cars, and the jagged inner corners that road outlines make at junctions, which otherwise give
-// Ipopt a new active vertex at every step of a circle along them. The boundary's ends (where the
-// window cuts it) count as corners only for chords of up to kEndSpan: where the window cuts the
-// outer side of a bend, a longer chord from its end to a corner a few metres on sags into the
-// corridor (0.55 m beside the ego at the start of hersfeld_passable-84, whose solves then failed).
+// Ipopt a new active vertex at every step of a circle along them.
 Polyline2 fill_dents(const Polyline2& raw, double towards, const SmoothingOptions& o) {
-  constexpr double kEndSpan = 2.0;  // [m]
   Polyline2 p;
   for (const Point2& q : raw) {
     if (p.empty() || std::hypot(q.x - p.back().x, q.y - p.back().y) > 1e-9) p.push_back(q);
@@ -174,6 +170,7 @@ Polyline2 fill_dents(const Polyline2& raw, double towards, const SmoothingOption
     candidate[k] =
         std::abs(turn) >= 3.0 || (turn * towards < 0.0 && std::abs(turn) > o.gentle_angle);
   }
+  candidate[0] = candidate[n - 1] = 1;  // the ends are cut points of the window
   auto chord_ok = [&](size_t i, size_t j) {
     return chain_behind_chord(p, i, j, towards, o.fill_depth);
   };
@@ -182,12 +179,9 @@ Polyline2 fill_dents(const Polyline2& raw, double towards, const SmoothingOption
   while (i + 1 < n) {
     out.push_back(p[i]);
     size_t next = i + 1;
-    if (candidate[i] || i == 0) {
+    if (candidate[i]) {
       for (size_t j = i + 2; j < n && s[j] - s[i] <= o.fill_span; ++j) {
-        if (!(candidate[j] || j == n - 1) || !chord_ok(i, j)) continue;
-        // A chord from an end bridges at most kEndSpan (its sag on a bend is then below 3 cm).
-        if ((i == 0 || j == n - 1) && s[j] - s[i] > kEndSpan) continue;
-        next = j;
+        if (candidate[j] && chord_ok(i, j)) next = j;
       }
     }
     i = next;

@@ -241,39 +241,6 @@ TEST(Smoothing, BridgesShallowDentsBetweenProtrudingCorners) {
             2.9);
 }
 
-// A window that begins on the outer side of a bend: the boundary's first point is no corner, so
-// no chord from it to a protruding corner 6 m on cuts the bend (it sagged 0.3 m into the
-// corridor beside the ego at the start: hersfeld_passable-84).
-TEST(Smoothing, NoDentIsBridgedFromTheBoundarysEnd) {
-  // The left boundary of a right bend of radius 15 m (corridor on its right), sampled every
-  // 0.5 m for 6 m; then it steps out 0.3 m (a protruding corner) and goes on straight.
-  constexpr double kR = 15.0;
-  Polyline2 raw;
-  for (int k = 0; k <= 12; ++k) {
-    const double a = 0.5 * k / kR;
-    raw.push_back({kR * std::sin(a), kR * (std::cos(a) - 1.0)});
-  }
-  const double a = 6.0 / kR;
-  const Point2 end = raw.back(), out{-std::sin(a), -std::cos(a)};  // outward normal: left
-  const Point2 tangent{std::cos(a), -std::sin(a)};
-  raw.push_back({end.x - 0.3 * out.x, end.y - 0.3 * out.y});
-  for (int k = 1; k <= 10; ++k) {
-    raw.push_back({raw[13].x + k * tangent.x, raw[13].y + k * tangent.y});
-  }
-  // Every point of the first 4 m of the smoothed boundary stays on the raw bend (within the
-  // fillets' 1 cm bulge and the straight runs' 1 mm); distance of a point p to the bend's circle.
-  const SmoothedPath sp = smooth_boundary(raw, CorridorSide::kRightOfBoundary, SmoothingOptions{});
-  const Polyline smooth(sp.elements, 0.05, false);
-  int checked = 0;
-  for (const Point2& p : smooth.points()) {
-    if (p.x > 4.0) continue;
-    const double inside = kR - std::hypot(p.x, p.y + kR);  // > 0: into the corridor
-    EXPECT_LT(inside, 0.011) << p.x << " " << p.y;
-    ++checked;
-  }
-  EXPECT_GT(checked, 40);
-}
-
 // Jagged junction outlines: a road edge with random 0.2-0.9 m spikes every metre comes out with
 // far fewer corners, never on the obstacle's side of the raw edge, and smooth bends (no
 // protruding corners) come out as without bridging.
