@@ -168,6 +168,7 @@ CorridorBuild ClosedLoop::build_corridor_now(double* ms) {
   req.min_width = 2.0 * planner::collision_circles(veh_, setup_.options.num_circles).radius + 0.2;
   req.min_turn_radius = 1.0 / setup_.limits.kappa_max(veh_);
   req.stop_distance = planner::min_stopping_distance(req.ego.v, req.ego.a, setup_.limits);
+  req.cut_before = &cut_;
   req.actors = actors_;
   req.road_reach = &reach_;
   req.junctions = &junctions_;
@@ -189,6 +190,7 @@ CorridorBuild ClosedLoop::build_corridor_now(double* ms) {
     if (!held) ++stats_.traffic_holds;
   }
   holds_ = cb.holds;
+  cut_ = cb.cut;
   stats_.squeezed_parked += static_cast<int>(cb.squeezed.size() - squeezed_.size());
   squeezed_ = cb.squeezed;
   // The clock runs from the first cycle standing at such a limit until the car drives off.

@@ -27,11 +27,12 @@ constexpr double kBesideBehind = 15.0;
 constexpr double kOncomingReach = 60.0;
 
 // The approach to a parked car's cut-out at `s_cut` narrows in steps of 1 m over kTaper metres
-// instead of at a wall, but only ahead of `s_front` (the ego's front bumper plus the distance in
-// which it can stop, so that the corridor never moves onto the car and a taper first seen within
-// that distance asks for no swerve the car cannot make: hersfeld_passable-90 started at
-// 3.9 m/s, 6 m behind a parked car, and every solve failed against the taper's first steps,
-// though braking or swerving beside the car itself was possible). A car waiting behind a parked car
+// instead of at a wall, but only ahead of `s_front` (the ego's front bumper, so that the
+// corridor never moves onto the car; for a car first cut out in this build, plus the distance in
+// which the ego can stop, so that a taper first seen within it asks for no swerve the car cannot
+// make: hersfeld_passable-90 started at 3.9 m/s, 6 m behind a parked car, and every solve failed
+// against the taper's first steps, though braking or swerving beside the car was possible;
+// a taper seen before is kept as the plans have kept to it). A car waiting behind a parked car
 // for oncoming traffic stopped with its front circle at the wall, 0.6-1.7 m behind it, where it
 // could no longer steer out beside it from standstill (issue 8, class 1); the taper keeps it a car
 // length back, on a slope it can drive along.
@@ -272,9 +273,14 @@ void cut_out(const Scene& sc, const Actor& a, const OrientedBox& box, Extents& i
     right_side = false;
     level = std::max(lmin, sc.lane_half);
   }
-  if (a.kind == Actor::Kind::kParked)
-    taper_before(iv, smin, right_side, level,
-                 sc.w.ego_s - sc.w.s0 + sc.w.front + sc.r.stop_distance, sc.r.min_width);
+  if (a.kind == Actor::Kind::kParked) {
+    const std::vector<std::string>* before = sc.r.cut_before;
+    const bool seen =
+        before == nullptr || std::find(before->begin(), before->end(), a.id) != before->end();
+    const double lead = seen ? 0.0 : sc.r.stop_distance;
+    taper_before(iv, smin, right_side, level, sc.w.ego_s - sc.w.s0 + sc.w.front + lead,
+                 sc.r.min_width);
+  }
   apply_notch(iv, smin, smax, right_side, level);
   pl.out.cut.push_back(a.id);
   if (a.kind == Actor::Kind::kTraffic) pl.out.oncoming_cuts.push_back({smin, smax});

@@ -163,12 +163,15 @@ TEST(CorridorBuilder, CutsOneParkedCarOutOfTheRightBoundary) {
 }
 
 // A taper first seen within the ego's stopping distance keeps only its steps beyond it: the car
-// could neither stop before the others nor steer out by their depth (hersfeld_passable-90).
+// could neither stop before the others nor steer out by their depth (hersfeld_passable-90). One
+// seen before is kept whole.
 TEST(CorridorBuilder, TheTaperBeginsBeyondTheStoppingDistance) {
   Fixture f = make("straight_2lane.net.xml", {"E0", "E1"}, 0, 45.0, CorridorMode::kSameDirection);
   f.req.actors = {parked(f.net, "E0", 0, 60.0, -0.6)};
   f.req.obstacle_margin = 0.3;
   f.req.stop_distance = 5.0;
+  const std::vector<std::string> none;
+  f.req.cut_before = &none;
   const CorridorBuild c = build_corridor(f.req);
   ASSERT_EQ(c.cut.size(), 1u);
   // Steps begin at rear - 5 + k - 1 (rear 57.4) and are kept from 45 + 4 (front bumper) + 5 +
@@ -193,6 +196,19 @@ TEST(CorridorBuilder, TheTaperBeginsBeyondTheStoppingDistance) {
   EXPECT_GT(kept, 0);
   EXPECT_GT(rear - 2.0, keep_from);  // step 4 begins beyond the stopping distance
   EXPECT_LT(rear - 3.0, keep_from);  // step 3 does not
+  // Cut out before: every step is there again, the first at a sixth of the depth.
+  const std::vector<std::string> before = c.cut;
+  f.req.cut_before = &before;
+  const CorridorBuild again = build_corridor(f.req);
+  auto y_at = [](const Polyline2& side, double x) -> double {  // on the segment across x
+    for (size_t k = 0; k + 1 < side.size(); ++k) {
+      const Point2 a = side[k], b = side[k + 1];
+      if (a.x <= x && b.x > x) return a.y + (b.y - a.y) * (x - a.x) / (b.x - a.x);
+    }
+    return NAN;
+  };
+  EXPECT_NEAR(y_at(c.right, rear - 4.5), -7.0, 1e-6);
+  EXPECT_NEAR(y_at(again.right, rear - 4.5), -7.0 + 2.35 / 6.0, 1e-6);
 }
 
 TEST(CorridorBuilder, CarsOnBothSidesLeaveTheGap) {

@@ -96,6 +96,7 @@ class ClosedLoop {
   DrivableReference drivable_;  ///< path_'s centre line bent where the car cannot follow it
   std::vector<JunctionSpan> junctions_;  ///< path_'s stretches inside junctions
   std::vector<TrafficHold> holds_;       ///< oncoming vehicles waiting for the ego (last build)
+  std::vector<std::string> cut_;         ///< actors cut out of the corridor (last build)
   std::vector<std::string> squeezed_;    ///< parked cars passed with the squeeze margin
   double oncoming_wait_since_ = -1.0;    ///< standing for oncoming traffic since [s]; < 0: not
   ActorPaths actor_paths_;               ///< the lanes the traffic will drive along

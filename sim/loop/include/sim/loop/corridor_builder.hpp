@@ -67,8 +67,11 @@ struct CorridorRequest {
   /// A junction passage tighter than this (RoutePath::turns) is blocked [m]; 0: no check.
   double min_turn_radius = 0.0;
   /// The shortest distance in which the ego can come to rest from its state (min_stopping_
-  /// distance): the tapers before parked cars begin beyond it [m].
+  /// distance): the tapers before parked cars first cut out in this build begin beyond it [m].
   double stop_distance = 0.0;
+  /// The actors cut out in the last build (its CorridorBuild::cut; null: every parked car counts
+  /// as cut before, and stop_distance is not used).
+  const std::vector<std::string>* cut_before = nullptr;
   std::vector<Actor> actors;
   /// The road surface's reach beside `path`; the corridor's sides are clipped to it (null: not
   /// clipped).
