@@ -72,7 +72,7 @@ Attempt build_once(const CorridorRequest& r) {
   out.lead_id = actors.lead.id;
 
   TravelLimit limit;
-  if (const std::optional<Block> b = limit_at_block(r, w, iv, actors.oncoming_cuts, limit))
+  if (const std::optional<Block> b = limit_at_block(r, w, iv, actors, limit))
     at.to_squeeze = squeeze_candidates(r, actors, *b);
   if (at.to_squeeze.empty()) at.to_squeeze = tight_gap_candidates(r, w, iv, actors);
   limit_at_tight_turn(r, w, limit);

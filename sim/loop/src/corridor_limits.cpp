@@ -9,9 +9,28 @@
 
 namespace sim::corridor {
 
+namespace {
+
+// Where a car waiting for oncoming traffic that closes the corridor at path s `block` stops its
+// front bumper (path s): kHoldBack before the start of the parked cars the narrowing lies beside (a
+// row of them back to its first), or before the narrowing. Standing 0.3 m behind a parked car
+// beside an oncoming queue, it could not steer out once the queue had gone (hersfeld_passable-114).
+double wait_before(double block, const std::vector<ParkedSeen>& parked) {
+  double from = block;
+  for (bool moved = true; moved;) {
+    moved = false;
+    for (const ParkedSeen& p : parked) {
+      if (p.s0 < from - 1e-9 && from <= p.s1 + 0.5) from = p.s0, moved = true;
+    }
+  }
+  return from - kHoldBack;
+}
+
+}  // namespace
+
 std::optional<Block> limit_at_block(const CorridorRequest& r, Window& w, const Extents& iv,
-                                    const std::vector<std::pair<double, double>>& oncoming_cuts,
-                                    TravelLimit& limit) {
+                                    const ActorsPlaced& actors, TravelLimit& limit) {
+  const auto& oncoming_cuts = actors.oncoming_cuts;
   // Where the corridor is too narrow for the car, it ends; the front bumper stops before.
   const double ego_rel = w.ego_s - w.s0;
   for (const Interval& x : iv) {
@@ -24,7 +43,12 @@ std::optional<Block> limit_at_block(const CorridorRequest& r, Window& w, const E
     const bool by_oncoming =
         std::any_of(oncoming_cuts.begin(), oncoming_cuts.end(),
                     [&](const auto& c) { return x.a < c.second && x.b > c.first; });
-    if (by_oncoming) limit.stop.reason = StopReason::kBlockedByOncoming;
+    if (by_oncoming) {
+      limit.stop.reason = StopReason::kBlockedByOncoming;
+      // Unless its front is past that already (it is beside the parked cars).
+      const double wait = wait_before(block + w.s0, actors.parked) - 0.3 - w.ego_s;
+      if (wait >= w.front) limit.limit = std::min(wait, limit.limit);
+    }
     const Block found{block + w.s0, x.b + w.s0, by_oncoming};
     // The corridor must still reach past the car's front.
     w.s1 = std::min(w.s1, w.s0 + std::max(block, ego_rel + w.front + 1.0));

@@ -62,6 +62,10 @@ struct Lead {
   std::string id;
 };
 
+/// A car waiting for oncoming traffic before a narrowing stops with its front bumper this far
+/// behind it, where it can still steer out beside a parked car from standstill [m].
+constexpr double kHoldBack = 4.0;
+
 /// Parked cars on the same side closer than this form one row: the car does not get back into
 /// its lane between them (the corridor closes such bays; the pass rule takes the row as one) [m].
 constexpr double kBay = 15.0;
@@ -140,8 +144,7 @@ struct Block {
 };
 /// Where the corridor is too narrow for the car; shortens the window past the block.
 std::optional<Block> limit_at_block(const CorridorRequest& r, Window& w, const Extents& iv,
-                                    const std::vector<std::pair<double, double>>& oncoming_cuts,
-                                    TravelLimit& limit);
+                                    const ActorsPlaced& actors, TravelLimit& limit);
 
 /// The margin parked car `a` is cut out with: squeeze_margin if it is squeezed.
 double parked_margin(const CorridorRequest& r, const Actor& a);

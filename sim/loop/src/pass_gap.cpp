@@ -15,9 +15,6 @@
 namespace sim::corridor {
 namespace {
 
-// The car waits with its front bumper this far behind the row's first cut-out, where it can
-// still steer out beside it from standstill (the taper in corridor_actors.cpp) [m].
-constexpr double kHoldBack = 4.0;
 // The pace assumed for the pass: accelerating at kPassAccel up to the target speed [m/s^2].
 constexpr double kPassAccel = 1.5;
 // The oncoming car may arrive at the row's end no sooner than this after the car is back [s].

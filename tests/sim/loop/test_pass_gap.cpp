@@ -80,6 +80,18 @@ constexpr double kBackFront = 40.6 + 1.0 + 0.9 + 4.0;
 // Where a held vehicle's front waits: the car's length and 10 m past the row's end.
 constexpr double kWaitS = 40.6 + 4.9 + 10.0;
 
+// A standing oncoming car beside the row, cut out of the corridor (not predicted), closes it:
+// the car waits kHoldBack short of the narrowing, not 0.3 m behind the parked car's wall, where
+// it could not steer out once the oncoming car had gone (hersfeld_passable-114).
+TEST(PassGap, WaitsForACutOutOncomingCarWithRoomToSteerOut) {
+  Street st = make_street(10.0, 0.0, {oncoming_at(3.5 + 34.0, 0.0)});
+  st.req.predict_oncoming = false;
+  const CorridorBuild c = build_corridor(st.req);
+  ASSERT_EQ(c.stop.reason, StopReason::kBlockedByOncoming);
+  // The row's first cut-out begins at s = 27.4: the front waits at 27.4 - 0.3 - 4.0.
+  EXPECT_NEAR(c.max_travel, 27.4 - 0.3 - 4.0 - 10.0, 1e-6);
+}
+
 TEST(PassGap, WaitsBehindTheRowForOncomingTrafficThatCannotWait) {
   // Standing at s = 15 (front 19), 8.4 m behind the row. The oncoming car's front is at
   // s = 56.5 - 2.5 = 54, 7.5 m beyond where the ego's front is once back in its lane: it comes
