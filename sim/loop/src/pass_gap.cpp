@@ -35,6 +35,8 @@ constexpr double kStopRamp = 0.5;
 constexpr double kYieldDecel = 2.0;
 constexpr double kMergeRoom = 10.0;
 constexpr double kPastJunction = 1.0;  // [m]
+// What a held vehicle takes along the path from its front: its 5 m and the margins [m].
+constexpr double kHeldRoom = 6.0;
 // The decision is taken within this of where the car would have to start braking for the place
 // to wait [m].
 constexpr double kDecideWithin = 10.0;
@@ -110,12 +112,67 @@ double hold_place(const RoutePath& path, double row_end, double length) {
   return wait_s;
 }
 
+// The oncoming vehicles the pass of `row` meets: moving, on the left, not held (for this row or,
+// in `placed`, for a row before it), and not past the row's start or the ego's front already:
+// such a car passes the ego in its own lane before the ego steers out (a car 3 m ahead of the
+// ego, beside nothing, made the ego wait beyond a V-bend and released the car held for the pass:
+// hersfeld_passable-18).
+std::vector<const OncomingSeen*> oncoming_met(const ActorsPlaced& actors, double from_s,
+                                              const std::vector<TrafficHold>& placed) {
+  std::vector<const OncomingSeen*> met;
+  for (const OncomingSeen& o : actors.oncoming) {
+    if (o.held || o.speed < 0.5 || o.lateral <= 0.0) continue;  // standing ones are cut out
+    if (o.s + 0.5 * o.length < from_s) continue;
+    if (std::none_of(placed.begin(), placed.end(),
+                     [&](const TrafficHold& h) { return h.id == o.id; }))
+      met.push_back(&o);
+  }
+  return met;
+}
+
+// What the vehicles `met` make of the pass of a row: the ego waits for those that arrive before
+// `t_clear` (its pass from now) and cannot stop before the hold's place `wait_s` (or may not be
+// held), and its pass begins once the last of them is past it; those that can stop and would
+// arrive before the pass is done are held, also while the ego still waits. Holding them only
+// once the ego could go let a flow that never leaves the gap keep it waiting for good: each car
+// was past the place to stop when the one before had passed the ego (berlin_passable-98, a flow
+// every 12.3 s at 2.8 m/s along a 45 m row). Returns whether the ego waits.
+struct PassTiming {
+  double t_clear;    ///< the pass from now [s]
+  double t_restart;  ///< the pass from standstill where the ego is [s]
+  double back_s;     ///< where its rear axle is back in its lane [m]
+  double from_s;     ///< the met vehicles' rear passes the ego here [m]
+};
+bool meet_oncoming(const std::vector<const OncomingSeen*>& met, const PassTiming& p,
+                   double front_offset, double wait_s, bool may_hold,
+                   std::vector<const OncomingSeen*>* to_hold) {
+  const auto can_hold = [&](const OncomingSeen& o) {
+    const double nose = o.s - 0.5 * o.length;
+    return may_hold && nose - wait_s >= o.speed * o.speed / (2.0 * kYieldDecel) + 1.0;
+  };
+  const auto arrives_within = [&](const OncomingSeen& o, double t) {
+    return (o.s - 0.5 * o.length - (p.back_s + front_offset)) / o.speed < t + kGapMargin;
+  };
+  bool wait = false;
+  double t_start = 0.0;  // when the last one the ego waits for is past it [s]
+  for (const OncomingSeen* o : met) {
+    if (can_hold(*o) || !arrives_within(*o, p.t_clear)) continue;
+    wait = true;
+    t_start = std::max(t_start, (o->s + 0.5 * o->length - p.from_s) / o->speed);
+  }
+  const double t_done = wait ? t_start + p.t_restart : p.t_clear;
+  for (const OncomingSeen* o : met) {
+    if (can_hold(*o) && arrives_within(*o, t_done)) to_hold->push_back(o);
+  }
+  return wait;
+}
+
 // The decision before `row` (see limit_before_pass): false where the car waits (the limit
-// lowered), else true with the vehicles to hold added to `to_hold`. Nothing is decided where the
-// car stops before the row for another reason, is still far from it or the row is short enough
-// for the planner to judge; then the vehicles held already stay held. Where the row begins at a
-// junction, oncoming vehicles are only held, the car never waits. A vehicle in `placed` (held for
-// a row before this one) is not decided again.
+// lowered), else true; the vehicles to hold are added to `to_hold` either way. Nothing is decided
+// where the car stops before the row for another reason, is still far from it or the row is
+// short enough for the planner to judge; then the vehicles held already stay held. Where the row
+// begins at a junction, oncoming vehicles are only held, the car never waits. A vehicle in
+// `placed` (held for a row before this one) is not decided again.
 bool decide_pass(const CorridorRequest& r, const Window& w, const ActorsPlaced& actors,
                  const Row& row, double wait_s, const std::vector<TrafficHold>& placed,
                  TravelLimit& limit, std::vector<const OncomingSeen*>* to_hold) {
@@ -138,43 +195,34 @@ bool decide_pass(const CorridorRequest& r, const Window& w, const ActorsPlaced& 
   const bool may_wait =
       !committed && !r.pass_patience_over && !junction_between(path, hold - 5.0, row.s1);
   // Back in its lane when its rear bumper is 1 m past the row's end (its rear axle at back_s).
-  const double back_s = row.s1 + r.vehicle.rear_overhang + 1.0;
-  const double t_clear = time_to_cover(back_s - w.ego_s, v, r.target_speed);
+  PassTiming timing;
+  timing.back_s = row.s1 + r.vehicle.rear_overhang + 1.0;
+  timing.t_clear = time_to_cover(timing.back_s - w.ego_s, v, r.target_speed);
+  // Committed, the ego does not wait for anything: its pass is the one from now.
+  timing.t_restart =
+      committed ? timing.t_clear : time_to_cover(timing.back_s - w.ego_s, 0.0, r.target_speed);
+  timing.from_s = std::max(front, row.s0);
   // A row whose pass from standstill at the place to wait the horizon covers with its margin is
   // the planner's to judge against the predicted traffic (as it did before this rule:
   // real_berlin_island_tip passes a single parked car in the gaps of a flow every 8.3 s); only
   // longer rows are decided here. Once the ego is committed to such a row, oncoming cars that
   // can still stop are held for it all the same (hersfeld_passable-83: beside a single parked
   // car in the oncoming lane, its plans stopped there, and the car coming reached that place).
-  if (time_to_cover(back_s - (hold - w.front), 0.0, r.target_speed) + kGapMargin <= r.horizon &&
+  if (time_to_cover(timing.back_s - (hold - w.front), 0.0, r.target_speed) + kGapMargin <=
+          r.horizon &&
       !committed)
     return true;
   // Not where the held car would stand beside the next parked car, which would leave the ego no
   // way (berlin_passable-53, with a row seen only as far as the window reached), nor beyond sight.
-  const double held_end = wait_s + 6.0;  // its 5 m and the margins
+  const double held_end = wait_s + kHeldRoom;
   const bool may_hold =
       row.next_s0 > held_end && held_end < std::min(path.length(), w.ego_s + kSight);
-  for (const OncomingSeen& o : actors.oncoming) {
-    if (o.held || o.speed < 0.5) continue;  // held already; standing (cut out of the corridor)
-    const bool held_before = std::any_of(placed.begin(), placed.end(),
-                                         [&](const TrafficHold& h) { return h.id == o.id; });
-    if (held_before || o.lateral <= 0.0) continue;  // held for a row before this; on our right
-    // Past us, or past the row's start already: it passes the ego in its own lane before the ego
-    // steers out (a car 3 m ahead of the ego, beside nothing, made the ego wait beyond a V-bend
-    // and released the car held for the pass: hersfeld_passable-18).
-    if (o.s + 0.5 * o.length < std::max(front, row.s0)) continue;
-    const double nose = o.s - 0.5 * o.length;
-    const double t_arrive = (nose - (back_s + w.front)) / o.speed;
-    if (t_arrive >= t_clear + kGapMargin) continue;  // the pass is done before it comes
-    if (may_hold && nose - wait_s >= o.speed * o.speed / (2.0 * kYieldDecel) + 1.0) {
-      to_hold->push_back(&o);  // it can wait
-    } else if (may_wait) {
-      limit.lower(std::max(0.0, hold - w.ego_s),
-                  TravelStop::ahead(StopReason::kBlockedByOncoming, row.s0 - w.ego_s));
-      return false;
-    }
-  }
-  return true;
+  const bool wait = meet_oncoming(oncoming_met(actors, timing.from_s, placed), timing, w.front,
+                                  wait_s, may_hold, to_hold);
+  if (!wait || !may_wait) return true;
+  limit.lower(std::max(0.0, hold - w.ego_s),
+              TravelStop::ahead(StopReason::kBlockedByOncoming, row.s0 - w.ego_s));
+  return false;
 }
 
 // The holds of `to_hold`: each in its lane at wait_s along the path.
@@ -185,6 +233,19 @@ void hold_at(const RoutePath& path, double wait_s, double lane_half,
   for (const OncomingSeen* o : to_hold) {
     const double lat = std::min(o->lateral, 2.0 * lane_half);
     out.holds.push_back({o->id, c.x - lat * std::sin(h), c.y + lat * std::cos(h)});
+  }
+}
+
+// A row whose held vehicle would stand beside the next row holds it beyond that row instead, as
+// far as the rows go on so: the ego passes both in the oncoming lane. On berlin_passable-98's
+// living street two rows 20 m apart round a corner (the first one's place 3 m before the second):
+// no oncoming car could be held, and the ego waited behind the first row for good.
+void hold_beyond_next_rows(std::vector<Row>& rows, std::vector<double>& wait_s) {
+  for (size_t k = rows.size(); k-- > 1;) {
+    Row& row = rows[k - 1];
+    if (row.next_s0 != rows[k].s0 || wait_s[k - 1] + kHeldRoom < row.next_s0) continue;
+    wait_s[k - 1] = wait_s[k];
+    row.next_s0 = rows[k].next_s0;
   }
 }
 
@@ -199,9 +260,10 @@ void limit_before_pass(const CorridorRequest& r, const Window& w, const ActorsPl
   // Every row ahead is decided, in order, until one makes the ego wait: a row that begins
   // 22 m after the one the ego passes was decided only once the first was behind it, when the
   // ego was long committed to it and the oncoming car too close to be held (berlin_passable-14).
-  const std::vector<Row> rows = rows_ahead(r, w, actors.parked, lane_half);
+  std::vector<Row> rows = rows_ahead(r, w, actors.parked, lane_half);
   std::vector<double> wait_s;  // each row's place for a held vehicle's front
   for (const Row& row : rows) wait_s.push_back(hold_place(path, row.s1, r.vehicle.length));
+  hold_beyond_next_rows(rows, wait_s);
   // A vehicle held already keeps waiting until the ego's rear has passed the row it waits
   // beyond (the last whose place is not beyond it), whatever the rest of the row now looks like
   // (with two of its three cars passed, the row was short and the held car was let go into the
@@ -213,8 +275,10 @@ void limit_before_pass(const CorridorRequest& r, const Window& w, const ActorsPl
     while (k + 1 < rows.size() && wait_s[k + 1] <= o.s - 0.5 * o.length + 1.0) ++k;
     to_hold[k].push_back(&o);
   }
+  // Beyond a row that makes the ego wait nothing is decided, but what is held stays held.
+  bool go = true;
   for (size_t k = 0; k < rows.size(); ++k) {
-    if (!decide_pass(r, w, actors, rows[k], wait_s[k], out.holds, limit, &to_hold[k])) return;
+    if (go) go = decide_pass(r, w, actors, rows[k], wait_s[k], out.holds, limit, &to_hold[k]);
     hold_at(path, wait_s[k], lane_half, to_hold[k], out);
   }
 }

@@ -229,14 +229,74 @@ TEST(PassGap, AnOncomingCarPastTheRowsStartNeitherMakesTheEgoWaitNorReleasesAHel
   EXPECT_EQ(c.holds[0].id, "far");
   EXPECT_NEAR(c.holds[0].x, 3.5 + kWaitS, 1e-6);
   // The same car 4 m farther on, its rear at 30.5 beside the row: it meets the pass, cannot stop
-  // before its place, and the ego waits (the far one is then not held).
+  // before its place, and the ego waits; the far one, which can, is held while it does
+  // (WhileTheEgoWaitsForACarThatCannotStopTheOnesThatCanAreHeld).
   Actor beside = oncoming_at(3.5 + 28.0, 9.0);
   beside.id = "near";
   Street st2 = make_street(15.0, 0.0, {beside, far});
   const CorridorBuild w = build_corridor(st2.req);
   EXPECT_NEAR(w.max_travel, 27.4 - 4.0 - 15.0, 1e-6);
   EXPECT_EQ(w.stop.reason, StopReason::kBlockedByOncoming);
-  EXPECT_TRUE(w.holds.empty());
+  ASSERT_EQ(w.holds.size(), 1u);
+  EXPECT_EQ(w.holds[0].id, "far");
+}
+
+TEST(PassGap, WhileTheEgoWaitsForACarThatCannotStopTheOnesThatCanAreHeld) {
+  // Standing at s = 15 behind the row (27.4 - 40.6). "near" (9 m/s, centred at s 56.5) cannot
+  // stop before its place (kWaitS): the ego waits for it, as in
+  // WaitsBehindTheRowForOncomingTrafficThatCannotWait, until its rear (59) has passed the row's
+  // start: (59 - 27.4) / 9 = 3.51 s; then the pass from standstill takes 6.06 s, done at 9.57 s.
+  // "next" (9 m/s, its front at s 121.5) comes to where the ego's front is once back (46.5) in
+  // 8.33 s: after the pass from now (6.06 s and the 1 s margin), before the pass after the wait
+  // (9.57 s and the margin); it can stop before its place (66 m, needs 21.25 m): held there now,
+  // while the ego waits (berlin_passable-98: each car of a flow was past its place when the one
+  // before had passed the ego, and the ego waited for good).
+  Actor near = oncoming_at(60.0, 9.0);
+  near.id = "near";
+  Actor next = oncoming_at(3.5 + 124.0, 9.0);
+  next.id = "next";
+  ASSERT_GT((121.5 - kBackFront) / 9.0, 6.06 + 1.0);
+  ASSERT_LT((121.5 - kBackFront) / 9.0, 3.51 + 6.06 + 1.0);
+  Street st = make_street(15.0, 0.0, {near, next});
+  const CorridorBuild c = build_corridor(st.req);
+  EXPECT_NEAR(c.max_travel, 27.4 - 4.0 - 15.0, 1e-6);
+  EXPECT_EQ(c.stop.reason, StopReason::kBlockedByOncoming);
+  ASSERT_EQ(c.holds.size(), 1u);
+  EXPECT_EQ(c.holds[0].id, "next");
+  EXPECT_NEAR(c.holds[0].x, 3.5 + kWaitS, 1e-6);
+  // Without the car it waits for, "next" comes after the pass from here: neither wait nor hold.
+  Street alone = make_street(15.0, 0.0, {next});
+  const CorridorBuild a = build_corridor(alone.req);
+  EXPECT_LT(a.max_travel, 0.0);
+  EXPECT_TRUE(a.holds.empty());
+  // Held, it stays held while the ego still waits for "near".
+  Street again = make_street(15.0, 0.0, {near, next});
+  again.req.holds = &c.holds;
+  const CorridorBuild h = build_corridor(again.req);
+  EXPECT_EQ(h.stop.reason, StopReason::kBlockedByOncoming);
+  ASSERT_EQ(h.holds.size(), 1u);
+  EXPECT_EQ(h.holds[0].id, "next");
+}
+
+TEST(PassGap, ARowWhoseHeldCarWouldStandBesideTheNextRowHoldsItBeyondThatRow) {
+  // Rows at s 27.4 - 40.6 (cars at 30, 38) and 55.9 - 61.1 (a car at 58.5), 15.3 m apart (more
+  // than a bay): the first row's place (kWaitS, 55.5) leaves the held car (6 m) beside the
+  // second. An oncoming car at 7 m/s, its front at s 94, comes to where the ego's front is once
+  // back from the first row in 6.79 s, sooner than the pass (6.06 s and the margin): held beyond
+  // the second row (61.1 + 4.9 + 10 = 76), where it can stop (18 m, needs 13.25 m); the ego
+  // passes both (berlin_passable-98: two rows 20 m apart round a corner, nothing ever held).
+  const double beyond = 61.1 + 4.9 + 10.0;
+  Street st = street_with_parked(15.0, 0.0, {30.0, 38.0, 58.5}, oncoming_at(3.5 + 96.5, 7.0));
+  const CorridorBuild c = build_corridor(st.req);
+  EXPECT_LT(c.max_travel, 0.0);
+  ASSERT_EQ(c.holds.size(), 1u);
+  EXPECT_NEAR(c.holds[0].x, 3.5 + beyond, 1e-6);
+  EXPECT_NEAR(c.holds[0].y, 1.75, 1e-6);
+  // 20 m apart the first row's place is clear of the second: held there, as before.
+  Street apart = street_with_parked(15.0, 0.0, {30.0, 38.0, 66.0}, oncoming_at(3.5 + 96.5, 7.0));
+  const CorridorBuild b = build_corridor(apart.req);
+  ASSERT_EQ(b.holds.size(), 1u);
+  EXPECT_NEAR(b.holds[0].x, 3.5 + kWaitS, 1e-6);
 }
 
 TEST(PassGap, AParkedCarFarOffTheRoadIsNotTheNextCarAfterTheRow) {
