@@ -16,7 +16,8 @@ Classes (--classes), from measured facts only: the outcome; for `planner_failure
 oncoming vehicle was within 100 m ahead in the first cycle of the final streak of failed cycles
 (issue 8 class 6, oncoming traffic while passing, is the suspect then; without one, the corridor
 geometry is); for `stuck`, the stop reason the run ended with (a corridor block in a passable
-draw, a turn tighter than the car, the route's end, or none: a stall, class 1).
+draw, a turn tighter than the car, the route's end, standing at full lock in a turn, or none: a
+stall, class 1).
 
 The facts listed per failed run are measured, not inferred: the simulated time, the planner's
 status and message in the first cycle of the final streak of failed cycles (or the last cycle),
@@ -152,6 +153,8 @@ def failure_class(d, r):
             return "stuck at a corridor block"
         if "turn of radius" in why:
             return "stuck before a turn tighter than the car"
+        if "at full lock" in why:
+            return "stuck at full lock in a turn"
         if "end of the route" in why:
             return "stuck before the route's end"
         return "stuck, no stop reason (stall)"

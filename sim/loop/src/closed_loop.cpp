@@ -374,7 +374,15 @@ void ClosedLoop::judge(const CorridorBuild& cb) {
   if (verdict_) return;
   const bool waiting =
       is_waiting(cb.stop.reason, cb.max_travel, front_m_, ego_.state().v, oncoming_in_reach(cb));
-  verdict_ = progress_.update(t_, s_ego_, waiting, s_goal_, sentence(cb.stop));
+  StuckScene scene;
+  scene.stop_sentence = sentence(cb.stop);
+  scene.max_travel_m = cb.max_travel;
+  scene.front_m = front_m_;
+  scene.rear_m = veh_.rear_overhang;
+  scene.s_ego = s_ego_;
+  scene.kappa = ego_.state().kappa;
+  scene.kappa_max = setup_.limits.kappa_max(veh_);
+  verdict_ = progress_.update(t_, s_ego_, waiting, s_goal_, stuck_cause(scene, path_.turns()));
   if (!verdict_ && stop_signal() != 0) verdict_ = Verdict{Outcome::kError, "interrupted"};
 }
 

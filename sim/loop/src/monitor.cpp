@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 namespace sim {
@@ -73,6 +74,31 @@ bool is_waiting(StopReason reason, double max_travel_m, double front_m, double v
   return reason == StopReason::kRedLight || reason == StopReason::kYellowLight ||
          reason == StopReason::kBehindLead ||
          (at_limit && reason == StopReason::kBlockedByOncoming);
+}
+
+std::string stuck_cause(const StuckScene& scene, const std::vector<PathTurn>& turns) {
+  // A stop the car stands at holds it (the block, the tight turn); one 33 m ahead did not
+  // (berlin_passable-94: stuck in a bend, its reason named the route's end beyond it).
+  constexpr double kAtStop = 2.0;  // [m]
+  if (!scene.stop_sentence.empty() && scene.max_travel_m >= 0.0 &&
+      scene.max_travel_m - scene.front_m < kAtStop)
+    return scene.stop_sentence;
+  // At full lock in a turn: the bend the car cannot take forwards (berlin_passable-51, -66, -90,
+  // -94 stand at the same right turn, steering at 84-91 %, their fronts at the exit road's kerb).
+  constexpr double kNearTurn = 5.0;  // [m]
+  const double lock = std::abs(scene.kappa) / scene.kappa_max;
+  if (!(scene.kappa_max > 0.0) || lock < kFullLock) return "";
+  for (const PathTurn& t : turns) {
+    if (scene.s_ego - scene.rear_m > t.s1 + kNearTurn ||
+        scene.s_ego + scene.front_m < t.s0 - kNearTurn)
+      continue;
+    std::ostringstream os;
+    os << std::fixed << std::setprecision(0) << "at full lock (" << 100.0 * lock
+       << " % of the car's tightest curvature) in the turn at s " << std::setprecision(1) << t.s0
+       << "-" << t.s1 << " m, radius " << std::setprecision(2) << t.radius << " m";
+    return os.str();
+  }
+  return "";
 }
 
 std::optional<Verdict> ProgressMonitor::update(double t, double s_ego, bool waiting, double s_goal,

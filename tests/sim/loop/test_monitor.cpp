@@ -150,6 +150,66 @@ TEST(WaitingRule, LightsAndLeadsAlwaysOncomingTrafficOnlyAtTheLimit) {
   EXPECT_FALSE(is_waiting(StopReason::kBlockedByOncoming, -1.0, front, 0.0, true));
 }
 
+TEST(StuckCause, TheStopIsTheCauseOnlyWhereTheCarStandsAtIt) {
+  StuckScene at;
+  at.stop_sentence = "corridor blocked 4.6 m ahead";
+  at.front_m = 4.0;
+  at.max_travel_m = 4.3;  // the front bumper 0.3 m before the limit (blocked_lane)
+  EXPECT_EQ(stuck_cause(at, {}), "corridor blocked 4.6 m ahead");
+  // The route's end 33 m ahead of a car standing in a bend (berlin_passable-94) is not why it is
+  // stuck; neither is a stop without a limit.
+  StuckScene far = at;
+  far.stop_sentence = "end of the route";
+  far.max_travel_m = 33.157;
+  EXPECT_EQ(stuck_cause(far, {}), "");
+  StuckScene none = at;
+  none.max_travel_m = -1.0;
+  EXPECT_EQ(stuck_cause(none, {}), "");
+}
+
+TEST(StuckCause, AtFullLockInATurnNamesTheTurn) {
+  // berlin_passable-94's end: the rear axle at s 183.0 in the right turn at s 179.9 - 187.5
+  // (radius 5.20 m), curvature -0.186 of the car's 0.2044 1/m (91 %).
+  PathTurn turn;
+  turn.s0 = 179.9;
+  turn.s1 = 187.5;
+  turn.angle = -1.46;
+  turn.radius = 5.198;
+  StuckScene sc;
+  sc.stop_sentence = "end of the route";
+  sc.max_travel_m = 33.157;
+  sc.front_m = 4.0;
+  sc.rear_m = 0.9;
+  sc.s_ego = 183.0;
+  sc.kappa = -0.186;
+  sc.kappa_max = 0.2044;
+  EXPECT_EQ(stuck_cause(sc, {turn}),
+            "at full lock (91 % of the car's tightest curvature) in the turn at s 179.9-187.5 m, "
+            "radius 5.20 m");
+  // Mirrored (a left turn at +0.186): the same.
+  StuckScene left = sc;
+  left.kappa = 0.186;
+  EXPECT_NE(stuck_cause(left, {turn}).find("at full lock (91 %"), std::string::npos);
+  // Steering at 70 %: not at full lock.
+  StuckScene soft = sc;
+  soft.kappa = -0.7 * sc.kappa_max;
+  EXPECT_EQ(stuck_cause(soft, {turn}), "");
+  // At full lock with its front 5.1 m before the turn, or its rear 5.1 m past it: no turn.
+  StuckScene before = sc;
+  before.s_ego = turn.s0 - 5.1 - sc.front_m;
+  EXPECT_EQ(stuck_cause(before, {turn}), "");
+  StuckScene after = sc;
+  after.s_ego = turn.s1 + 5.1 + sc.rear_m;
+  EXPECT_EQ(stuck_cause(after, {turn}), "");
+  StuckScene just = sc;
+  just.s_ego = turn.s0 - 4.9 - sc.front_m;
+  EXPECT_NE(stuck_cause(just, {turn}), "");
+  // A stop it stands at comes first.
+  StuckScene stop = sc;
+  stop.max_travel_m = 4.5;
+  EXPECT_EQ(stuck_cause(stop, {turn}), "end of the route");
+}
+
 TEST(ProgressRule, StuckAfterStuckTimeWithoutHalfAMetre) {
   ProgressMonitor m(10.0, 3.0);
   m.start(0.0);

@@ -14,6 +14,7 @@
 #include "sim/loop/stop_reason.hpp"
 #include "sim/scenario/outcome.hpp"
 #include "sim/scenario/road_surface.hpp"
+#include "sim/scenario/route_path.hpp"
 
 namespace sim {
 
@@ -64,14 +65,35 @@ std::optional<Verdict> check_planner_failures(int failed_in_row, int max_failed,
 bool is_waiting(StopReason reason, double max_travel_m, double front_m, double v,
                 bool oncoming_in_reach = false);
 
+/// What a car that makes no progress does, for stuck_cause.
+struct StuckScene {
+  std::string stop_sentence;   ///< the corridor builder's stop (sentence(), "" for none)
+  double max_travel_m = -1.0;  ///< its travel limit from the rear axle (< 0: none) [m]
+  double front_m = 0.0;        ///< rear axle to front bumper [m]
+  double rear_m = 0.0;         ///< rear axle to rear bumper [m]
+  double s_ego = 0.0;          ///< the rear axle's arc length on the route [m]
+  double kappa = 0.0;          ///< the car's curvature [1/m]
+  double kappa_max = 0.0;      ///< the car's tightest curvature [1/m]
+};
+
+/// The car steers at this share of its tightest curvature or more: at full lock.
+constexpr double kFullLock = 0.8;
+
+/// Why a car that makes no progress is stuck, for the verdict's reason: the corridor builder's
+/// stop where the front bumper stands within 2 m of its travel limit (a limit farther ahead does
+/// not hold the car); else, at full lock (kFullLock) with its footprint within 5 m of a turn of
+/// `turns` (RoutePath::turns), "at full lock (P % of the car's tightest curvature) in the turn at
+/// s A-B m, radius R m"; else "".
+std::string stuck_cause(const StuckScene& scene, const std::vector<PathTurn>& turns);
+
 /// No progress along the route (0.5 m) for `stuck_time` seconds, unless waiting, is stuck.
 class ProgressMonitor {
  public:
   ProgressMonitor(double s_start, double stuck_time) : best_s_(s_start), stuck_time_(stuck_time) {}
   /// The clock of the rule starts at t (the world's start time).
   void start(double t) { best_s_time_ = t; }
-  /// Once per period, with the ego's arc length on the route; `stop_sentence` (the corridor
-  /// builder's) is quoted in the reason.
+  /// Once per period, with the ego's arc length on the route; `stop_sentence` (stuck_cause's)
+  /// is quoted in the reason.
   std::optional<Verdict> update(double t, double s_ego, bool waiting, double s_goal,
                                 const std::string& stop_sentence);
 
