@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Pairs the runs of two folders by name: outcome, simulated time, holds, failed cycles, reason.
+"""Pairs the runs of two folders by name: outcome, simulated time, holds, failed cycles, reasons.
 
 BEFORE and AFTER each hold run folders (`testbed run X --out DIR/NAME`); every NAME with a
 summary.json on both sides is one row, marked `changed` where outcome, simulated time, holds or
@@ -37,7 +37,8 @@ def main():
     names = sorted(n for n in os.listdir(a.after) if load(a.after, n) and load(a.before, n))
     revs = [set(), set()]
     lines = ["| run | before: outcome, t [s], holds, failed | after: outcome, t [s], holds, failed "
-             "| changed | after: reason |", "|---|---|---|---|---|"]
+             "| changed | after: reason | before: reason, where another |",
+             "|---|---|---|---|---|---|"]
     changed = 0
     for n in names:
         b, f = load(a.before, n), load(a.after, n)
@@ -46,7 +47,8 @@ def main():
         diff = cells(b) != cells(f)
         changed += diff
         lines.append(f"| {n} | {', '.join(cells(b))} | {', '.join(cells(f))} | "
-                     f"{'changed' if diff else ''} | {f['reason']} |")
+                     f"{'changed' if diff else ''} | {f['reason']} | "
+                     f"{b['reason'] if b['reason'] != f['reason'] else ''} |")
     lines.append("")
     lines.append(f"*{len(names)} runs, {changed} changed; before at {', '.join(sorted(revs[0]))}, "
                  f"after at {', '.join(sorted(revs[1]))}. Made by `scripts/pair_runs.py`.*")
