@@ -130,19 +130,21 @@ std::vector<const OncomingSeen*> oncoming_met(const ActorsPlaced& actors, double
   return met;
 }
 
-// What the vehicles `met` make of the pass of a row: the ego waits for those that arrive before
-// `t_clear` (its pass from now) and cannot stop before the hold's place `wait_s` (or may not be
-// held), and its pass begins once the last of them is past it; those that can stop and would
-// arrive before the pass is done are held, also while the ego still waits. Holding them only
-// once the ego could go let a flow that never leaves the gap keep it waiting for good: each car
-// was past the place to stop when the one before had passed the ego (berlin_passable-98, a flow
-// every 12.3 s at 2.8 m/s along a 45 m row). Returns whether the ego waits.
+// The times and places of a pass, for meet_oncoming.
 struct PassTiming {
   double t_clear;    ///< the pass from now [s]
   double t_restart;  ///< the pass from standstill where the ego is [s]
   double back_s;     ///< where its rear axle is back in its lane [m]
   double from_s;     ///< the met vehicles' rear passes the ego here [m]
 };
+
+// What the vehicles `met` make of the pass of a row: the ego waits for those that arrive before
+// `t_clear` (its pass from now) and cannot stop before the hold's place `wait_s` (or may not be
+// held), and its pass begins once the last of them is past it; those that can stop and would
+// arrive before the pass is done are held, also while the ego still waits. Holding them only
+// once the ego could go let a flow that never leaves the gap keep it waiting for good: each car
+// was past the place to stop when the one before had passed the ego (berlin_passable-98, a flow
+// every 12.3 s at 2.8 m/s). Returns whether the ego waits.
 bool meet_oncoming(const std::vector<const OncomingSeen*>& met, const PassTiming& p,
                    double front_offset, double wait_s, bool may_hold,
                    std::vector<const OncomingSeen*>* to_hold) {
