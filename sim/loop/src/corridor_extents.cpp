@@ -169,31 +169,6 @@ Window window_of(const CorridorRequest& r, double ego_s) {
   return w;
 }
 
-namespace {
-
-// An internal lane's extent: its own, or where it goes straight on between two normal lanes, at
-// least the lesser of theirs (a node inside a street whose outline is narrower than the street:
-// with the internal lane's own extent the far side stepped 2.3 m into the road for 0.3 m, and the
-// car stood before the tooth, hersfeld_passable-83).
-std::pair<double, double> internal_extent(const CorridorRequest& r, size_t k) {
-  const auto& pieces = r.path->pieces();
-  const Lane& lane = *pieces[k].lane;
-  auto [left, right] = lane_extent(*r.net, lane, r.mode);
-  if (k == 0 || k + 1 >= pieces.size() || pieces[k - 1].lane->internal ||
-      pieces[k + 1].lane->internal || lane.shape.size() < 2)
-    return {left, right};
-  double h0 = 0.0, h1 = 0.0;
-  lane_point(lane, 0.0, 0.0, &h0);
-  lane_point(lane, lane.length, 0.0, &h1);
-  constexpr double kStraight = 20.0 * planner::kPi / 180.0;  // [rad]
-  if (std::abs(std::remainder(h1 - h0, 2.0 * planner::kPi)) > kStraight) return {left, right};
-  const auto [lb, rb] = lane_extent(*r.net, *pieces[k - 1].lane, r.mode);
-  const auto [la, ra] = lane_extent(*r.net, *pieces[k + 1].lane, r.mode);
-  return {std::max(left, std::min(lb, la)), std::min(right, std::max(rb, ra))};
-}
-
-}  // namespace
-
 Extents path_extents(const CorridorRequest& r, const Window& w) {
   const RoutePath& path = *r.path;
   const RoadNetwork& net = *r.net;
@@ -202,8 +177,7 @@ Extents path_extents(const CorridorRequest& r, const Window& w) {
     const PathPiece& p = path.pieces()[k];
     const double a = std::max(p.s0, w.s0), b = std::min(p.s0 + p.length, w.s1);
     if (b <= a) continue;
-    const auto [left, right] =
-        p.lane->internal ? internal_extent(r, k) : lane_extent(net, *p.lane, r.mode);
+    const auto [left, right] = lane_extent(net, *p.lane, r.mode);
     const Junction* j = p.lane->internal && r.mode != CorridorMode::kOwnLane
                             ? net.junction_of(p.lane->id)
                             : nullptr;

@@ -11,8 +11,6 @@
 #include "planner/polyline.hpp"
 #include "sim/loop/corridor_builder.hpp"
 #include "sim/loop/prediction.hpp"
-#include "sim/loop/road_reach.hpp"
-#include "sim/scenario/road_surface.hpp"
 
 #ifndef TESTBED_MAPS
 #error "TESTBED_MAPS must point to maps/"
@@ -211,39 +209,6 @@ TEST(CorridorBuilder, TheTaperBeginsBeyondTheStoppingDistance) {
   };
   EXPECT_NEAR(y_at(c.right, rear - 4.5), -7.0, 1e-6);
   EXPECT_NEAR(y_at(again.right, rear - 4.5), -7.0 + 2.35 / 6.0, 1e-6);
-}
-
-// A node inside a street, its junction's outline narrower than the street: going straight on
-// through it the corridor keeps the street's width (the far side stepped 2.3 m into the road for
-// the 0.3 m of the internal lane, hersfeld_passable-83).
-TEST(CorridorBuilder, AStraightNodeInsideAStreetKeepsTheStreetsWidth) {
-  Fixture f = make("real_bad_hersfeld.net.xml",
-                   {"-104709794#2", "28534932#5", "-244486738#1", "-244486738#0"}, 0, 9.821,
-                   CorridorMode::kWholeRoad);
-  RoadSurface road(f.net);
-  const RoadReach reach(f.path, road);
-  f.req.road_reach = &reach;
-  int checked = 0;
-  const auto& pieces = f.path.pieces();
-  for (size_t k = 1; k + 1 < pieces.size(); ++k) {
-    const PathPiece& p = pieces[k];
-    if (!p.lane->internal || pieces[k - 1].lane->internal || pieces[k + 1].lane->internal) continue;
-    const double turn =
-        std::remainder(f.path.heading_at(p.s0 + p.length) - f.path.heading_at(p.s0), 2.0 * M_PI);
-    if (std::abs(turn) > 0.2 || p.length > 2.0) continue;
-    const double s_ego = std::max(0.0, p.s0 - 10.0);
-    const Point2 e = f.path.point_at(s_ego);
-    f.req.ego = {e.x, e.y, f.path.heading_at(s_ego), 0.0, 0.0, 0.0};
-    f.req.s_hint = s_ego;
-    const CorridorBuild c = build_corridor(f.req);
-    const double s0 = c.window_s0;
-    const double before = width_at(c, p.s0 - 1.5 - s0),
-                 after = width_at(c, p.s0 + p.length + 1.5 - s0);
-    const double mid = width_at(c, p.s0 + 0.5 * p.length - s0);
-    EXPECT_GE(mid, std::min(before, after) - 0.1) << p.lane->id << " at s " << p.s0;
-    ++checked;
-  }
-  EXPECT_GT(checked, 0);
 }
 
 TEST(CorridorBuilder, CarsOnBothSidesLeaveTheGap) {
