@@ -63,6 +63,18 @@ double width_at(const CorridorBuild& c, double s) {
   return (lu.front() - ru.front()) * 40.0;
 }
 
+// Whether a right-side vertex p lies on the taper before the cut-out of the parked car below,
+// whose inflated rear is at x = rear: the side steps in from -7 to -4.65 by a sixth every metre,
+// step k covering (rear - 6 + k, rear - 5 + k]; a vertex on the wall between steps k and k + 1
+// has either level.
+bool on_taper_step(Point2 p, double rear) {
+  const double j = p.x - (rear - 5.0);
+  const bool wall = std::abs(j - std::round(j)) < 1e-6;
+  const int k = wall ? static_cast<int>(std::round(j)) : static_cast<int>(std::ceil(j));
+  auto level = [](int k) { return -7.0 + 2.35 * k / 6.0; };
+  return std::abs(p.y - level(k)) < 1e-6 || (wall && std::abs(p.y - level(k + 1)) < 1e-6);
+}
+
 TEST(CorridorBuilder, StraightLaneOwnAndSameDirection) {
   Fixture f = make("straight_2lane.net.xml", {"E0", "E1"}, 0, 20.0, CorridorMode::kOwnLane);
   const CorridorBuild own = build_corridor(f.req);
@@ -149,14 +161,7 @@ TEST(CorridorBuilder, CutsOneParkedCarOutOfTheRightBoundary) {
     if (p.x < rear - 5.0 - 1e-6 || p.x > 65.0) {
       EXPECT_NEAR(p.y, -7.0, 1e-6);
     } else if (p.x > rear - 5.0 + 1e-6 && p.x < rear - 1e-6) {
-      // Step k covers (rear - 6 + k, rear - 5 + k]; a vertex on the wall between steps k and
-      // k + 1 has either level.
-      const double j = p.x - (rear - 5.0);
-      const bool wall = std::abs(j - std::round(j)) < 1e-6;
-      const int k = wall ? static_cast<int>(std::round(j)) : static_cast<int>(std::ceil(j));
-      auto level = [](int k) { return -7.0 + 2.35 * k / 6.0; };
-      EXPECT_TRUE(std::abs(p.y - level(k)) < 1e-6 || (wall && std::abs(p.y - level(k + 1)) < 1e-6))
-          << p.x << " " << p.y;
+      EXPECT_TRUE(on_taper_step(p, rear)) << p.x << " " << p.y;
     }
   }
   EXPECT_LT(c.max_travel, 0.0);  // still passable
@@ -183,13 +188,7 @@ TEST(CorridorBuilder, TheTaperBeginsBeyondTheStoppingDistance) {
     if (p.x < rear - 2.0 - 1e-6) {
       EXPECT_NEAR(p.y, -7.0, 1e-6) << p.x;
     } else if (p.x > rear - 2.0 + 1e-6) {
-      // As above: a vertex on the wall between steps k and k + 1 has either level.
-      const double j = p.x - (rear - 5.0);
-      const bool wall = std::abs(j - std::round(j)) < 1e-6;
-      const int k = wall ? static_cast<int>(std::round(j)) : static_cast<int>(std::ceil(j));
-      auto level = [](int k) { return -7.0 + 2.35 * k / 6.0; };
-      EXPECT_TRUE(std::abs(p.y - level(k)) < 1e-6 || (wall && std::abs(p.y - level(k + 1)) < 1e-6))
-          << p.x << " " << p.y;
+      EXPECT_TRUE(on_taper_step(p, rear)) << p.x << " " << p.y;
       ++kept;
     }
   }
